@@ -1,0 +1,53 @@
+# TopoRecon: topology-constrained surface reconstruction from cross-sections.
+# The core (Logic/) is a VTK module of our own so that its filters can be wrapped for Python
+# later; the Slicer layers (MRML/, Module/) are only configured when Slicer_DIR is given.
+cmake_minimum_required(VERSION 3.16)
+project(TopoRecon VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# VTK modules must be shared so that one copy of each class exists across the wrappers and apps.
+set(BUILD_SHARED_LIBS ON)
+# vtk_module_build reads the install directories from GNUInstallDirs.
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+option(TOPORECON_BUILD_TESTING "Build the test suite" ON)
+option(TOPORECON_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
+
+find_package(VTK 9 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc
+  IOCore IOLegacy IOXML IOGeometry IOPLY
+  FiltersCore FiltersGeneral)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+
+vtk_module_scan(
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Logic/vtk.module"
+  REQUEST_MODULES TopoRecon::Logic
+  PROVIDES_MODULES toporecon_modules
+  ENABLE_TESTS OFF)
+vtk_module_build(
+  MODULES ${toporecon_modules}
+  INSTALL_EXPORT TopoReconModules
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/TopoRecon")
+
+add_subdirectory(Apps/toporecon)
+
+if(Slicer_DIR)
+  # Thin adapters over the tested core; see MRML/README.md and Module/README.md.
+  add_subdirectory(MRML)
+  add_subdirectory(Module)
+endif()
+
+if(TOPORECON_BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(Testing)
+endif()

@@ -1,0 +1,32 @@
+# Unit, property and end-to-end tests (GoogleTest through CTest), and benchmarks.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# The paper's examples live outside the repository (../shared/data/cyclegrouping); tests that
+# need them skip when the folder is absent. TOPORECON_DATA_DIR overrides the location.
+set(TOPORECON_PAPER_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/cyclegrouping"
+  CACHE PATH "Folder with the paper's .contour examples")
+
+# Each Testing/Cxx/Test*.cxx is one GoogleTest program named after its file.
+file(GLOB toporecon_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Cxx/Test*.cxx")
+foreach(source IN LISTS toporecon_test_sources)
+  get_filename_component(name "${source}" NAME_WE)
+  add_executable(${name} "${source}" "${CMAKE_CURRENT_SOURCE_DIR}/Cxx/test_support.cxx")
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
+  target_link_libraries(${name} PRIVATE TopoRecon::Logic GTest::gtest GTest::gtest_main
+    VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
+  target_compile_definitions(${name} PRIVATE
+    TOPORECON_PAPER_DATA_DIR="${TOPORECON_PAPER_DATA_DIR}"
+    TOPORECON_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/Resources"
+    TOPORECON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Data"
+    TOPORECON_CLI="$<TARGET_FILE:toporecon>")
+  add_dependencies(${name} toporecon)
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 300)
+endforeach()
+
+if(TOPORECON_BUILD_BENCHMARKS)
+  add_subdirectory(Benchmarks)
+endif()
