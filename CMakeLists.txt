@@ -22,10 +22,13 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 option(TOPORECON_BUILD_TESTING "Build the test suite" ON)
 option(TOPORECON_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
 
+# All components in one call: Debian's VTK config finds the dependencies of a component (X11,
+# GLEW for rendering) only when that component is asked for by the first find_package.
 find_package(VTK 9 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc
-  IOCore IOLegacy IOXML IOGeometry IOPLY
-  FiltersCore FiltersGeneral)
+  IOCore IOLegacy IOXML IOGeometry IOPLY IOImage
+  FiltersCore FiltersGeneral FiltersGeometry
+  RenderingCore RenderingOpenGL2)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 

@@ -1,0 +1,60 @@
+// `toporecon generate SHAPE --planes SPEC -o FILE`: cross-sections of a synthetic shape of
+// known genus, validated (crossing points shared) before they are written.
+#include "cli_args.h"
+#include "cli_io.h"
+#include "commands.h"
+
+#include "slice_shape.h"
+
+#include <iostream>
+
+namespace toporecon
+{
+
+const char* const kGenerateUsage =
+  "usage: toporecon generate SHAPE --planes SPEC -o FILE [--resolution R]\n"
+  "  SHAPE: sphere, torus, double-torus, trefoil, genus3, cup\n"
+  "  SPEC:  parallel:N[:x|y|z|DX,DY,DZ]  N evenly spaced parallel planes\n"
+  "         orthogonal[:K]               K planes per axis (3K in all)\n"
+  "         oblique:N[:SEED]             N random oblique planes, reproducible from SEED\n"
+  "         several specs joined by '+', e.g. parallel:5:z+oblique:2:7\n"
+  "  FILE:  .contour or .vtp\n"
+  "  --resolution R  marching-squares cell size relative to the shape's size\n";
+
+int generate_command(const std::vector<std::string>& argv)
+{
+  const Args args(argv, { "planes", "output", "resolution" }, {});
+  if (args.positional().size() != 1)
+  {
+    throw UsageError("generate takes one shape name");
+  }
+  const std::string output = args.require("output");
+  std::string error;
+  const tcr::ImplicitShape shape = tcr::make_shape(args.positional()[0], &error);
+  if (!error.empty())
+  {
+    throw UsageError(error);
+  }
+  tcr::SliceOptions options;
+  if (args.has("resolution"))
+  {
+    options.relativeResolution = args.get_double("resolution", options.relativeResolution);
+    if (!(options.relativeResolution > 0 && options.relativeResolution < 0.5))
+    {
+      throw UsageError("--resolution must lie between 0 and 0.5");
+    }
+  }
+  const tcr::CrossSectionSet set =
+    tcr::generate_cross_sections(shape, args.require("planes"), options, &error);
+  if (!error.empty())
+  {
+    throw InputError(error);
+  }
+  write_output(set, output);
+  std::cout << "wrote " << output << ": " << shape.name << " (genus " << shape.genus << "), "
+            << set.planes.size() << " planes, " << set.curves.size() << " curves, "
+            << set.vertex_count() << " vertices\n";
+  return 0;
+}
+
+}

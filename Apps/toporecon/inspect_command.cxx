@@ -1,0 +1,117 @@
+// `toporecon inspect FILE...`: a JSON summary of the cross-sections and of their validation.
+#include "cli_args.h"
+#include "cli_io.h"
+#include "commands.h"
+
+#include "validate_cross_sections.h"
+
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+
+namespace toporecon
+{
+
+const char* const kInspectUsage =
+  "usage: toporecon inspect FILE... [options]\n"
+  "  Reads cross-sections (.contour, .csl, .mrk.json, .vtp, .vtk; several files are merged),\n"
+  "  validates them and prints a JSON summary on stdout. Exit code 0 when valid, 2 when the\n"
+  "  input is invalid (the errors also go to stderr).\n"
+  "options:\n"
+  "  --plane-tolerance T     max distance of a point from its plane, relative to the\n"
+  "                          bounding-box diagonal (default 1e-3)\n"
+  "  --crossing-tolerance T  max disagreement of crossing planes' curves on their common\n"
+  "                          line, relative to the diagonal (default 2e-2)\n";
+
+namespace
+{
+nlohmann::ordered_json vec(const Eigen::Vector3d& v)
+{
+  return nlohmann::ordered_json::array({ v.x(), v.y(), v.z() });
+}
+
+nlohmann::ordered_json finding_json(const tcr::Finding& f)
+{
+  nlohmann::ordered_json j;
+  j["severity"] = f.severity == tcr::Severity::Error ? "error" : "warning";
+  j["code"] = f.code;
+  j["message"] = f.message;
+  for (const auto& [key, value] : { std::pair<const char*, int>{ "plane", f.plane },
+         { "curve", f.curve }, { "vertex", f.vertex }, { "otherPlane", f.otherPlane },
+         { "otherCurve", f.otherCurve } })
+  {
+    if (value >= 0)
+    {
+      j[key] = value;
+    }
+  }
+  return j;
+}
+}
+
+int inspect_command(const std::vector<std::string>& argv)
+{
+  const Args args(argv, { "plane-tolerance", "crossing-tolerance" }, {});
+  if (args.positional().empty())
+  {
+    throw UsageError("no input file");
+  }
+  tcr::CrossSectionSet set = read_input(args.positional());
+  const tcr::ValidationOptions options = validation_options(args);
+  // Summarise the input as read, then validate a copy: the summary describes the file.
+  const tcr::Bounds box = set.bounds();
+  tcr::CrossSectionSet checked = set;
+  const tcr::ValidationReport report = tcr::validate_cross_sections(checked, options);
+
+  nlohmann::ordered_json out;
+  out["files"] = args.positional();
+  out["planeCount"] = set.planes.size();
+  out["curveCount"] = set.curves.size();
+  out["vertexCount"] = set.vertex_count();
+  out["labelsExplicit"] = set.labelsExplicit;
+  if (box.valid)
+  {
+    out["bounds"] = { { "min", vec(box.min) }, { "max", vec(box.max) },
+      { "diagonal", box.diagonal() } };
+  }
+  nlohmann::ordered_json planes = nlohmann::ordered_json::array();
+  for (std::size_t p = 0; p < set.planes.size(); ++p)
+  {
+    nlohmann::ordered_json jp;
+    jp["index"] = p;
+    jp["origin"] = vec(set.planes[p].origin);
+    jp["normal"] = vec(set.planes[p].normal);
+    nlohmann::ordered_json curves = nlohmann::ordered_json::array();
+    for (const tcr::Curve& c : set.curves)
+    {
+      if (c.plane == static_cast<int>(p))
+      {
+        curves.push_back({ { "vertices", c.points.size() }, { "label", c.label },
+          { "area", tcr::signed_area(set.planes[p], c) } });
+      }
+    }
+    jp["curveCount"] = curves.size();
+    jp["curves"] = curves;
+    planes.push_back(jp);
+  }
+  out["planes"] = planes;
+  nlohmann::ordered_json findings = nlohmann::ordered_json::array();
+  for (const tcr::Finding& f : report.findings)
+  {
+    findings.push_back(finding_json(f));
+  }
+  out["validation"] = { { "valid", report.ok() }, { "errors", report.errors() },
+    { "warnings", report.warnings() }, { "crossingPointsInserted", report.crossingPointsInserted },
+    { "findings", findings } };
+  std::cout << out.dump(2) << "\n";
+  for (const tcr::Finding& f : report.findings)
+  {
+    if (f.severity == tcr::Severity::Error)
+    {
+      std::cerr << "error: " << f.message << "\n";
+    }
+  }
+  return report.ok() ? 0 : 2;
+}
+
+}

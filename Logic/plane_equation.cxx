@@ -1,0 +1,70 @@
+// Plane equations checked against their vertices; see plane_equation.h.
+#include "plane_equation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace tcr
+{
+
+PlaneEquationFit plane_from_equation(const Eigen::Vector3d& abc, double d,
+  const std::vector<Eigen::Vector3d>& vertices, double relativeTolerance, Plane& plane,
+  std::string* detail)
+{
+  const double scale = abc.norm();
+  const Eigen::Vector3d n = abc / scale;
+  const double dn = d / scale;
+  plane.normal = n;
+  plane.origin = -dn * n;
+  if (vertices.empty())
+  {
+    return PlaneEquationFit::Stated;
+  }
+  Bounds box;
+  double plus = 0.0, minus = 0.0;
+  for (const Eigen::Vector3d& x : vertices)
+  {
+    box.add(x);
+    plus = std::max(plus, std::abs(n.dot(x) + dn));
+    minus = std::max(minus, std::abs(n.dot(x) - dn));
+  }
+  // A single point or coincident points have no extent: fall back to an absolute scale.
+  const double tolerance = relativeTolerance * std::max(box.diagonal(), 1e-12);
+  if (plus <= tolerance)
+  {
+    return PlaneEquationFit::Stated;
+  }
+  if (minus <= tolerance)
+  {
+    plane.origin = dn * n;
+    return PlaneEquationFit::FlippedD;
+  }
+  double residual = 0.0;
+  Plane fitted = fit_plane(vertices, &residual);
+  if (fitted.normal.dot(n) < 0)
+  {
+    fitted.normal = -fitted.normal;
+  }
+  std::ostringstream text;
+  text << "vertices are up to " << std::min(plus, minus)
+       << " from the plane with either sign of d (tolerance " << tolerance << ")";
+  const bool ok = residual <= tolerance && fitted.normal.dot(n) >= 0.99;
+  if (!ok)
+  {
+    text << "; the best-fit plane through them has normal (" << fitted.normal.x() << ", "
+         << fitted.normal.y() << ", " << fitted.normal.z() << ") and residual " << residual;
+  }
+  if (detail)
+  {
+    *detail = text.str();
+  }
+  if (!ok)
+  {
+    return PlaneEquationFit::Mismatch;
+  }
+  plane = fitted;
+  return PlaneEquationFit::Refitted;
+}
+
+} // namespace tcr

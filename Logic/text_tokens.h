@@ -1,0 +1,69 @@
+// Whitespace-separated tokens of a small text file, with line numbers, for the .contour and
+// .csl readers. Numbers are parsed with std::from_chars so that reading does not depend on the
+// process locale (Qt and Slicer may set LC_NUMERIC to one with a decimal comma).
+#ifndef tcr_text_tokens_h
+#define tcr_text_tokens_h
+
+#include "vtkTopoReconLogicModule.h"
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace tcr
+{
+
+/// Thrown by TextTokens on malformed input; the message already names the source and line.
+/// Readers catch it at their entry point and return it as their error string.
+class VTKTOPORECONLOGIC_EXPORT ParseError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+class VTKTOPORECONLOGIC_EXPORT TextTokens
+{
+public:
+  /// `source` names the input in messages ("hip.contour").
+  TextTokens(std::string text, std::string source);
+
+  /// Skips whitespace; true when nothing but whitespace is left.
+  bool at_end();
+  /// The next token, or false at the end of the text.
+  bool next(std::string_view& token);
+  /// 1-based line of the last token read (or of the current position before any token).
+  int line() const { return this->TokenLine; }
+  /// Bytes not yet consumed: bounds how many tokens can still follow, so that a huge count in
+  /// a small file is refused before anything is allocated.
+  std::size_t remaining_bytes() const { return this->Text.size() - this->Pos; }
+  /// Throws a ParseError unless `tokens` more tokens fit into the remaining bytes (each token
+  /// takes at least one character and one separator). `what` describes the declared count.
+  void require_tokens(std::uint64_t tokens, const std::string& what);
+
+  /// A finite floating-point number; `what` names it in messages ("x of vertex 3").
+  double read_double(const std::string& what);
+  /// An integer in [minimum, maximum].
+  long long read_integer(const std::string& what, long long minimum, long long maximum);
+  /// The next token, which must be exactly `word`.
+  void expect_word(const std::string& word);
+
+  /// "source:line: message" as a ParseError.
+  [[noreturn]] void fail(const std::string& message) const;
+  /// "source:line: message" for warnings at the current line.
+  std::string where(const std::string& message) const;
+  const std::string& source() const { return this->Source; }
+
+private:
+  std::string_view next_or_fail(const std::string& what);
+
+  std::string Text;
+  std::string Source;
+  std::size_t Pos = 0;
+  int Line = 1;      // line of Pos
+  int TokenLine = 1; // line of the last token
+};
+
+} // namespace tcr
+
+#endif

@@ -1,0 +1,690 @@
+// Topology selection by bottom-up dynamic programming (paper Sec. 5, Eq. 6).
+//
+// Passes.
+// 1. Plan: validate the problem, fix the greedy cell order and compile one UnionStep per step
+//    (the known volume's boundary loops before and after, the glue pairs, the open runs of
+//    shared arcs). None of this depends on the tiles, so it is done once, also when a second
+//    search lists the reachable genera.
+// 2. Search: layer by layer. A layer maps a state key to its best score; each new state records
+//    (parent state in the previous layer, candidate). Eq. 6 is the max over all (state,
+//    candidate) pairs giving the same union topology. Only the previous and the current layer
+//    hold keys; older layers keep just their back-pointers (8 bytes a state).
+// 3. Read back the winners of each genus by walking the back-pointers.
+//
+// State key (bytes): [closed][component of each boundary loop][genus of each component], where
+// closed is 0, or 1 + genus of the single closed component once the surface has closed. The
+// components are numbered in order of their first loop (canonical), so equal topologies have
+// equal keys. A closed component is only kept when it is the only component and no boundary is
+// left: any other component could never join it, so the state cannot end as one component.
+//
+// Ties between equal scores keep the first state found; states and candidates are visited in
+// a fixed order, so the result does not depend on the hash table.
+#include "topology_selection.h"
+
+#include "topological_union.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <numeric>
+#include <sstream>
+#include <unordered_map>
+
+namespace tcr
+{
+
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0)
+{
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+struct BackPointer
+{
+  int parent;
+  int candidate; // index into the step's tile list
+};
+
+// One step's tiles: the compiled candidates and their index in the cell's candidate list
+// (-1: the implicit empty tile of a loop-less cell).
+struct StepTiles
+{
+  std::vector<CompiledTile> tiles;
+  std::vector<int> candidateIndex;
+  std::vector<double> scores;
+};
+
+struct Plan
+{
+  ArcIncidence incidence;
+  std::vector<int> order;
+  std::vector<UnionStep> steps;
+  std::vector<StepTiles> tiles;
+};
+
+bool adjacent_cells(const SelectionProblem& problem, const ArcIncidence& incidence,
+  std::vector<std::vector<int>>& adjacency)
+{
+  const int n = static_cast<int>(problem.cells.size());
+  adjacency.assign(n, {});
+  for (int c = 0; c < n; ++c)
+  {
+    for (int d : problem.cells[c].neighbours)
+    {
+      adjacency[c].push_back(d);
+      adjacency[d].push_back(c);
+    }
+  }
+  for (const auto& cells : incidence.cells)
+  {
+    adjacency[cells[0]].push_back(cells[1]);
+    adjacency[cells[1]].push_back(cells[0]);
+  }
+  for (auto& list : adjacency)
+  {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  return true;
+}
+
+bool plan_order(const SelectionProblem& problem, Plan& plan, std::string& message)
+{
+  const int n = static_cast<int>(problem.cells.size());
+  std::vector<std::vector<int>> adjacency;
+  adjacent_cells(problem, plan.incidence, adjacency);
+  std::vector<char> inVolume(n, 0), frontier(n, 0);
+  BoundaryLoops boundary;
+  boundary.loopOfArc.assign(problem.arcs.size(), -1);
+  plan.order.clear();
+  plan.steps.clear();
+  plan.steps.reserve(n);
+  BoundaryLoops trial;
+  for (int s = 0; s < n; ++s)
+  {
+    std::vector<int> candidates;
+    for (int c = 0; c < n; ++c)
+    {
+      if (!inVolume[c] && (s == 0 || frontier[c]))
+      {
+        candidates.push_back(c);
+      }
+    }
+    if (candidates.empty())
+    {
+      // The cells are not face-connected: continue with any remaining cell.
+      for (int c = 0; c < n; ++c)
+      {
+        if (!inVolume[c])
+        {
+          candidates.push_back(c);
+        }
+      }
+    }
+    int best = -1;
+    std::size_t bestLoops = 0, bestArcs = 0;
+    for (int c : candidates)
+    {
+      inVolume[c] = 1;
+      const bool ok = trace_boundary_loops(problem, plan.incidence, inVolume, trial);
+      inVolume[c] = 0;
+      if (!ok)
+      {
+        message = "the boundary of a known volume cannot be traced (inconsistent arc order "
+                  "around a vertex of cell " + std::to_string(c) + ")";
+        return false;
+      }
+      std::size_t arcs = 0;
+      for (const auto& loop : trial.loops)
+      {
+        arcs += loop.size();
+      }
+      if (best < 0 || trial.loops.size() < bestLoops ||
+        (trial.loops.size() == bestLoops && arcs < bestArcs))
+      {
+        best = c;
+        bestLoops = trial.loops.size();
+        bestArcs = arcs;
+      }
+    }
+    UnionStep step;
+    if (!compile_union_step(problem, plan.incidence, inVolume, boundary, best, step, message))
+    {
+      return false;
+    }
+    inVolume[best] = 1;
+    for (int d : adjacency[best])
+    {
+      frontier[d] = 1;
+    }
+    boundary = step.newBoundary;
+    plan.order.push_back(best);
+    plan.steps.push_back(std::move(step));
+  }
+  return true;
+}
+
+void plan_tiles(const SelectionProblem& problem, Plan& plan)
+{
+  plan.tiles.assign(plan.order.size(), {});
+  for (std::size_t s = 0; s < plan.order.size(); ++s)
+  {
+    const SelectionCell& cell = problem.cells[plan.order[s]];
+    StepTiles& st = plan.tiles[s];
+    const int k = static_cast<int>(cell.loops.size());
+    if (cell.candidates.empty())
+    {
+      st.tiles.emplace_back();
+      compile_tile(TileCandidate(), 0, st.tiles.back());
+      st.candidateIndex.push_back(-1);
+      st.scores.push_back(0.0);
+      continue;
+    }
+    for (std::size_t t = 0; t < cell.candidates.size(); ++t)
+    {
+      st.tiles.emplace_back();
+      compile_tile(cell.candidates[t], k, st.tiles.back());
+      st.candidateIndex.push_back(static_cast<int>(t));
+      st.scores.push_back(cell.candidates[t].score);
+    }
+  }
+}
+
+// Rough bytes of one live state: the key in the hash table (node, string, heap if long), the
+// score and the key pointer in the layer, and its back-pointer.
+std::size_t bytes_per_live_state(std::size_t keyLength)
+{
+  const std::size_t heap = keyLength > 15 ? keyLength + 1 : 0;
+  const std::size_t node = sizeof(std::string) + heap + sizeof(int) + 2 * sizeof(void*) +
+    sizeof(std::size_t);
+  return node + sizeof(void*) /* bucket */ + sizeof(double) + sizeof(void*) +
+    sizeof(BackPointer);
+}
+
+struct Layer
+{
+  std::unordered_map<std::string, int> index;
+  std::vector<const std::string*> keys;
+  std::vector<double> scores;
+  std::vector<BackPointer> backs;
+
+  void clear()
+  {
+    index.clear();
+    keys.clear();
+    scores.clear();
+    backs.clear();
+  }
+};
+
+struct SearchOutcome
+{
+  SelectionStatus status = SelectionStatus::Success;
+  std::string message;
+  // Per genus 0..maxGenus: final state index in the last layer, or -1.
+  std::vector<int> finalState;
+  std::vector<double> finalScore;
+  std::vector<std::vector<BackPointer>> backs; // per step
+};
+
+void search(const SelectionProblem& problem, const Plan& plan, int maxGenus, int beamWidth,
+  std::size_t budget, const std::function<bool(double)>& progress, double progressBase,
+  double progressSpan, SelectionReport* report, SearchOutcome& out)
+{
+  const int steps = static_cast<int>(plan.steps.size());
+  out.backs.assign(steps, {});
+  out.finalState.assign(maxGenus + 1, -1);
+  out.finalScore.assign(maxGenus + 1, -std::numeric_limits<double>::infinity());
+  if (report)
+  {
+    report->states.assign(steps, 0);
+    report->statesBeforeBeam.assign(steps, 0);
+    report->beamUsed = beamWidth > 0;
+  }
+
+  Layer previous, current;
+  // The empty volume holds the empty surface.
+  {
+    auto it = previous.index.emplace(std::string(1, '\0'), 0).first;
+    previous.keys.push_back(&it->first);
+    previous.scores.push_back(0.0);
+  }
+  std::size_t backBytes = 0;
+  UnionScratch scratch;
+  std::vector<std::uint8_t> outLabels, outGenus;
+  std::string key;
+
+  for (int s = 0; s < steps; ++s)
+  {
+    const UnionStep& step = plan.steps[s];
+    const StepTiles& st = plan.tiles[s];
+    const int m = step.volumeLoopCount;
+    const int mNew = static_cast<int>(step.newBoundary.loops.size());
+    if (mNew > 255 || m > 255)
+    {
+      out.status = SelectionStatus::TooLarge;
+      out.message = "more than 255 loops on the known volume's boundary at step " +
+        std::to_string(s + 1) + "; the selector's states hold at most 255";
+      return;
+    }
+    outLabels.assign(std::max(mNew, 1), 0);
+    outGenus.assign(std::max(mNew, 1), 0);
+    current.clear();
+    std::size_t prevBytes = previous.keys.size() *
+      bytes_per_live_state(previous.keys.empty() ? 1 : previous.keys[0]->size());
+    const std::size_t perState = bytes_per_live_state(1 + 2 * static_cast<std::size_t>(mNew));
+    for (std::size_t i = 0; i < previous.keys.size(); ++i)
+    {
+      const std::string& pk = *previous.keys[i];
+      const std::uint8_t closed = static_cast<std::uint8_t>(pk[0]);
+      const std::uint8_t* labels = reinterpret_cast<const std::uint8_t*>(pk.data()) + 1;
+      int blocks = 0;
+      for (int l = 0; l < m; ++l)
+      {
+        blocks = std::max(blocks, labels[l] + 1);
+      }
+      const std::uint8_t* genus = labels + m;
+      const double base = previous.scores[i];
+      for (std::size_t t = 0; t < st.tiles.size(); ++t)
+      {
+        UnionOutcome u;
+        unite_coded(step, labels, genus, blocks, st.tiles[t], scratch, outLabels.data(),
+          outGenus.data(), u);
+        if (report)
+        {
+          ++report->unions;
+        }
+        if (!u.consistent)
+        {
+          out.status = SelectionStatus::InvalidInput;
+          out.message = "adding cell " + std::to_string(step.cell) + " with its candidate " +
+            std::to_string(st.candidateIndex[t]) +
+            " gives no surface: the loops' arc order contradicts itself around the cell";
+          return;
+        }
+        const int closedCount = (closed ? 1 : 0) + u.closedCount;
+        if (closedCount > 1 || (closedCount == 1 && u.blockCount > 0))
+        {
+          if (report)
+          {
+            ++report->prunedClosed;
+          }
+          continue;
+        }
+        const int total = (closed ? closed - 1 : 0) + u.openGenus + u.closedGenus;
+        if (total > maxGenus)
+        {
+          if (report)
+          {
+            ++report->prunedGenus;
+          }
+          continue;
+        }
+        key.resize(1 + mNew + u.blockCount);
+        key[0] = static_cast<char>(closedCount ? 1 + (closed ? closed - 1 : u.closedGenus) : 0);
+        std::copy(outLabels.begin(), outLabels.begin() + mNew, key.begin() + 1);
+        std::copy(outGenus.begin(), outGenus.begin() + u.blockCount, key.begin() + 1 + mNew);
+        const double score = base + st.scores[t];
+        const auto [found, inserted] =
+          current.index.try_emplace(key, static_cast<int>(current.keys.size()));
+        if (inserted)
+        {
+          current.keys.push_back(&found->first);
+          current.scores.push_back(score);
+          current.backs.push_back({ static_cast<int>(i), static_cast<int>(t) });
+          const std::size_t bytes = backBytes + prevBytes + current.keys.size() * perState;
+          if (report)
+          {
+            report->estimatedBytes = std::max(report->estimatedBytes, bytes);
+          }
+          if (bytes > budget)
+          {
+            std::ostringstream msg;
+            msg << "the topology selection would need more than " << budget / (1024 * 1024)
+                << " MiB (" << current.keys.size() << " states at step " << s + 1 << " of "
+                << steps << ", " << mNew << " loops on the known volume's boundary); use a beam "
+                << "width (for example 1000) or a larger memory budget";
+            out.status = SelectionStatus::MemoryBudgetExceeded;
+            out.message = msg.str();
+            return;
+          }
+        }
+        else if (score > current.scores[found->second])
+        {
+          current.scores[found->second] = score;
+          current.backs[found->second] = { static_cast<int>(i), static_cast<int>(t) };
+        }
+      }
+    }
+    if (report)
+    {
+      report->statesBeforeBeam[s] = current.keys.size();
+    }
+    if (beamWidth > 0 && current.keys.size() > static_cast<std::size_t>(beamWidth))
+    {
+      // Keep the k best (ties: first found), in their original order.
+      std::vector<int> ids(current.keys.size());
+      std::iota(ids.begin(), ids.end(), 0);
+      std::nth_element(ids.begin(), ids.begin() + beamWidth, ids.end(), [&](int a, int b) {
+        return current.scores[a] > current.scores[b] ||
+          (current.scores[a] == current.scores[b] && a < b);
+      });
+      ids.resize(beamWidth);
+      std::sort(ids.begin(), ids.end());
+      Layer kept;
+      for (int id : ids)
+      {
+        auto it = kept.index.emplace(*current.keys[id], static_cast<int>(kept.keys.size())).first;
+        kept.keys.push_back(&it->first);
+        kept.scores.push_back(current.scores[id]);
+        kept.backs.push_back(current.backs[id]);
+      }
+      std::swap(current, kept);
+      if (report)
+      {
+        report->beamCut = true;
+      }
+    }
+    if (report)
+    {
+      report->states[s] = current.keys.size();
+      report->peakStates = std::max(report->peakStates, current.keys.size());
+    }
+    backBytes += current.backs.size() * sizeof(BackPointer);
+    out.backs[s] = current.backs;
+    std::swap(previous, current);
+    if (previous.keys.empty())
+    {
+      return; // nothing survives; no genus is reachable within the bound
+    }
+    if (progress && !progress(progressBase + progressSpan * (s + 1) / steps))
+    {
+      out.status = SelectionStatus::Cancelled;
+      out.message = "topology selection cancelled";
+      return;
+    }
+  }
+  const bool completed = steps > 0;
+  // After the last step no boundary is left: every surviving state is [closed].
+  if (completed)
+  {
+    for (std::size_t i = 0; i < previous.keys.size(); ++i)
+    {
+      const std::uint8_t closed = static_cast<std::uint8_t>((*previous.keys[i])[0]);
+      if (previous.keys[i]->size() != 1 || closed == 0)
+      {
+        continue; // the empty surface (no curves), or a state left with boundary
+      }
+      const int g = closed - 1;
+      if (g <= maxGenus && previous.scores[i] > out.finalScore[g])
+      {
+        out.finalScore[g] = previous.scores[i];
+        out.finalState[g] = static_cast<int>(i);
+      }
+    }
+  }
+}
+
+std::vector<int> read_back(const Plan& plan, const SearchOutcome& out, int finalState, int cells)
+{
+  std::vector<int> chosen(cells, -1);
+  int state = finalState;
+  for (int s = static_cast<int>(plan.steps.size()) - 1; s >= 0; --s)
+  {
+    const BackPointer& b = out.backs[s][state];
+    chosen[plan.order[s]] = plan.tiles[s].candidateIndex[b.candidate];
+    state = b.parent;
+  }
+  return chosen;
+}
+
+std::string genus_list(const std::vector<int>& genera)
+{
+  if (genera.empty())
+  {
+    return "none";
+  }
+  std::ostringstream s;
+  for (std::size_t i = 0; i < genera.size(); ++i)
+  {
+    s << (i ? ", " : "") << genera[i];
+  }
+  return s.str();
+}
+
+} // namespace
+
+const char* to_string(SelectionStatus status)
+{
+  switch (status)
+  {
+    case SelectionStatus::Success:
+      return "Success";
+    case SelectionStatus::Unreachable:
+      return "Unreachable";
+    case SelectionStatus::InvalidInput:
+      return "InvalidInput";
+    case SelectionStatus::MemoryBudgetExceeded:
+      return "MemoryBudgetExceeded";
+    case SelectionStatus::TooLarge:
+      return "TooLarge";
+    case SelectionStatus::Cancelled:
+      return "Cancelled";
+  }
+  return "Unknown";
+}
+
+bool greedy_cell_order(const SelectionProblem& problem, std::vector<int>& order,
+  std::vector<int>& boundaryLoops, std::string& message)
+{
+  Plan plan;
+  if (!validate_selection_problem(problem, plan.incidence, message) ||
+    !plan_order(problem, plan, message))
+  {
+    return false;
+  }
+  order = plan.order;
+  boundaryLoops.clear();
+  for (const UnionStep& step : plan.steps)
+  {
+    boundaryLoops.push_back(static_cast<int>(step.newBoundary.loops.size()));
+  }
+  return true;
+}
+
+void select_topology(
+  const SelectionProblem& problem, const SelectionOptions& options, SelectionResult& result)
+{
+  result = SelectionResult();
+  SelectionReport& report = result.report;
+  const int cells = static_cast<int>(problem.cells.size());
+  if (options.genus < 0 || options.genus > 250 || options.beamWidth < 0)
+  {
+    result.status = SelectionStatus::InvalidInput;
+    result.message = "the genus must be in 0..250 and the beam width non-negative";
+    return;
+  }
+  const Clock::time_point t0 = Clock::now();
+  Plan plan;
+  if (!validate_selection_problem(problem, plan.incidence, result.message) ||
+    !plan_order(problem, plan, result.message))
+  {
+    result.status = SelectionStatus::InvalidInput;
+    return;
+  }
+  plan_tiles(problem, plan);
+  report.cellOrder = plan.order;
+  for (const UnionStep& step : plan.steps)
+  {
+    report.boundaryLoops.push_back(static_cast<int>(step.newBoundary.loops.size()));
+  }
+  report.genusUpperBound = selection_genus_upper_bound(problem);
+  report.searchedGenus = options.genus;
+  report.orderSeconds = seconds_since(t0);
+  if (cells == 0 || problem.arcs.empty())
+  {
+    result.status = SelectionStatus::Unreachable;
+    result.message = "the input holds no section curve, so there is no surface to select";
+    return;
+  }
+
+  const bool exact = options.mode == SelectionMode::ExactGenus;
+  const bool secondPass = options.listReachableGenera;
+  const Clock::time_point t1 = Clock::now();
+  SearchOutcome out;
+  search(problem, plan, options.genus, options.beamWidth, options.memoryBudgetBytes,
+    options.progress, 0.0, 1.0, &report, out);
+  report.searchSeconds = seconds_since(t1);
+  if (out.status != SelectionStatus::Success)
+  {
+    result.status = out.status;
+    result.message = out.message;
+    return;
+  }
+  for (int g = 0; g <= options.genus; ++g)
+  {
+    GenusOutcome go;
+    go.genus = g;
+    go.reachable = out.finalState[g] >= 0;
+    if (go.reachable)
+    {
+      go.score = out.finalScore[g];
+      go.chosen = read_back(plan, out, out.finalState[g], cells);
+      report.reachableGenera.push_back(g);
+    }
+    result.perGenus.push_back(std::move(go));
+  }
+  report.reachableSearchedUpTo = options.genus;
+
+  const GenusOutcome* winner = nullptr;
+  if (exact)
+  {
+    if (result.perGenus[options.genus].reachable)
+    {
+      winner = &result.perGenus[options.genus];
+    }
+  }
+  else
+  {
+    for (const GenusOutcome& go : result.perGenus)
+    {
+      if (go.reachable && (!winner || go.score > winner->score))
+      {
+        winner = &go;
+      }
+    }
+  }
+  if (winner)
+  {
+    result.status = SelectionStatus::Success;
+    result.score = winner->score;
+    result.genus = winner->genus;
+    result.chosen = winner->chosen;
+    std::ostringstream msg;
+    msg << "one component of genus " << result.genus << ", score " << result.score;
+    if (report.beamCut)
+    {
+      msg << " (beam of " << options.beamWidth << " cut states: may not be optimal)";
+    }
+    result.message = msg.str();
+    return;
+  }
+
+  // Unreachable: name the genera that can be reached, searching a little higher if allowed.
+  int upTo = options.genus;
+  if (secondPass)
+  {
+    const int bound = std::max(options.genus, std::min(report.genusUpperBound, options.genus + 4));
+    if (bound > options.genus)
+    {
+      SearchOutcome wide;
+      search(problem, plan, bound, options.beamWidth, options.memoryBudgetBytes, nullptr, 0.0,
+        1.0, nullptr, wide);
+      if (wide.status == SelectionStatus::Success)
+      {
+        upTo = bound;
+        report.reachableGenera.clear();
+        for (int g = 0; g <= bound; ++g)
+        {
+          if (wide.finalState[g] >= 0)
+          {
+            report.reachableGenera.push_back(g);
+          }
+        }
+      }
+    }
+  }
+  report.reachableSearchedUpTo = upTo;
+  result.status = SelectionStatus::Unreachable;
+  std::ostringstream msg;
+  if (exact)
+  {
+    msg << "no choice of tiles gives one closed component of genus " << options.genus;
+  }
+  else
+  {
+    msg << "no choice of tiles gives one closed component of genus 0 to " << options.genus;
+  }
+  msg << "; reachable genera (searched 0 to " << upTo << "): "
+      << genus_list(report.reachableGenera);
+  if (report.genusUpperBound < options.genus)
+  {
+    msg << "; no selection can exceed genus " << std::max(report.genusUpperBound, 0);
+  }
+  if (report.beamCut)
+  {
+    msg << " (with a beam of " << options.beamWidth << "; the exact search may reach more)";
+  }
+  result.message = msg.str();
+}
+
+std::string format_selection_report(const SelectionResult& result)
+{
+  const SelectionReport& r = result.report;
+  std::ostringstream s;
+  s << "Topology selection: " << to_string(result.status) << "\n  " << result.message << "\n";
+  if (result.status == SelectionStatus::Success)
+  {
+    s << "  genus " << result.genus << ", score " << std::setprecision(10) << result.score
+      << "\n";
+  }
+  s << "  cells " << r.cellOrder.size() << ", unions " << r.unions << ", pruned (closed) "
+    << r.prunedClosed << ", pruned (genus) " << r.prunedGenus << ", peak states "
+    << r.peakStates << ", ~" << (r.estimatedBytes + 1023) / 1024 << " KiB\n";
+  s << "  beam: " << (r.beamUsed ? (r.beamCut ? "used, cut states (result may not be optimal)"
+                                              : "used, cut nothing (result is optimal)")
+                                 : "off (exact search)")
+    << "\n";
+  s << std::fixed << std::setprecision(3) << "  time: order " << 1e3 * r.orderSeconds
+    << " ms, search " << 1e3 * r.searchSeconds << " ms\n";
+  s << "  step: cell, loops on boundary, states\n";
+  for (std::size_t i = 0; i < r.cellOrder.size(); ++i)
+  {
+    s << "    " << i + 1 << ": " << r.cellOrder[i] << ", "
+      << (i < r.boundaryLoops.size() ? r.boundaryLoops[i] : -1) << ", "
+      << (i < r.states.size() ? r.states[i] : 0) << "\n";
+  }
+  s << std::defaultfloat << std::setprecision(10);
+  for (const GenusOutcome& g : result.perGenus)
+  {
+    s << "  genus " << g.genus << ": ";
+    if (g.reachable)
+    {
+      s << "best score " << g.score << "\n";
+    }
+    else
+    {
+      s << "unreachable\n";
+    }
+  }
+  s << "  reachable genera (searched 0 to " << r.reachableSearchedUpTo
+    << "): " << genus_list(r.reachableGenera) << "\n";
+  return s.str();
+}
+
+} // namespace tcr

@@ -1,0 +1,715 @@
+// Validation and repair of cross-section sets.
+//
+// The checks run as passes over the whole set; each pass assumes what the earlier ones
+// established (finite numbers before a bounding box, simple curves before nesting, nesting
+// before crossing intervals), so a pass that finds errors stops the chain.
+//
+// Crossing lines. Where planes A and B cross in the line L = p0 + t d, a point of L is inside
+// the object exactly when it is inside on A and inside on B, so the inside intervals that A's
+// curves cut out of L must equal B's. Because the curves of a plane are simple and properly
+// nested (checked before), walking along L the inside state flips at every crossing of any curve
+// of the plane; sorting the crossing parameters therefore gives the intervals without needing
+// orientation. Vertices lying exactly on L are treated as lying on its positive side (a
+// symbolic perturbation), so a curve touching L without crossing it adds no crossing.
+// Matching crossings are moved to their common midpoint q on L and written into both curves
+// as the same coordinates: an existing vertex within the snap radius is moved there (which
+// keeps short edges out of the later meshes), otherwise q is inserted into the segment. A
+// vertex already placed on one crossing line is never moved by another.
+#include "validate_cross_sections.h"
+
+#include <algorithm>
+#include <cstdarg>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+
+namespace tcr
+{
+
+int ValidationReport::errors() const
+{
+  return static_cast<int>(std::count_if(findings.begin(), findings.end(),
+    [](const Finding& f) { return f.severity == Severity::Error; }));
+}
+
+int ValidationReport::warnings() const
+{
+  return static_cast<int>(findings.size()) - errors();
+}
+
+std::string ValidationReport::first_error() const
+{
+  for (const Finding& f : findings)
+  {
+    if (f.severity == Severity::Error)
+    {
+      return f.message;
+    }
+  }
+  return std::string();
+}
+
+namespace
+{
+
+std::string fmt(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string fmt(const char* format, ...)
+{
+  char buffer[1024];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(buffer, sizeof(buffer), format, args);
+  va_end(args);
+  return buffer;
+}
+
+std::string point_text(const Eigen::Vector3d& p)
+{
+  return fmt("(%.4g, %.4g, %.4g)", p.x(), p.y(), p.z());
+}
+
+bool finite(const Eigen::Vector3d& p)
+{
+  return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
+}
+
+// Messages number planes, curves and vertices from 1, as a user counts them in a file or a
+// Slicer scene; the Finding fields keep 0-based indices for programs.
+struct Reporter
+{
+  ValidationReport& report;
+  std::string source;
+
+  Finding& add(Severity s, const std::string& code, const std::string& message)
+  {
+    Finding f;
+    f.severity = s;
+    f.code = code;
+    f.message = source.empty() ? message : source + ": " + message;
+    report.findings.push_back(f);
+    return report.findings.back();
+  }
+};
+
+// Twice the signed area of triangle (a, b, c).
+double orient(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c)
+{
+  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+
+double point_segment_distance(
+  const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+{
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  double t = len2 > 0 ? (p - a).dot(ab) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return (a + t * ab - p).norm();
+}
+
+// Whether closed segments ab and cd meet or come closer than eps.
+bool segments_meet(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+  const Eigen::Vector2d& d, double eps)
+{
+  const double o1 = orient(a, b, c), o2 = orient(a, b, d);
+  const double o3 = orient(c, d, a), o4 = orient(c, d, b);
+  if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
+  {
+    return true;
+  }
+  return point_segment_distance(a, c, d) <= eps || point_segment_distance(b, c, d) <= eps ||
+    point_segment_distance(c, a, b) <= eps || point_segment_distance(d, a, b) <= eps;
+}
+
+struct Segment
+{
+  int curve; // index into the plane's curve list
+  int index; // segment i runs from point i to point i+1 (cyclically)
+  Eigen::Vector2d a, b;
+  double minX, maxX;
+};
+
+// Pass 1: numbers and indices.
+bool check_numbers(CrossSectionSet& set, Reporter& r)
+{
+  bool ok = true;
+  const int nPlanes = static_cast<int>(set.planes.size());
+  for (int p = 0; p < nPlanes; ++p)
+  {
+    Plane& plane = set.planes[p];
+    const double len = plane.normal.norm();
+    if (!finite(plane.origin) || !finite(plane.normal) || !(len > 1e-12))
+    {
+      Finding& f = r.add(Severity::Error, "bad-plane",
+        fmt("plane %d has a non-finite point or a zero or non-finite normal", p + 1));
+      f.plane = p;
+      ok = false;
+      continue;
+    }
+    plane.normal /= len;
+  }
+  for (int c = 0; c < static_cast<int>(set.curves.size()); ++c)
+  {
+    const Curve& curve = set.curves[c];
+    if (curve.plane < 0 || curve.plane >= nPlanes)
+    {
+      Finding& f = r.add(Severity::Error, "bad-plane-index",
+        fmt("curve %d refers to plane %d, but there are %d planes", c + 1, curve.plane + 1,
+          nPlanes));
+      f.curve = c;
+      ok = false;
+    }
+    if (curve.label <= 0)
+    {
+      Finding& f = r.add(Severity::Error, "bad-label",
+        fmt("curve %d has inside label %d; inside labels must be positive (0 is outside)",
+          c + 1, curve.label));
+      f.curve = c;
+      ok = false;
+    }
+    for (int v = 0; v < static_cast<int>(curve.points.size()); ++v)
+    {
+      if (!finite(curve.points[v]))
+      {
+        Finding& f = r.add(Severity::Error, "not-finite",
+          fmt("vertex %d of curve %d (plane %d) is not a finite number (NaN or infinity)", v + 1,
+            c + 1, curve.plane + 1));
+        f.curve = c;
+        f.plane = curve.plane;
+        f.vertex = v;
+        ok = false;
+        break;
+      }
+    }
+  }
+  return ok;
+}
+
+// Pass 2: duplicate points and degenerate curves.
+bool check_points(CrossSectionSet& set, double dupTol, bool repair, Reporter& r)
+{
+  bool ok = true;
+  for (int c = 0; c < static_cast<int>(set.curves.size()); ++c)
+  {
+    Curve& curve = set.curves[c];
+    std::vector<Eigen::Vector3d> kept;
+    kept.reserve(curve.points.size());
+    for (const Eigen::Vector3d& p : curve.points)
+    {
+      if (kept.empty() || (p - kept.back()).norm() > dupTol)
+      {
+        kept.push_back(p);
+      }
+    }
+    while (kept.size() > 1 && (kept.front() - kept.back()).norm() <= dupTol)
+    {
+      kept.pop_back();
+    }
+    const std::size_t removed = curve.points.size() - kept.size();
+    if (kept.size() < 3)
+    {
+      Finding& f = r.add(Severity::Error, "too-few-points",
+        fmt("curve %d on plane %d has %zu distinct points; a closed curve needs at least 3", c + 1,
+          curve.plane + 1, kept.size()));
+      f.curve = c;
+      f.plane = curve.plane;
+      ok = false;
+      continue;
+    }
+    if (removed > 0)
+    {
+      Finding& f = r.add(Severity::Warning, "duplicate-points",
+        fmt("curve %d on plane %d repeats %zu consecutive point(s); %s", c + 1, curve.plane + 1,
+          removed, repair ? "removed" : "not removed (repair is off)"));
+      f.curve = c;
+      f.plane = curve.plane;
+      if (repair)
+      {
+        curve.points = std::move(kept);
+      }
+    }
+  }
+  return ok;
+}
+
+// Pass 3: every point on its plane; projection makes the later faces exactly planar.
+bool check_planarity(CrossSectionSet& set, double tol, bool repair, Reporter& r)
+{
+  bool ok = true;
+  for (int c = 0; c < static_cast<int>(set.curves.size()); ++c)
+  {
+    Curve& curve = set.curves[c];
+    const Plane& plane = set.planes[curve.plane];
+    int worst = -1;
+    double worstDist = 0.0;
+    for (int v = 0; v < static_cast<int>(curve.points.size()); ++v)
+    {
+      const double d = std::abs((curve.points[v] - plane.origin).dot(plane.normal));
+      if (d > worstDist)
+      {
+        worstDist = d;
+        worst = v;
+      }
+    }
+    if (worstDist > tol)
+    {
+      Finding& f = r.add(Severity::Error, "off-plane",
+        fmt("vertex %d of curve %d is %.3g from its plane %d at %s; the tolerance is %.3g", worst + 1,
+          c + 1, worstDist, curve.plane + 1, point_text(curve.points[worst]).c_str(), tol));
+      f.curve = c;
+      f.plane = curve.plane;
+      f.vertex = worst;
+      ok = false;
+    }
+    else if (repair)
+    {
+      for (Eigen::Vector3d& p : curve.points)
+      {
+        p -= plane.normal * (p - plane.origin).dot(plane.normal);
+      }
+    }
+  }
+  return ok;
+}
+
+// Pass 4: two planes that are the same plane (within tolerance) cannot both hold curves.
+bool check_coincident_planes(const CrossSectionSet& set, double tol, Reporter& r)
+{
+  bool ok = true;
+  const int n = static_cast<int>(set.planes.size());
+  std::vector<int> count(n, 0);
+  for (const Curve& c : set.curves)
+  {
+    ++count[c.plane];
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = i + 1; j < n; ++j)
+    {
+      const Plane& a = set.planes[i];
+      const Plane& b = set.planes[j];
+      if (a.normal.cross(b.normal).norm() > 1e-6 ||
+        std::abs((b.origin - a.origin).dot(a.normal)) > tol)
+      {
+        continue;
+      }
+      if (count[i] == 0 && count[j] == 0)
+      {
+        Finding& f = r.add(Severity::Warning, "duplicate-plane",
+          fmt("planes %d and %d are the same plane (neither holds curves)", i + 1, j + 1));
+        f.plane = i;
+        f.otherPlane = j;
+        continue;
+      }
+      Finding& f = r.add(Severity::Error, "coincident-planes",
+        fmt("planes %d and %d are the same plane but are listed separately with %d and %d "
+            "curves; put all curves of one slice on one plane",
+          i + 1, j + 1, count[i], count[j]));
+      f.plane = i;
+      f.otherPlane = j;
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+// Pass 5: curves of a plane must be simple and must not touch each other.
+bool check_simplicity(const CrossSectionSet& set, const std::vector<std::vector<int>>& byPlane,
+  double eps, Reporter& r)
+{
+  bool ok = true;
+  for (int p = 0; p < static_cast<int>(byPlane.size()); ++p)
+  {
+    const Plane& plane = set.planes[p];
+    std::vector<std::vector<Eigen::Vector2d>> poly;
+    std::vector<Segment> segs;
+    for (int k = 0; k < static_cast<int>(byPlane[p].size()); ++k)
+    {
+      poly.push_back(project_to_plane(plane, set.curves[byPlane[p][k]].points));
+      const auto& q = poly.back();
+      const int n = static_cast<int>(q.size());
+      for (int i = 0; i < n; ++i)
+      {
+        const Eigen::Vector2d& a = q[i];
+        const Eigen::Vector2d& b = q[(i + 1) % n];
+        segs.push_back({ k, i, a, b, std::min(a.x(), b.x()), std::max(a.x(), b.x()) });
+      }
+    }
+    std::sort(segs.begin(), segs.end(),
+      [](const Segment& s, const Segment& t) { return s.minX < t.minX; });
+    // Report each offending pair of curves once.
+    std::vector<std::pair<int, int>> reported;
+    for (std::size_t i = 0; i < segs.size(); ++i)
+    {
+      const Segment& s = segs[i];
+      for (std::size_t j = i + 1; j < segs.size() && segs[j].minX <= s.maxX + eps; ++j)
+      {
+        const Segment& t = segs[j];
+        if (std::min(s.a.y(), s.b.y()) > std::max(t.a.y(), t.b.y()) + eps ||
+          std::min(t.a.y(), t.b.y()) > std::max(s.a.y(), s.b.y()) + eps)
+        {
+          continue;
+        }
+        if (s.curve == t.curve)
+        {
+          const int n = static_cast<int>(poly[s.curve].size());
+          const int d = std::abs(s.index - t.index);
+          if (d == 1 || d == n - 1)
+          {
+            // Neighbours share a vertex; they only fail when the curve folds back on itself.
+            const bool sFirst = (s.index + 1) % n == t.index;
+            const Segment& first = sFirst ? s : t;
+            const Segment& second = sFirst ? t : s;
+            if (point_segment_distance(second.b, first.a, first.b) > eps &&
+              point_segment_distance(first.a, second.a, second.b) > eps)
+            {
+              continue;
+            }
+          }
+          else if (!segments_meet(s.a, s.b, t.a, t.b, eps))
+          {
+            continue;
+          }
+        }
+        else if (!segments_meet(s.a, s.b, t.a, t.b, eps))
+        {
+          continue;
+        }
+        const std::pair<int, int> key(std::min(s.curve, t.curve), std::max(s.curve, t.curve));
+        if (std::find(reported.begin(), reported.end(), key) != reported.end())
+        {
+          continue;
+        }
+        reported.push_back(key);
+        const int ca = byPlane[p][s.curve], cb = byPlane[p][t.curve];
+        const Eigen::Vector3d where = set.curves[ca].points[s.index];
+        if (s.curve == t.curve)
+        {
+          Finding& f = r.add(Severity::Error, "self-intersection",
+            fmt("curve %d on plane %d intersects itself near %s (segments %d and %d)", ca + 1,
+              p + 1, point_text(where).c_str(), std::min(s.index, t.index) + 1,
+              std::max(s.index, t.index) + 1));
+          f.plane = p;
+          f.curve = ca;
+          f.vertex = s.index;
+        }
+        else
+        {
+          Finding& f = r.add(Severity::Error, "curves-cross",
+            fmt("curves %d and %d on plane %d cross or touch near %s", std::min(ca, cb) + 1,
+              std::max(ca, cb) + 1, p + 1, point_text(where).c_str()));
+          f.plane = p;
+          f.curve = std::min(ca, cb);
+          f.otherCurve = std::max(ca, cb);
+        }
+        ok = false;
+      }
+    }
+  }
+  return ok;
+}
+
+// Pass 6: orientation from nesting. A curve at even depth bounds an inside region (CCW).
+bool check_orientation(CrossSectionSet& set, const std::vector<std::vector<int>>& byPlane,
+  bool repair, Reporter& r)
+{
+  bool ok = true;
+  for (int p = 0; p < static_cast<int>(byPlane.size()); ++p)
+  {
+    const std::vector<int>& ids = byPlane[p];
+    std::vector<std::vector<Eigen::Vector2d>> poly;
+    for (int c : ids)
+    {
+      poly.push_back(project_to_plane(set.planes[p], set.curves[c].points));
+    }
+    for (std::size_t k = 0; k < ids.size(); ++k)
+    {
+      int depth = 0;
+      int parent = -1;
+      double parentArea = 0.0;
+      for (std::size_t m = 0; m < ids.size(); ++m)
+      {
+        if (m != k && point_in_polygon(poly[k][0], poly[m]))
+        {
+          ++depth;
+          const double a = std::abs(signed_area(poly[m]));
+          if (parent < 0 || a < parentArea)
+          {
+            parent = ids[m];
+            parentArea = a;
+          }
+        }
+      }
+      const double area = signed_area(poly[k]);
+      const bool wantCCW = depth % 2 == 0;
+      if ((area > 0) == wantCCW)
+      {
+        continue;
+      }
+      Curve& curve = set.curves[ids[k]];
+      const std::string where = parent < 0 ? std::string("is outermost")
+                                           : fmt("lies inside curve %d", parent + 1);
+      if (set.labelsExplicit)
+      {
+        Finding& f = r.add(Severity::Error, "inconsistent-labels",
+          fmt("curve %d on plane %d %s, so its inside must be %s, but its labels say the "
+              "opposite",
+            ids[k] + 1, p + 1, where.c_str(),
+            wantCCW ? "the region it encloses" : "the region around it (it is a hole)"));
+        f.plane = p;
+        f.curve = ids[k];
+        ok = false;
+        continue;
+      }
+      Finding& f = r.add(Severity::Warning, "reversed",
+        fmt("curve %d on plane %d %s and ran the wrong way round; %s", ids[k] + 1, p + 1,
+          where.c_str(), repair ? "reversed" : "not reversed (repair is off)"));
+      f.plane = p;
+      f.curve = ids[k];
+      if (repair)
+      {
+        std::reverse(curve.points.begin(), curve.points.end());
+      }
+    }
+  }
+  return ok;
+}
+
+// One crossing of a curve with a line.
+struct Crossing
+{
+  double t;     // parameter along the line
+  int curve;    // index into set.curves
+  int segment;  // the segment [segment, segment+1) that crosses
+  double along; // position in the segment, 0..1
+};
+
+std::vector<Crossing> line_crossings(const CrossSectionSet& set, const std::vector<int>& ids,
+  const Eigen::Vector3d& p0, const Eigen::Vector3d& d, const Eigen::Vector3d& m)
+{
+  std::vector<Crossing> out;
+  for (int c : ids)
+  {
+    const std::vector<Eigen::Vector3d>& pts = set.curves[c].points;
+    const int n = static_cast<int>(pts.size());
+    for (int i = 0; i < n; ++i)
+    {
+      const Eigen::Vector3d& a = pts[i];
+      const Eigen::Vector3d& b = pts[(i + 1) % n];
+      const double sa = (a - p0).dot(m), sb = (b - p0).dot(m);
+      // Zero counts as positive: a vertex on the line is nudged off it symbolically.
+      if ((sa >= 0) == (sb >= 0))
+      {
+        continue;
+      }
+      const double w = sa / (sa - sb);
+      const double ta = (a - p0).dot(d), tb = (b - p0).dot(d);
+      out.push_back({ ta + w * (tb - ta), c, i, w });
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const Crossing& x, const Crossing& y) { return x.t < y.t; });
+  return out;
+}
+
+std::string intervals_text(const std::vector<Crossing>& x)
+{
+  if (x.empty())
+  {
+    return "no inside part";
+  }
+  std::string s;
+  for (std::size_t i = 0; i + 1 < x.size(); i += 2)
+  {
+    s += (s.empty() ? "" : ", ") + fmt("[%.4g, %.4g]", x[i].t, x[i + 1].t);
+  }
+  return "inside on " + s;
+}
+
+struct Edit
+{
+  int curve;
+  int segment;
+  double along;
+  Eigen::Vector3d q;
+};
+
+// Applies crossing snaps to the curves of one plane: moves a nearby unpinned vertex onto q or
+// inserts q into the segment. Returns the number of inserted points.
+int apply_snaps(CrossSectionSet& set, std::vector<std::vector<char>>& pinned,
+  std::vector<Edit> edits, double snapRadius)
+{
+  int inserted = 0;
+  // Work from the end of each curve so that earlier segment indices stay valid.
+  std::sort(edits.begin(), edits.end(), [](const Edit& a, const Edit& b) {
+    return a.curve != b.curve ? a.curve < b.curve : a.segment > b.segment;
+  });
+  for (const Edit& e : edits)
+  {
+    std::vector<Eigen::Vector3d>& pts = set.curves[e.curve].points;
+    std::vector<char>& pin = pinned[e.curve];
+    const int n = static_cast<int>(pts.size());
+    const int i0 = e.segment, i1 = (e.segment + 1) % n;
+    const int near = e.along < 0.5 ? i0 : i1;
+    if (!pin[near] && (pts[near] - e.q).norm() <= snapRadius)
+    {
+      pts[near] = e.q;
+      pin[near] = 1;
+      continue;
+    }
+    pts.insert(pts.begin() + i0 + 1, e.q);
+    pin.insert(pin.begin() + i0 + 1, 1);
+    ++inserted;
+  }
+  return inserted;
+}
+
+// Pass 7: curves of crossing planes agree on the common line; shared crossing points.
+bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& byPlane,
+  const ValidationOptions& opt, double diag, Reporter& r)
+{
+  bool ok = true;
+  const double tol = opt.crossingTolerance * diag;
+  const double snapRadius = opt.planeTolerance * diag;
+  std::vector<std::vector<char>> pinned(set.curves.size());
+  for (std::size_t c = 0; c < set.curves.size(); ++c)
+  {
+    pinned[c].assign(set.curves[c].points.size(), 0);
+  }
+  const int n = static_cast<int>(set.planes.size());
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = i + 1; j < n; ++j)
+    {
+      const Plane& A = set.planes[i];
+      const Plane& B = set.planes[j];
+      const Eigen::Vector3d u = A.normal.cross(B.normal);
+      if (u.norm() <= opt.parallelTolerance)
+      {
+        continue;
+      }
+      const Eigen::Vector3d d = u.normalized();
+      const double hA = A.normal.dot(A.origin), hB = B.normal.dot(B.origin);
+      const double cosAB = A.normal.dot(B.normal);
+      const Eigen::Vector3d p0 =
+        ((hA - hB * cosAB) * A.normal + (hB - hA * cosAB) * B.normal) / (1.0 - cosAB * cosAB);
+      // In-plane directions perpendicular to the line: the sign of a point's offset.
+      const Eigen::Vector3d mA = A.normal.cross(d), mB = B.normal.cross(d);
+      const std::vector<Crossing> xa = line_crossings(set, byPlane[i], p0, d, mA);
+      const std::vector<Crossing> xb = line_crossings(set, byPlane[j], p0, d, mB);
+      bool agree = xa.size() == xb.size();
+      std::size_t bad = 0;
+      double worst = 0.0;
+      for (std::size_t k = 0; agree && k < xa.size(); ++k)
+      {
+        const double gap = std::abs(xa[k].t - xb[k].t);
+        worst = std::max(worst, gap);
+        if (gap > tol)
+        {
+          agree = false;
+          bad = k;
+        }
+      }
+      if (!agree)
+      {
+        if (xa.size() != xb.size())
+        {
+          // Name the first place where the two lists part.
+          bad = 0;
+          while (bad < xa.size() && bad < xb.size() && std::abs(xa[bad].t - xb[bad].t) <= tol)
+          {
+            ++bad;
+          }
+        }
+        const std::vector<Crossing>& ref = bad < xa.size() ? xa : xb;
+        const Eigen::Vector3d where = ref.empty() ? p0 : p0 + d * ref[std::min(bad, ref.size() - 1)].t;
+        const double gap = bad < xa.size() && bad < xb.size() ? std::abs(xa[bad].t - xb[bad].t)
+                                                              : -1.0;
+        const std::string gapText = gap >= 0 ? fmt("they differ by %.3g there", gap)
+                                             : std::string("one plane's curves cross the line "
+                                                           "where the other's do not");
+        Finding& f = r.add(Severity::Error, "crossing-mismatch",
+          fmt("curves on planes %d and %d disagree on the line where the planes cross, near %s: "
+              "plane %d is %s, plane %d is %s along the line; %s, and the tolerance is %.3g",
+            i + 1, j + 1, point_text(where).c_str(), i + 1, intervals_text(xa).c_str(), j + 1,
+            intervals_text(xb).c_str(), gapText.c_str(), tol));
+        f.plane = i;
+        f.otherPlane = j;
+        ok = false;
+        continue;
+      }
+      if (xa.empty() || !opt.repair)
+      {
+        continue;
+      }
+      std::vector<Edit> ea, eb;
+      for (std::size_t k = 0; k < xa.size(); ++k)
+      {
+        const Eigen::Vector3d q = p0 + d * (0.5 * (xa[k].t + xb[k].t));
+        ea.push_back({ xa[k].curve, xa[k].segment, xa[k].along, q });
+        eb.push_back({ xb[k].curve, xb[k].segment, xb[k].along, q });
+      }
+      r.report.crossingPointsInserted += apply_snaps(set, pinned, ea, snapRadius);
+      r.report.crossingPointsInserted += apply_snaps(set, pinned, eb, snapRadius);
+      if (worst > opt.planeTolerance * diag)
+      {
+        Finding& f = r.add(Severity::Warning, "crossing-snapped",
+          fmt("curves on planes %d and %d disagreed by up to %.3g on their common line; the "
+              "crossing points were snapped together",
+            i + 1, j + 1, worst));
+        f.plane = i;
+        f.otherPlane = j;
+      }
+    }
+  }
+  return ok;
+}
+
+} // namespace
+
+ValidationReport validate_cross_sections(CrossSectionSet& set, const ValidationOptions& options)
+{
+  ValidationReport report;
+  Reporter r{ report, set.source };
+  if (!check_numbers(set, r))
+  {
+    return report;
+  }
+  const Bounds box = set.bounds();
+  report.diagonal = box.diagonal();
+  if (set.curves.empty())
+  {
+    r.add(Severity::Warning, "empty", "the input holds no curves");
+    return report;
+  }
+  // A degenerate box (a single point) still needs positive tolerances.
+  const double diag = report.diagonal > 0 ? report.diagonal : 1.0;
+  if (!check_points(set, options.duplicateTolerance * diag, options.repair, r))
+  {
+    return report;
+  }
+  if (!check_planarity(set, options.planeTolerance * diag, options.repair, r))
+  {
+    return report;
+  }
+  if (!check_coincident_planes(set, options.planeTolerance * diag, r))
+  {
+    return report;
+  }
+  std::vector<std::vector<int>> byPlane(set.planes.size());
+  for (int c = 0; c < static_cast<int>(set.curves.size()); ++c)
+  {
+    byPlane[set.curves[c].plane].push_back(c);
+  }
+  if (!check_simplicity(set, byPlane, options.duplicateTolerance * diag, r))
+  {
+    return report;
+  }
+  if (!check_orientation(set, byPlane, options.repair, r))
+  {
+    return report;
+  }
+  check_crossings(set, byPlane, options, diag, r);
+  return report;
+}
+
+} // namespace tcr

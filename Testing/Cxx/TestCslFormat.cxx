@@ -1,0 +1,131 @@
+// Tests of the .csl reader and writer on hand-written files (no .csl file ships with the data):
+// a ring and a disc, orientation by nesting, blank lines, empty planes, errors.
+#include "cross_section_io.h"
+#include "csl_format.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+namespace
+{
+
+// Plane 1 (z = 0): a ring, the outer square given clockwise and the hole counter-clockwise
+// (the wrong way round for our convention, so the reader must turn both). Plane 2 (x = 1,
+// written with the opposite sign of d): a disc (triangle) closed by repeating its first index.
+// Plane 3 has no vertices.
+const char* kRingAndDisc = "CSLC\n"
+                           "3 2\n"
+                           "\n"
+                           "1 8 2 0 0 1 0\n"
+                           "\n"
+                           "0 0 0\n0 4 0\n4 4 0\n4 0 0\n"
+                           "1 1 0\n3 1 0\n3 3 0\n1 3 0\n"
+                           "\n"
+                           "4 1 0 1 2 3\n"
+                           "4 0 4 5 6 7\n"
+                           "\n"
+                           "2 3 1 1 0 0 1\n"
+                           "1 0 0\n1 2 0\n1 0 2\n"
+                           "4 1 0 1 2 0\n"
+                           "3 0 0 0 0 1 -7\n";
+
+bool read_text(const std::string& text, tcr::CrossSectionSet& set, std::string* error,
+  std::vector<std::string>* warnings = nullptr)
+{
+  std::istringstream in(text);
+  return tcr::read_csl_stream(in, "test.csl", set, error, warnings);
+}
+
+void expect_error(const std::string& text, const std::vector<std::string>& parts)
+{
+  tcr::CrossSectionSet set;
+  std::string error;
+  EXPECT_FALSE(read_text(text, set, &error)) << text;
+  for (const std::string& part : parts)
+  {
+    EXPECT_NE(error.find(part), std::string::npos) << "message: " << error << "\nmissing: " << part;
+  }
+}
+
+} // namespace
+
+TEST(CslFormat, RingAndDiscOrientedByNesting)
+{
+  tcr::CrossSectionSet set;
+  std::string error;
+  std::vector<std::string> warnings;
+  ASSERT_TRUE(read_text(kRingAndDisc, set, &error, &warnings)) << error;
+  EXPECT_TRUE(warnings.empty());
+  EXPECT_FALSE(set.labelsExplicit);
+  ASSERT_EQ(set.planes.size(), 3u);
+  ASSERT_EQ(set.curves.size(), 3u);
+  EXPECT_EQ(set.curves[0].plane, 0);
+  EXPECT_EQ(set.curves[1].plane, 0);
+  EXPECT_EQ(set.curves[2].plane, 1);
+  EXPECT_EQ(set.curves_on_plane(2), 0);
+  EXPECT_NEAR(tcr::signed_area(set.planes[0], set.curves[0]), 16.0, 1e-12); // outer: CCW
+  EXPECT_NEAR(tcr::signed_area(set.planes[0], set.curves[1]), -4.0, 1e-12); // hole: CW
+  EXPECT_NEAR(tcr::signed_area(set.planes[1], set.curves[2]), 2.0, 1e-12);  // disc: CCW
+  EXPECT_EQ(set.curves[2].points.size(), 3u) << "the repeated closing index is dropped";
+  EXPECT_EQ(set.curves[0].points[0], Eigen::Vector3d(0, 0, 0)) << "turning keeps the start";
+  // Plane 2 was written "1 0 0 1" although its points have x = 1: the sign of d is fixed.
+  EXPECT_NEAR(set.planes[1].origin.x(), 1.0, 1e-15);
+  EXPECT_EQ(set.planes[1].normal, Eigen::Vector3d::UnitX());
+  EXPECT_NEAR(set.planes[2].origin.z(), 7.0, 1e-15);
+  for (const tcr::Curve& c : set.curves)
+  {
+    EXPECT_EQ(c.label, 1);
+  }
+}
+
+TEST(CslFormat, RoundTripThroughTheWriterAndTheEntryPoint)
+{
+  tcr::CrossSectionSet set, again;
+  std::string error;
+  ASSERT_TRUE(read_text(kRingAndDisc, set, &error)) << error;
+  const std::string path = tcr_test::temporary_folder() + "/sections.csl";
+  ASSERT_TRUE(tcr::write_cross_sections(set, path, &error)) << error;
+  ASSERT_TRUE(tcr::read_cross_sections({ path }, again, &error)) << error;
+  ASSERT_EQ(again.planes.size(), set.planes.size());
+  ASSERT_EQ(again.curves.size(), set.curves.size());
+  for (std::size_t c = 0; c < set.curves.size(); ++c)
+  {
+    EXPECT_EQ(again.curves[c].points, set.curves[c].points);
+    EXPECT_EQ(again.curves[c].plane, set.curves[c].plane);
+  }
+  for (std::size_t p = 0; p < set.planes.size(); ++p)
+  {
+    EXPECT_LT((again.planes[p].normal - set.planes[p].normal).norm(), 1e-15);
+    EXPECT_LT((again.planes[p].origin - set.planes[p].origin).norm(), 1e-12);
+  }
+}
+
+TEST(CslFormat, MalformedFilesAreRefused)
+{
+  expect_error("", { "test.csl:", "empty" });
+  expect_error("CSL\n1 2\n", { "test.csl:1:", "expected 'CSLC'" });
+  std::string multi = kRingAndDisc;
+  multi.replace(multi.find("4 0 4 5 6 7"), 11, "4 2 4 5 6 7");
+  expect_error(multi, { "test.csl:16:", "plane 0, component 1", "label 2",
+                        "line 15 has label 1", "multi-material" });
+  std::string range = kRingAndDisc;
+  range.replace(range.find("4 0 4 5 6 7"), 11, "4 0 4 5 6 8");
+  expect_error(range, { "test.csl:16:", "vertex index 8 out of range" });
+  std::string twice = kRingAndDisc;
+  twice.replace(twice.find("4 0 4 5 6 7"), 11, "4 0 4 5 6 3");
+  expect_error(twice, { "plane 0, component 1", "vertex 3 is used twice",
+                        "also by component 0" });
+  std::string nan = kRingAndDisc;
+  nan.replace(nan.find("1 2 0\n"), 6, "1 nan 0\n");
+  expect_error(nan, { "test.csl:20:", "not a finite number" });
+  expect_error(std::string(kRingAndDisc).substr(0, 60), { "test.csl:", "plane 0" });
+  expect_error("CSLC\n1 2\n1 1000000000 0 0 0 1 0\n0 0 0\n", { "bytes are left" });
+  expect_error("CSLC\n1 2\n1 3 1 0 0 1 0\n0 0 0\n1 0 0\n0 1 0\n2 1 0 1\n",
+    { "2 distinct vertices", "at least 3" });
+  std::string extra = kRingAndDisc;
+  extra += "1 2 3\n";
+  expect_error(extra, { "unexpected data after the last of the 3 planes" });
+}

@@ -1,0 +1,140 @@
+// The command line end to end: exit codes, JSON on stdout, messages on stderr, and no output
+// file when anything fails.
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+std::string cli()
+{
+  return std::string("'") + TOPORECON_CLI + "'";
+}
+
+std::string quote(const std::string& s)
+{
+  return "'" + s + "'";
+}
+}
+
+TEST(ToporeconCommand, InspectPaperExamplePrintsCountsAndExitsZero)
+{
+  TCR_REQUIRE_PAPER_EXAMPLE(path, "hip.contour");
+  std::string out, err;
+  ASSERT_EQ(tcr_test::run_command(cli() + " inspect " + quote(path), &out, &err), 0) << err;
+  const nlohmann::json j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["planeCount"], 10);
+  EXPECT_EQ(j["vertexCount"], 612);
+  EXPECT_EQ(j["planes"].size(), 10u);
+  EXPECT_TRUE(j["validation"]["valid"].get<bool>());
+  EXPECT_TRUE(j["labelsExplicit"].get<bool>());
+  EXPECT_EQ(j["planes"][0]["normal"].size(), 3u);
+}
+
+TEST(ToporeconCommand, InspectInvalidInputExitsTwoWithTheMessageOnStderr)
+{
+  const std::string dir = tcr_test::temporary_folder();
+  // Two planes crossing on the y axis whose curves disagree there: a square of side 2 on z = 0
+  // and a square shifted by 0.5 along y on x = 0.
+  const std::string file = tcr_test::write_text(dir + "/bad.contour",
+    "2\n"
+    "0 0 1 0\n4 4\n-1 -1 0\n1 -1 0\n1 1 0\n-1 1 0\n0 1 1 0\n1 2 1 0\n2 3 1 0\n3 0 1 0\n"
+    "1 0 0 0\n4 4\n0 -0.5 -1\n0 1.5 -1\n0 1.5 1\n0 -0.5 1\n0 1 1 0\n1 2 1 0\n2 3 1 0\n3 0 1 0\n");
+  std::string out, err;
+  EXPECT_EQ(tcr_test::run_command(cli() + " inspect " + quote(file), &out, &err), 2);
+  EXPECT_NE(err.find("planes 1 and 2"), std::string::npos) << err;
+  const nlohmann::json j = nlohmann::json::parse(out);
+  EXPECT_FALSE(j["validation"]["valid"].get<bool>());
+  EXPECT_EQ(j["validation"]["findings"][0]["code"], "crossing-mismatch");
+}
+
+TEST(ToporeconCommand, InspectUnreadableFileExitsTwo)
+{
+  const std::string dir = tcr_test::temporary_folder();
+  const std::string file = tcr_test::write_text(dir + "/truncated.contour", "3\n0 0 1 0\n4 4\n0 0 0\n");
+  std::string out, err;
+  EXPECT_EQ(tcr_test::run_command(cli() + " inspect " + quote(file), &out, &err), 2);
+  EXPECT_TRUE(out.empty());
+  EXPECT_NE(err.find("truncated.contour"), std::string::npos) << err;
+  EXPECT_EQ(tcr_test::run_command(cli() + " inspect " + quote(dir + "/missing.contour")), 2);
+}
+
+TEST(ToporeconCommand, UsageErrorsExitTwo)
+{
+  std::string out, err;
+  EXPECT_EQ(tcr_test::run_command(cli(), &out, &err), 2);
+  EXPECT_EQ(tcr_test::run_command(cli() + " frobnicate", &out, &err), 2);
+  EXPECT_EQ(tcr_test::run_command(cli() + " inspect --no-such-option x.contour", &out, &err), 2);
+  EXPECT_NE(err.find("--no-such-option"), std::string::npos) << err;
+  EXPECT_EQ(tcr_test::run_command(cli() + " inspect --help", &out, &err), 0);
+  EXPECT_NE(out.find("usage"), std::string::npos);
+}
+
+TEST(ToporeconCommand, GenerateWritesAValidSetOfTheRequestedPlanes)
+{
+  const std::string dir = tcr_test::temporary_folder();
+  const std::string file = dir + "/torus.contour";
+  std::string out, err;
+  ASSERT_EQ(tcr_test::run_command(
+              cli() + " generate torus --planes parallel:4:z+oblique:2:11 -o " + quote(file), &out,
+              &err),
+    0)
+    << err;
+  ASSERT_TRUE(fs::exists(file));
+  ASSERT_EQ(tcr_test::run_command(cli() + " inspect " + quote(file), &out, &err), 0) << err;
+  const nlohmann::json j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["planeCount"], 6);
+  EXPECT_EQ(j["validation"]["errors"], 0);
+  // The generator's output already holds its crossing points: nothing left to insert.
+  EXPECT_EQ(j["validation"]["crossingPointsInserted"], 0);
+}
+
+TEST(ToporeconCommand, GenerateWithABadSpecWritesNothing)
+{
+  const std::string dir = tcr_test::temporary_folder();
+  const std::string file = dir + "/x.contour";
+  std::string out, err;
+  EXPECT_EQ(tcr_test::run_command(
+              cli() + " generate torus --planes diagonal:3 -o " + quote(file), &out, &err),
+    2);
+  EXPECT_FALSE(fs::exists(file));
+  EXPECT_EQ(tcr_test::run_command(
+              cli() + " generate klein-bottle --planes parallel:3 -o " + quote(file), &out, &err),
+    2);
+  EXPECT_FALSE(fs::exists(file));
+}
+
+TEST(ToporeconCommand, ConvertRefusesInvalidInputWithoutWriting)
+{
+  const std::string dir = tcr_test::temporary_folder();
+  // A bow tie: self-intersecting.
+  const std::string file = tcr_test::write_text(dir + "/bowtie.contour",
+    "1\n0 0 1 0\n4 4\n0 0 0\n2 2 0\n2 0 0\n0 2 0\n0 1 0 1\n1 2 0 1\n2 3 0 1\n3 0 0 1\n");
+  const std::string output = dir + "/out.vtp";
+  std::string out, err;
+  EXPECT_EQ(tcr_test::run_command(cli() + " convert " + quote(file) + " -o " + quote(output), &out,
+              &err),
+    2);
+  EXPECT_NE(err.find("intersects itself"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(output));
+}
+
+TEST(ToporeconCommand, ConvertRoundTripsThroughVtp)
+{
+  TCR_REQUIRE_PAPER_EXAMPLE(path, "mug.contour");
+  const std::string dir = tcr_test::temporary_folder();
+  const std::string vtp = dir + "/mug.vtp";
+  std::string out, err;
+  ASSERT_EQ(tcr_test::run_command(cli() + " convert " + quote(path) + " -o " + quote(vtp), &out, &err), 0)
+    << err;
+  ASSERT_EQ(tcr_test::run_command(cli() + " inspect " + quote(vtp), &out, &err), 0) << err;
+  const nlohmann::json j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["planeCount"], 5);
+  EXPECT_EQ(j["curveCount"], 9);
+  EXPECT_EQ(j["validation"]["crossingPointsInserted"], 0);
+}

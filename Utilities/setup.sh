@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Sets TopoRecon up on a Debian 12 machine and runs one job.
+#
+#   Utilities/setup.sh demo   install what is missing, configure, build, run the main job on
+#                             the bundled example (writes build/demo/*: a model and a picture)
+#   Utilities/setup.sh test   the same set-up, then the whole test suite through ctest
+#
+# The install step is idempotent and fast when everything is present: it only calls apt when a
+# package is missing. BUILD_DIR overrides the build folder (default: build/ in the checkout).
+set -euo pipefail
+
+job="${1:-demo}"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${BUILD_DIR:-$root/build}"
+
+packages=(
+  build-essential cmake pkg-config
+  libvtk9-dev libvtk9-qt-dev python3-vtk9
+  libinsighttoolkit5-dev libtet1.5-dev tetgen libeigen3-dev
+  qtbase5-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev
+  libsuitesparse-dev libtbb-dev libgdcm-tools
+  xvfb xauth
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=()
+  if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}"
+fi
+
+jobs="$(nproc 2>/dev/null || echo 2)"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$build" -j"$jobs"
+
+case "$job" in
+  demo)
+    out="$build/demo"
+    mkdir -p "$out"
+    example="$root/Resources/Examples/torus-orthogonal.contour"
+    "$build/bin/toporecon" inspect "$example" > "$out/torus-orthogonal.json"
+    echo "setup: wrote $out/torus-orthogonal.json"
+    "$build/bin/toporecon" convert "$example" -o "$out/torus-orthogonal-curves.vtp"
+    xvfb-run -a -s "-screen 0 1024x768x24" \
+      "$build/bin/toporecon" render "$out/torus-orthogonal-curves.vtp" -o "$out/torus-orthogonal.png"
+    echo "setup: wrote $out/torus-orthogonal-curves.vtp and $out/torus-orthogonal.png"
+    ;;
+  test)
+    cd "$build"
+    xvfb-run -a -s "-screen 0 1024x768x24" ctest --output-on-failure -j"$jobs"
+    ;;
+  *)
+    echo "usage: $0 demo|test" >&2
+    exit 2
+    ;;
+esac
