@@ -42,6 +42,32 @@ vtk_module_build(
   INSTALL_EXPORT TopoReconModules
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/TopoRecon")
 
+# Python: the filters wrapped as the package `toporecon` (import vtk first, or vtkmodules), for
+# Slicer's console and plain python3 with Debian's python3-vtk9. Debian's own interpreter is used:
+# a python3 earlier on PATH (pyenv) may not be able to import Debian's VTK.
+option(TOPORECON_WRAP_PYTHON "Wrap the Logic filters for Python" ON)
+if(TOPORECON_WRAP_PYTHON)
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(TOPORECON_PYTHON_SITE "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+  vtk_module_wrap_python(
+    MODULES ${toporecon_modules}
+    TARGET TopoRecon::Python
+    PYTHON_PACKAGE toporecon
+    MODULE_DESTINATION "${TOPORECON_PYTHON_SITE}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/TopoRecon"
+    INSTALL_HEADERS OFF
+    BUILD_STATIC OFF)
+  # The package's __init__.py imports the wrapped module so `import toporecon` is enough.
+  file(WRITE "${CMAKE_BINARY_DIR}/${TOPORECON_PYTHON_SITE}/toporecon/__init__.py"
+    "\"\"\"TopoRecon: topology-constrained reconstruction from cross-sections (VTK filters).\"\"\"\n"
+    "import vtkmodules.vtkCommonExecutionModel  # noqa: F401  (base classes first)\n"
+    "from toporecon.vtkTopoReconLogic import *  # noqa: F401,F403\n")
+endif()
+
 add_subdirectory(Apps/toporecon)
 
 if(Slicer_DIR)

@@ -17,7 +17,8 @@ list(FILTER toporecon_kernel_headers EXCLUDE REGEX "/vtk[^/]*\\.h$")
 vtk_module_add_module(TopoRecon::Logic
   CLASSES ${toporecon_classes}
   SOURCES ${toporecon_kernel_sources}
-  HEADERS ${toporecon_kernel_headers})
+  # Kernel headers are plain C++ (Eigen, std::vector): installed, but not for the wrappers.
+  NOWRAP_HEADERS ${toporecon_kernel_headers})
 vtk_module_link(TopoRecon::Logic
   PUBLIC Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json)

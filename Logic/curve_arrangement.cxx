@@ -468,6 +468,24 @@ bool build_curve_arrangement(const CrossSectionSet& set, const PlaneArrangement&
         add_plane(out.vertices[ids[i]], B);
       }
     }
+    // Two crossing vertices at one place (a point where three planes meet, which the validation
+    // may insert once per pair of planes): the run between them has no length and lies on no
+    // face, so it joins the following arc and both ends are the same vertex.
+    for (std::size_t k = 0; splits.size() > 2 && k < splits.size();)
+    {
+      const int prev = splits[(k + splits.size() - 1) % splits.size()];
+      bool degenerate = ids[prev] == ids[splits[k]];
+      for (int i = prev; degenerate && i != splits[k]; i = (i + 1) % n)
+      {
+        degenerate = (pts[i] - pts[prev]).norm() <= eps;
+      }
+      if (degenerate)
+      {
+        splits.erase(splits.begin() + static_cast<std::ptrdiff_t>(k));
+        continue;
+      }
+      ++k;
+    }
     const int arcCount = splits.empty() ? 1 : static_cast<int>(splits.size());
     for (int k = 0; k < arcCount; ++k)
     {

@@ -308,7 +308,7 @@ std::vector<Plane> make_planes(
       {
         return fail("plane spec '" + spec + "': the plane " + plane_text(p) + " of term '" +
           term.text + "' is degenerate" + (reason.empty() ? "" : ": " + reason) +
-          "; choose another count or add a resolution");
+          "; choose another count or a finer resolution");
       }
       kept.push_back(p);
       byTerm[t].push_back(p);

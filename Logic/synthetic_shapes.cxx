@@ -220,14 +220,16 @@ ImplicitShape trefoil()
 ImplicitShape cup()
 {
   // A thin-walled open cup with a handle. The wall is every point within t/2 of an open
-  // surface of revolution about the cup's axis (x = cx, y = 0, along z): the side r = Rm for
-  // z in [zb, zt] and the bottom disc z = zb. Measuring the distance in the (r, z) half-plane
-  // to that two-segment profile gives a wall of uniform thickness t with a rounded rim.
+  // surface of revolution about the cup's axis (x = cx, y = 0, along z) whose profile in the
+  // (r, z) half-plane is the bottom z = zb for r <= Rm - rc, a quarter circle of radius rc
+  // round the corner, and the side r = Rm up to zt. The distance to that profile gives a wall of
+  // uniform thickness t with a rounded rim, rounded inside and outside at the bottom edge
+  // (radii rc -+ t/2), so that no plane meets a crease.
   // The handle is a torus in the xz plane, clipped to r >= Rm: its ends stop on the wall's
   // mid-surface, inside the wall, so it attaches to the outer wall only and never reaches
   // the cavity (which starts at r = Rm - t/2). The smooth union's width k < t/2 keeps the
   // rounding off the inner wall. Open cup (a ball) plus one handle: genus 1.
-  const double Rm = 30.0, t = 4.0, zb = -35.0, zt = 35.0;
+  const double Rm = 30.0, t = 4.0, zb = -35.0, zt = 35.0, rc = 8.0;
   const double c = 5.0, Rh = 20.0, rh = 4.5, k = 1.5, m = 6.3;
   // Outer extent in x from cx - Rm - t/2 to cx + Rm + c + Rh + rh: centre it at 0.
   const double cx = -0.5 * ((Rm + c + Rh + rh) - (Rm + 0.5 * t));
@@ -242,9 +244,14 @@ ImplicitShape cup()
     const double x = p.x() - cx;
     const double rho = std::hypot(x, p.y());
     const Eigen::Vector2d q(rho, p.z());
-    const double side = segment_distance_2d(q, { Rm, zb }, { Rm, zt });
-    const double bottom = segment_distance_2d(q, { 0.0, zb }, { Rm, zb });
-    const double wall = std::min(side, bottom) - 0.5 * t;
+    const double side = segment_distance_2d(q, { Rm, zb + rc }, { Rm, zt });
+    const double bottom = segment_distance_2d(q, { 0.0, zb }, { Rm - rc, zb });
+    // The corner arc: centre (Rm - rc, zb + rc), the quadrant towards +r and -z. Outside that
+    // quadrant the nearest profile point is on a segment (or an arc end, which they share).
+    const Eigen::Vector2d e = q - Eigen::Vector2d(Rm - rc, zb + rc);
+    const double arc = (e.x() >= 0 && e.y() <= 0) ? std::abs(e.norm() - rc)
+                                                  : std::numeric_limits<double>::infinity();
+    const double wall = std::min({ side, bottom, arc }) - 0.5 * t;
     // Handle: ring of radius Rh about the point (Rm + c, 0, 0), axis y.
     const double hx = x - (Rm + c);
     const double ring = std::hypot(std::hypot(hx, p.z()) - Rh, p.y()) - rh;

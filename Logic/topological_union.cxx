@@ -35,16 +35,6 @@ namespace tcr
 namespace
 {
 
-int find_root(int* parent, int i)
-{
-  while (parent[i] != i)
-  {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
-}
-
 // The boundary arc that follows boundary arc `a` at its endpoint `end` (0: vertex0, 1: vertex1)
 // on the boundary of the volume; `nextEnd` is the endpoint of that arc at the same vertex.
 bool follow_boundary(const SelectionProblem& problem, const ArcIncidence& incidence,
@@ -253,123 +243,139 @@ void compile_tile(const TileCandidate& tile, int loopCount, CompiledTile& compil
   }
 }
 
-void unite_coded(const UnionStep& step, const std::uint8_t* labels, const std::uint8_t* genus,
-  int blockCount, const CompiledTile& tile, UnionScratch& scratch, std::uint8_t* outLabels,
-  std::uint8_t* outGenus, UnionOutcome& outcome)
+void prepare_coded_state(const UnionStep& step, const std::uint8_t* labels,
+  const std::uint8_t* genus, CodedState& state)
 {
-  // Nodes: the volume's components 0..blockCount-1, then the tile's groups.
-  const int nodes = blockCount + tile.groupCount;
-  if (static_cast<int>(scratch.parent.size()) < nodes)
+  state.labels = labels;
+  state.genus = genus;
+  int blocks = 0;
+  for (int vl = 0; vl < step.volumeLoopCount; ++vl)
   {
-    for (auto* v : { &scratch.parent, &scratch.parts, &scratch.genus, &scratch.loops,
-           &scratch.runs, &scratch.newLoops, &scratch.newLabel })
-    {
-      v->resize(nodes);
-    }
+    blocks = std::max(blocks, labels[vl] + 1);
   }
-  int* parent = scratch.parent.data();
-  int* loops = scratch.loops.data();
-  int* runs = scratch.runs.data();
-  for (int i = 0; i < nodes; ++i)
+  state.blockCount = blocks;
+  state.blockLoops.assign(blocks, 0);
+  state.blockRuns.assign(blocks, 0);
+  for (int vl = 0; vl < step.volumeLoopCount; ++vl)
   {
-    parent[i] = i;
-    loops[i] = 0;
-    runs[i] = 0;
+    state.blockLoops[labels[vl]] += 1;
+    state.blockRuns[labels[vl]] += step.openRuns[vl];
   }
-  for (const std::array<int, 2>& g : step.glue)
+}
+
+void unite_coded(const UnionStep& step, const CodedState& state, const CompiledTile& tile,
+  UnionScratch& scratch, std::uint8_t* outLabels, std::uint8_t* outGenus, UnionOutcome& outcome)
+{
+  // Nodes: the volume's components 0..blockCount-1, then the tile's groups. Each starts as its
+  // own part; parts, genus, loops and open runs are summed into the roots after the merging.
+  const int blockCount = state.blockCount;
+  const int nodeCount = blockCount + tile.groupCount;
+  if (static_cast<int>(scratch.nodes.size()) < nodeCount)
   {
-    const int a = find_root(parent, labels[g[0]]);
-    const int b = find_root(parent, blockCount + tile.groupOfLoop[g[1]]);
-    if (a != b)
-    {
-      // Link to the smaller index so roots are stable; the output is relabelled anyway.
-      parent[std::max(a, b)] = std::min(a, b);
-    }
+    scratch.nodes.resize(nodeCount);
   }
-  // Per root: parts, their genus, their loops, the open runs of shared arcs (e(L) - v(L)).
-  int* parts = scratch.parts.data();
-  int* gsum = scratch.genus.data();
-  int* newLoops = scratch.newLoops.data();
-  int* newLabel = scratch.newLabel.data();
-  for (int i = 0; i < nodes; ++i)
-  {
-    parts[i] = 0;
-    gsum[i] = 0;
-    newLoops[i] = 0;
-    newLabel[i] = -1;
-  }
+  UnionScratch::Node* nodes = scratch.nodes.data();
   for (int b = 0; b < blockCount; ++b)
   {
-    const int r = find_root(parent, b);
-    parts[r] += 1;
-    gsum[r] += genus[b];
+    nodes[b] = { b, 1, state.genus[b], state.blockLoops[b], state.blockRuns[b], 0, -1 };
   }
   for (int g = 0; g < tile.groupCount; ++g)
   {
-    const int r = find_root(parent, blockCount + g);
-    parts[r] += 1;
-    gsum[r] += tile.groupGenus[g];
-    loops[r] += tile.groupLoops[g];
+    const int n = blockCount + g;
+    nodes[n] = { n, 1, tile.groupGenus[g], tile.groupLoops[g], 0, 0, -1 };
   }
-  for (int vl = 0; vl < step.volumeLoopCount; ++vl)
+  auto root = [nodes](int i) {
+    while (nodes[i].parent != i)
+    {
+      nodes[i].parent = nodes[nodes[i].parent].parent;
+      i = nodes[i].parent;
+    }
+    return i;
+  };
+  for (const std::array<int, 2>& g : step.glue)
   {
-    const int r = find_root(parent, labels[vl]);
-    loops[r] += 1;
-    runs[r] += step.openRuns[vl];
+    const int a = root(state.labels[g[0]]);
+    const int b = root(blockCount + tile.groupOfLoop[g[1]]);
+    if (a != b)
+    {
+      nodes[std::max(a, b)].parent = std::min(a, b);
+    }
+  }
+  for (int i = 0; i < nodeCount; ++i)
+  {
+    const int r = root(i);
+    if (r != i)
+    {
+      nodes[r].parts += nodes[i].parts;
+      nodes[r].genus += nodes[i].genus;
+      nodes[r].loops += nodes[i].loops;
+      nodes[r].runs += nodes[i].runs;
+    }
   }
   // The boundary of the union (Eq. 7): the loops of V u C, each owned by one merged component.
   outcome = UnionOutcome();
   const int newCount = static_cast<int>(step.newBoundary.loops.size());
+  const int* sourceBegin = step.sourceBegin.data();
+  const int* sources = step.sources.data();
   int blocks = 0;
   for (int j = 0; j < newCount; ++j)
   {
-    int root = -1;
-    for (int s = step.sourceBegin[j]; s < step.sourceBegin[j + 1]; ++s)
+    int r = -1;
+    for (int s = sourceBegin[j]; s < sourceBegin[j + 1]; ++s)
     {
-      const int code = step.sources[s];
-      const int node = code >= 0 ? labels[code] : blockCount + tile.groupOfLoop[-1 - code];
-      const int r = find_root(parent, node);
-      if (root >= 0 && r != root)
+      const int code = sources[s];
+      const int node = code >= 0 ? state.labels[code] : blockCount + tile.groupOfLoop[-1 - code];
+      const int nr = root(node);
+      if (r >= 0 && nr != r)
       {
         outcome.consistent = false; // a traced loop joins parts that share no arc
       }
-      root = r;
+      r = nr;
     }
-    newLoops[root] += 1;
-    if (newLabel[root] < 0)
+    UnionScratch::Node& n = nodes[r];
+    n.newLoops += 1;
+    if (n.newLabel < 0)
     {
-      newLabel[root] = blocks++;
+      n.newLabel = blocks++;
     }
-    outLabels[j] = static_cast<std::uint8_t>(newLabel[root]);
+    outLabels[j] = static_cast<std::uint8_t>(n.newLabel);
   }
   outcome.blockCount = blocks;
   scratch.closedGenus.clear();
-  for (int i = 0; i < nodes; ++i)
+  for (int i = 0; i < nodeCount; ++i)
   {
-    if (parent[i] != i)
+    UnionScratch::Node& n = nodes[i];
+    if (n.parent != i)
     {
       continue;
     }
-    // Eq. 9 with chi of each part = 2 - 2g - #loops, then Eq. 8.
-    const int chi = 2 * parts[i] - 2 * gsum[i] - loops[i] - runs[i];
-    const int twiceGenus = 2 - newLoops[i] - chi;
-    if (twiceGenus < 0 || (twiceGenus & 1) || twiceGenus / 2 < gsum[i])
+    // Eq. 9 with chi of each part = 2 - 2g - #loops, then Eq. 8. The genus of a union is at
+    // least the sum of its parts' genera (they embed in it).
+    const int chi = 2 * n.parts - 2 * n.genus - n.loops - n.runs;
+    const int twiceGenus = 2 - n.newLoops - chi;
+    if (twiceGenus < 0 || (twiceGenus & 1) || twiceGenus / 2 < n.genus)
     {
       outcome.consistent = false;
       continue;
     }
     const int g = twiceGenus / 2;
-    if (newLabel[i] >= 0)
+    if (n.newLabel >= 0)
     {
-      outGenus[newLabel[i]] = static_cast<std::uint8_t>(std::min(g, 255));
+      outGenus[n.newLabel] = static_cast<std::uint8_t>(std::min(g, 255));
       outcome.openGenus += g;
     }
     else
     {
+      n.newLabel = -2 - outcome.closedCount;
       outcome.closedCount += 1;
       outcome.closedGenus += g;
       scratch.closedGenus.push_back(g);
     }
+  }
+  scratch.blockTarget.resize(blockCount);
+  for (int b = 0; b < blockCount; ++b)
+  {
+    scratch.blockTarget[b] = nodes[root(b)].newLabel;
   }
 }
 
@@ -406,17 +412,23 @@ bool topological_union(const UnionStep& step, const SurfaceTopology& volume,
   compile_tile(tile, step.cellLoopCount, compiled);
   UnionScratch scratch;
   const int newCount = static_cast<int>(step.newBoundary.loops.size());
-  std::vector<std::uint8_t> outLabels(newCount), outGenus(newCount);
+  std::vector<std::uint8_t> outLabels(std::max(newCount, 1)), outGenus(std::max(newCount, 1));
+  CodedState state;
+  prepare_coded_state(step, labels.data(), genus.data(), state);
+  if (state.blockCount != blocks)
+  {
+    message = "every component of the topology must bound at least one loop of the volume";
+    return false;
+  }
   UnionOutcome outcome;
-  unite_coded(step, labels.data(), genus.data(), blocks, compiled, scratch, outLabels.data(),
-    outGenus.data(), outcome);
+  unite_coded(step, state, compiled, scratch, outLabels.data(), outGenus.data(), outcome);
   if (!outcome.consistent)
   {
     message = "the union is not a surface: a loop of the merged boundary spans parts that share "
               "no arc, or the Euler characteristic gives no genus (inconsistent arc order)";
     return false;
   }
-  result.component.assign(outLabels.begin(), outLabels.end());
+  result.component.assign(outLabels.begin(), outLabels.begin() + newCount);
   result.genus.assign(outGenus.begin(), outGenus.begin() + outcome.blockCount);
   result.closedGenus = volume.closedGenus;
   result.closedGenus.insert(

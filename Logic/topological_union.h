@@ -109,11 +109,35 @@ struct CompiledTile
 VTKTOPORECONLOGIC_EXPORT void compile_tile(
   const TileCandidate& tile, int loopCount, CompiledTile& compiled);
 
+/// A volume topology in the selector's byte code, with the per-component sums every union of
+/// it needs (prepared once per state, reused for all candidates of the cell).
+struct CodedState
+{
+  const std::uint8_t* labels = nullptr; // #volume loops: component of each, < blockCount
+  const std::uint8_t* genus = nullptr;  // #components
+  int blockCount = 0;
+  std::vector<int> blockLoops; // #components: loops of V bounding each component
+  std::vector<int> blockRuns;  // #components: open runs of shared arcs on those loops
+};
+
+/// Fills `state` for labels/genus (which must outlive it) against a compiled step.
+VTKTOPORECONLOGIC_EXPORT void prepare_coded_state(const UnionStep& step,
+  const std::uint8_t* labels, const std::uint8_t* genus, CodedState& state);
+
 /// Reused working memory of unite_coded (no allocation per union once grown).
 struct UnionScratch
 {
-  std::vector<int> parent, parts, genus, loops, runs, newLoops, newLabel;
+  struct Node
+  {
+    int parent, parts, genus, loops, runs, newLoops, newLabel;
+  };
+  std::vector<Node> nodes;
   std::vector<int> closedGenus; // genus of each closed component of the last union
+  // #volume components: where each went in the last union, the new component (>= 0) or the
+  // closed component -2 - index. The genus of a union is the genus found with all parts of
+  // genus 0 plus the genera of its parts (Eq. 8-9 are linear in them), so the selector
+  // evaluates the union once per partition and adds each state's genera through this map.
+  std::vector<int> blockTarget;
 };
 
 struct UnionOutcome
@@ -125,13 +149,12 @@ struct UnionOutcome
   bool consistent = true; // false: see topological_union's message
 };
 
-/// The union on byte-coded topologies: labels[i] < blockCount is the component of V loop i,
-/// genus[b] the genus of component b. Writes step.newBoundary.loops.size() labels to outLabels
-/// (canonical: components numbered by first loop) and blockCount genus values to outGenus
-/// (room for newBoundary.loops.size() values is enough).
-VTKTOPORECONLOGIC_EXPORT void unite_coded(const UnionStep& step, const std::uint8_t* labels,
-  const std::uint8_t* genus, int blockCount, const CompiledTile& tile, UnionScratch& scratch,
-  std::uint8_t* outLabels, std::uint8_t* outGenus, UnionOutcome& outcome);
+/// The union on byte-coded topologies. Writes step.newBoundary.loops.size() labels to
+/// outLabels (canonical: components numbered by their first loop) and outcome.blockCount genus
+/// values to outGenus (room for newBoundary.loops.size() values is enough).
+VTKTOPORECONLOGIC_EXPORT void unite_coded(const UnionStep& step, const CodedState& state,
+  const CompiledTile& tile, UnionScratch& scratch, std::uint8_t* outLabels,
+  std::uint8_t* outGenus, UnionOutcome& outcome);
 
 } // namespace tcr
 

@@ -11,11 +11,22 @@
 //    hold keys; older layers keep just their back-pointers (8 bytes a state).
 // 3. Read back the winners of each genus by walking the back-pointers.
 //
-// State key (bytes): [closed][component of each boundary loop][genus of each component], where
-// closed is 0, or 1 + genus of the single closed component once the surface has closed. The
-// components are numbered in order of their first loop (canonical), so equal topologies have
-// equal keys. A closed component is only kept when it is the only component and no boundary is
-// left: any other component could never join it, so the state cannot end as one component.
+// State. The paper's state is the topology in V: the components (as blocks of V's boundary
+// loops) and the genus of each. Eq. 8-9 are linear in the parts' genera: the genus of a merged
+// component is its "structural" genus (computed with every part of genus 0) plus the genera of
+// its parts. Hence the total genus evolves as total' = total + structural(partition, tile),
+// and the partition' depends on the partition and the tile alone; the final surface is one
+// component whose genus is the total. So (partition, total genus) is a sufficient state: two
+// states that differ only in how the genus is spread over components have the same futures,
+// and only the better can be part of an optimum. The selector keys states on that, unless
+// SelectionOptions::perComponentGenus asks for the paper's finer states (same optimum, more
+// states; kept to test the claim). The union itself is evaluated once per partition and tile.
+//
+// Key (bytes): [closed 0/1][component of each boundary loop][total genus][genus per component,
+// only with perComponentGenus]. Components are numbered in order of their first loop
+// (canonical), so equal states have equal keys. A closed component is only kept when it is the
+// only component and no boundary is left: any other component could never join it, so the
+// state could not end as one component.
 //
 // Ties between equal scores keep the first state found; states and candidates are visited in
 // a fixed order, so the result does not depend on the hash table.
@@ -26,10 +37,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <iomanip>
 #include <numeric>
 #include <sstream>
-#include <unordered_map>
 
 namespace tcr
 {
@@ -195,31 +206,92 @@ void plan_tiles(const SelectionProblem& problem, Plan& plan)
   }
 }
 
-// Rough bytes of one live state: the key in the hash table (node, string, heap if long), the
-// score and the key pointer in the layer, and its back-pointer.
-std::size_t bytes_per_live_state(std::size_t keyLength)
+// One layer of states. Keys have a fixed length per step, so they live in one byte arena and are
+// found through an open-addressing table of indices: no allocation per state, and the memory
+// of a layer is known exactly (bytes()).
+class StateTable
 {
-  const std::size_t heap = keyLength > 15 ? keyLength + 1 : 0;
-  const std::size_t node = sizeof(std::string) + heap + sizeof(int) + 2 * sizeof(void*) +
-    sizeof(std::size_t);
-  return node + sizeof(void*) /* bucket */ + sizeof(double) + sizeof(void*) +
-    sizeof(BackPointer);
-}
-
-struct Layer
-{
-  std::unordered_map<std::string, int> index;
-  std::vector<const std::string*> keys;
+public:
   std::vector<double> scores;
   std::vector<BackPointer> backs;
 
-  void clear()
+  void reset(int stride)
   {
-    index.clear();
-    keys.clear();
+    stride_ = stride;
+    keys_.clear();
     scores.clear();
     backs.clear();
+    slots_.assign(64, -1);
   }
+  int size() const { return static_cast<int>(scores.size()); }
+  int stride() const { return stride_; }
+  const std::uint8_t* key(int i) const { return keys_.data() + static_cast<std::size_t>(i) * stride_; }
+  std::size_t bytes() const
+  {
+    return keys_.capacity() + scores.capacity() * sizeof(double) +
+      backs.capacity() * sizeof(BackPointer) + slots_.capacity() * sizeof(int);
+  }
+
+  // Index of `key`, inserting it (with the given score and back-pointer) when new.
+  int find_or_insert(const std::uint8_t* key, double score, BackPointer back, bool& inserted)
+  {
+    if (2 * (size() + 1) > static_cast<int>(slots_.size()))
+    {
+      grow();
+    }
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t h = hash(key) & mask;; h = (h + 1) & mask)
+    {
+      const int id = slots_[h];
+      if (id < 0)
+      {
+        slots_[h] = size();
+        keys_.insert(keys_.end(), key, key + stride_);
+        scores.push_back(score);
+        backs.push_back(back);
+        inserted = true;
+        return size() - 1;
+      }
+      if (std::memcmp(this->key(id), key, stride_) == 0)
+      {
+        inserted = false;
+        return id;
+      }
+    }
+  }
+
+private:
+  std::uint64_t hash(const std::uint8_t* key) const
+  {
+    std::uint64_t h = 0x9E3779B97F4A7C15ull ^ static_cast<std::uint64_t>(stride_);
+    for (int i = 0; i < stride_; i += 8)
+    {
+      std::uint64_t w = 0;
+      std::memcpy(&w, key + i, std::min(8, stride_ - i));
+      h = (h ^ w) * 0xFF51AFD7ED558CCDull;
+      h ^= h >> 32;
+    }
+    return h;
+  }
+
+  void grow()
+  {
+    slots_.assign(slots_.size() * 2, -1);
+    const std::size_t mask = slots_.size() - 1;
+    for (int id = 0; id < size(); ++id)
+    {
+      std::size_t h = hash(key(id)) & mask;
+      while (slots_[h] >= 0)
+      {
+        h = (h + 1) & mask;
+      }
+      slots_[h] = id;
+    }
+  }
+
+  int stride_ = 1;
+  std::vector<std::uint8_t> keys_;
+  std::vector<int> slots_;
 };
 
 struct SearchOutcome
@@ -232,9 +304,9 @@ struct SearchOutcome
   std::vector<std::vector<BackPointer>> backs; // per step
 };
 
-void search(const SelectionProblem& problem, const Plan& plan, int maxGenus, int beamWidth,
-  std::size_t budget, const std::function<bool(double)>& progress, double progressBase,
-  double progressSpan, SelectionReport* report, SearchOutcome& out)
+void search(const Plan& plan, int maxGenus, int beamWidth, bool perComponentGenus,
+  std::size_t budget, const std::function<bool(double)>& progress, SelectionReport* report,
+  SearchOutcome& out)
 {
   const int steps = static_cast<int>(plan.steps.size());
   out.backs.assign(steps, {});
@@ -247,17 +319,26 @@ void search(const SelectionProblem& problem, const Plan& plan, int maxGenus, int
     report->beamUsed = beamWidth > 0;
   }
 
-  Layer previous, current;
-  // The empty volume holds the empty surface.
+  // Key layout: [closed 0/1][component of each of the m loops][total genus][genus of each
+  // component, padded with 0 to m: only when perComponentGenus].
+  auto stride_for = [perComponentGenus](int loops) {
+    return 2 + loops + (perComponentGenus ? loops : 0);
+  };
+  StateTable previous, current;
+  previous.reset(stride_for(0));
   {
-    auto it = previous.index.emplace(std::string(1, '\0'), 0).first;
-    previous.keys.push_back(&it->first);
-    previous.scores.push_back(0.0);
+    const std::uint8_t empty[2] = { 0, 0 }; // the empty volume holds the empty surface
+    bool inserted = false;
+    previous.find_or_insert(empty, 0.0, { -1, -1 }, inserted);
   }
   std::size_t backBytes = 0;
   UnionScratch scratch;
-  std::vector<std::uint8_t> outLabels, outGenus;
-  std::string key;
+  CodedState coded;
+  StateTable groupOf;
+  std::vector<std::vector<int>> members;
+  const std::vector<std::uint8_t> zeroGenus(256, 0);
+  std::vector<std::uint8_t> structGenus(256, 0);
+  std::vector<std::uint8_t> key;
 
   for (int s = 0; s < steps; ++s)
   {
@@ -272,32 +353,47 @@ void search(const SelectionProblem& problem, const Plan& plan, int maxGenus, int
         std::to_string(s + 1) + "; the selector's states hold at most 255";
       return;
     }
-    outLabels.assign(std::max(mNew, 1), 0);
-    outGenus.assign(std::max(mNew, 1), 0);
-    current.clear();
-    std::size_t prevBytes = previous.keys.size() *
-      bytes_per_live_state(previous.keys.empty() ? 1 : previous.keys[0]->size());
-    const std::size_t perState = bytes_per_live_state(1 + 2 * static_cast<std::size_t>(mNew));
-    for (std::size_t i = 0; i < previous.keys.size(); ++i)
+    const int stride = stride_for(mNew);
+    key.assign(stride, 0);
+    std::uint8_t* outLabels = key.data() + 1;
+    std::uint8_t* outGenus = key.data() + 2 + mNew;
+    current.reset(stride);
+    // States with the same closed flag and partition of the loops share the structural union
+    // (evaluated with every part of genus 0): group them, in order of first appearance.
+    groupOf.reset(1 + m);
+    members.clear();
+    for (int i = 0; i < previous.size(); ++i)
     {
-      const std::string& pk = *previous.keys[i];
-      const std::uint8_t closed = static_cast<std::uint8_t>(pk[0]);
-      const std::uint8_t* labels = reinterpret_cast<const std::uint8_t*>(pk.data()) + 1;
-      int blocks = 0;
-      for (int l = 0; l < m; ++l)
+      bool inserted = false;
+      const int gid = groupOf.find_or_insert(previous.key(i), 0.0, { -1, -1 }, inserted);
+      if (inserted)
       {
-        blocks = std::max(blocks, labels[l] + 1);
+        members.emplace_back();
       }
-      const std::uint8_t* genus = labels + m;
-      const double base = previous.scores[i];
+      members[gid].push_back(i);
+    }
+    for (std::size_t gid = 0; gid < members.size(); ++gid)
+    {
+      // Long steps report (and may be cancelled) part-way.
+      if (progress && gid > 0 && gid % 4096 == 0 &&
+        !progress((s + static_cast<double>(gid) / members.size()) / steps))
+      {
+        out.status = SelectionStatus::Cancelled;
+        out.message = "topology selection cancelled";
+        return;
+      }
+      const std::uint8_t* prefix = groupOf.key(static_cast<int>(gid));
+      const bool closed = prefix[0] != 0;
+      prepare_coded_state(step, prefix + 1, zeroGenus.data(), coded);
+      const int blocks = coded.blockCount;
       for (std::size_t t = 0; t < st.tiles.size(); ++t)
       {
         UnionOutcome u;
-        unite_coded(step, labels, genus, blocks, st.tiles[t], scratch, outLabels.data(),
-          outGenus.data(), u);
+        unite_coded(step, coded, st.tiles[t], scratch, outLabels, structGenus.data(), u);
         if (report)
         {
-          ++report->unions;
+          ++report->structuralUnions;
+          report->unions += members[gid].size();
         }
         if (!u.consistent)
         {
@@ -312,63 +408,79 @@ void search(const SelectionProblem& problem, const Plan& plan, int maxGenus, int
         {
           if (report)
           {
-            ++report->prunedClosed;
+            report->prunedClosed += members[gid].size();
           }
           continue;
         }
-        const int total = (closed ? closed - 1 : 0) + u.openGenus + u.closedGenus;
-        if (total > maxGenus)
+        key[0] = closedCount ? 1 : 0;
+        // Genus is additive: the union's genus is the structural genus plus the parts' genera.
+        const int structural = u.openGenus + u.closedGenus;
+        for (int i : members[gid])
         {
-          if (report)
+          const std::uint8_t* pk = previous.key(i);
+          const int total = pk[1 + m] + structural;
+          if (total > maxGenus)
           {
-            ++report->prunedGenus;
+            if (report)
+            {
+              ++report->prunedGenus;
+            }
+            continue;
           }
-          continue;
-        }
-        key.resize(1 + mNew + u.blockCount);
-        key[0] = static_cast<char>(closedCount ? 1 + (closed ? closed - 1 : u.closedGenus) : 0);
-        std::copy(outLabels.begin(), outLabels.begin() + mNew, key.begin() + 1);
-        std::copy(outGenus.begin(), outGenus.begin() + u.blockCount, key.begin() + 1 + mNew);
-        const double score = base + st.scores[t];
-        const auto [found, inserted] =
-          current.index.try_emplace(key, static_cast<int>(current.keys.size()));
-        if (inserted)
-        {
-          current.keys.push_back(&found->first);
-          current.scores.push_back(score);
-          current.backs.push_back({ static_cast<int>(i), static_cast<int>(t) });
-          const std::size_t bytes = backBytes + prevBytes + current.keys.size() * perState;
-          if (report)
+          key[1 + mNew] = static_cast<std::uint8_t>(total);
+          if (perComponentGenus)
           {
-            report->estimatedBytes = std::max(report->estimatedBytes, bytes);
+            const std::uint8_t* genus = pk + 2 + m;
+            std::fill(outGenus, outGenus + mNew, 0);
+            std::copy(structGenus.begin(), structGenus.begin() + u.blockCount, outGenus);
+            for (int b = 0; b < blocks; ++b)
+            {
+              const int target = scratch.blockTarget[b];
+              if (target >= 0)
+              {
+                outGenus[target] = static_cast<std::uint8_t>(outGenus[target] + genus[b]);
+              }
+            }
           }
-          if (bytes > budget)
+          const double score = previous.scores[i] + st.scores[t];
+          const BackPointer back { i, static_cast<int>(t) };
+          bool inserted = false;
+          const int id = current.find_or_insert(key.data(), score, back, inserted);
+          if (inserted)
           {
-            std::ostringstream msg;
-            msg << "the topology selection would need more than " << budget / (1024 * 1024)
-                << " MiB (" << current.keys.size() << " states at step " << s + 1 << " of "
-                << steps << ", " << mNew << " loops on the known volume's boundary); use a beam "
-                << "width (for example 1000) or a larger memory budget";
-            out.status = SelectionStatus::MemoryBudgetExceeded;
-            out.message = msg.str();
-            return;
+            const std::size_t bytes = backBytes + previous.bytes() + current.bytes();
+            if (report)
+            {
+              report->estimatedBytes = std::max(report->estimatedBytes, bytes);
+            }
+            if (bytes > budget)
+            {
+              std::ostringstream msg;
+              msg << "the topology selection would need more than " << budget / (1024 * 1024)
+                  << " MiB (" << current.size() << " states at step " << s + 1 << " of "
+                  << steps << ", " << mNew << " loops on the known volume's boundary); use a "
+                  << "beam width (for example 1000) or a larger memory budget";
+              out.status = SelectionStatus::MemoryBudgetExceeded;
+              out.message = msg.str();
+              return;
+            }
           }
-        }
-        else if (score > current.scores[found->second])
-        {
-          current.scores[found->second] = score;
-          current.backs[found->second] = { static_cast<int>(i), static_cast<int>(t) };
+          else if (score > current.scores[id])
+          {
+            current.scores[id] = score;
+            current.backs[id] = back;
+          }
         }
       }
     }
     if (report)
     {
-      report->statesBeforeBeam[s] = current.keys.size();
+      report->statesBeforeBeam[s] = current.size();
     }
-    if (beamWidth > 0 && current.keys.size() > static_cast<std::size_t>(beamWidth))
+    if (beamWidth > 0 && current.size() > beamWidth)
     {
       // Keep the k best (ties: first found), in their original order.
-      std::vector<int> ids(current.keys.size());
+      std::vector<int> ids(current.size());
       std::iota(ids.begin(), ids.end(), 0);
       std::nth_element(ids.begin(), ids.begin() + beamWidth, ids.end(), [&](int a, int b) {
         return current.scores[a] > current.scores[b] ||
@@ -376,13 +488,12 @@ void search(const SelectionProblem& problem, const Plan& plan, int maxGenus, int
       });
       ids.resize(beamWidth);
       std::sort(ids.begin(), ids.end());
-      Layer kept;
+      StateTable kept;
+      kept.reset(stride);
       for (int id : ids)
       {
-        auto it = kept.index.emplace(*current.keys[id], static_cast<int>(kept.keys.size())).first;
-        kept.keys.push_back(&it->first);
-        kept.scores.push_back(current.scores[id]);
-        kept.backs.push_back(current.backs[id]);
+        bool inserted = false;
+        kept.find_or_insert(current.key(id), current.scores[id], current.backs[id], inserted);
       }
       std::swap(current, kept);
       if (report)
@@ -392,40 +503,33 @@ void search(const SelectionProblem& problem, const Plan& plan, int maxGenus, int
     }
     if (report)
     {
-      report->states[s] = current.keys.size();
-      report->peakStates = std::max(report->peakStates, current.keys.size());
+      report->states[s] = current.size();
+      report->peakStates = std::max<std::size_t>(report->peakStates, current.size());
     }
     backBytes += current.backs.size() * sizeof(BackPointer);
     out.backs[s] = current.backs;
     std::swap(previous, current);
-    if (previous.keys.empty())
+    if (previous.size() == 0)
     {
       return; // nothing survives; no genus is reachable within the bound
     }
-    if (progress && !progress(progressBase + progressSpan * (s + 1) / steps))
+    if (progress && !progress(static_cast<double>(s + 1) / steps))
     {
       out.status = SelectionStatus::Cancelled;
       out.message = "topology selection cancelled";
       return;
     }
   }
-  const bool completed = steps > 0;
-  // After the last step no boundary is left: every surviving state is [closed].
-  if (completed)
+  // After the last step no boundary is left: every surviving state is one closed component,
+  // or the empty surface (no curves at all, closed flag 0).
+  for (int i = 0; i < previous.size() && steps > 0; ++i)
   {
-    for (std::size_t i = 0; i < previous.keys.size(); ++i)
+    const std::uint8_t* k = previous.key(i);
+    const int g = k[1];
+    if (k[0] != 0 && g <= maxGenus && previous.scores[i] > out.finalScore[g])
     {
-      const std::uint8_t closed = static_cast<std::uint8_t>((*previous.keys[i])[0]);
-      if (previous.keys[i]->size() != 1 || closed == 0)
-      {
-        continue; // the empty surface (no curves), or a state left with boundary
-      }
-      const int g = closed - 1;
-      if (g <= maxGenus && previous.scores[i] > out.finalScore[g])
-      {
-        out.finalScore[g] = previous.scores[i];
-        out.finalState[g] = static_cast<int>(i);
-      }
+      out.finalScore[g] = previous.scores[i];
+      out.finalState[g] = i;
     }
   }
 }
@@ -537,8 +641,8 @@ void select_topology(
   const bool secondPass = options.listReachableGenera;
   const Clock::time_point t1 = Clock::now();
   SearchOutcome out;
-  search(problem, plan, options.genus, options.beamWidth, options.memoryBudgetBytes,
-    options.progress, 0.0, 1.0, &report, out);
+  search(plan, options.genus, options.beamWidth, options.perComponentGenus,
+    options.memoryBudgetBytes, options.progress, &report, out);
   report.searchSeconds = seconds_since(t1);
   if (out.status != SelectionStatus::Success)
   {
@@ -603,8 +707,8 @@ void select_topology(
     if (bound > options.genus)
     {
       SearchOutcome wide;
-      search(problem, plan, bound, options.beamWidth, options.memoryBudgetBytes, nullptr, 0.0,
-        1.0, nullptr, wide);
+      search(plan, bound, options.beamWidth, options.perComponentGenus,
+        options.memoryBudgetBytes, nullptr, nullptr, wide);
       if (wide.status == SelectionStatus::Success)
       {
         upTo = bound;
@@ -653,7 +757,8 @@ std::string format_selection_report(const SelectionResult& result)
     s << "  genus " << result.genus << ", score " << std::setprecision(10) << result.score
       << "\n";
   }
-  s << "  cells " << r.cellOrder.size() << ", unions " << r.unions << ", pruned (closed) "
+  s << "  cells " << r.cellOrder.size() << ", unions " << r.unions << " (" << r.structuralUnions
+    << " structural), pruned (closed) "
     << r.prunedClosed << ", pruned (genus) " << r.prunedGenus << ", peak states "
     << r.peakStates << ", ~" << (r.estimatedBytes + 1023) / 1024 << " KiB\n";
   s << "  beam: " << (r.beamUsed ? (r.beamCut ? "used, cut states (result may not be optimal)"

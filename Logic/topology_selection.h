@@ -2,8 +2,9 @@
 // surface is one closed component of a prescribed genus, with the largest total score.
 //
 // Bottom-up dynamic programming over a growing known volume V (Sec. 5.2). A state is the
-// topology of the surface inside V: which component each loop of V's boundary bounds and the
-// genus of each component (see topological_union.h). Each state keeps its best score and a
+// topology of the surface inside V: which component each loop of V's boundary bounds, and the
+// genus (the total by default, which is exact: see topology_selection.cxx; or each
+// component's, as in the paper). Each state keeps its best score and a
 // back-pointer (parent state, candidate), so the optimum is read back without recomputation.
 // Cells join V in a greedy order (the neighbour of V that leaves the fewest loops on V's
 // boundary); states with a closed component before the surface is complete, or with total genus
@@ -49,6 +50,9 @@ struct SelectionOptions
   std::size_t memoryBudgetBytes = std::size_t(1) << 30;
   // On failure, search again up to a few genera above the target to name the reachable ones.
   bool listReachableGenera = true;
+  // Keep the genus of every component in the state, as the paper does, instead of the total
+  // genus alone. Same optimum (see topology_selection.cxx), more states; for tests.
+  bool perComponentGenus = false;
   // Called from the calling thread after each step with the fraction done; return false to
   // cancel.
   std::function<bool(double)> progress;
@@ -68,7 +72,8 @@ struct SelectionReport
   std::vector<int> boundaryLoops;   // per step: loops on the known volume's boundary after it
   std::vector<std::size_t> states;  // per step: states kept
   std::vector<std::size_t> statesBeforeBeam; // per step: states before the beam cut
-  std::size_t unions = 0;           // topological unions evaluated
+  std::size_t unions = 0;           // (state, candidate) pairs evaluated
+  std::size_t structuralUnions = 0; // unions computed (once per partition and candidate)
   std::size_t prunedClosed = 0;     // unions dropped for a premature closed component
   std::size_t prunedGenus = 0;      // unions dropped for genus above the bound
   std::size_t peakStates = 0;

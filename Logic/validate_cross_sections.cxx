@@ -549,6 +549,10 @@ int apply_snaps(CrossSectionSet& set, std::vector<std::vector<char>>& pinned,
     std::vector<char>& pin = pinned[e.curve];
     const int n = static_cast<int>(pts.size());
     const int i0 = e.segment, i1 = (e.segment + 1) % n;
+    if (pts[i0] == e.q || pts[i1] == e.q)
+    {
+      continue; // already placed by another pair of planes through this point
+    }
     const int near = e.along < 0.5 ? i0 : i1;
     if (!pin[near] && (pts[near] - e.q).norm() <= snapRadius)
     {
@@ -563,6 +567,24 @@ int apply_snaps(CrossSectionSet& set, std::vector<std::vector<char>>& pinned,
   return inserted;
 }
 
+// The end of a crossing's segment that was already placed on a crossing line within `radius` of
+// q, or null.
+const Eigen::Vector3d* pinned_vertex_near(const CrossSectionSet& set,
+  const std::vector<std::vector<char>>& pinned, const Crossing& x, const Eigen::Vector3d& q,
+  double radius)
+{
+  const std::vector<Eigen::Vector3d>& pts = set.curves[x.curve].points;
+  const int n = static_cast<int>(pts.size());
+  for (const int i : { x.segment, (x.segment + 1) % n })
+  {
+    if (pinned[x.curve][i] && (pts[i] - q).norm() <= radius)
+    {
+      return &pts[i];
+    }
+  }
+  return nullptr;
+}
+
 // Pass 7: curves of crossing planes agree on the common line; shared crossing points.
 bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& byPlane,
   const ValidationOptions& opt, double diag, Reporter& r)
@@ -570,6 +592,9 @@ bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& 
   bool ok = true;
   const double tol = opt.crossingTolerance * diag;
   const double snapRadius = opt.planeTolerance * diag;
+  // Crossing points of different lines closer than this are one point (planes meeting in a
+  // point or a line on a curve); far below the arrangement's own tolerance.
+  const double samePoint = std::max(opt.duplicateTolerance, 1e-12) * diag;
   std::vector<std::vector<char>> pinned(set.curves.size());
   for (std::size_t c = 0; c < set.curves.size(); ++c)
   {
@@ -644,7 +669,18 @@ bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& 
       std::vector<Edit> ea, eb;
       for (std::size_t k = 0; k < xa.size(); ++k)
       {
-        const Eigen::Vector3d q = p0 + d * (0.5 * (xa[k].t + xb[k].t));
+        Eigen::Vector3d q = p0 + d * (0.5 * (xa[k].t + xb[k].t));
+        // Where three or more planes meet on a curve, an earlier pair already placed a vertex
+        // here: reuse its coordinates so that every plane's curve holds the same single point.
+        const Eigen::Vector3d* placed = pinned_vertex_near(set, pinned, xa[k], q, samePoint);
+        if (!placed)
+        {
+          placed = pinned_vertex_near(set, pinned, xb[k], q, samePoint);
+        }
+        if (placed)
+        {
+          q = *placed;
+        }
         ea.push_back({ xa[k].curve, xa[k].segment, xa[k].along, q });
         eb.push_back({ xb[k].curve, xb[k].segment, xb[k].along, q });
       }

@@ -27,6 +27,15 @@ foreach(source IN LISTS toporecon_test_sources)
     PROPERTIES TIMEOUT 300)
 endforeach()
 
+# Python: the wrapped filters from Debian's python3 (the package `toporecon` in the build tree).
+if(TOPORECON_WRAP_PYTHON)
+  add_test(NAME Python.Wrapping
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_python_wrapping.py")
+  set_tests_properties(Python.Wrapping PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/${TOPORECON_PYTHON_SITE};TOPORECON_EXAMPLES=${PROJECT_SOURCE_DIR}/Resources/Examples"
+    TIMEOUT 120)
+endif()
+
 if(TOPORECON_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
 endif()

@@ -3,6 +3,7 @@
 #include "cli_io.h"
 #include "commands.h"
 
+#include "cross_section_arrangement.h"
 #include "validate_cross_sections.h"
 
 #include <nlohmann/json.hpp>
@@ -21,7 +22,9 @@ const char* const kInspectUsage =
   "  --plane-tolerance T     max distance of a point from its plane, relative to the\n"
   "                          bounding-box diagonal (default 1e-3)\n"
   "  --crossing-tolerance T  max disagreement of crossing planes' curves on their common\n"
-  "                          line, relative to the diagonal (default 2e-2)\n";
+  "                          line, relative to the diagonal (default 2e-2)\n"
+  "  --arrangement           also cut the bounding box into cells and print, per cell, its\n"
+  "                          volume, face count, loop count and arcs per loop\n";
 
 namespace
 {
@@ -51,7 +54,7 @@ nlohmann::ordered_json finding_json(const tcr::Finding& f)
 
 int inspect_command(const std::vector<std::string>& argv)
 {
-  const Args args(argv, { "plane-tolerance", "crossing-tolerance" }, {});
+  const Args args(argv, { "plane-tolerance", "crossing-tolerance" }, { "arrangement" });
   if (args.positional().empty())
   {
     throw UsageError("no input file");
@@ -103,6 +106,22 @@ int inspect_command(const std::vector<std::string>& argv)
   out["validation"] = { { "valid", report.ok() }, { "errors", report.errors() },
     { "warnings", report.warnings() }, { "crossingPointsInserted", report.crossingPointsInserted },
     { "findings", findings } };
+  int status = report.ok() ? 0 : 2;
+  if (args.has("arrangement") && report.ok())
+  {
+    tcr::Arrangement arrangement;
+    std::string error;
+    if (tcr::build_arrangement(checked, tcr::ArrangementOptions(), arrangement, error))
+    {
+      out["arrangement"] = nlohmann::ordered_json::parse(tcr::arrangement_summary_json(arrangement));
+    }
+    else
+    {
+      out["arrangement"] = { { "error", error } };
+      std::cerr << "error: " << error << "\n";
+      status = 2;
+    }
+  }
   std::cout << out.dump(2) << "\n";
   for (const tcr::Finding& f : report.findings)
   {
@@ -111,7 +130,7 @@ int inspect_command(const std::vector<std::string>& argv)
       std::cerr << "error: " << f.message << "\n";
     }
   }
-  return report.ok() ? 0 : 2;
+  return status;
 }
 
 }

@@ -316,6 +316,45 @@ TEST(CurveArrangement, InconsistentLabelsAtACrossingAreReported)
   EXPECT_FALSE(error.empty());
 }
 
+TEST(CurveArrangement, ThreePlanesThroughOneLineMeetAtTriplePoints)
+{
+  // Pages of a book through the z axis: every circle passes through both poles, which lie on all
+  // three planes; each of the 6 wedges has one loop of 2 arcs turning at the poles.
+  tcr::CrossSectionSet set;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double t = k * M_PI / 3.0;
+    add_circle(set, Eigen::Vector3d::Zero(), Eigen::Vector3d(std::cos(t), std::sin(t), 0), 1.0,
+      36, 0.05);
+  }
+  const tcr::Arrangement a = arrange_validated(set);
+  ASSERT_EQ(a.cells.cells.size(), 6u);
+  EXPECT_EQ(a.curves.arcs.size(), 6u);
+  ASSERT_EQ(a.curves.vertices.size(), 2u);
+  for (const tcr::ArrangementVertex& v : a.curves.vertices)
+  {
+    EXPECT_EQ(v.planes.size(), 3u);
+  }
+  for (const tcr::CellLoops& c : a.curves.cells)
+  {
+    ASSERT_EQ(c.loops.size(), 1u);
+    EXPECT_EQ(c.loops[0].arcs.size(), 2u);
+  }
+  check_consistent(set, a);
+}
+
+TEST(CurveArrangement, NearlyParallelCrossingPlanes)
+{
+  // Two circles on planes 1e-3 rad apart crossing through the sphere's centre.
+  tcr::CrossSectionSet set;
+  add_circle(set, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 1.0, 64);
+  add_circle(set, Eigen::Vector3d::Zero(), Eigen::Vector3d(1e-3, 0, 1), 1.0, 64, 0.3);
+  const tcr::Arrangement a = arrange_validated(set);
+  ASSERT_EQ(a.cells.cells.size(), 4u);
+  EXPECT_EQ(a.curves.arcs.size(), 4u);
+  check_consistent(set, a);
+}
+
 class PaperExample : public ::testing::TestWithParam<const char*>
 {
 };

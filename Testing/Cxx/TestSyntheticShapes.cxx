@@ -75,7 +75,8 @@ CrossSectionSet slice_one(const ImplicitShape& s, const Plane& p, std::string* e
 // Every crossing point is shared: for each pair of non-parallel planes, no curve edge of one
 // crosses the other plane except at a vertex, and every vertex of one plane's curves lying on
 // the other plane appears with identical coordinates among the other plane's curves.
-void expect_shared_crossings(const CrossSectionSet& set, const std::string& what)
+// Returns the number of such shared vertices (each counted from both planes).
+int expect_shared_crossings(const CrossSectionSet& set, const std::string& what)
 {
   const double eps = 1e-9 * set.bounds().diagonal();
   const int n = static_cast<int>(set.planes.size());
@@ -126,7 +127,7 @@ void expect_shared_crossings(const CrossSectionSet& set, const std::string& what
       }
     }
   }
-  (void)shared;
+  return shared;
 }
 
 } // namespace
@@ -240,8 +241,9 @@ TEST(SyntheticShapes, BoxFacesAreOutside)
 
 TEST(SyntheticShapes, CupHandleStaysOutOfTheCavity)
 {
-  // The cavity is r < 28 above the bottom (z > -33); the wall and the handle must leave all of
-  // it empty, in particular behind the handle's attachments (z = +-19.4, the +x side).
+  // The cavity is r < 28 above the bottom (z > -33), less the inner fillet of radius 6 round
+  // (r, z) = (22, -27); the wall and the handle must leave all of it empty, in particular
+  // behind the handle's attachments (z = +-19.4, the +x side).
   const ImplicitShape s = shape("cup");
   const double cx = -13.75;
   for (int k = 0; k <= 60; ++k)
@@ -251,6 +253,10 @@ TEST(SyntheticShapes, CupHandleStaysOutOfTheCavity)
     {
       for (const double r : { 0.0, 10.0, 20.0, 27.0, 27.9 })
       {
+        if (r > 22 && z < -27 && std::hypot(r - 22, z + 27) >= 5.9)
+        {
+          continue; // in the fillet
+        }
         const Vector3d p(cx + r * std::cos(2 * pi * a / 72), r * std::sin(2 * pi * a / 72), z);
         EXPECT_GT(s.f(p), 0.0) << "cup cavity at " << p.transpose();
       }
@@ -482,7 +488,7 @@ TEST(SliceShape, TorusEquatorIsAnnulusWithClockwiseHole)
 
 TEST(SliceShape, TorusThroughItsAxisIsTwoDiscs)
 {
-  for (const Vector3d n : { Vector3d(0, 1, 0), Vector3d(1, 1, 0).normalized() })
+  for (const Vector3d& n : { Vector3d(0, 1, 0), Vector3d(1, 1, 0).normalized() })
   {
     const CrossSectionSet set = slice_one(shape("torus"), plane({ 0, 0, 0 }, n));
     const std::vector<double> a = areas(set, 0);
@@ -591,8 +597,9 @@ TEST(SliceShape, VerticesLieOnTheSurfaceAndPolygonsNearIt)
     }
     // Crossing points inserted by validation sit on the polygon, within its chord error.
     EXPECT_LT(worstVertex, 0.05 * h) << name;
-    // Chord error: h^2 / (8 rho) on smooth parts, more across the cup's inner bottom crease.
-  EXPECT_LT(worstMid, 0.25 * h) << name;
+    // Chord error h^2 / (8 rho): a few hundredths of a cell on these shapes (the cup's
+  // fillets, the tightest curvature, measure 0.07 h).
+  EXPECT_LT(worstMid, 0.1 * h) << name;
   }
 }
 
@@ -686,7 +693,11 @@ TEST_P(GeneratedSets, ValidateWithSharedCrossings)
   const tcr::ValidationReport second = tcr::validate_cross_sections(again);
   EXPECT_EQ(second.errors(), 0) << second.first_error();
   EXPECT_EQ(second.crossingPointsInserted, 0);
-  expect_shared_crossings(set, name + " " + spec);
+  const int shared = expect_shared_crossings(set, name + " " + spec);
+  if (spec.find("parallel") != 0 || spec.find('+') != std::string::npos)
+  {
+    EXPECT_GT(shared, 0) << "crossing planes share crossing points";
+  }
   // Same spec, same set.
   const CrossSectionSet twice = tcr::generate_cross_sections(s, spec, {}, &error);
   ASSERT_EQ(twice.curves.size(), set.curves.size());

@@ -20,12 +20,13 @@ namespace
 {
 
 SelectionResult run(const SelectionProblem& p, int genus,
-  SelectionMode mode = SelectionMode::ExactGenus, int beam = 0)
+  SelectionMode mode = SelectionMode::ExactGenus, int beam = 0, bool perComponentGenus = false)
 {
   SelectionOptions o;
   o.genus = genus;
   o.mode = mode;
   o.beamWidth = beam;
+  o.perComponentGenus = perComponentGenus;
   SelectionResult r;
   tcr::select_topology(p, o, r);
   return r;
@@ -228,7 +229,7 @@ TEST(TopologySelection, FourArcsAtPlaneCrossingsTorus)
 TEST(TopologySelection, BruteForceAgreesGenusByGenus)
 {
   std::mt19937 rng(7);
-  int problems = 0, reachableCases = 0, unreachableCases = 0, crossings = 0;
+  int problems = 0, reachableCases = 0, unreachableCases = 0, crossings = 0, finerStates = 0;
   double combinations = 0.0, cells = 0.0;
   while (problems < 300)
   {
@@ -273,6 +274,19 @@ TEST(TopologySelection, BruteForceAgreesGenusByGenus)
       continue;
     }
     ASSERT_EQ(all.status, SelectionStatus::Success) << "problem " << problems << all.message;
+    // The paper's finer states (genus per component) give the same optimum with more states.
+    const SelectionResult fine = run(p, top, SelectionMode::AllGenusUpTo, 0, true);
+    ASSERT_EQ(fine.status, SelectionStatus::Success) << fine.message;
+    EXPECT_GE(fine.report.peakStates, all.report.peakStates);
+    finerStates += fine.report.peakStates > all.report.peakStates;
+    for (int g = 0; g <= top; ++g)
+    {
+      ASSERT_EQ(fine.perGenus[g].reachable, all.perGenus[g].reachable);
+      if (fine.perGenus[g].reachable)
+      {
+        EXPECT_NEAR(fine.perGenus[g].score, all.perGenus[g].score, 1e-9);
+      }
+    }
     for (int g = 0; g <= top; ++g)
     {
       const auto it = brute.find(g);
@@ -300,6 +314,7 @@ TEST(TopologySelection, BruteForceAgreesGenusByGenus)
   EXPECT_GT(reachableCases, 300);
   EXPECT_GT(unreachableCases, 5);
   EXPECT_GT(crossings, 60);
+  EXPECT_GT(finerStates, 10);
 }
 
 TEST(TopologySelection, TrefoilReachesGenusZeroToThreeAndTruthIsGenusOne)
@@ -317,6 +332,12 @@ TEST(TopologySelection, TrefoilReachesGenusZeroToThreeAndTruthIsGenusOne)
   EXPECT_EQ(r.genus, 1);
   EXPECT_EQ(r.chosen, std::vector<int>(p.cells.size(), 0));
   EXPECT_FALSE(r.report.beamUsed);
+  const SelectionResult fine = run(p, 3, SelectionMode::AllGenusUpTo, 0, true);
+  for (int g = 0; g <= 3; ++g)
+  {
+    EXPECT_NEAR(fine.perGenus[g].score, r.perGenus[g].score, 1e-9) << g;
+  }
+  EXPECT_GT(fine.report.peakStates, r.report.peakStates);
 }
 
 TEST(TopologySelection, BeamIsReportedAndExactWhenWideEnough)

@@ -138,3 +138,24 @@ TEST(ToporeconCommand, ConvertRoundTripsThroughVtp)
   EXPECT_EQ(j["curveCount"], 9);
   EXPECT_EQ(j["validation"]["crossingPointsInserted"], 0);
 }
+
+TEST(ToporeconCommand, InspectArrangementPrintsEveryCell)
+{
+  const std::string example = std::string(TOPORECON_RESOURCES_DIR) + "/Examples/torus-orthogonal.contour";
+  std::string out, err;
+  ASSERT_EQ(tcr_test::run_command(cli() + " inspect --arrangement " + quote(example), &out, &err), 0)
+    << err;
+  const nlohmann::json j = nlohmann::json::parse(out);
+  const nlohmann::json& a = j["arrangement"];
+  // Three orthogonal planes through the torus cut the box into 8 octants.
+  EXPECT_EQ(a["cells"], 8);
+  ASSERT_EQ(a["cell"].size(), 8u);
+  double volume = 0.0;
+  for (const nlohmann::json& c : a["cell"])
+  {
+    volume += c["volume"].get<double>();
+    EXPECT_EQ(c["faces"], 6);
+    EXPECT_EQ(c["loops"].get<int>(), static_cast<int>(c["arcsPerLoop"].size()));
+  }
+  EXPECT_NEAR(volume, a["boxVolume"].get<double>(), 1e-9 * volume);
+}

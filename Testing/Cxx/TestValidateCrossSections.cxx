@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace
@@ -310,4 +311,51 @@ TEST(ValidateCrossSections, ParallelPlanesNeedNoAgreement)
   const tcr::ValidationReport r = tcr::validate_cross_sections(s);
   EXPECT_TRUE(r.ok()) << r.first_error();
   EXPECT_EQ(r.crossingPointsInserted, 0);
+}
+
+TEST(ValidateCrossSections, ThreePlanesThroughOneLineShareOnePointPerCrossing)
+{
+  // The unit sphere cut by three planes through the z axis (pages of a book): every circle
+  // meets the axis at the poles, which all three pairs of planes must place as one point.
+  CrossSectionSet s;
+  const Eigen::Vector3d Z = Eigen::Vector3d::UnitZ();
+  const double angles[] = { 0.0, M_PI / 3, 2 * M_PI / 3 };
+  for (int k = 0; k < 3; ++k)
+  {
+    const Eigen::Vector3d e(std::cos(angles[k]), std::sin(angles[k]), 0.0);
+    add_plane(s, Eigen::Vector3d::Zero(), e.cross(Z));
+    add_curve(s, k, circle(Eigen::Vector3d::Zero(), e, Z, 1.0, 40, 0.05));
+  }
+  const tcr::ValidationReport r = tcr::validate_cross_sections(s);
+  ASSERT_TRUE(r.ok()) << r.first_error();
+  for (const tcr::Curve& c : s.curves)
+  {
+    int poles = 0;
+    const std::size_t n = c.points.size();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      EXPECT_GT((c.points[i] - c.points[(i + 1) % n]).norm(), 1e-6) << "near-duplicate vertex";
+      if (std::abs(c.points[i].x()) < 1e-12 && std::abs(c.points[i].y()) < 1e-12)
+      {
+        ++poles;
+      }
+    }
+    EXPECT_EQ(poles, 2);
+  }
+  // The poles are the same coordinates in all three curves.
+  std::vector<Eigen::Vector3d> poles;
+  for (const Eigen::Vector3d& p : s.curves[0].points)
+  {
+    if (std::abs(p.x()) < 1e-12 && std::abs(p.y()) < 1e-12)
+    {
+      poles.push_back(p);
+    }
+  }
+  for (const tcr::Curve& c : s.curves)
+  {
+    for (const Eigen::Vector3d& pole : poles)
+    {
+      EXPECT_NE(std::find(c.points.begin(), c.points.end(), pole), c.points.end());
+    }
+  }
 }

@@ -1,0 +1,50 @@
+"""The filters from plain python3 with Debian's VTK: read, arrange, write, read back."""
+import os
+import sys
+import tempfile
+
+import toporecon  # noqa: E402  (PYTHONPATH points at the build tree)
+
+EXAMPLES = os.environ["TOPORECON_EXAMPLES"]
+
+
+def check(condition, message):
+    if not condition:
+        print("FAILED: " + message)
+        sys.exit(1)
+
+
+def main():
+    reader = toporecon.vtkCrossSectionReader()
+    reader.SetFileName(os.path.join(EXAMPLES, "torus-orthogonal.contour"))
+    reader.Update()
+    curves = reader.GetOutput()
+    check(curves.GetNumberOfCells() == 6, "torus-orthogonal has 6 curves, got %d" % curves.GetNumberOfCells())
+    check(curves.GetCellData().GetArray("PlaneId") is not None, "PlaneId array missing")
+
+    arrangement = toporecon.vtkCrossSectionArrangement()
+    arrangement.SetInputConnection(reader.GetOutputPort())
+    arrangement.Update()
+    check(arrangement.GetOutput().GetNumberOfCells() > 0, "arrangement output is empty")
+
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "curves.vtp")
+        writer = toporecon.vtkCrossSectionWriter()
+        writer.SetFileName(path)
+        writer.SetInputConnection(reader.GetOutputPort())
+        check(writer.Write() == 1, "writing %s failed" % path)
+        again = toporecon.vtkCrossSectionReader()
+        again.SetFileName(path)
+        again.Update()
+        check(again.GetOutput().GetNumberOfPoints() == curves.GetNumberOfPoints(), "round trip changed the points")
+
+    bad = toporecon.vtkCrossSectionReader()
+    bad.SetFileName(os.path.join(EXAMPLES, "no-such-file.contour"))
+    bad.GlobalWarningDisplayOff()
+    bad.Update()
+    check(bad.GetOutput().GetNumberOfCells() == 0 and bad.GetLastError() != "", "a missing file must fail")
+    print("1 passed, 0 failed")
+
+
+if __name__ == "__main__":
+    main()
