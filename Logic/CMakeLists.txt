@@ -22,3 +22,17 @@ vtk_module_add_module(TopoRecon::Logic
 vtk_module_link(TopoRecon::Logic
   PUBLIC Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json)
+
+# CGAL (header-only, GPL parts compatible with our AGPL): exact-predicate geometry where it does
+# the job better than hand-written code (self-intersection tests, 2D constrained triangulation).
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE ON)
+find_package(CGAL REQUIRED)
+vtk_module_link(TopoRecon::Logic PRIVATE CGAL::CGAL)
+
+# TetGen (Debian's libtet, built with TETLIBRARY so that errors throw instead of exit()): the
+# per-cell tetrahedral meshes of the topology exploration (cell_mesh.cxx).
+find_library(TETGEN_LIBRARY tet REQUIRED)
+find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
+vtk_module_link(TopoRecon::Logic PRIVATE ${TETGEN_LIBRARY})
+vtk_module_include(TopoRecon::Logic PRIVATE ${TETGEN_INCLUDE_DIR})
+vtk_module_definitions(TopoRecon::Logic PRIVATE TETLIBRARY)

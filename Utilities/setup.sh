@@ -19,6 +19,7 @@ packages=(
   libinsighttoolkit5-dev libtet1.5-dev tetgen libeigen3-dev
   qtbase5-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev
   libsuitesparse-dev libtbb-dev libgdcm-tools
+  libcgal-dev
   xvfb xauth
 )
 
