@@ -57,6 +57,32 @@ void trefoil_arguments(benchmark::internal::Benchmark* b)
 
 BENCHMARK(BM_TrefoilSelection)->Apply(trefoil_arguments)->Unit(benchmark::kMillisecond);
 
+// The paper's finer states (genus of every component) on the largest input, to show what the
+// total-genus state saves (same optimum: TestTopologySelection checks it).
+void BM_TrefoilPerComponentGenus(benchmark::State& state)
+{
+  const tcr::SelectionProblem problem = tcr_test::trefoil_slabs(static_cast<int>(state.range(0)));
+  tcr::SelectionOptions options;
+  options.genus = static_cast<int>(state.range(1));
+  options.perComponentGenus = true;
+  tcr::SelectionResult result;
+  for (auto _ : state)
+  {
+    tcr::select_topology(problem, options, result);
+    benchmark::DoNotOptimize(result.score);
+  }
+  state.counters["genus"] = options.genus;
+  state.counters["states"] = static_cast<double>(result.report.peakStates);
+  state.counters["unions"] = static_cast<double>(result.report.unions);
+}
+
+BENCHMARK(BM_TrefoilPerComponentGenus)
+  ->Args({ 55, 0 })
+  ->Args({ 55, 1 })
+  ->Args({ 55, 2 })
+  ->Args({ 55, 3 })
+  ->Unit(benchmark::kMillisecond);
+
 // The "any genus up to 3" request on the largest input.
 void BM_TrefoilAllGenusUpTo3(benchmark::State& state)
 {

@@ -1,11 +1,15 @@
 // The dynamic programme of topology selection (paper Sec. 5) on hand-built inputs whose answers
 // are known, and against a brute-force enumeration of every tile choice, genus by genus.
+#include "cross_section_arrangement.h"
 #include "selection_problem.h"
 #include "selection_test_problems.h"
+#include "slice_shape.h"
+#include "synthetic_shapes.h"
 #include "topology_selection.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 #include <random>
 
@@ -446,4 +450,86 @@ TEST(TopologySelection, GreedyOrderPrefersFewestBoundaryLoops)
   ASSERT_TRUE(tcr::greedy_cell_order(p, order, loops, message)) << message;
   EXPECT_EQ(order, (std::vector<int> { 3, 2, 1, 0 }));
   EXPECT_EQ(loops, (std::vector<int> { 2, 1, 3, 0 }));
+}
+
+// End to end with the arrangement's real output (to_selection_problem): synthetic shapes of
+// known genus sliced by crossing planes, every partition of each cell's loops as a candidate
+// (genus-0 groups, random scores). The problems must validate, and the shape's genus must be
+// among the reachable ones, since its true tiles are among the candidates.
+TEST(TopologySelection, ArrangementOfSyntheticShapesReachesTheirGenus)
+{
+  std::mt19937 rng(3);
+  int checked = 0;
+  for (const std::string name : { "sphere", "torus", "double-torus", "trefoil" })
+  {
+    for (const std::string spec : { "orthogonal", "parallel:3:z+parallel:2:x" })
+    {
+      const std::string what = name + " / " + spec;
+      std::string error;
+      const tcr::ImplicitShape shape = tcr::make_shape(name);
+      const tcr::CrossSectionSet set =
+        tcr::generate_cross_sections(shape, spec, tcr::SliceOptions(), &error);
+      ASSERT_TRUE(error.empty()) << what << ": " << error;
+      tcr::Arrangement arrangement;
+      ASSERT_TRUE(tcr::build_arrangement(set, tcr::ArrangementOptions(), arrangement, error))
+        << what << ": " << error;
+      SelectionProblem p;
+      tcr::to_selection_problem(arrangement, p);
+      bool allSingleLoop = true;
+      for (auto& cell : p.cells)
+      {
+        const int k = static_cast<int>(cell.loops.size());
+        ASSERT_LE(k, 6) << what;
+        allSingleLoop = allSingleLoop && k <= 1;
+        if (k == 0)
+        {
+          continue;
+        }
+        // Every set partition of the k loops, as restricted growth strings.
+        std::vector<int> label(k, 0);
+        for (;;)
+        {
+          tcr::TileCandidate t;
+          const int groups = *std::max_element(label.begin(), label.end()) + 1;
+          t.groups.resize(groups);
+          for (int l = 0; l < k; ++l)
+          {
+            t.groups[label[l]].push_back(l);
+          }
+          t.score = -std::uniform_real_distribution<double>(0.0, 1.0)(rng) * groups;
+          cell.candidates.push_back(t);
+          int i = k - 1;
+          for (; i > 0; --i)
+          {
+            const int bound = *std::max_element(label.begin(), label.begin() + i) + 1;
+            if (label[i] < bound)
+            {
+              ++label[i];
+              std::fill(label.begin() + i + 1, label.end(), 0);
+              break;
+            }
+          }
+          if (i == 0)
+          {
+            break;
+          }
+        }
+      }
+      std::string message;
+      ASSERT_TRUE(tcr::validate_selection_problem(p, message)) << what << ": " << message;
+      const SelectionResult r = run(p, shape.genus + 2, SelectionMode::AllGenusUpTo);
+      ASSERT_EQ(r.status, SelectionStatus::Success) << what << ": " << r.message;
+      const auto& reach = r.report.reachableGenera;
+      EXPECT_NE(std::find(reach.begin(), reach.end(), shape.genus), reach.end()) << what;
+      if (allSingleLoop)
+      {
+        // One loop per cell leaves one tile per cell: the shape itself.
+        EXPECT_EQ(reach, (std::vector<int> { shape.genus })) << what;
+      }
+      expect_selection_is(p, r.perGenus[shape.genus].chosen, shape.genus,
+        r.perGenus[shape.genus].score, what);
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 8);
 }
