@@ -22,6 +22,8 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <numeric>
+#include <random>
 #include <mutex>
 #include <set>
 
@@ -739,20 +741,74 @@ bool tetrahedralize_cell(const CellBoundary& input, const CellMeshOptions& optio
     report.switches += "S" + std::to_string(options.maxSteinerPoints);
   }
 
+  // TetGen's boundary recovery (-Y: no points on the boundary) can run forever on some inputs,
+  // and whether it does depends only on the order of the points (measured on the paper's hip
+  // and hand examples). A run that does not finish is therefore retried with the points in
+  // another, deterministic, order; each attempt gets an equal share of the time limit.
   TetGenOutput out;
   std::string failure;
-  if (options.isolate)
+  const int attempts = options.isolate ? std::max(1, options.attempts) : 1;
+  for (int attempt = 0; attempt < attempts; ++attempt)
   {
-    failure = run_tetgen_isolated(b, report.switches, options.timeoutSeconds, out);
-  }
-  else
-  {
-    std::lock_guard<std::mutex> lock(tetgen_mutex());
-    failure = run_tetgen(b, report.switches, out);
+    std::vector<int> order(b.points.size());
+    std::iota(order.begin(), order.end(), 0);
+    if (attempt > 0)
+    {
+      std::mt19937 shuffle(static_cast<unsigned>(attempt));
+      for (std::size_t i = order.size(); i > 1; --i)
+      {
+        std::swap(order[i - 1], order[shuffle() % i]);
+      }
+    }
+    CellBoundary permuted = b;
+    std::vector<int> position(b.points.size());
+    for (std::size_t i = 0; i < order.size(); ++i)
+    {
+      permuted.points[i] = b.points[order[i]];
+      position[order[i]] = static_cast<int>(i);
+    }
+    for (auto& t : permuted.triangles)
+    {
+      for (int& v : t)
+      {
+        v = position[v];
+      }
+    }
+    out = TetGenOutput();
+    if (options.isolate)
+    {
+      failure = run_tetgen_isolated(permuted, report.switches, options.timeoutSeconds / attempts, out);
+    }
+    else
+    {
+      std::lock_guard<std::mutex> lock(tetgen_mutex());
+      failure = run_tetgen(permuted, report.switches, out);
+    }
+    report.attempts = attempt + 1;
+    if (failure.empty())
+    {
+      // Back to the caller's order: boundary point i of the output is input point order[i].
+      const int n = static_cast<int>(order.size());
+      std::vector<double> points(out.points);
+      for (int i = 0; i < n && 3 * i + 2 < static_cast<int>(out.points.size()); ++i)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          points[3 * order[i] + k] = out.points[3 * i + k];
+        }
+      }
+      out.points = std::move(points);
+      for (int& v : out.tets)
+      {
+        v = v < n ? order[v] : v;
+      }
+      break;
+    }
   }
   if (!failure.empty())
   {
-    error = cell + ": " + failure + " (switches -" + report.switches + ")";
+    error = cell + ": " + failure + " (switches -" + report.switches + ", " +
+      std::to_string(attempts) + " attempts with different point orders)";
     return false;
   }
   const std::size_t V = out.points.size() / 3;

@@ -43,7 +43,10 @@ struct CellMeshOptions
   // Run TetGen in a forked child process: a crash or a hang then becomes an error for this
   // cell. In-process runs are serialised by a mutex (TetGen keeps global predicate state).
   bool isolate = true;
-  double timeoutSeconds = 60.0;
+  // Time limit for the cell, shared by `attempts` runs with different point orders (a run
+  // that hangs in boundary recovery often finishes at once with the points reordered).
+  double timeoutSeconds = 30.0;
+  int attempts = 3;
   // Largest distance of a vertex from its face's plane, relative to the bounding-box diagonal.
   double planarityTolerance = 1e-9;
 };
@@ -55,6 +58,7 @@ struct CellMeshReport
   int boundaryTrianglesSplit = 0; // outside triangles with only label-1 corners
   int steinerPoints = 0;          // interior points added by TetGen
   int inconsistentEdgesSplit = 0;
+  int attempts = 0;               // TetGen runs needed (more than 1: earlier runs timed out)
   double cellVolume = 0.0;
 };
 

@@ -39,7 +39,9 @@ struct TriangulationOptions
 {
   // Target edge length h, relative to the box diagonal: edges, arc segments and triangles are
   // refined to at most h. Smaller gives finer cell meshes (cost grows like 1 / density^2).
-  double density = 0.02;
+  // 0.04 explores every paper example in under 1.5 s on 2 cores (Docs/Exploration.md); 0.02
+  // gives 3-5 times the tetrahedra for little change in the candidates.
+  double density = 0.04;
   // CGAL's shape bound B = sin^2 of the smallest angle wanted (0.125: about 20.7 degrees).
   // Only reached away from constraints: no point is ever put on an edge or an arc.
   double shapeBound = 0.125;

@@ -3,6 +3,7 @@
 #include "cli_io.h"
 #include "commands.h"
 
+#include "arrangement_exploration.h"
 #include "cross_section_arrangement.h"
 #include "validate_cross_sections.h"
 
@@ -24,7 +25,14 @@ const char* const kInspectUsage =
   "  --crossing-tolerance T  max disagreement of crossing planes' curves on their common\n"
   "                          line, relative to the diagonal (default 2e-2)\n"
   "  --arrangement           also cut the bounding box into cells and print, per cell, its\n"
-  "                          volume, face count, loop count and arcs per loop\n";
+  "                          volume, face count, loop count and arcs per loop\n"
+  "  --cells                 also explore every cell (TetGen mesh, random walk, contour tree)\n"
+  "                          and print its candidate tiles: groups of loops, genus, score\n"
+  "  --density D             face triangulation edge length, relative to the diagonal\n"
+  "                          (default 0.04; with --cells)\n"
+  "  --tet-volume F          largest tetrahedron, as a fraction of its cell's volume\n"
+  "                          (default 5e-4; with --cells)\n"
+  "  --tet-quality Q         TetGen radius-edge bound, 0 for none (default 2; with --cells)\n";
 
 namespace
 {
@@ -54,7 +62,8 @@ nlohmann::ordered_json finding_json(const tcr::Finding& f)
 
 int inspect_command(const std::vector<std::string>& argv)
 {
-  const Args args(argv, { "plane-tolerance", "crossing-tolerance" }, { "arrangement" });
+  const Args args(argv, { "plane-tolerance", "crossing-tolerance", "density", "tet-volume", "tet-quality" },
+    { "arrangement", "cells" });
   if (args.positional().empty())
   {
     throw UsageError("no input file");
@@ -107,19 +116,56 @@ int inspect_command(const std::vector<std::string>& argv)
     { "warnings", report.warnings() }, { "crossingPointsInserted", report.crossingPointsInserted },
     { "findings", findings } };
   int status = report.ok() ? 0 : 2;
-  if (args.has("arrangement") && report.ok())
+  const bool cells = args.has("cells");
+  if ((args.has("arrangement") || cells) && report.ok())
   {
     tcr::Arrangement arrangement;
     std::string error;
-    if (tcr::build_arrangement(checked, tcr::ArrangementOptions(), arrangement, error))
-    {
-      out["arrangement"] = nlohmann::ordered_json::parse(tcr::arrangement_summary_json(arrangement));
-    }
-    else
+    if (!tcr::build_arrangement(checked, tcr::ArrangementOptions(), arrangement, error))
     {
       out["arrangement"] = { { "error", error } };
       std::cerr << "error: " << error << "\n";
       status = 2;
+    }
+    else
+    {
+      if (args.has("arrangement"))
+      {
+        out["arrangement"] =
+          nlohmann::ordered_json::parse(tcr::arrangement_summary_json(arrangement));
+      }
+      if (cells)
+      {
+        tcr::ArrangementExplorationOptions options;
+        options.triangulation.density = args.get_double("density", options.triangulation.density);
+        if (!(options.triangulation.density > 0 && options.triangulation.density < 1))
+        {
+          throw UsageError("--density must lie between 0 and 1");
+        }
+        tcr::CellMeshOptions& mesh = options.exploration.mesh;
+        mesh.maxVolumeFraction = args.get_double("tet-volume", mesh.maxVolumeFraction);
+        mesh.radiusEdgeRatio = args.get_double("tet-quality", mesh.radiusEdgeRatio);
+        if (!(mesh.maxVolumeFraction > 0) || mesh.radiusEdgeRatio < 0)
+        {
+          throw UsageError("--tet-volume must be positive and --tet-quality not negative");
+        }
+        tcr::ArrangementExploration exploration;
+        if (tcr::explore_arrangement(arrangement, options, tcr::IntensitySampler(), exploration, error))
+        {
+          out["exploration"] =
+            nlohmann::ordered_json::parse(tcr::exploration_summary_json(exploration));
+          for (const std::string& w : exploration.warnings)
+          {
+            std::cerr << "warning: " << w << "\n";
+          }
+        }
+        else
+        {
+          out["exploration"] = { { "error", error } };
+          std::cerr << "error: " << error << "\n";
+          status = 1;
+        }
+      }
     }
   }
   std::cout << out.dump(2) << "\n";

@@ -1,0 +1,139 @@
+// Exploration of whole arrangements, then selection: the combinatorial half of the pipeline
+// end to end on shapes of known genus and on the paper's examples.
+#include "arrangement_exploration.h"
+#include "contour_format.h"
+#include "slice_shape.h"
+#include "synthetic_shapes.h"
+#include "test_support.h"
+#include "topology_selection.h"
+#include "validate_cross_sections.h"
+
+#include <gtest/gtest.h>
+
+namespace
+{
+struct Explored
+{
+  tcr::Arrangement arrangement;
+  tcr::ArrangementExploration exploration;
+};
+
+void explore(tcr::CrossSectionSet set, Explored& e)
+{
+  const tcr::ValidationReport report = tcr::validate_cross_sections(set);
+  ASSERT_TRUE(report.ok()) << report.first_error();
+  std::string error;
+  ASSERT_TRUE(tcr::build_arrangement(set, tcr::ArrangementOptions(), e.arrangement, error)) << error;
+  ASSERT_TRUE(tcr::explore_arrangement(e.arrangement, tcr::ArrangementExplorationOptions(),
+    tcr::IntensitySampler(), e.exploration, error))
+    << error;
+}
+
+tcr::SelectionResult select(const tcr::SelectionProblem& problem, int genus)
+{
+  tcr::SelectionOptions options;
+  options.genus = genus;
+  tcr::SelectionResult result;
+  tcr::select_topology(problem, options, result);
+  return result;
+}
+
+tcr::CrossSectionSet generated(const std::string& shape, const std::string& spec)
+{
+  std::string error;
+  const tcr::ImplicitShape s = tcr::make_shape(shape, &error);
+  tcr::SliceOptions options;
+  options.relativeResolution = 0.01;
+  tcr::CrossSectionSet set = tcr::generate_cross_sections(s, spec, options, &error);
+  EXPECT_TRUE(error.empty()) << error;
+  return set;
+}
+}
+
+TEST(ArrangementExploration, EveryCellWithLoopsGetsCandidatesOverItsLoops)
+{
+  Explored e;
+  explore(generated("torus", "orthogonal"), e);
+  const tcr::SelectionProblem& p = e.exploration.problem;
+  ASSERT_EQ(p.cells.size(), 8u);
+  for (std::size_t c = 0; c < p.cells.size(); ++c)
+  {
+    // A quarter torus in each octant: one loop, one tile (a disc through it).
+    ASSERT_EQ(p.cells[c].loops.size(), 1u) << "cell " << c;
+    ASSERT_GE(p.cells[c].candidates.size(), 1u) << "cell " << c;
+    EXPECT_EQ(p.cells[c].candidates[0].groups, std::vector<std::vector<int>>{ { 0 } });
+    EXPECT_LT(p.cells[c].candidates[0].score, 0.0);
+    EXPECT_GT(e.exploration.cells[c].mesh.tets.size(), 100u);
+  }
+}
+
+TEST(ArrangementExploration, TorusReachesGenusOneAndOnlyGenusOne)
+{
+  Explored e;
+  explore(generated("torus", "orthogonal"), e);
+  const tcr::SelectionResult one = select(e.exploration.problem, 1);
+  EXPECT_EQ(one.status, tcr::SelectionStatus::Success) << one.message;
+  const tcr::SelectionResult zero = select(e.exploration.problem, 0);
+  EXPECT_EQ(zero.status, tcr::SelectionStatus::Unreachable);
+  EXPECT_NE(zero.message.find("1"), std::string::npos) << zero.message;
+}
+
+TEST(ArrangementExploration, SphereWithParallelAndObliquePlanesReachesGenusZero)
+{
+  Explored e;
+  explore(generated("sphere", "parallel:3:z+oblique:2:5"), e);
+  const tcr::SelectionResult r = select(e.exploration.problem, 0);
+  EXPECT_EQ(r.status, tcr::SelectionStatus::Success) << r.message;
+}
+
+TEST(ArrangementExploration, ParallelTorusSlicesOfferBothGenera)
+{
+  // Parallel planes across the torus axis: each slab between two rings can join them as
+  // tubes or cap them off, so the selection can reach genus 0 and genus 1.
+  Explored e;
+  explore(generated("torus", "parallel:4:x"), e);
+  EXPECT_EQ(select(e.exploration.problem, 1).status, tcr::SelectionStatus::Success);
+  EXPECT_EQ(select(e.exploration.problem, 0).status, tcr::SelectionStatus::Success);
+}
+
+TEST(ArrangementExploration, CancelStopsBetweenBatches)
+{
+  tcr::CrossSectionSet set = generated("torus", "orthogonal");
+  ASSERT_TRUE(tcr::validate_cross_sections(set).ok());
+  tcr::Arrangement arrangement;
+  std::string error;
+  ASSERT_TRUE(tcr::build_arrangement(set, tcr::ArrangementOptions(), arrangement, error));
+  tcr::ArrangementExploration exploration;
+  int calls = 0;
+  EXPECT_FALSE(tcr::explore_arrangement(arrangement, tcr::ArrangementExplorationOptions(),
+    tcr::IntensitySampler(), exploration, error, [&](double) { return ++calls < 1; }));
+  EXPECT_EQ(error, "cancelled");
+  EXPECT_EQ(calls, 1);
+}
+
+// The paper's examples with the genus their authors asked for (data README).
+class PaperExampleExploration : public ::testing::TestWithParam<std::pair<const char*, int>>
+{
+};
+
+TEST_P(PaperExampleExploration, ReachesTheAuthorsGenus)
+{
+  TCR_REQUIRE_PAPER_EXAMPLE(path, GetParam().first);
+  tcr::CrossSectionSet set;
+  std::string error;
+  ASSERT_TRUE(tcr::read_contour(path, set, &error)) << error;
+  Explored e;
+  explore(set, e);
+  const tcr::SelectionResult r = select(e.exploration.problem, GetParam().second);
+  EXPECT_EQ(r.status, tcr::SelectionStatus::Success) << r.message;
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, PaperExampleExploration,
+  ::testing::Values(std::make_pair("chick_dense.contour", 1), std::make_pair("chick_sparse.contour", 1),
+    std::make_pair("hand_dense.contour", 1), std::make_pair("hand_sparse.contour", 1),
+    std::make_pair("hip.contour", 2), std::make_pair("knot.contour", 1),
+    std::make_pair("mug.contour", 1), std::make_pair("vertebrae.contour", 3)),
+  [](const auto& info) {
+    std::string name = info.param.first;
+    return name.substr(0, name.find('.'));
+  });
