@@ -36,3 +36,9 @@ find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
 vtk_module_link(TopoRecon::Logic PRIVATE ${TETGEN_LIBRARY})
 vtk_module_include(TopoRecon::Logic PRIVATE ${TETGEN_INCLUDE_DIR})
 vtk_module_definitions(TopoRecon::Logic PRIVATE TETLIBRARY)
+
+# ITK (Debian's libinsighttoolkit5-dev), for the intensity volume formats only (volume_io.cxx:
+# NRRD, NIfTI, MetaImage). Linked privately and its headers used in that one file; the IOs are
+# created directly, so UseITK.cmake's factory registration is not needed.
+find_package(ITK 5 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONRRD ITKIONIFTI ITKIOMeta)
+vtk_module_link(TopoRecon::Logic PRIVATE ${ITK_LIBRARIES})

@@ -12,11 +12,13 @@ int inspect_command(const std::vector<std::string>& args);
 int generate_command(const std::vector<std::string>& args);
 int convert_command(const std::vector<std::string>& args);
 int render_command(const std::vector<std::string>& args);
+int reconstruct_command(const std::vector<std::string>& args);
 
 extern const char* const kInspectUsage;
 extern const char* const kGenerateUsage;
 extern const char* const kConvertUsage;
 extern const char* const kRenderUsage;
+extern const char* const kReconstructUsage;
 }
 
 #endif

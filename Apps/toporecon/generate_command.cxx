@@ -5,6 +5,10 @@
 #include "commands.h"
 
 #include "slice_shape.h"
+#include "synthetic_volume.h"
+#include "volume_io.h"
+
+#include <vtkImageData.h>
 
 #include <iostream>
 
@@ -23,7 +27,8 @@ const char* const kGenerateUsage =
 
 int generate_command(const std::vector<std::string>& argv)
 {
-  const Args args(argv, { "planes", "output", "resolution" }, {});
+  const Args args(argv,
+    { "planes", "output", "resolution", "volume", "volume-spacing", "noise", "seed" }, {});
   if (args.positional().size() != 1)
   {
     throw UsageError("generate takes one shape name");
@@ -50,7 +55,21 @@ int generate_command(const std::vector<std::string>& argv)
   {
     throw InputError(error);
   }
+  vtkSmartPointer<vtkImageData> volume;
+  if (args.has("volume"))
+  {
+    volume = tcr::shape_volume(shape, args.get_double("volume-spacing", 1.0),
+      args.get_double("noise", 0.1), static_cast<unsigned>(args.get_int("seed", 1)), &error);
+    if (!volume)
+    {
+      throw UsageError(error);
+    }
+  }
   write_output(set, output);
+  if (volume && !tcr::write_intensity_volume(volume, args.get("volume"), &error))
+  {
+    throw InputError(error);
+  }
   std::cout << "wrote " << output << ": " << shape.name << " (genus " << shape.genus << "), "
             << set.planes.size() << " planes, " << set.curves.size() << " curves, "
             << set.vertex_count() << " vertices\n";

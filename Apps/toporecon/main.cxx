@@ -16,6 +16,8 @@ const char* const kUsage =
   "                             slice a synthetic shape of known genus\n"
   "  convert FILE... -o FILE    validate, repair and write cross-sections (.contour, .vtp)\n"
   "  render FILE -o IMAGE.png   picture of curves or a surface (offscreen; use xvfb-run)\n"
+  "  reconstruct CURVES... --genus G -o OUT\n"
+  "                             closed surface of genus G through the curves\n"
   "run 'toporecon COMMAND --help' for a command's options\n";
 
 struct Command
@@ -30,6 +32,7 @@ const Command kCommands[] = {
   { "generate", toporecon::generate_command, &toporecon::kGenerateUsage },
   { "convert", toporecon::convert_command, &toporecon::kConvertUsage },
   { "render", toporecon::render_command, &toporecon::kRenderUsage },
+  { "reconstruct", toporecon::reconstruct_command, &toporecon::kReconstructUsage },
 };
 }
 

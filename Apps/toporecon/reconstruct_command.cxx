@@ -1,0 +1,184 @@
+// `toporecon reconstruct CURVES... --genus G -o OUT`: the whole pipeline (reconstruction.h).
+// The output appears only when every stage and every check succeeded: it is written through a
+// temporary file and renamed, and nothing is written on failure.
+#include "cli_args.h"
+#include "cli_io.h"
+#include "commands.h"
+
+#include "file_utilities.h"
+#include "image_sampling.h"
+#include "reconstruction.h"
+#include "surface_polydata.h"
+#include "volume_io.h"
+
+#include <vtkImageData.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <unistd.h>
+
+namespace toporecon
+{
+
+const char* const kReconstructUsage =
+  "usage: toporecon reconstruct CURVES... --genus G -o OUT [options]\n"
+  "  Reconstructs one closed surface of genus G interpolating the curves (.contour, .csl,\n"
+  "  .mrk.json, .vtp, .vtk; several files are merged). OUT: .vtp, .vtk, .stl, .ply or .obj.\n"
+  "  Exit code 0 done, 2 bad input (including an unreachable genus, with the reachable\n"
+  "  genera), 1 internal failure. OUT is written only on success.\n"
+  "options:\n"
+  "  --volume IMAGE       intensity volume guiding the random walk (.nrrd, .nhdr, .nii,\n"
+  "                       .nii.gz, .mha, .mhd, .vti), in the curves' world coordinates\n"
+  "  --beta B             Eq. 2 weight fall-off for --volume (default 100)\n"
+  "  --mesh-density D     face triangulation edge length relative to the bounding-box\n"
+  "                       diagonal (default 0.04); smaller is finer and slower\n"
+  "  --tet-volume F       largest tetrahedron as a fraction of its cell (default 5e-4)\n"
+  "  --smoothing N        refinement and fairing iterations (default 3; 0 keeps the raw tiles)\n"
+  "  --beam K             keep the K best states per selection step (default 0: exact)\n"
+  "  --report FILE.json   write stage timings, achieved genus, checks, candidates per cell\n"
+  "  --plane-tolerance T, --crossing-tolerance T   as for inspect\n"
+  "  --quiet              no progress bar\n";
+
+namespace
+{
+// A one-line progress bar on a terminal; silent when stderr is not one (CI logs stay clean).
+struct ProgressBar
+{
+  bool enabled = false;
+  int shown = -1;
+  bool operator()(double fraction)
+  {
+    if (!enabled)
+    {
+      return true;
+    }
+    const int percent = static_cast<int>(fraction * 100.0 + 0.5);
+    if (percent != shown)
+    {
+      shown = percent;
+      const int filled = percent / 4;
+      std::fprintf(stderr, "\r[%-25s] %3d%%", std::string(filled, '#').c_str(), percent);
+      std::fflush(stderr);
+    }
+    return true;
+  }
+  void done()
+  {
+    if (enabled && shown >= 0)
+    {
+      std::fprintf(stderr, "\n");
+    }
+  }
+};
+}
+
+int reconstruct_command(const std::vector<std::string>& argv)
+{
+  const Args args(argv,
+    { "genus", "output", "volume", "beta", "mesh-density", "tet-volume", "smoothing", "beam",
+      "report", "plane-tolerance", "crossing-tolerance" },
+    { "quiet" });
+  if (args.positional().empty())
+  {
+    throw UsageError("no input file");
+  }
+  const std::string output = args.require("output");
+  if (!tcr::can_write_surface(output))
+  {
+    throw UsageError("cannot write '" + output + "': use .vtp, .vtk, .stl, .ply or .obj");
+  }
+  tcr::ReconstructionOptions options;
+  options.genus = args.get_int("genus", -1);
+  if (!args.has("genus") || options.genus < 0)
+  {
+    throw UsageError("--genus G (a whole number >= 0) is required");
+  }
+  options.validation = validation_options(args);
+  options.beta = args.get_double("beta", 100.0);
+  options.exploration.triangulation.density =
+    args.get_double("mesh-density", options.exploration.triangulation.density);
+  options.exploration.exploration.mesh.maxVolumeFraction =
+    args.get_double("tet-volume", options.exploration.exploration.mesh.maxVolumeFraction);
+  options.fairing.iterations = args.get_int("smoothing", options.fairing.iterations);
+  options.beamWidth = args.get_int("beam", 0);
+  if (!(options.exploration.triangulation.density > 0 && options.exploration.triangulation.density < 1) ||
+    !(options.exploration.exploration.mesh.maxVolumeFraction > 0) || options.fairing.iterations < 0 ||
+    options.beamWidth < 0 || options.beta < 0)
+  {
+    throw UsageError("--mesh-density in (0, 1), --tet-volume > 0, --smoothing >= 0, --beam >= 0 "
+                     "and --beta >= 0 are required");
+  }
+
+  tcr::CrossSectionSet set = read_input(args.positional());
+  tcr::IntensitySampler intensity;
+  if (args.has("volume"))
+  {
+    std::string error;
+    vtkSmartPointer<vtkImageData> image = tcr::read_intensity_volume(args.get("volume"), &error);
+    auto volume = std::make_shared<tcr::NormalisedVolume>();
+    if (!image || !tcr::normalised_volume(image, *volume, &error))
+    {
+      throw InputError(error);
+    }
+    intensity = tcr::volume_sampler(volume);
+  }
+
+  ProgressBar bar;
+  bar.enabled = !args.has("quiet") && ::isatty(STDERR_FILENO);
+  tcr::ReconstructionResult result;
+  tcr::reconstruct(set, options, intensity, result, std::ref(bar));
+  bar.done();
+  for (const std::string& w : result.warnings)
+  {
+    std::cerr << "warning: " << w << "\n";
+  }
+  if (args.has("report"))
+  {
+    const std::string report = tcr::reconstruction_report_json(result, options);
+    std::string error;
+    const bool written = tcr::write_file_atomically(
+      args.get("report"),
+      [&](const std::string& temporary, std::string* message) {
+        std::ofstream f(temporary, std::ios::binary);
+        f << report << "\n";
+        f.close();
+        if (!f)
+        {
+          *message = args.get("report") + ": write error";
+          return false;
+        }
+        return true;
+      },
+      &error);
+    if (!written)
+    {
+      std::cerr << "toporecon reconstruct: " << error << "\n";
+      return 1;
+    }
+  }
+  switch (result.status)
+  {
+    case tcr::ReconstructionStatus::Success:
+      break;
+    case tcr::ReconstructionStatus::InvalidInput:
+    case tcr::ReconstructionStatus::Unreachable:
+      throw InputError(result.message);
+    default:
+      std::cerr << "toporecon reconstruct: " << result.message << "\n";
+      return 1;
+  }
+  std::string error;
+  if (!tcr::write_surface_file(tcr::surface_to_polydata(result.surface), output, &error))
+  {
+    std::cerr << "toporecon reconstruct: " << error << "\n";
+    return 1;
+  }
+  std::cout << "wrote " << output << ": genus " << result.check.genus << ", "
+            << result.check.vertices << " vertices, " << result.check.triangles << " triangles, "
+            << result.cells << " cells, " << result.totalSeconds << " s\n";
+  return 0;
+}
+
+}

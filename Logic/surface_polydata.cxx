@@ -1,0 +1,180 @@
+#include "surface_polydata.h"
+
+#include "file_utilities.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkIdList.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkOBJWriter.h>
+#include <vtkPLYWriter.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyDataWriter.h>
+#include <vtkSTLWriter.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <filesystem>
+
+namespace tcr
+{
+
+vtkSmartPointer<vtkPolyData> surface_to_polydata(const GluedSurface& s)
+{
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(s.surface.points.size()));
+  for (std::size_t i = 0; i < s.surface.points.size(); ++i)
+  {
+    const Eigen::Vector3d& p = s.surface.points[i];
+    points->SetPoint(static_cast<vtkIdType>(i), p.x(), p.y(), p.z());
+  }
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(static_cast<vtkIdType>(s.surface.triangles.size()),
+    3 * static_cast<vtkIdType>(s.surface.triangles.size()));
+  for (const std::array<int, 3>& t : s.surface.triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  out->SetPoints(points);
+  out->SetPolys(polys);
+  auto int_array = [](const char* name, const std::vector<int>& values, vtkIdType n) {
+    vtkNew<vtkIntArray> a;
+    a->SetName(name);
+    a->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      a->SetValue(i, static_cast<std::size_t>(i) < values.size() ? values[i] : -1);
+    }
+    return a;
+  };
+  const vtkIdType nt = static_cast<vtkIdType>(s.surface.triangles.size());
+  out->GetCellData()->AddArray(int_array(kSurfaceCellIdArray, s.triangleCell, nt));
+  out->GetCellData()->AddArray(int_array(kSurfaceContourIdArray, s.triangleContour, nt));
+  vtkNew<vtkUnsignedCharArray> curve;
+  curve->SetName(kSurfaceCurveVertexArray);
+  curve->SetNumberOfTuples(points->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    curve->SetValue(i, static_cast<std::size_t>(i) < s.curveVertex.size() && s.curveVertex[i] ? 1 : 0);
+  }
+  out->GetPointData()->AddArray(curve);
+  return out;
+}
+
+bool polydata_to_surface(vtkPolyData* polydata, TriangleSurface& surface, std::string* error)
+{
+  if (!polydata)
+  {
+    if (error)
+    {
+      *error = "no surface";
+    }
+    return false;
+  }
+  TriangleSurface s;
+  s.points.resize(static_cast<std::size_t>(polydata->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < polydata->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    polydata->GetPoint(i, p);
+    s.points[i] = Eigen::Vector3d(p[0], p[1], p[2]);
+  }
+  vtkCellArray* polys = polydata->GetPolys();
+  vtkNew<vtkIdList> ids;
+  for (polys->InitTraversal(); polys->GetNextCell(ids);)
+  {
+    if (ids->GetNumberOfIds() != 3)
+    {
+      if (error)
+      {
+        *error = "the surface has a polygon with " + std::to_string(ids->GetNumberOfIds()) +
+          " points; only triangles are supported";
+      }
+      return false;
+    }
+    s.triangles.push_back({ static_cast<int>(ids->GetId(0)), static_cast<int>(ids->GetId(1)),
+      static_cast<int>(ids->GetId(2)) });
+  }
+  surface = std::move(s);
+  return true;
+}
+
+bool can_write_surface(const std::string& path)
+{
+  const std::string ext = file_format_extension(path);
+  return ext == ".vtp" || ext == ".vtk" || ext == ".stl" || ext == ".ply" || ext == ".obj";
+}
+
+bool write_surface_file(vtkPolyData* polydata, const std::string& path, std::string* error)
+{
+  const std::string ext = file_format_extension(path);
+  if (!can_write_surface(path))
+  {
+    if (error)
+    {
+      *error = path + ": cannot write this format; use .vtp, .vtk, .stl, .ply or .obj";
+    }
+    return false;
+  }
+  return write_file_atomically(
+    path,
+    [&](const std::string& temporary, std::string* message) {
+      int ok = 0;
+      if (ext == ".vtp")
+      {
+        vtkNew<vtkXMLPolyDataWriter> w;
+        w->SetInputData(polydata);
+        w->SetFileName(temporary.c_str());
+        w->SetDataModeToAppended();
+        w->SetCompressorTypeToZLib();
+        ok = w->Write();
+      }
+      else if (ext == ".vtk")
+      {
+        vtkNew<vtkPolyDataWriter> w;
+        w->SetInputData(polydata);
+        w->SetFileName(temporary.c_str());
+        w->SetFileTypeToBinary();
+        ok = w->Write();
+      }
+      else if (ext == ".stl")
+      {
+        vtkNew<vtkSTLWriter> w;
+        w->SetInputData(polydata);
+        w->SetFileName(temporary.c_str());
+        w->SetFileTypeToBinary();
+        ok = w->Write();
+      }
+      else if (ext == ".ply")
+      {
+        vtkNew<vtkPLYWriter> w;
+        w->SetInputData(polydata);
+        w->SetFileName(temporary.c_str());
+        w->SetFileTypeToBinary();
+        ok = w->Write();
+      }
+      else
+      {
+        vtkNew<vtkOBJWriter> w;
+        w->SetInputData(polydata);
+        w->SetFileName(temporary.c_str());
+        ok = w->Write();
+      }
+      std::error_code ec;
+      if (ok != 1 || !std::filesystem::exists(temporary, ec) ||
+        std::filesystem::file_size(temporary, ec) == 0)
+      {
+        *message = path + ": the VTK writer failed (disk full or no permission?)";
+        return false;
+      }
+      return true;
+    },
+    error);
+}
+
+} // namespace tcr

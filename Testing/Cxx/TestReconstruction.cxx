@@ -1,0 +1,128 @@
+// The whole pipeline end to end on synthetic shapes of known genus, with parallel, orthogonal
+// and oblique planes: every output must be closed, manifold, one component, of the requested
+// genus, free of self-intersections and through every input curve vertex.
+#include "reconstruction.h"
+#include "slice_shape.h"
+#include "synthetic_shapes.h"
+
+#include <gtest/gtest.h>
+
+namespace
+{
+tcr::CrossSectionSet generated(const std::string& shape, const std::string& spec)
+{
+  std::string error;
+  const tcr::ImplicitShape s = tcr::make_shape(shape, &error);
+  tcr::SliceOptions options;
+  options.relativeResolution = 0.01;
+  tcr::CrossSectionSet set = tcr::generate_cross_sections(s, spec, options, &error);
+  EXPECT_TRUE(error.empty()) << error;
+  return set;
+}
+
+void expect_valid(const tcr::ReconstructionResult& r, int genus)
+{
+  ASSERT_EQ(r.status, tcr::ReconstructionStatus::Success) << r.message;
+  EXPECT_TRUE(r.check.closed());
+  EXPECT_TRUE(r.check.manifold());
+  EXPECT_TRUE(r.check.oriented());
+  EXPECT_EQ(r.check.components, 1);
+  EXPECT_EQ(r.check.genus, genus);
+  EXPECT_EQ(r.check.euler, 2 - 2 * genus);
+  EXPECT_EQ(r.check.selfIntersections, 0);
+  EXPECT_EQ(r.check.curveVerticesOff, 0);
+  EXPECT_FALSE(r.surface.surface.triangles.empty());
+}
+
+struct Case
+{
+  const char* shape;
+  const char* planes;
+  int genus;
+};
+
+class SyntheticReconstruction : public ::testing::TestWithParam<Case>
+{
+};
+}
+
+TEST_P(SyntheticReconstruction, HasTheRequestedGenusAndPassesEveryCheck)
+{
+  const Case c = GetParam();
+  tcr::ReconstructionOptions options;
+  options.genus = c.genus;
+  tcr::ReconstructionResult r;
+  tcr::reconstruct(generated(c.shape, c.planes), options, tcr::IntensitySampler(), r);
+  expect_valid(r, c.genus);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, SyntheticReconstruction,
+  ::testing::Values(Case{ "sphere", "parallel:4:z", 0 }, Case{ "sphere", "orthogonal", 0 },
+    Case{ "sphere", "parallel:3:z+oblique:2:5", 0 }, Case{ "torus", "orthogonal", 1 },
+    Case{ "torus", "parallel:4:x", 1 }, Case{ "torus", "parallel:4:x", 0 },
+    Case{ "torus", "parallel:3:z+oblique:2:11", 1 }, Case{ "double-torus", "parallel:5:x", 2 },
+    Case{ "trefoil", "parallel:6:z", 1 }, Case{ "cup", "parallel:4:z+oblique:2:3", 1 }),
+  [](const auto& info) {
+    std::string name = std::string(info.param.shape) + "_" + info.param.planes + "_g" +
+      std::to_string(info.param.genus);
+    for (char& ch : name)
+    {
+      ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+    }
+    return name;
+  });
+
+TEST(Reconstruction, UnreachableGenusNamesTheReachableOnes)
+{
+  tcr::ReconstructionOptions options;
+  options.genus = 0; // three orthogonal planes through a torus leave one tile per cell: genus 1
+  tcr::ReconstructionResult r;
+  EXPECT_FALSE(tcr::reconstruct(generated("torus", "orthogonal"), options, tcr::IntensitySampler(), r));
+  EXPECT_EQ(r.status, tcr::ReconstructionStatus::Unreachable);
+  EXPECT_NE(r.message.find("1"), std::string::npos) << r.message;
+  EXPECT_TRUE(r.surface.surface.triangles.empty());
+}
+
+TEST(Reconstruction, InvalidInputIsRefusedBeforeAnythingIsBuilt)
+{
+  tcr::CrossSectionSet set = generated("sphere", "orthogonal");
+  set.curves[0].points[3].x() = std::nan("");
+  tcr::ReconstructionResult r;
+  EXPECT_FALSE(tcr::reconstruct(set, tcr::ReconstructionOptions(), tcr::IntensitySampler(), r));
+  EXPECT_EQ(r.status, tcr::ReconstructionStatus::InvalidInput);
+  EXPECT_NE(r.message.find("not a finite number"), std::string::npos) << r.message;
+  EXPECT_EQ(r.times.size(), 1u); // only validation ran
+}
+
+TEST(Reconstruction, ProgressRisesToOneAndCancelStops)
+{
+  std::vector<double> seen;
+  tcr::ReconstructionResult r;
+  tcr::reconstruct(generated("sphere", "parallel:3:z"), tcr::ReconstructionOptions(),
+    tcr::IntensitySampler(), r, [&](double f) {
+      seen.push_back(f);
+      return true;
+    });
+  ASSERT_EQ(r.status, tcr::ReconstructionStatus::Success) << r.message;
+  ASSERT_FALSE(seen.empty());
+  EXPECT_DOUBLE_EQ(seen.back(), 1.0);
+  for (std::size_t i = 1; i < seen.size(); ++i)
+  {
+    EXPECT_GE(seen[i], seen[i - 1]);
+  }
+  tcr::ReconstructionResult cancelled;
+  tcr::reconstruct(generated("sphere", "parallel:3:z"), tcr::ReconstructionOptions(),
+    tcr::IntensitySampler(), cancelled, [](double f) { return f < 0.3; });
+  EXPECT_EQ(cancelled.status, tcr::ReconstructionStatus::Cancelled);
+  EXPECT_TRUE(cancelled.surface.surface.triangles.empty());
+}
+
+TEST(Reconstruction, RawTilesWithoutSmoothingAlsoPass)
+{
+  tcr::ReconstructionOptions options;
+  options.genus = 1;
+  options.fairing.iterations = 0;
+  tcr::ReconstructionResult r;
+  tcr::reconstruct(generated("torus", "orthogonal"), options, tcr::IntensitySampler(), r);
+  expect_valid(r, 1);
+}

@@ -1,0 +1,386 @@
+// Refinement and fairing with the curves fixed (surface_fairing.h): a jagged sphere and a
+// jagged torus keep their genus, their fixed vertices bit for bit and their tiles, get smoother
+// and do not self-intersect; an iteration that breaks a check is rolled back; the time per 10k
+// triangles and the volume kept by Taubin and by mean curvature flow are printed for the docs.
+#include "cell_mesh.h"
+#include "surface_checks.h"
+#include "surface_fairing.h"
+#include "tile_candidates.h"
+#include "tile_extraction.h"
+#include "tile_gluing.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+
+namespace
+{
+using Vec = Eigen::Vector3d;
+
+// Deterministic noise in [-1, 1].
+double noise(int i)
+{
+  unsigned x = static_cast<unsigned>(i) * 2654435761u + 12345u;
+  x ^= x >> 13;
+  x *= 0x5bd1e995u;
+  x ^= x >> 15;
+  return (x % 20001u) / 10000.0 - 1.0;
+}
+
+// A latitude-longitude sphere (rings x segments, plus poles), outward. The equator ring is the
+// "curve" (fixed); triangles above it belong to cell 0, below to cell 1. Free vertices are
+// pushed radially by up to `jag`.
+tcr::GluedSurface jagged_sphere(int rings, int segments, double jag)
+{
+  tcr::GluedSurface g;
+  const int equator = rings / 2;
+  auto id = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
+  g.surface.points.emplace_back(0, 0, 1 + jag * noise(0));
+  g.curveVertex.push_back(0);
+  for (int r = 1; r < rings; ++r)
+  {
+    const double theta = M_PI * r / rings;
+    for (int s = 0; s < segments; ++s)
+    {
+      const double phi = 2 * M_PI * s / segments;
+      const bool fixed = r == equator;
+      const double radius = fixed ? 1.0 : 1.0 + jag * noise(id(r, s));
+      g.surface.points.emplace_back(radius * std::sin(theta) * std::cos(phi),
+        radius * std::sin(theta) * std::sin(phi),
+        radius * std::cos(theta));
+      g.curveVertex.push_back(fixed ? 1 : 0);
+    }
+  }
+  const int south = static_cast<int>(g.surface.points.size());
+  g.surface.points.emplace_back(0, 0, -1 - jag * noise(south));
+  g.curveVertex.push_back(0);
+  auto add = [&](int a, int b, int c, int ring)
+  {
+    g.surface.triangles.push_back({ a, b, c });
+    g.triangleCell.push_back(ring < equator ? 0 : 1);
+    g.triangleContour.push_back(0);
+  };
+  for (int s = 0; s < segments; ++s)
+  {
+    add(0, id(1, s), id(1, s + 1), 0);
+    add(south, id(rings - 1, s + 1), id(rings - 1, s), rings);
+    for (int r = 1; r + 1 < rings; ++r)
+    {
+      add(id(r, s), id(r + 1, s), id(r + 1, s + 1), r);
+      add(id(r, s), id(r + 1, s + 1), id(r, s + 1), r);
+    }
+  }
+  return g;
+}
+
+// A torus (major radius 1, minor 0.4), outward; the ring u = 0 is fixed.
+tcr::GluedSurface jagged_torus(int nu, int nv, double jag)
+{
+  tcr::GluedSurface g;
+  auto id = [&](int i, int j) { return (i % nu) * nv + (j % nv); };
+  for (int i = 0; i < nu; ++i)
+  {
+    for (int j = 0; j < nv; ++j)
+    {
+      const double u = 2 * M_PI * i / nu, v = 2 * M_PI * j / nv;
+      const bool fixed = i == 0;
+      const double r = 0.4 + (fixed ? 0.0 : jag * noise(id(i, j)));
+      g.surface.points.emplace_back(
+        (1 + r * std::cos(v)) * std::cos(u), (1 + r * std::cos(v)) * std::sin(u), r * std::sin(v));
+      g.curveVertex.push_back(fixed ? 1 : 0);
+    }
+  }
+  for (int i = 0; i < nu; ++i)
+  {
+    for (int j = 0; j < nv; ++j)
+    {
+      g.surface.triangles.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+      g.surface.triangles.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+      g.triangleCell.insert(g.triangleCell.end(), 2, 0);
+      g.triangleContour.insert(g.triangleContour.end(), 2, 0);
+    }
+  }
+  return g;
+}
+
+// Area-weighted mean angle (radians) between the normals of edge-adjacent triangles.
+double mean_dihedral_deviation(const tcr::TriangleSurface& s)
+{
+  std::map<std::pair<int, int>, std::vector<int>> faces;
+  std::vector<Vec> normal;
+  for (std::size_t t = 0; t < s.triangles.size(); ++t)
+  {
+    const auto& tri = s.triangles[t];
+    normal.push_back(
+      (s.points[tri[1]] - s.points[tri[0]]).cross(s.points[tri[2]] - s.points[tri[0]]));
+    for (int k = 0; k < 3; ++k)
+    {
+      faces[{ std::min(tri[k], tri[(k + 1) % 3]), std::max(tri[k], tri[(k + 1) % 3]) }].push_back(
+        static_cast<int>(t));
+    }
+  }
+  double sum = 0.0, weight = 0.0;
+  for (const auto& [e, f] : faces)
+  {
+    if (f.size() != 2)
+    {
+      continue;
+    }
+    const double w = normal[f[0]].norm() + normal[f[1]].norm();
+    const double c = normal[f[0]].normalized().dot(normal[f[1]].normalized());
+    sum += w * std::acos(std::max(-1.0, std::min(1.0, c)));
+    weight += w;
+  }
+  return sum / weight;
+}
+
+double volume(const tcr::TriangleSurface& s)
+{
+  double v = 0.0;
+  for (const auto& t : s.triangles)
+  {
+    v += s.points[t[0]].dot(s.points[t[1]].cross(s.points[t[2]])) / 6.0;
+  }
+  return v;
+}
+
+std::set<std::array<double, 3>> fixed_points(const tcr::GluedSurface& g)
+{
+  std::set<std::array<double, 3>> s;
+  for (std::size_t v = 0; v < g.surface.points.size(); ++v)
+  {
+    if (g.curveVertex[v])
+    {
+      const Vec& p = g.surface.points[v];
+      s.insert({ p.x(), p.y(), p.z() });
+    }
+  }
+  return s;
+}
+
+void expect_improved(const tcr::GluedSurface& in,
+  const tcr::GluedSurface& out,
+  const tcr::FairingReport& report,
+  int genus)
+{
+  EXPECT_FALSE(report.rolledBack) << report.rollbackReason;
+  EXPECT_EQ(report.output.problem(genus), "");
+  EXPECT_EQ(report.output.selfIntersections, 0);
+  EXPECT_EQ(fixed_points(out), fixed_points(in)) << "fixed vertices must stay bit-identical";
+  // Every input fixed point is still a vertex, and only those are flagged.
+  EXPECT_EQ(std::count(out.curveVertex.begin(), out.curveVertex.end(), 1),
+    std::count(in.curveVertex.begin(), in.curveVertex.end(), 1));
+  const double before = mean_dihedral_deviation(in.surface);
+  const double after = mean_dihedral_deviation(out.surface);
+  EXPECT_LT(after, 0.7 * before) << "smoother: mean normal deviation " << before << " -> " << after;
+  ASSERT_EQ(out.triangleCell.size(), out.surface.triangles.size());
+}
+} // namespace
+
+TEST(SurfaceFairing, JaggedSphereGetsSmootherKeepingItsCurveAndTiles)
+{
+  const tcr::GluedSurface in = jagged_sphere(16, 32, 0.08);
+  ASSERT_EQ(tcr::check_surface(in.surface).problem(0), "");
+  tcr::GluedSurface out;
+  tcr::FairingReport report;
+  std::string error;
+  ASSERT_TRUE(tcr::fair_surface(in, tcr::FairingOptions(), out, report, error)) << error;
+  EXPECT_EQ(report.iterationsKept, 3);
+  expect_improved(in, out, report, 0);
+  // Tiles follow the faces: the equator is a patch border, so every face stays on its side.
+  for (std::size_t t = 0; t < out.surface.triangles.size(); ++t)
+  {
+    const auto& tri = out.surface.triangles[t];
+    const double z =
+      (out.surface.points[tri[0]] + out.surface.points[tri[1]] + out.surface.points[tri[2]]).z() /
+      3.0;
+    EXPECT_EQ(out.triangleCell[t], z > 0 ? 0 : 1) << "triangle " << t << " at z " << z;
+  }
+}
+
+TEST(SurfaceFairing, JaggedTorusKeepsItsGenus)
+{
+  const tcr::GluedSurface in = jagged_torus(48, 16, 0.04);
+  ASSERT_EQ(tcr::check_surface(in.surface).problem(1), "");
+  tcr::GluedSurface out;
+  tcr::FairingReport report;
+  std::string error;
+  ASSERT_TRUE(tcr::fair_surface(in, tcr::FairingOptions(), out, report, error)) << error;
+  expect_improved(in, out, report, 1);
+}
+
+TEST(SurfaceFairing, AnIterationThatBreaksACheckIsRolledBack)
+{
+  const tcr::GluedSurface in = jagged_sphere(12, 24, 0.05);
+  tcr::FairingOptions options;
+  options.iterations = 4;
+  // In the second iteration, push one free vertex (the north pole region) through the sphere.
+  options.iterationHook = [](int iteration, tcr::TriangleSurface& s)
+  {
+    if (iteration == 1)
+    {
+      int top = 0;
+      for (std::size_t v = 0; v < s.points.size(); ++v)
+      {
+        top = s.points[v].z() > s.points[top].z() ? static_cast<int>(v) : top;
+      }
+      s.points[top] = -1.5 * s.points[top];
+    }
+  };
+  tcr::GluedSurface out;
+  tcr::FairingReport report;
+  std::string error;
+  ASSERT_TRUE(tcr::fair_surface(in, options, out, report, error)) << error;
+  EXPECT_TRUE(report.rolledBack);
+  EXPECT_EQ(report.iterationsKept, 1);
+  EXPECT_NE(report.rollbackReason.find("iteration 2"), std::string::npos) << report.rollbackReason;
+  EXPECT_NE(report.rollbackReason.find("intersect"), std::string::npos) << report.rollbackReason;
+  EXPECT_EQ(report.output.problem(0), "") << "the result is the last good mesh";
+  EXPECT_EQ(fixed_points(out), fixed_points(in));
+}
+
+TEST(SurfaceFairing, RefusesAnOpenInput)
+{
+  tcr::GluedSurface in = jagged_sphere(8, 16, 0.0);
+  in.surface.triangles.pop_back();
+  in.triangleCell.pop_back();
+  in.triangleContour.pop_back();
+  tcr::GluedSurface out;
+  tcr::FairingReport report;
+  std::string error;
+  EXPECT_FALSE(tcr::fair_surface(in, tcr::FairingOptions(), out, report, error));
+  EXPECT_NE(error.find("not closed"), std::string::npos) << error;
+}
+
+TEST(SurfaceFairing, ZeroIterationsReturnTheInput)
+{
+  const tcr::GluedSurface in = jagged_sphere(8, 16, 0.05);
+  tcr::FairingOptions options;
+  options.iterations = 0;
+  tcr::GluedSurface out;
+  tcr::FairingReport report;
+  std::string error;
+  ASSERT_TRUE(tcr::fair_surface(in, options, out, report, error)) << error;
+  EXPECT_EQ(out.surface.points, in.surface.points);
+  EXPECT_EQ(out.surface.triangles, in.surface.triangles);
+  EXPECT_EQ(out.triangleCell, in.triangleCell);
+}
+
+// Figures for Docs/Surfacing.md: time per 10k triangles, and the volume each smoothing keeps
+// (the sphere's two hemispheres are fixed along the equator; the smooth volume is 4/3 pi).
+TEST(SurfaceFairing, FiguresForTheDocs)
+{
+  const tcr::GluedSurface in = jagged_sphere(70, 140, 0.03); // ~19.5k triangles
+  for (const auto smoothing :
+    { tcr::FairingSmoothing::Taubin, tcr::FairingSmoothing::MeanCurvatureFlow })
+  {
+    tcr::FairingOptions options;
+    options.smoothing = smoothing;
+    tcr::GluedSurface out;
+    tcr::FairingReport report;
+    std::string error;
+    ASSERT_TRUE(tcr::fair_surface(in, options, out, report, error)) << error;
+    EXPECT_FALSE(report.rolledBack) << report.rollbackReason;
+    EXPECT_EQ(report.output.problem(0), "");
+    const double perTenK = report.seconds * 1e4 / static_cast<double>(in.surface.triangles.size());
+    std::printf("[figures] %s: %zu -> %zu triangles, %.3f s (%.3f s per 10k input triangles, "
+                "3 iterations with checks), volume %.4f (input %.4f, sphere %.4f), mean normal "
+                "deviation %.4f -> %.4f rad\n",
+      smoothing == tcr::FairingSmoothing::Taubin ? "Taubin" : "mean curvature flow",
+      in.surface.triangles.size(),
+      out.surface.triangles.size(),
+      report.seconds,
+      perTenK,
+      volume(out.surface),
+      volume(in.surface),
+      4.0 / 3.0 * M_PI,
+      mean_dihedral_deviation(in.surface),
+      mean_dihedral_deviation(out.surface));
+  }
+  // The share of the per-iteration checks (CGAL self-intersection test) in that time.
+  tcr::FairingOptions unchecked;
+  unchecked.checkSelfIntersections = false;
+  tcr::GluedSurface out;
+  tcr::FairingReport report;
+  std::string error;
+  ASSERT_TRUE(tcr::fair_surface(in, unchecked, out, report, error)) << error;
+  std::printf("[figures] Taubin without self-intersection checks: %.3f s\n", report.seconds);
+}
+
+// The whole surfacing chain on hand-built cells: cap | tube | cap, stacked along z with a disc
+// curve on each of the two inner planes; extraction, gluing, fairing, and every output check.
+TEST(SurfaceFairing, CapTubeCapCellsBecomeAFairedSphereThroughTheCurves)
+{
+  const std::vector<tcr::CellBoundary> cells = {
+    tcr::box_cell_boundary({ 0, 0, 0 }, { 1, 1, 0.5 }, 12, { { 5, 0.5, 0.5, 0.3 } }),
+    tcr::box_cell_boundary(
+      { 0, 0, 0.5 }, { 1, 1, 0.75 }, 12, { { 4, 0.5, 0.5, 0.3 }, { 5, 0.5, 0.5, 0.25 } }),
+    tcr::box_cell_boundary({ 0, 0, 0.75 }, { 1, 1, 1.25 }, 12, { { 4, 0.5, 0.5, 0.25 } })
+  };
+  const std::vector<std::vector<std::vector<int>>> chosen = { { { 0 } }, { { 0, 1 } }, { { 0 } } };
+  std::vector<tcr::Tile> tiles;
+  tcr::SurfaceCheckOptions checks;
+  for (std::size_t c = 0; c < cells.size(); ++c)
+  {
+    tcr::CellExploration e;
+    tcr::explore_cell(cells[c], tcr::ExplorationOptions(), {}, e);
+    ASSERT_TRUE(e.ok) << e.error;
+    const tcr::CellCandidate* candidate = nullptr;
+    for (const auto& k : e.candidates)
+    {
+      candidate = k.tile.groups == chosen[c] ? &k : candidate;
+    }
+    ASSERT_NE(candidate, nullptr) << "cell " << c;
+    tiles.emplace_back();
+    std::string error;
+    ASSERT_TRUE(tcr::extract_tile(e, *candidate, static_cast<int>(c), {}, tiles.back(), error))
+      << error;
+    for (int v = 0; v < e.mesh.boundaryVertexCount; ++v)
+    {
+      if (e.mesh.curveLoop[v] >= 0)
+      {
+        const auto& p = e.mesh.points[v];
+        checks.curveVertices.emplace_back(p[0], p[1], p[2]);
+      }
+    }
+  }
+  tcr::GluedSurface glued;
+  tcr::GlueReport glueReport;
+  std::string error;
+  ASSERT_TRUE(tcr::glue_tiles(tiles, glued, glueReport, error)) << error;
+  const tcr::SurfaceReport raw = tcr::check_surface(glued.surface, checks);
+  // Radius 0.25 on a 12 x 12 lattice puts lattice points exactly on the circle: sharp turns of
+  // the curve, where snapping the boundary crossings alone pinches the top cap.
+  EXPECT_GT(glueReport.pinchesSnapped, 0);
+  std::printf("[figures] glued: %d triangles, %d degenerate removed, %d folded pairs, %d "
+              "zero edges, %d pinches snapped, %d self-intersecting pairs, %d zero-area\n",
+    raw.triangles,
+    glueReport.degenerateTrianglesRemoved,
+    glueReport.foldedPairsRemoved,
+    glueReport.zeroLengthEdgesCollapsed,
+    glueReport.pinchesSnapped,
+    raw.selfIntersections,
+    raw.degenerateTriangles);
+  tcr::GluedSurface faired;
+  tcr::FairingReport report;
+  ASSERT_TRUE(tcr::fair_surface(glued, tcr::FairingOptions(), faired, report, error)) << error;
+  EXPECT_FALSE(report.rolledBack) << report.rollbackReason;
+  const tcr::SurfaceReport final = tcr::check_surface(faired.surface, checks);
+  EXPECT_EQ(final.problem(0), "");
+  EXPECT_EQ(final.curveVerticesOff, 0);
+  EXPECT_EQ(final.curveDistance, 0.0) << "curve vertices are surface vertices, exactly";
+  EXPECT_LT(mean_dihedral_deviation(faired.surface), mean_dihedral_deviation(glued.surface));
+  std::set<int> cellIds(faired.triangleCell.begin(), faired.triangleCell.end());
+  EXPECT_EQ(cellIds, (std::set<int> { 0, 1, 2 }));
+  std::printf("[figures] faired: %d -> %d triangles in %.3f s, mean normal deviation %.3f -> "
+              "%.3f rad\n",
+    raw.triangles,
+    final.triangles,
+    report.seconds,
+    mean_dihedral_deviation(glued.surface),
+    mean_dihedral_deviation(faired.surface));
+}
