@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Sets TopoRecon up on a Debian 12 machine and runs one job.
 #
-#   Utilities/setup.sh demo   install what is missing, configure, build, run the main job on
-#                             the bundled example (writes build/demo/*: a model and a picture)
+#   Utilities/setup.sh demo   install what is missing, configure, build, reconstruct the
+#                             bundled example (writes build/demo/*: a model, a picture, a report)
 #   Utilities/setup.sh test   the same set-up, then the whole test suite through ctest
 #
 # The install step is idempotent and fast when everything is present: it only calls apt when a
@@ -44,15 +44,17 @@ cmake --build "$build" -j"$jobs"
 
 case "$job" in
   demo)
+    # The main job: a genus-1 surface through three orthogonal sections of a torus.
     out="$build/demo"
     mkdir -p "$out"
     example="$root/Resources/Examples/torus-orthogonal.contour"
-    "$build/bin/toporecon" inspect "$example" > "$out/torus-orthogonal.json"
-    echo "setup: wrote $out/torus-orthogonal.json"
-    "$build/bin/toporecon" convert "$example" -o "$out/torus-orthogonal-curves.vtp"
+    "$build/bin/toporecon" inspect "$example" > "$out/torus-orthogonal-inspect.json"
+    "$build/bin/toporecon" reconstruct "$example" --genus 1 --quiet \
+      -o "$out/torus-orthogonal.vtp" --report "$out/torus-orthogonal-report.json"
     xvfb-run -a -s "-screen 0 1024x768x24" \
-      "$build/bin/toporecon" render "$out/torus-orthogonal-curves.vtp" -o "$out/torus-orthogonal.png"
-    echo "setup: wrote $out/torus-orthogonal-curves.vtp and $out/torus-orthogonal.png"
+      "$build/bin/toporecon" render "$out/torus-orthogonal.vtp" -o "$out/torus-orthogonal.png"
+    echo "setup: wrote $out/torus-orthogonal.vtp (model), $out/torus-orthogonal.png (picture),"
+    echo "       $out/torus-orthogonal-report.json (timings and checks)"
     ;;
   test)
     cd "$build"

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <fstream>
 
 namespace fs = std::filesystem;
 
@@ -158,4 +159,61 @@ TEST(ToporeconCommand, InspectArrangementPrintsEveryCell)
     EXPECT_EQ(c["loops"].get<int>(), static_cast<int>(c["arcsPerLoop"].size()));
   }
   EXPECT_NEAR(volume, a["boxVolume"].get<double>(), 1e-9 * volume);
+}
+
+TEST(ToporeconCommand, ReconstructWritesTheSurfaceAndAReport)
+{
+  const std::string example = std::string(TOPORECON_RESOURCES_DIR) + "/Examples/torus-orthogonal.contour";
+  const std::string dir = tcr_test::temporary_folder();
+  const std::string output = dir + "/torus.stl";
+  const std::string report = dir + "/report.json";
+  std::string out, err;
+  ASSERT_EQ(tcr_test::run_command(cli() + " reconstruct " + quote(example) + " --genus 1 -o " +
+                quote(output) + " --report " + quote(report),
+              &out, &err),
+    0)
+    << err;
+  EXPECT_GT(fs::file_size(output), 1000u);
+  std::ifstream in(report);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["status"], "success");
+  EXPECT_EQ(j["genus"], 1);
+  EXPECT_TRUE(j["checks"]["closed"].get<bool>());
+  EXPECT_EQ(j["checks"]["selfIntersections"], 0);
+  EXPECT_EQ(j["checks"]["curveVerticesOffSurface"], 0);
+  EXPECT_EQ(j["cells"], 8);
+  EXPECT_EQ(j["candidatesPerCell"].size(), 8u);
+  for (const char* stage : { "validate", "arrange", "explore", "select", "surface", "fair", "total" })
+  {
+    EXPECT_TRUE(j["seconds"].contains(stage)) << stage;
+  }
+}
+
+TEST(ToporeconCommand, ReconstructUnreachableGenusExitsTwoAndWritesNothing)
+{
+  const std::string example = std::string(TOPORECON_RESOURCES_DIR) + "/Examples/torus-orthogonal.contour";
+  const std::string dir = tcr_test::temporary_folder();
+  const std::string output = dir + "/torus.vtp";
+  std::string out, err;
+  EXPECT_EQ(tcr_test::run_command(
+              cli() + " reconstruct " + quote(example) + " --genus 0 -o " + quote(output), &out, &err),
+    2);
+  EXPECT_NE(err.find("reachable"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(output));
+  EXPECT_TRUE(fs::is_empty(dir)) << "no temporary file may be left behind";
+}
+
+TEST(ToporeconCommand, ReconstructRefusesBadArguments)
+{
+  const std::string example = std::string(TOPORECON_RESOURCES_DIR) + "/Examples/torus-orthogonal.contour";
+  const std::string dir = tcr_test::temporary_folder();
+  std::string out, err;
+  // No genus, an unknown output format, a missing volume.
+  EXPECT_EQ(tcr_test::run_command(cli() + " reconstruct " + quote(example) + " -o " + quote(dir + "/a.vtp"), &out, &err), 2);
+  EXPECT_EQ(tcr_test::run_command(cli() + " reconstruct " + quote(example) + " --genus 1 -o " + quote(dir + "/a.xyz"), &out, &err), 2);
+  EXPECT_EQ(tcr_test::run_command(cli() + " reconstruct " + quote(example) + " --genus 1 --volume " +
+                quote(dir + "/none.nrrd") + " -o " + quote(dir + "/a.vtp"), &out, &err),
+    2);
+  EXPECT_NE(err.find("none.nrrd"), std::string::npos) << err;
+  EXPECT_TRUE(fs::is_empty(dir));
 }

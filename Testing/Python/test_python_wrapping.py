@@ -38,6 +38,13 @@ def main():
         again.Update()
         check(again.GetOutput().GetNumberOfPoints() == curves.GetNumberOfPoints(), "round trip changed the points")
 
+    surface = toporecon.vtkTopologyConstrainedReconstruction()
+    surface.SetInputConnection(reader.GetOutputPort())
+    surface.SetTargetGenus(1)
+    surface.Update()
+    check(surface.GetAchievedGenus() == 1, "genus 1 expected, got %d: %s" % (surface.GetAchievedGenus(), surface.GetLastError()))
+    check(surface.GetOutput().GetNumberOfPolys() > 1000, "the surface is too small")
+
     bad = toporecon.vtkCrossSectionReader()
     bad.SetFileName(os.path.join(EXAMPLES, "no-such-file.contour"))
     bad.GlobalWarningDisplayOff()

@@ -1,0 +1,149 @@
+// The pipeline filter in a VTK pipeline: reader -> reconstruction, with progress, errors, abort
+// and the optional volume.
+#include "vtkCrossSectionReader.h"
+#include "vtkTopologyConstrainedReconstruction.h"
+
+#include "cross_section_polydata.h"
+#include "slice_shape.h"
+#include "surface_polydata.h"
+#include "synthetic_shapes.h"
+#include "synthetic_volume.h"
+
+#include <gtest/gtest.h>
+
+#include <vtkCallbackCommand.h>
+#include <vtkCellData.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+namespace
+{
+struct Events
+{
+  int errors = 0;
+  std::vector<double> progress;
+  vtkNew<vtkCallbackCommand> onError, onProgress;
+  explicit Events(vtkAlgorithm* a)
+  {
+    onError->SetClientData(this);
+    onError->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+      ++static_cast<Events*>(self)->errors;
+    });
+    onProgress->SetClientData(this);
+    onProgress->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
+      static_cast<Events*>(self)->progress.push_back(*static_cast<double*>(data));
+    });
+    a->AddObserver(vtkCommand::ErrorEvent, onError);
+    a->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  }
+};
+
+vtkSmartPointer<vtkPolyData> sliced(const std::string& shape, const std::string& spec)
+{
+  std::string error;
+  tcr::SliceOptions options;
+  options.relativeResolution = 0.01;
+  const tcr::CrossSectionSet set =
+    tcr::generate_cross_sections(tcr::make_shape(shape, &error), spec, options, &error);
+  EXPECT_TRUE(error.empty()) << error;
+  return tcr::to_polydata(set);
+}
+}
+
+TEST(vtkTopologyConstrainedReconstruction, ReaderToSurfaceOfTheRequestedGenus)
+{
+  vtkNew<vtkCrossSectionReader> reader;
+  reader->SetFileName(TOPORECON_RESOURCES_DIR "/Examples/torus-orthogonal.contour");
+  vtkNew<vtkTopologyConstrainedReconstruction> filter;
+  Events events(filter);
+  filter->SetInputConnection(reader->GetOutputPort());
+  filter->SetTargetGenus(1);
+  filter->Update();
+  ASSERT_EQ(events.errors, 0) << filter->GetLastError();
+  vtkPolyData* out = filter->GetOutput();
+  EXPECT_GT(out->GetNumberOfPolys(), 1000);
+  EXPECT_EQ(filter->GetAchievedGenus(), 1);
+  EXPECT_NE(out->GetCellData()->GetArray(tcr::kSurfaceCellIdArray), nullptr);
+  EXPECT_NE(out->GetPointData()->GetArray(tcr::kSurfaceCurveVertexArray), nullptr);
+  tcr::TriangleSurface surface;
+  ASSERT_TRUE(tcr::polydata_to_surface(out, surface));
+  const tcr::SurfaceReport check = tcr::check_surface(surface);
+  EXPECT_TRUE(check.valid(1)) << check.problem(1);
+  ASSERT_FALSE(events.progress.empty());
+  EXPECT_DOUBLE_EQ(events.progress.back(), 1.0);
+  EXPECT_NE(std::string(filter->GetReport()).find("\"status\": \"success\""), std::string::npos);
+}
+
+TEST(vtkTopologyConstrainedReconstruction, UnreachableGenusIsAnErrorWithEmptyOutput)
+{
+  vtkNew<vtkTopologyConstrainedReconstruction> filter;
+  Events events(filter);
+  filter->SetInputData(sliced("torus", "orthogonal"));
+  filter->SetTargetGenus(0);
+  filter->Update();
+  EXPECT_EQ(events.errors, 1);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(filter->GetAchievedGenus(), -1);
+  EXPECT_NE(std::string(filter->GetLastError()).find("reachable"), std::string::npos)
+    << filter->GetLastError();
+}
+
+TEST(vtkTopologyConstrainedReconstruction, AbortLeavesTheOutputEmptyWithoutError)
+{
+  vtkNew<vtkTopologyConstrainedReconstruction> filter;
+  Events events(filter);
+  vtkNew<vtkCallbackCommand> abort;
+  abort->SetClientData(filter.GetPointer());
+  abort->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
+    if (*static_cast<double*>(data) > 0.2)
+    {
+      static_cast<vtkAlgorithm*>(self)->AbortExecuteOn();
+    }
+  });
+  filter->AddObserver(vtkCommand::ProgressEvent, abort);
+  filter->SetInputData(sliced("sphere", "parallel:3:z"));
+  filter->Update();
+  EXPECT_EQ(events.errors, 0);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+}
+
+TEST(vtkTopologyConstrainedReconstruction, IntensityVolumeRecoversTheTorusFromSparseSlices)
+{
+  // Three parallel slices across a torus: without the volume the best genus-1 surface strings
+  // the four sections together around the outside; with the density volume it follows the
+  // tube, so the hole in the middle is empty (paper Fig. 9).
+  std::string error;
+  const tcr::ImplicitShape torus = tcr::make_shape("torus", &error);
+  vtkSmartPointer<vtkImageData> volume = tcr::shape_volume(torus, 1.5, 0.1, 7, &error);
+  ASSERT_TRUE(volume) << error;
+  auto mean_distance = [&](vtkPolyData* surface) {
+    // Mean distance of the surface's vertices from the true torus (f is a signed distance).
+    double sum = 0.0;
+    for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      surface->GetPoint(i, p);
+      sum += std::abs(torus.f(Eigen::Vector3d(p[0], p[1], p[2])));
+    }
+    return sum / surface->GetNumberOfPoints();
+  };
+  double with = 0, without = 0;
+  for (bool useVolume : { false, true })
+  {
+    vtkNew<vtkTopologyConstrainedReconstruction> filter;
+    Events events(filter);
+    filter->SetInputData(sliced("torus", "parallel:3:x"));
+    if (useVolume)
+    {
+      filter->SetIntensityData(volume);
+    }
+    filter->SetTargetGenus(1);
+    filter->Update();
+    ASSERT_EQ(events.errors, 0) << filter->GetLastError();
+    (useVolume ? with : without) = mean_distance(filter->GetOutput());
+  }
+  EXPECT_LT(with, 0.65 * without) << "mean distance from the torus (mm): with the volume " << with
+                                 << ", without " << without;
+}
