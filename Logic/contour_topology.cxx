@@ -8,6 +8,7 @@
 //    loops gives chi and b, and g = (2 - b - chi) / 2. Arcs sharing a level share one
 //    extraction (most arcs that span 0.5 do).
 #include "contour_topology.h"
+#include "union_find.h"
 
 #include <algorithm>
 #include <map>
@@ -19,15 +20,6 @@ namespace tcr
 namespace
 {
 
-int find_root(std::vector<int>& parent, int x)
-{
-  while (parent[x] != x)
-  {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
 
 void unite(std::vector<int>& parent, int a, int b)
 {

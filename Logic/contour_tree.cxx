@@ -8,6 +8,7 @@
 // Leaves are peeled in first-in first-out order from a queue filled in (value, index) order, so
 // the result does not depend on anything but the input.
 #include "contour_tree.h"
+#include "union_find.h"
 
 #include <algorithm>
 #include <deque>
@@ -18,15 +19,6 @@ namespace tcr
 namespace
 {
 
-int find_root(std::vector<int>& parent, int x)
-{
-  while (parent[x] != x)
-  {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
 
 void erase_value(std::vector<int>& list, int value)
 {

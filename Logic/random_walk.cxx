@@ -5,6 +5,7 @@
 // factors the tetrahedral-mesh Laplacians of a cell (10^4-10^5 unknowns) in well under a
 // second; see Docs/Exploration.md for the figures against CHOLMOD.
 #include "random_walk.h"
+#include "union_find.h"
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -17,15 +18,6 @@ namespace tcr
 {
 namespace
 {
-int find_root(std::vector<int>& parent, int x)
-{
-  while (parent[x] != x)
-  {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
 }
 
 bool random_walk(int pointCount, const std::vector<std::array<int, 2>>& edges,

@@ -6,6 +6,7 @@
 // of a known volume's boundary through a point where four arcs meet: walking around the point,
 // each cell hands the walk from one of its arcs to the other.
 #include "selection_problem.h"
+#include "union_find.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,15 +19,6 @@ namespace tcr
 namespace
 {
 
-int find_root(std::vector<int>& parent, int i)
-{
-  while (parent[i] != i)
-  {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
-}
 
 // Genus values are stored in bytes by the selector (Docs/TopologySelection.md).
 constexpr int kMaxGenus = 250;

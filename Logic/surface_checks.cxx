@@ -3,6 +3,7 @@
 // cycle (interior) or one path (on a boundary). Geometry (self-intersections, distances of the
 // curve vertices) goes through CGAL with exact predicates.
 #include "surface_checks.h"
+#include "union_find.h"
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -38,15 +39,6 @@ struct EdgeUse
   int firstTriangle = -1;
 };
 
-int find(std::vector<int>& parent, int i)
-{
-  while (parent[i] != i)
-  {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
-}
 
 // Whether the link of a vertex (the opposite edges of its triangles) is a single cycle or a
 // single simple path.
@@ -231,13 +223,13 @@ SurfaceReport check_surface(const TriangleSurface& surface, const SurfaceCheckOp
       const auto it = edges.find(edge_key(tri[k], tri[(k + 1) % 3]));
       if (it != edges.end())
       {
-        parent[find(parent, t)] = find(parent, it->second.firstTriangle);
+        parent[find_root(parent, t)] = find_root(parent, it->second.firstTriangle);
       }
     }
   }
   for (int t = 0; t < nf; ++t)
   {
-    r.components += find(parent, t) == t ? 1 : 0;
+    r.components += find_root(parent, t) == t ? 1 : 0;
   }
   r.euler = r.vertices - r.edges + r.triangles;
   if (r.closed() && r.manifold() && r.components == 1 && r.degenerateTriangles == 0 &&

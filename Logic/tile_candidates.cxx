@@ -2,6 +2,7 @@
 // (contour_topology), tiling sets (exact_cover) and scores (Eq. 5). See tile_candidates.h for
 // the choices; Docs/Exploration.md for the measured costs.
 #include "tile_candidates.h"
+#include "union_find.h"
 
 #include "exact_cover.h"
 
@@ -18,15 +19,6 @@ namespace tcr
 namespace
 {
 
-int find_root(std::vector<int>& parent, int x)
-{
-  while (parent[x] != x)
-  {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
 
 double seconds_since(std::chrono::steady_clock::time_point start)
 {
