@@ -193,6 +193,120 @@ void merge_tiles(const std::vector<Tile>& tiles, GluedSurface& glued, GlueReport
     }
   };
 
+  // Bubble collapse (completes the pinch repair): snapping the boundary crossings at c, and then
+  // a pinch vertex v, onto c contracts the whole boundary of a disc S of the contour (the part
+  // of the contour cut off by the chord through v) into c, so S becomes a closed sphere that
+  // touches the rest of the surface only at c. All of its vertices but c are interpolated
+  // vertices on mesh edges ending at c. Snapping them onto c as well makes every triangle of S
+  // degenerate: S disappears, which is the contraction of S into c, and nothing else changes.
+  // A candidate is an edge-connected set of triangles that is closed, has Euler
+  // characteristic 2, contains c, and whose other vertices are used by no other triangle and
+  // all have curve end c; c must keep triangles outside it. Returns the vertices snapped.
+  const auto collapse_bubbles = [&]() -> int
+  {
+    const int nk = static_cast<int>(kept.size());
+    std::vector<int> group(nk);
+    std::iota(group.begin(), group.end(), 0);
+    std::unordered_map<std::uint64_t, std::vector<int>> trianglesOfEdge;
+    for (int t = 0; t < nk; ++t)
+    {
+      for (int k = 0; removed[t] == 0 && k < 3; ++k)
+      {
+        const std::uint32_t a = kept[t][k], b = kept[t][(k + 1) % 3];
+        trianglesOfEdge[(static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b)]
+          .push_back(t);
+      }
+    }
+    for (const auto& [key, list] : trianglesOfEdge)
+    {
+      for (std::size_t i = 1; i < list.size(); ++i)
+      {
+        group[find_root(group, list[i])] = find_root(group, list[0]);
+      }
+    }
+    // Per group: triangles, and the groups each vertex is in.
+    std::unordered_map<int, std::vector<int>> trianglesOfGroup;
+    std::unordered_map<int, std::vector<int>> groupsOfVertex;
+    for (int t = 0; t < nk; ++t)
+    {
+      if (removed[t])
+      {
+        continue;
+      }
+      const int g = find_root(group, t);
+      trianglesOfGroup[g].push_back(t);
+      for (int v : kept[t])
+      {
+        auto& list = groupsOfVertex[v];
+        if (std::find(list.begin(), list.end(), g) == list.end())
+        {
+          list.push_back(g);
+        }
+      }
+    }
+    int snapped = 0;
+    std::vector<int> order;
+    for (const auto& [g, list] : trianglesOfGroup)
+    {
+      order.push_back(g);
+    }
+    std::sort(order.begin(), order.end()); // deterministic
+    for (int g : order)
+    {
+      const std::vector<int>& list = trianglesOfGroup[g];
+      // The pinch vertex: the one curve vertex, which other groups use too.
+      int c = -1;
+      bool ok = true;
+      std::vector<int> others;
+      std::map<std::pair<int, int>, int> edgeUses;
+      for (int t : list)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          const int v = kept[t][k], w = kept[t][(k + 1) % 3];
+          ++edgeUses[{ std::min(v, w), std::max(v, w) }];
+          if (curve[v])
+          {
+            ok = ok && (c < 0 || c == v);
+            c = v;
+          }
+          else if (std::find(others.begin(), others.end(), v) == others.end())
+          {
+            others.push_back(v);
+          }
+        }
+      }
+      if (!ok || c < 0 || groupsOfVertex[c].size() < 2)
+      {
+        continue;
+      }
+      for (const auto& [edge, n] : edgeUses)
+      {
+        ok = ok && n == 2; // closed
+      }
+      const int euler = static_cast<int>(others.size()) + 1 - static_cast<int>(edgeUses.size()) +
+                        static_cast<int>(list.size());
+      ok = ok && euler == 2;
+      for (int v : others)
+      {
+        ok = ok && groupsOfVertex[v].size() == 1 && curveEnd[v] >= 0 &&
+             find_root(parent, curveEnd[v]) == c;
+      }
+      if (!ok)
+      {
+        continue;
+      }
+      for (int v : others)
+      {
+        unite(c, v);
+        ++snapped;
+      }
+      auto& cGroups = groupsOfVertex[c];
+      cGroups.erase(std::find(cGroups.begin(), cGroups.end(), g));
+    }
+    return snapped;
+  };
+
   // Pinch repair: an edge (c, v) in three or more triangles, c a curve vertex and v
   // interpolated on a mesh edge ending at c, is a chord that snapping the boundary crossings
   // alone turned into a pinch (an interior mesh vertex next to the curve on both sides of a
@@ -228,6 +342,11 @@ void merge_tiles(const std::vector<Tile>& tiles, GluedSurface& glued, GlueReport
       }
     }
     report.pinchesSnapped += merged;
+    if (merged == 0)
+    {
+      merged = collapse_bubbles();
+      report.bubblesCollapsed += merged;
+    }
     if (merged == 0)
     {
       break;

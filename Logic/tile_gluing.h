@@ -19,6 +19,14 @@
 //     of a sharp turn (the tile then has an edge (c, v) in four triangles, v on the mesh edge
 //     c-w). Such a v is snapped onto c as well, and passes 3-4 run again, until no edge at a
 //     curve vertex is in more than two triangles. v moves by less than the edge c-w.
+//     Bubble collapse: when v is next to the snapped boundary crossings on both sides of a part
+//     S of the contour (in c's star, the link triangle o1-o2-w does not bound a tetrahedron
+//     (c, o1, o2, w) but encloses more vertices), snapping v closes S into a sphere that touches
+//     the rest only at c: two fans at c. Such a sphere (closed, Euler characteristic 2, c its
+//     only curve vertex and the only vertex it shares, every other vertex interpolated on a
+//     mesh edge ending at c) is snapped onto c as well, so all its triangles are degenerate and
+//     go. That is the contraction of S into c: no other triangle changes, so the rest stays
+//     closed, oriented and of the same topology, and c stays on it. Then passes 3-4 run again.
 //  5. Unused vertices are removed, and the result is checked (check_surface without the
 //     geometric tests): closed, manifold, consistently oriented. Anything else is an error.
 // Kernel header: no VTK, no CGAL.
@@ -53,6 +61,7 @@ struct GlueReport
   int degenerateTrianglesRemoved = 0; // pass 3
   int foldedPairsRemoved = 0;         // pass 4 (pairs)
   int pinchesSnapped = 0;             // pass 4: interpolated vertices snapped to undo a pinch
+  int bubblesCollapsed = 0;           // pass 4: vertices of closed bubbles at a curve vertex snapped
   int unsnappedBoundaryCrossings = 0; // summed over the tiles (should be 0)
   SurfaceReport check;                // of the result (no self-intersection test)
 };

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 namespace
@@ -174,4 +175,73 @@ TEST(TileGluing, DegenerateTrianglesFoldedPairsAndZeroEdgesAreRemoved)
   EXPECT_EQ(glued.surface.points.size(), 4u);
   EXPECT_EQ(glued.surface.triangles.size(), 4u);
   EXPECT_EQ(tcr::check_surface(glued.surface).problem(0), "");
+}
+
+TEST(TileGluing, APinchThatCutsOffABubbleAtACurveVertexIsCollapsed)
+{
+  // The star of one curve vertex c (vertex 0) in a thin cell of the paper's vertebrae example
+  // (cell 68, mesh vertex 378), copied from the mesh: c's boundary link is 1-3-4-5-2 (faces
+  // c13, c34, c45, c52, c21), 4 and 5 are its outside neighbours, 1-3 its inside ones; 6 is a
+  // boundary vertex of the opposite face joined to c through the cell, 7-11 are interior.
+  // Interior vertex 9 is next to both 4 and 5, but (c, 4, 5, 9) is not a tetrahedron: the
+  // triangle 4-5-9 of c's link encloses 10, 11 and 6. Snapping the boundary crossings c-4 and
+  // c-5 onto c (paper Sec. 6) gives edge (c, v9) four triangles; the pinch repair snaps v9 onto
+  // c too, and the contour around 10, 11, 6 (4 triangles) becomes a closed sphere touching the
+  // rest only at c: the "two fans at a curve vertex" that made hand_dense and vertebrae fail.
+  // Only c is a curve vertex here (its neighbours on the curve, 2 and 3, are not marked, so
+  // that the star's own outer faces do not snap anything else).
+  tcr::TetMesh mesh;
+  mesh.points = { { 0.405870559, -0.0369456966, 0.224277993 },
+    { 0.406728908, -0.0446305306, 0.2888856 }, { 0.405898468, -0.0165225972, 0.236280994 },
+    { 0.406023528, -0.0608453968, 0.224999993 }, { 0.40554083, -0.0498888231, 0.191845563 },
+    { 0.405544334, 0.0176996214, 0.224499163 }, { 0.35703478, 0.0129828123, 0.18342625 },
+    { 0.36302728, -0.0352458414, 0.244861785 }, { 0.363394656, -0.0726947915, 0.184239177 },
+    { 0.348218199, -0.0193165896, 0.208870738 }, { 0.381287805, -0.0184530054, 0.187635906 },
+    { 0.381289557, 0.0153412168, 0.203962706 } };
+  mesh.tets = { { 3, 1, 0, 7 }, { 2, 0, 1, 7 }, { 2, 0, 7, 9 }, { 5, 11, 0, 9 }, { 11, 6, 0, 9 },
+    { 6, 10, 0, 9 }, { 10, 4, 0, 9 }, { 0, 3, 7, 8 }, { 3, 0, 4, 8 }, { 5, 11, 10, 0 },
+    { 11, 6, 10, 0 }, { 5, 10, 4, 0 }, { 0, 4, 8, 9 }, { 7, 0, 8, 9 }, { 0, 2, 5, 9 } };
+  mesh.boundaryVertexCount = 7;
+  mesh.seed = { 1, 1, 1, 1, 0, 0, 0, -1, -1, -1, -1, -1 };
+  mesh.curveLoop = { 0, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1 };
+  mesh.loopCount = 1;
+  const std::vector<double> f = { 1, 1, 1, 1, 0, 0, 0, 0.859321, 0.398225, 0.475167, 0.240197,
+    0.287328 };
+  tcr::CellContourTree tree;
+  for (std::size_t v = 0; v < f.size(); ++v)
+  {
+    tree.nodeOfVertex.push_back(static_cast<int>(v));
+    tree.nodeValue.push_back(f[v]);
+  }
+  tcr::TetTopology topology;
+  tcr::tet_topology(mesh.tets, topology);
+  tcr::TilingContour contour;
+  contour.loops = { 0 };
+  contour.level.value = 0.5;
+  tcr::Tile tile;
+  tile.cell = 68;
+  std::string error;
+  ASSERT_TRUE(tcr::extract_contour(mesh, topology, tree, contour, 0, {}, tile, error)) << error;
+  ASSERT_EQ(std::count(tile.vertexBoundaryVertex.begin(), tile.vertexBoundaryVertex.end(), 0), 1);
+
+  tcr::GluedSurface glued;
+  tcr::GlueReport report;
+  tcr::merge_tiles({ tile }, glued, report);
+  EXPECT_EQ(report.pinchesSnapped, 1);     // v9
+  EXPECT_EQ(report.bubblesCollapsed, 3);   // v10, v11, v6: the sphere around 10, 11, 6
+  const tcr::SurfaceReport& r = report.check;
+  EXPECT_EQ(r.nonManifoldVertices, 0);     // was 1: c with two fans
+  EXPECT_EQ(r.nonManifoldEdges, 0);
+  EXPECT_EQ(r.inconsistentEdges, 0);
+  EXPECT_EQ(r.components, 1);
+  EXPECT_EQ(r.euler, 1);                   // an open disc, as the contour in c's star is
+  // c is still on the surface, the only curve vertex.
+  EXPECT_EQ(std::count(glued.curveVertex.begin(), glued.curveVertex.end(), 1), 1);
+  for (std::size_t v = 0; v < glued.surface.points.size(); ++v)
+  {
+    if (glued.curveVertex[v])
+    {
+      EXPECT_EQ(glued.surface.points[v], Eigen::Vector3d(0.405870559, -0.0369456966, 0.224277993));
+    }
+  }
 }
