@@ -75,7 +75,22 @@ bool explore_arrangement(const Arrangement& arrangement,
         for (vtkIdType i = begin; i < end; ++i)
         {
           const int c = work[i];
-          explore_cell(result.boundaries[c], options.exploration, intensity, result.cells[c]);
+          // An exception must not leave a worker thread (it would end the host program): it
+          // becomes this cell's error, reported by the calling thread below.
+          try
+          {
+            explore_cell(result.boundaries[c], options.exploration, intensity, result.cells[c]);
+          }
+          catch (const std::exception& e)
+          {
+            result.cells[c].ok = false;
+            result.cells[c].error = "cell " + std::to_string(c) + ": " + e.what();
+          }
+          catch (...)
+          {
+            result.cells[c].ok = false;
+            result.cells[c].error = "cell " + std::to_string(c) + ": unknown exception";
+          }
         }
       });
     if (progress && !progress(static_cast<double>(last) / work.size()))

@@ -29,6 +29,7 @@
 
 #include <poll.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -232,11 +233,19 @@ std::string run_tetgen_isolated(
   const CellBoundary& b, const std::string& switches, double timeout, TetGenOutput& out)
 {
   int fds[2];
-  if (::pipe(fds) != 0)
+  pid_t pid = -1;
   {
-    return "could not create a pipe for the TetGen child process";
+    // pipe() + fork() under one lock, so that no other worker's pipe is half made when a child
+    // is forked; the child then closes every descriptor it inherited but its own write end,
+    // so that a crashed sibling's pipe reports end-of-file at once.
+    static std::mutex forkMutex;
+    std::lock_guard<std::mutex> lock(forkMutex);
+    if (::pipe(fds) != 0)
+    {
+      return "could not create a pipe for the TetGen child process";
+    }
+    pid = ::fork();
   }
-  const pid_t pid = ::fork();
   if (pid < 0)
   {
     ::close(fds[0]);
@@ -245,7 +254,18 @@ std::string run_tetgen_isolated(
   }
   if (pid == 0)
   {
-    ::close(fds[0]);
+    const long maxFd = ::sysconf(_SC_OPEN_MAX);
+    for (int fd = 3; fd < (maxFd > 0 ? maxFd : 1024); ++fd)
+    {
+      if (fd != fds[1])
+      {
+        ::close(fd);
+      }
+    }
+    // TetGen has been seen to take 8-16 GB on bad input: a child over 8 GB fails alone.
+    struct rlimit limit;
+    limit.rlim_cur = limit.rlim_max = static_cast<rlim_t>(8) << 30;
+    ::setrlimit(RLIMIT_AS, &limit);
     TetGenOutput result;
     const std::string failure = run_tetgen(b, switches, result);
     const std::uint64_t sizes[3] = { failure.size(), result.points.size(), result.tets.size() };
@@ -748,6 +768,9 @@ bool tetrahedralize_cell(const CellBoundary& input, const CellMeshOptions& optio
   TetGenOutput out;
   std::string failure;
   const int attempts = options.isolate ? std::max(1, options.attempts) : 1;
+  const auto deadline = std::chrono::steady_clock::now() +
+    std::chrono::milliseconds(static_cast<long long>(options.timeoutSeconds * 1000.0));
+  std::string failures;
   for (int attempt = 0; attempt < attempts; ++attempt)
   {
     std::vector<int> order(b.points.size());
@@ -777,7 +800,9 @@ bool tetrahedralize_cell(const CellBoundary& input, const CellMeshOptions& optio
     out = TetGenOutput();
     if (options.isolate)
     {
-      failure = run_tetgen_isolated(permuted, report.switches, options.timeoutSeconds / attempts, out);
+      // Each attempt gets an equal share of the time still left before the cell's deadline.
+      const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+      failure = run_tetgen_isolated(permuted, report.switches, std::max(0.1, left / (attempts - attempt)), out);
     }
     else
     {
@@ -804,11 +829,19 @@ bool tetrahedralize_cell(const CellBoundary& input, const CellMeshOptions& optio
       }
       break;
     }
+    failures += (failures.empty() ? "" : "; ") + failure;
+    // Only a hang or a crash depends on the point order; TetGen's own errors do not.
+    const bool orderDependent = failure.rfind("TetGen did not finish", 0) == 0 ||
+      failure.rfind("TetGen crashed", 0) == 0 || failure.rfind("TetGen child", 0) == 0;
+    if (!orderDependent)
+    {
+      break;
+    }
   }
   if (!failure.empty())
   {
-    error = cell + ": " + failure + " (switches -" + report.switches + ", " +
-      std::to_string(attempts) + " attempts with different point orders)";
+    error = cell + ": " + failures + " (switches -" + report.switches + ", " +
+      std::to_string(report.attempts) + " attempt(s) with different point orders)";
     return false;
   }
   const std::size_t V = out.points.size() / 3;

@@ -58,7 +58,7 @@ struct CellMeshReport
   int boundaryTrianglesSplit = 0; // outside triangles with only label-1 corners
   int steinerPoints = 0;          // interior points added by TetGen
   int inconsistentEdgesSplit = 0;
-  int attempts = 0;               // TetGen runs needed (more than 1: earlier runs timed out)
+  int attempts = 0;               // TetGen runs made (more than 1: earlier runs hung or crashed)
   double cellVolume = 0.0;
 };
 

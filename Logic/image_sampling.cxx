@@ -144,6 +144,17 @@ bool normalised_volume(vtkImageData* image, NormalisedVolume& volume, std::strin
       }
     }
   }
+  // The origin is the world position of structured index (0, 0, 0); stored voxel 0 sits at the
+  // extent's minimum index, so move the origin there (cropped or resliced images).
+  int extent[6];
+  image->GetExtent(extent);
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      v.origin[r] += v.direction[3 * r + c] * extent[2 * c] * v.spacing[c];
+    }
+  }
   bool finite = true;
   double range[2] = { 0, 0 };
   CopyScalars worker;

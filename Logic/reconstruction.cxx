@@ -64,7 +64,41 @@ const char* to_string(ReconstructionStatus status)
   return "failed";
 }
 
+namespace
+{
+bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& options,
+  const IntensitySampler& intensity, ReconstructionResult& result,
+  const std::function<bool(double)>& progress);
+}
+
 bool reconstruct(CrossSectionSet set, const ReconstructionOptions& options,
+  const IntensitySampler& intensity, ReconstructionResult& result,
+  const std::function<bool(double)>& progress)
+{
+  // Library code reports through the result; an exception (out of memory, a CGAL precondition)
+  // must not escape into a VTK pipeline or a Qt event loop.
+  try
+  {
+    return reconstruct_stages(std::move(set), options, intensity, result, progress);
+  }
+  catch (const std::bad_alloc&)
+  {
+    result.surface = GluedSurface();
+    result.status = ReconstructionStatus::Failed;
+    result.message = "out of memory; try a larger --mesh-density or --tet-volume";
+  }
+  catch (const std::exception& e)
+  {
+    result.surface = GluedSurface();
+    result.status = ReconstructionStatus::Failed;
+    result.message = std::string("internal error: ") + e.what();
+  }
+  return false;
+}
+
+namespace
+{
+bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& options,
   const IntensitySampler& intensity, ReconstructionResult& result,
   const std::function<bool(double)>& progress)
 {
@@ -241,6 +275,7 @@ bool reconstruct(CrossSectionSet set, const ReconstructionOptions& options,
   p(1.0);
   return finish(ReconstructionStatus::Success, "");
 }
+} // namespace
 
 std::string reconstruction_report_json(const ReconstructionResult& r, const ReconstructionOptions& o)
 {

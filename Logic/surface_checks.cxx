@@ -133,6 +133,11 @@ std::string SurfaceReport::problem(int wantedGenus) const
   {
     return fmt("the surface has genus %d instead of %d", genus, wantedGenus);
   }
+  if (selfIntersections == kSelfIntersectionsUnchecked)
+  {
+    return "the self-intersection test could not run (the triangles do not form a mesh CGAL "
+           "can build)";
+  }
   if (selfIntersections > 0)
   {
     return fmt("%d pairs of triangles intersect", selfIntersections);
@@ -264,6 +269,10 @@ SurfaceReport check_surface(const TriangleSurface& surface, const SurfaceCheckOp
         pairs;
       CGAL::Polygon_mesh_processing::self_intersections(mesh, std::back_inserter(pairs));
       r.selfIntersections = static_cast<int>(pairs.size());
+    }
+    else
+    {
+      r.selfIntersections = kSelfIntersectionsUnchecked;
     }
   }
 

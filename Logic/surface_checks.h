@@ -27,6 +27,9 @@ struct TriangleSurface
   std::vector<std::array<int, 3>> triangles; // #F, indices into points
 };
 
+/// SurfaceReport::selfIntersections when the test was asked for but could not run: a failure.
+constexpr int kSelfIntersectionsUnchecked = -2;
+
 struct VTKTOPORECONLOGIC_EXPORT SurfaceReport
 {
   int vertices = 0;        // vertices used by at least one triangle
@@ -40,7 +43,8 @@ struct VTKTOPORECONLOGIC_EXPORT SurfaceReport
   int components = 0;      // connected through shared edges
   int euler = 0;           // V - E + F
   int genus = -1;          // (2 - euler) / 2 when closed, manifold, one component; else -1
-  int selfIntersections = -1; // intersecting triangle pairs; -1 when not checked
+  int selfIntersections = -1; // intersecting triangle pairs; -1 when not asked for, and
+                              // kSelfIntersectionsUnchecked when asked for but impossible
   int curveVerticesOff = -1;  // input curve vertices not on the surface; -1 when not checked
   double curveDistance = 0.0; // largest distance of an input curve vertex from the surface
 

@@ -744,7 +744,31 @@ ValidationReport validate_cross_sections(CrossSectionSet& set, const ValidationO
   {
     return report;
   }
-  check_crossings(set, byPlane, options, diag, r);
+  const std::size_t before = set.vertex_count();
+  std::vector<Curve> unsnapped = set.curves;
+  if (!check_crossings(set, byPlane, options, diag, r) || !options.repair)
+  {
+    return report;
+  }
+  // Snapping moves points by up to the snap radius and inserts others off their segments by up
+  // to half the crossing tolerance: the curves must still be simple afterwards.
+  bool moved = set.vertex_count() != before;
+  for (std::size_t c = 0; !moved && c < set.curves.size(); ++c)
+  {
+    moved = set.curves[c].points != unsnapped[c].points;
+  }
+  if (moved)
+  {
+    const std::size_t first = report.findings.size();
+    check_simplicity(set, byPlane, options.duplicateTolerance * diag, r);
+    for (std::size_t k = first; k < report.findings.size(); ++k)
+    {
+      Finding& f = report.findings[k];
+      f.code = "crossing-snap-invalid";
+      f.message += " after the crossing points of crossing planes were snapped together; the "
+                   "curves disagree too much near the planes' common line";
+    }
+  }
   return report;
 }
 

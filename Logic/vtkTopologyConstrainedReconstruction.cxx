@@ -86,10 +86,19 @@ int vtkTopologyConstrainedReconstruction::RequestData(
 
   // The kernels call back from this thread only, so VTK events are safe here.
   tcr::ReconstructionResult result;
-  tcr::reconstruct(set, options, intensity, result, [this](double fraction) {
-    this->UpdateProgress(fraction);
-    return !this->GetAbortExecute();
-  });
+  try
+  {
+    tcr::reconstruct(set, options, intensity, result, [this](double fraction) {
+      this->UpdateProgress(fraction);
+      return !this->GetAbortExecute();
+    });
+  }
+  catch (const std::exception& e)
+  {
+    this->LastError = std::string("internal error: ") + e.what();
+    vtkErrorMacro(<< this->LastError);
+    return 0;
+  }
   this->Report = tcr::reconstruction_report_json(result, options);
   for (const std::string& w : warnings)
   {
@@ -97,7 +106,7 @@ int vtkTopologyConstrainedReconstruction::RequestData(
   }
   for (const std::string& w : result.warnings)
   {
-    vtkDebugMacro(<< w); // repairs and fairing notes: in the report, not as warnings each run
+    vtkWarningMacro(<< w); // repairs of the input and fairing notes: the user should know
   }
   switch (result.status)
   {

@@ -28,7 +28,8 @@
  * Progress events cover the whole run (exploration is most of it); AbortExecute cancels
  * between batches of cells and between stages, leaving the output empty.
  *
- * @warning Exploration runs TetGen in child processes (one per cell, time-limited), so that a
+ * @warning Exploration runs TetGen in child processes (per cell, time-limited, retried with
+ * the points reordered when a run hangs), so that a
  * TetGen crash or hang on a degenerate cell becomes an error instead of taking the host
  * application down.
  *

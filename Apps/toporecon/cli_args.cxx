@@ -43,7 +43,11 @@ Args::Args(const std::vector<std::string>& argv, const std::set<std::string>& va
     }
     else if (a == "-o")
     {
-      if (!valued.count("output") || i + 1 >= argv.size())
+      if (!valued.count("output"))
+      {
+        throw UsageError("this command writes no output file (-o)");
+      }
+      if (i + 1 >= argv.size())
       {
         throw UsageError("option -o needs a file name");
       }

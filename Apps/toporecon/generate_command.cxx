@@ -22,7 +22,7 @@ const char* const kGenerateUsage =
   "         orthogonal[:K]               K planes per axis (3K in all)\n"
   "         oblique:N[:SEED]             N random oblique planes, reproducible from SEED\n"
   "         several specs joined by '+', e.g. parallel:5:z+oblique:2:7\n"
-  "  FILE:  .contour or .vtp\n"
+  "  FILE:  .contour, .vtp, .vtk, .csl or .mrk.json\n"
   "  --resolution R  marching-squares cell size relative to the shape's size\n";
 
 int generate_command(const std::vector<std::string>& argv)
@@ -58,6 +58,17 @@ int generate_command(const std::vector<std::string>& argv)
   vtkSmartPointer<vtkImageData> volume;
   if (args.has("volume"))
   {
+    const std::string name = args.get("volume");
+    bool known = false;
+    for (const char* ext : { ".nrrd", ".nhdr", ".nii", ".nii.gz", ".mha", ".mhd", ".vti" })
+    {
+      const std::string e(ext);
+      known = known || (name.size() > e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0);
+    }
+    if (!known)
+    {
+      throw UsageError("--volume needs one of " + tcr::intensity_volume_extensions());
+    }
     volume = tcr::shape_volume(shape, args.get_double("volume-spacing", 1.0),
       args.get_double("noise", 0.1), static_cast<unsigned>(args.get_int("seed", 1)), &error);
     if (!volume)
@@ -65,11 +76,12 @@ int generate_command(const std::vector<std::string>& argv)
       throw UsageError(error);
     }
   }
-  write_output(set, output);
+  // The volume first: if it cannot be written, no curves file is left behind either.
   if (volume && !tcr::write_intensity_volume(volume, args.get("volume"), &error))
   {
     throw InputError(error);
   }
+  write_output(set, output);
   std::cout << "wrote " << output << ": " << shape.name << " (genus " << shape.genus << "), "
             << set.planes.size() << " planes, " << set.curves.size() << " curves, "
             << set.vertex_count() << " vertices\n";

@@ -74,6 +74,37 @@ struct ProgressBar
 };
 }
 
+// Writes --report when asked (atomically); false, with the message on stderr, on failure.
+bool write_report(const Args& args, const tcr::ReconstructionResult& result,
+  const tcr::ReconstructionOptions& options)
+{
+  if (!args.has("report"))
+  {
+    return true;
+  }
+  const std::string report = tcr::reconstruction_report_json(result, options);
+  std::string error;
+  const bool written = tcr::write_file_atomically(
+    args.get("report"),
+    [&](const std::string& temporary, std::string* message) {
+      std::ofstream f(temporary, std::ios::binary);
+      f << report << "\n";
+      f.close();
+      if (!f)
+      {
+        *message = args.get("report") + ": write error";
+        return false;
+      }
+      return true;
+    },
+    &error);
+  if (!written)
+  {
+    std::cerr << "toporecon reconstruct: " << error << "\n";
+  }
+  return written;
+}
+
 int reconstruct_command(const std::vector<std::string>& argv)
 {
   const Args args(argv,
@@ -134,45 +165,29 @@ int reconstruct_command(const std::vector<std::string>& argv)
   {
     std::cerr << "warning: " << w << "\n";
   }
-  if (args.has("report"))
-  {
-    const std::string report = tcr::reconstruction_report_json(result, options);
-    std::string error;
-    const bool written = tcr::write_file_atomically(
-      args.get("report"),
-      [&](const std::string& temporary, std::string* message) {
-        std::ofstream f(temporary, std::ios::binary);
-        f << report << "\n";
-        f.close();
-        if (!f)
-        {
-          *message = args.get("report") + ": write error";
-          return false;
-        }
-        return true;
-      },
-      &error);
-    if (!written)
-    {
-      std::cerr << "toporecon reconstruct: " << error << "\n";
-      return 1;
-    }
-  }
   switch (result.status)
   {
     case tcr::ReconstructionStatus::Success:
       break;
     case tcr::ReconstructionStatus::InvalidInput:
     case tcr::ReconstructionStatus::Unreachable:
+      write_report(args, result, options);
       throw InputError(result.message);
     default:
+      write_report(args, result, options);
       std::cerr << "toporecon reconstruct: " << result.message << "\n";
       return 1;
   }
+  // The surface first, then the report that describes it: a report saying "success" never
+  // stands beside a missing surface.
   std::string error;
   if (!tcr::write_surface_file(tcr::surface_to_polydata(result.surface), output, &error))
   {
     std::cerr << "toporecon reconstruct: " << error << "\n";
+    return 1;
+  }
+  if (!write_report(args, result, options))
+  {
     return 1;
   }
   std::cout << "wrote " << output << ": genus " << result.check.genus << ", "

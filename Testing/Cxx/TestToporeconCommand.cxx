@@ -217,3 +217,20 @@ TEST(ToporeconCommand, ReconstructRefusesBadArguments)
   EXPECT_NE(err.find("none.nrrd"), std::string::npos) << err;
   EXPECT_TRUE(fs::is_empty(dir));
 }
+
+TEST(ToporeconCommand, GenerateWithAnUnknownVolumeFormatWritesNothing)
+{
+  const std::string dir = tcr_test::temporary_folder();
+  std::string out, err;
+  EXPECT_EQ(tcr_test::run_command(cli() + " generate torus --planes parallel:3:x --volume " +
+                quote(dir + "/v.png") + " -o " + quote(dir + "/t.contour"), &out, &err),
+    2);
+  EXPECT_NE(err.find(".nrrd"), std::string::npos) << err;
+  EXPECT_TRUE(fs::is_empty(dir));
+  ASSERT_EQ(tcr_test::run_command(cli() + " generate torus --planes parallel:3:x --volume " +
+              quote(dir + "/v.nrrd") + " -o " + quote(dir + "/t.contour"), &out, &err),
+    0)
+    << err;
+  EXPECT_TRUE(fs::exists(dir + "/v.nrrd"));
+  EXPECT_TRUE(fs::exists(dir + "/t.contour"));
+}
