@@ -8,6 +8,8 @@
 #include "topology_selection.h"
 #include "validate_cross_sections.h"
 
+#include "pipeline_test_inputs.h"
+
 #include <gtest/gtest.h>
 
 namespace
@@ -38,22 +40,12 @@ tcr::SelectionResult select(const tcr::SelectionProblem& problem, int genus)
   return result;
 }
 
-tcr::CrossSectionSet generated(const std::string& shape, const std::string& spec)
-{
-  std::string error;
-  const tcr::ImplicitShape s = tcr::make_shape(shape, &error);
-  tcr::SliceOptions options;
-  options.relativeResolution = 0.01;
-  tcr::CrossSectionSet set = tcr::generate_cross_sections(s, spec, options, &error);
-  EXPECT_TRUE(error.empty()) << error;
-  return set;
-}
 }
 
 TEST(ArrangementExploration, EveryCellWithLoopsGetsCandidatesOverItsLoops)
 {
   Explored e;
-  explore(generated("torus", "orthogonal"), e);
+  explore(tcr_test::generated_sections("torus", "orthogonal"), e);
   const tcr::SelectionProblem& p = e.exploration.problem;
   ASSERT_EQ(p.cells.size(), 8u);
   for (std::size_t c = 0; c < p.cells.size(); ++c)
@@ -70,7 +62,7 @@ TEST(ArrangementExploration, EveryCellWithLoopsGetsCandidatesOverItsLoops)
 TEST(ArrangementExploration, TorusReachesGenusOneAndOnlyGenusOne)
 {
   Explored e;
-  explore(generated("torus", "orthogonal"), e);
+  explore(tcr_test::generated_sections("torus", "orthogonal"), e);
   const tcr::SelectionResult one = select(e.exploration.problem, 1);
   EXPECT_EQ(one.status, tcr::SelectionStatus::Success) << one.message;
   const tcr::SelectionResult zero = select(e.exploration.problem, 0);
@@ -81,7 +73,7 @@ TEST(ArrangementExploration, TorusReachesGenusOneAndOnlyGenusOne)
 TEST(ArrangementExploration, SphereWithParallelAndObliquePlanesReachesGenusZero)
 {
   Explored e;
-  explore(generated("sphere", "parallel:3:z+oblique:2:5"), e);
+  explore(tcr_test::generated_sections("sphere", "parallel:3:z+oblique:2:5"), e);
   const tcr::SelectionResult r = select(e.exploration.problem, 0);
   EXPECT_EQ(r.status, tcr::SelectionStatus::Success) << r.message;
 }
@@ -91,14 +83,14 @@ TEST(ArrangementExploration, ParallelTorusSlicesOfferBothGenera)
   // Parallel planes across the torus axis: each slab between two rings can join them as
   // tubes or cap them off, so the selection can reach genus 0 and genus 1.
   Explored e;
-  explore(generated("torus", "parallel:4:x"), e);
+  explore(tcr_test::generated_sections("torus", "parallel:4:x"), e);
   EXPECT_EQ(select(e.exploration.problem, 1).status, tcr::SelectionStatus::Success);
   EXPECT_EQ(select(e.exploration.problem, 0).status, tcr::SelectionStatus::Success);
 }
 
 TEST(ArrangementExploration, CancelStopsBetweenBatches)
 {
-  tcr::CrossSectionSet set = generated("torus", "orthogonal");
+  tcr::CrossSectionSet set = tcr_test::generated_sections("torus", "orthogonal");
   ASSERT_TRUE(tcr::validate_cross_sections(set).ok());
   tcr::Arrangement arrangement;
   std::string error;
@@ -129,11 +121,4 @@ TEST_P(PaperExampleExploration, ReachesTheAuthorsGenus)
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, PaperExampleExploration,
-  ::testing::Values(std::make_pair("chick_dense.contour", 1), std::make_pair("chick_sparse.contour", 1),
-    std::make_pair("hand_dense.contour", 1), std::make_pair("hand_sparse.contour", 1),
-    std::make_pair("hip.contour", 2), std::make_pair("knot.contour", 1),
-    std::make_pair("mug.contour", 1), std::make_pair("vertebrae.contour", 3)),
-  [](const auto& info) {
-    std::string name = info.param.first;
-    return name.substr(0, name.find('.'));
-  });
+  tcr_test::paper_examples_with_genus(), tcr_test::PaperExampleName());

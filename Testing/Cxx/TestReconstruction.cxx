@@ -5,20 +5,12 @@
 #include "slice_shape.h"
 #include "synthetic_shapes.h"
 
+#include "pipeline_test_inputs.h"
+
 #include <gtest/gtest.h>
 
 namespace
 {
-tcr::CrossSectionSet generated(const std::string& shape, const std::string& spec)
-{
-  std::string error;
-  const tcr::ImplicitShape s = tcr::make_shape(shape, &error);
-  tcr::SliceOptions options;
-  options.relativeResolution = 0.01;
-  tcr::CrossSectionSet set = tcr::generate_cross_sections(s, spec, options, &error);
-  EXPECT_TRUE(error.empty()) << error;
-  return set;
-}
 
 void expect_valid(const tcr::ReconstructionResult& r, int genus)
 {
@@ -52,7 +44,7 @@ TEST_P(SyntheticReconstruction, HasTheRequestedGenusAndPassesEveryCheck)
   tcr::ReconstructionOptions options;
   options.genus = c.genus;
   tcr::ReconstructionResult r;
-  tcr::reconstruct(generated(c.shape, c.planes), options, tcr::IntensitySampler(), r);
+  tcr::reconstruct(tcr_test::generated_sections(c.shape, c.planes), options, tcr::IntensitySampler(), r);
   expect_valid(r, c.genus);
 }
 
@@ -77,7 +69,7 @@ TEST(Reconstruction, UnreachableGenusNamesTheReachableOnes)
   tcr::ReconstructionOptions options;
   options.genus = 0; // three orthogonal planes through a torus leave one tile per cell: genus 1
   tcr::ReconstructionResult r;
-  EXPECT_FALSE(tcr::reconstruct(generated("torus", "orthogonal"), options, tcr::IntensitySampler(), r));
+  EXPECT_FALSE(tcr::reconstruct(tcr_test::generated_sections("torus", "orthogonal"), options, tcr::IntensitySampler(), r));
   EXPECT_EQ(r.status, tcr::ReconstructionStatus::Unreachable);
   EXPECT_NE(r.message.find("1"), std::string::npos) << r.message;
   EXPECT_TRUE(r.surface.surface.triangles.empty());
@@ -85,7 +77,7 @@ TEST(Reconstruction, UnreachableGenusNamesTheReachableOnes)
 
 TEST(Reconstruction, InvalidInputIsRefusedBeforeAnythingIsBuilt)
 {
-  tcr::CrossSectionSet set = generated("sphere", "orthogonal");
+  tcr::CrossSectionSet set = tcr_test::generated_sections("sphere", "orthogonal");
   set.curves[0].points[3].x() = std::nan("");
   tcr::ReconstructionResult r;
   EXPECT_FALSE(tcr::reconstruct(set, tcr::ReconstructionOptions(), tcr::IntensitySampler(), r));
@@ -98,7 +90,7 @@ TEST(Reconstruction, ProgressRisesToOneAndCancelStops)
 {
   std::vector<double> seen;
   tcr::ReconstructionResult r;
-  tcr::reconstruct(generated("sphere", "parallel:3:z"), tcr::ReconstructionOptions(),
+  tcr::reconstruct(tcr_test::generated_sections("sphere", "parallel:3:z"), tcr::ReconstructionOptions(),
     tcr::IntensitySampler(), r, [&](double f) {
       seen.push_back(f);
       return true;
@@ -111,7 +103,7 @@ TEST(Reconstruction, ProgressRisesToOneAndCancelStops)
     EXPECT_GE(seen[i], seen[i - 1]);
   }
   tcr::ReconstructionResult cancelled;
-  tcr::reconstruct(generated("sphere", "parallel:3:z"), tcr::ReconstructionOptions(),
+  tcr::reconstruct(tcr_test::generated_sections("sphere", "parallel:3:z"), tcr::ReconstructionOptions(),
     tcr::IntensitySampler(), cancelled, [](double f) { return f < 0.3; });
   EXPECT_EQ(cancelled.status, tcr::ReconstructionStatus::Cancelled);
   EXPECT_TRUE(cancelled.surface.surface.triangles.empty());
@@ -123,6 +115,6 @@ TEST(Reconstruction, RawTilesWithoutSmoothingAlsoPass)
   options.genus = 1;
   options.fairing.iterations = 0;
   tcr::ReconstructionResult r;
-  tcr::reconstruct(generated("torus", "orthogonal"), options, tcr::IntensitySampler(), r);
+  tcr::reconstruct(tcr_test::generated_sections("torus", "orthogonal"), options, tcr::IntensitySampler(), r);
   expect_valid(r, 1);
 }

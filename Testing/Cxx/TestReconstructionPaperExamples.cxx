@@ -5,6 +5,8 @@
 #include "reconstruction.h"
 #include "test_support.h"
 
+#include "pipeline_test_inputs.h"
+
 #include <gtest/gtest.h>
 
 namespace
@@ -34,11 +36,4 @@ TEST_P(PaperExampleReconstruction, HasTheAuthorsGenusAndPassesEveryCheck)
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, PaperExampleReconstruction,
-  ::testing::Values(std::make_pair("chick_dense.contour", 1), std::make_pair("chick_sparse.contour", 1),
-    std::make_pair("hand_dense.contour", 1), std::make_pair("hand_sparse.contour", 1),
-    std::make_pair("hip.contour", 2), std::make_pair("knot.contour", 1),
-    std::make_pair("mug.contour", 1), std::make_pair("vertebrae.contour", 3)),
-  [](const auto& info) {
-    std::string name = info.param.first;
-    return name.substr(0, name.find('.'));
-  });
+  tcr_test::paper_examples_with_genus(), tcr_test::PaperExampleName());

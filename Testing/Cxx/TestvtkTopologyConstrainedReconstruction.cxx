@@ -9,6 +9,8 @@
 #include "synthetic_shapes.h"
 #include "synthetic_volume.h"
 
+#include "pipeline_test_inputs.h"
+
 #include <gtest/gtest.h>
 
 #include <vtkCallbackCommand.h>
@@ -20,6 +22,11 @@
 
 namespace
 {
+vtkSmartPointer<vtkPolyData> sliced_polydata(const std::string& shape, const std::string& spec)
+{
+  return tcr::to_polydata(tcr_test::generated_sections(shape, spec));
+}
+
 struct Events
 {
   int errors = 0;
@@ -40,16 +47,6 @@ struct Events
   }
 };
 
-vtkSmartPointer<vtkPolyData> sliced(const std::string& shape, const std::string& spec)
-{
-  std::string error;
-  tcr::SliceOptions options;
-  options.relativeResolution = 0.01;
-  const tcr::CrossSectionSet set =
-    tcr::generate_cross_sections(tcr::make_shape(shape, &error), spec, options, &error);
-  EXPECT_TRUE(error.empty()) << error;
-  return tcr::to_polydata(set);
-}
 }
 
 TEST(vtkTopologyConstrainedReconstruction, ReaderToSurfaceOfTheRequestedGenus)
@@ -80,7 +77,7 @@ TEST(vtkTopologyConstrainedReconstruction, UnreachableGenusIsAnErrorWithEmptyOut
 {
   vtkNew<vtkTopologyConstrainedReconstruction> filter;
   Events events(filter);
-  filter->SetInputData(sliced("torus", "orthogonal"));
+  filter->SetInputData(sliced_polydata("torus", "orthogonal"));
   filter->SetTargetGenus(0);
   filter->Update();
   EXPECT_EQ(events.errors, 1);
@@ -103,7 +100,7 @@ TEST(vtkTopologyConstrainedReconstruction, AbortLeavesTheOutputEmptyWithoutError
     }
   });
   filter->AddObserver(vtkCommand::ProgressEvent, abort);
-  filter->SetInputData(sliced("sphere", "parallel:3:z"));
+  filter->SetInputData(sliced_polydata("sphere", "parallel:3:z"));
   filter->Update();
   EXPECT_EQ(events.errors, 0);
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
@@ -134,7 +131,7 @@ TEST(vtkTopologyConstrainedReconstruction, IntensityVolumeRecoversTheTorusFromSp
   {
     vtkNew<vtkTopologyConstrainedReconstruction> filter;
     Events events(filter);
-    filter->SetInputData(sliced("torus", "parallel:3:x"));
+    filter->SetInputData(sliced_polydata("torus", "parallel:3:x"));
     if (useVolume)
     {
       filter->SetIntensityData(volume);
