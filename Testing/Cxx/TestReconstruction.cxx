@@ -53,6 +53,7 @@ INSTANTIATE_TEST_SUITE_P(Shapes, SyntheticReconstruction,
     Case{ "sphere", "parallel:3:z+oblique:2:5", 0 }, Case{ "torus", "orthogonal", 1 },
     Case{ "torus", "parallel:4:x", 1 }, Case{ "torus", "parallel:4:x", 0 },
     Case{ "torus", "parallel:3:z+oblique:2:11", 1 }, Case{ "double-torus", "parallel:5:x", 2 },
+    Case{ "genus3", "parallel:4:y", 3 }, Case{ "genus3", "orthogonal", 3 },
     Case{ "trefoil", "parallel:6:z", 1 }, Case{ "cup", "parallel:4:z+oblique:2:3", 1 }),
   [](const auto& info) {
     std::string name = std::string(info.param.shape) + "_" + info.param.planes + "_g" +
