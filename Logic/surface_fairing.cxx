@@ -27,6 +27,7 @@
 #if !defined(CGAL_EIGEN3_ENABLED)
 #define CGAL_EIGEN3_ENABLED // Eigen is a public dependency of the module; smooth_shape needs it
 #endif
+#include <CGAL/Polygon_mesh_processing/fair.h>
 #include <CGAL/Polygon_mesh_processing/smooth_shape.h>
 
 #include <chrono>
@@ -292,6 +293,26 @@ bool fair_surface(const GluedSurface& input,
         time,
         PMP::parameters::number_of_iterations(static_cast<unsigned int>(options.smoothingSteps))
           .vertex_is_constrained_map(w.fixed));
+      restore_fixed(w);
+    }
+    else if (options.smoothing == FairingSmoothing::Fair)
+    {
+      std::vector<VertexIndex> free;
+      for (VertexIndex v : w.mesh.vertices())
+      {
+        if (!w.fixed[v])
+        {
+          free.push_back(v);
+        }
+      }
+      if (!PMP::fair(w.mesh, free))
+      {
+        w = kept;
+        report.rolledBack = true;
+        report.rollbackReason = "iteration " + std::to_string(iteration + 1) +
+          ": the fairing system could not be solved";
+        break;
+      }
       restore_fixed(w);
     }
     GluedSurface current;

@@ -36,6 +36,8 @@ enum class FairingSmoothing
   None,
   Taubin,            // lambda|mu low-pass, little shrinkage (default)
   MeanCurvatureFlow, // CGAL::Polygon_mesh_processing::smooth_shape
+  Fair,              // CGAL::Polygon_mesh_processing::fair: the free vertices as one
+                     // tangent-continuous (C1) patch through the fixed curves
 };
 
 struct FairingOptions

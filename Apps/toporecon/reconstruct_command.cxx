@@ -36,6 +36,7 @@ const char* const kReconstructUsage =
   "                       diagonal (default 0.04); smaller is finer and slower\n"
   "  --tet-volume F       largest tetrahedron as a fraction of its cell (default 5e-4)\n"
   "  --smoothing N        refinement and fairing iterations (default 3; 0 keeps the raw tiles)\n"
+  "  --fairing MODE       taubin (default), fair (C1 patch through the curves), flow, none\n"
   "  --beam K             keep the K best states per selection step (default 0: exact)\n"
   "  --report FILE.json   write stage timings, achieved genus, checks, candidates per cell\n"
   "  --plane-tolerance T, --crossing-tolerance T   as for inspect\n"
@@ -109,6 +110,7 @@ int reconstruct_command(const std::vector<std::string>& argv)
 {
   const Args args(argv,
     { "genus", "output", "volume", "beta", "mesh-density", "tet-volume", "smoothing", "beam",
+      "fairing",
       "report", "plane-tolerance", "crossing-tolerance" },
     { "quiet" });
   if (args.positional().empty())
@@ -134,6 +136,27 @@ int reconstruct_command(const std::vector<std::string>& argv)
     args.get_double("tet-volume", options.exploration.exploration.mesh.maxVolumeFraction);
   options.fairing.iterations = args.get_int("smoothing", options.fairing.iterations);
   options.beamWidth = args.get_int("beam", 0);
+  const std::string fairing = args.get("fairing", "taubin");
+  if (fairing == "taubin")
+  {
+    options.fairing.smoothing = tcr::FairingSmoothing::Taubin;
+  }
+  else if (fairing == "fair")
+  {
+    options.fairing.smoothing = tcr::FairingSmoothing::Fair;
+  }
+  else if (fairing == "flow")
+  {
+    options.fairing.smoothing = tcr::FairingSmoothing::MeanCurvatureFlow;
+  }
+  else if (fairing == "none")
+  {
+    options.fairing.smoothing = tcr::FairingSmoothing::None;
+  }
+  else
+  {
+    throw UsageError("--fairing takes taubin, fair, flow or none");
+  }
   if (!(options.exploration.triangulation.density > 0 && options.exploration.triangulation.density < 1) ||
     !(options.exploration.exploration.mesh.maxVolumeFraction > 0) || options.fairing.iterations < 0 ||
     options.beamWidth < 0 || options.beta < 0)

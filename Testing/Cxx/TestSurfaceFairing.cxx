@@ -213,6 +213,20 @@ TEST(SurfaceFairing, JaggedTorusKeepsItsGenus)
   expect_improved(in, out, report, 1);
 }
 
+TEST(SurfaceFairing, CGALFairingMakesOneSmoothPatchThroughTheFixedCurve)
+{
+  const tcr::GluedSurface in = jagged_sphere(16, 32, 0.08);
+  tcr::FairingOptions options;
+  options.smoothing = tcr::FairingSmoothing::Fair;
+  options.iterations = 1;
+  tcr::GluedSurface out;
+  tcr::FairingReport report;
+  std::string error;
+  ASSERT_TRUE(tcr::fair_surface(in, options, out, report, error)) << error;
+  EXPECT_EQ(report.iterationsKept, 1) << report.rollbackReason;
+  expect_improved(in, out, report, 0);
+}
+
 TEST(SurfaceFairing, AnIterationThatBreaksACheckIsRolledBack)
 {
   const tcr::GluedSurface in = jagged_sphere(12, 24, 0.05);

@@ -215,6 +215,10 @@ TEST(ToporeconCommand, ReconstructRefusesBadArguments)
                 quote(dir + "/none.nrrd") + " -o " + quote(dir + "/a.vtp"), &out, &err),
     2);
   EXPECT_NE(err.find("none.nrrd"), std::string::npos) << err;
+  EXPECT_EQ(tcr_test::run_command(cli() + " reconstruct " + quote(example) +
+                " --genus 1 --fairing wavelets -o " + quote(dir + "/a.vtp"), &out, &err),
+    2);
+  EXPECT_NE(err.find("--fairing"), std::string::npos) << err;
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
