@@ -23,6 +23,8 @@
 // ambiguous cells, short or grazing runs of the crossing line) and refused with a message.
 #include "slice_shape.h"
 
+#include "plane_line.h"
+
 #include "plane_sets.h"
 
 #include <algorithm>
@@ -113,39 +115,20 @@ double edge_root(const std::function<double(const Eigen::Vector3d&)>& f,
   return c;
 }
 
-// The line where two non-parallel planes meet, as in the validator: p0 + tau d.
-void plane_line(const Plane& A, const Plane& B, Eigen::Vector3d& p0, Eigen::Vector3d& d)
-{
-  d = A.normal.cross(B.normal).normalized();
-  const double hA = A.normal.dot(A.origin), hB = B.normal.dot(B.origin);
-  const double c = A.normal.dot(B.normal);
-  p0 = ((hA - hB * c) * A.normal + (hB - hA * c) * B.normal) / (1.0 - c * c);
-}
-
-// Parameters where a slice's polygons cross the line, by the validator's rule (a vertex on the
-// line counts as on the positive side), sorted.
+// Parameters where a slice's polygons cross the line, by the validator's rule (plane_line.h).
 std::vector<double> polygon_crossings(const PlaneSlice& slice, const Plane& plane,
   const Eigen::Vector3d& p0, const Eigen::Vector3d& d)
 {
-  const Eigen::Vector3d m = plane.normal.cross(d);
-  std::vector<double> out;
+  std::vector<const std::vector<Eigen::Vector3d>*> polygons;
   for (const std::vector<Eigen::Vector3d>& pts : slice.curves)
   {
-    const std::size_t n = pts.size();
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const Eigen::Vector3d& a = pts[i];
-      const Eigen::Vector3d& b = pts[(i + 1) % n];
-      const double sa = (a - p0).dot(m), sb = (b - p0).dot(m);
-      if ((sa >= 0) == (sb >= 0))
-      {
-        continue;
-      }
-      const double w = sa / (sa - sb);
-      out.push_back((a - p0).dot(d) + w * (b - a).dot(d));
-    }
+    polygons.push_back(&pts);
   }
-  std::sort(out.begin(), out.end());
+  std::vector<double> out;
+  for (const PolygonLineCrossing& x : polygon_line_crossings(polygons, plane, p0, d))
+  {
+    out.push_back(x.t);
+  }
   return out;
 }
 
@@ -554,12 +537,11 @@ bool crossing_line_conditioned(const ImplicitShape& shape, const Plane& a,
     }
     return false;
   };
-  if (a.normal.cross(b.normal).norm() <= options.validation.parallelTolerance)
+  Eigen::Vector3d p0, d;
+  if (!plane_line(a, b, options.validation.parallelTolerance, p0, d))
   {
     return true;
   }
-  Eigen::Vector3d p0, d;
-  plane_line(a, b, p0, d);
   // Clip the line to the box (slabs); outside it f > 0, so nothing crosses there.
   double lo = -std::numeric_limits<double>::infinity(), hi = -lo;
   for (int k = 0; k < 3; ++k)

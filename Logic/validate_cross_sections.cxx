@@ -17,6 +17,8 @@
 // vertex already placed on one crossing line is never moved by another.
 #include "validate_cross_sections.h"
 
+#include "plane_line.h"
+
 #include <algorithm>
 #include <cstdarg>
 #include <cmath>
@@ -484,30 +486,20 @@ struct Crossing
   double along; // position in the segment, 0..1
 };
 
+// The crossings of a plane's curves with a line (plane_line.h), with curve ids.
 std::vector<Crossing> line_crossings(const CrossSectionSet& set, const std::vector<int>& ids,
-  const Eigen::Vector3d& p0, const Eigen::Vector3d& d, const Eigen::Vector3d& m)
+  const Plane& plane, const Eigen::Vector3d& p0, const Eigen::Vector3d& d)
 {
-  std::vector<Crossing> out;
+  std::vector<const std::vector<Eigen::Vector3d>*> polygons;
   for (int c : ids)
   {
-    const std::vector<Eigen::Vector3d>& pts = set.curves[c].points;
-    const int n = static_cast<int>(pts.size());
-    for (int i = 0; i < n; ++i)
-    {
-      const Eigen::Vector3d& a = pts[i];
-      const Eigen::Vector3d& b = pts[(i + 1) % n];
-      const double sa = (a - p0).dot(m), sb = (b - p0).dot(m);
-      // Zero counts as positive: a vertex on the line is nudged off it symbolically.
-      if ((sa >= 0) == (sb >= 0))
-      {
-        continue;
-      }
-      const double w = sa / (sa - sb);
-      const double ta = (a - p0).dot(d), tb = (b - p0).dot(d);
-      out.push_back({ ta + w * (tb - ta), c, i, w });
-    }
+    polygons.push_back(&set.curves[c].points);
   }
-  std::sort(out.begin(), out.end(), [](const Crossing& x, const Crossing& y) { return x.t < y.t; });
+  std::vector<Crossing> out;
+  for (const PolygonLineCrossing& x : polygon_line_crossings(polygons, plane, p0, d))
+  {
+    out.push_back({ x.t, ids[x.polygon], x.segment, x.along });
+  }
   return out;
 }
 
@@ -607,20 +599,13 @@ bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& 
     {
       const Plane& A = set.planes[i];
       const Plane& B = set.planes[j];
-      const Eigen::Vector3d u = A.normal.cross(B.normal);
-      if (u.norm() <= opt.parallelTolerance)
+      Eigen::Vector3d p0, d;
+      if (!plane_line(A, B, opt.parallelTolerance, p0, d))
       {
         continue;
       }
-      const Eigen::Vector3d d = u.normalized();
-      const double hA = A.normal.dot(A.origin), hB = B.normal.dot(B.origin);
-      const double cosAB = A.normal.dot(B.normal);
-      const Eigen::Vector3d p0 =
-        ((hA - hB * cosAB) * A.normal + (hB - hA * cosAB) * B.normal) / (1.0 - cosAB * cosAB);
-      // In-plane directions perpendicular to the line: the sign of a point's offset.
-      const Eigen::Vector3d mA = A.normal.cross(d), mB = B.normal.cross(d);
-      const std::vector<Crossing> xa = line_crossings(set, byPlane[i], p0, d, mA);
-      const std::vector<Crossing> xb = line_crossings(set, byPlane[j], p0, d, mB);
+      const std::vector<Crossing> xa = line_crossings(set, byPlane[i], A, p0, d);
+      const std::vector<Crossing> xb = line_crossings(set, byPlane[j], B, p0, d);
       bool agree = xa.size() == xb.size();
       std::size_t bad = 0;
       double worst = 0.0;

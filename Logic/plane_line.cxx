@@ -1,0 +1,54 @@
+#include "plane_line.h"
+
+#include <algorithm>
+
+namespace tcr
+{
+
+bool plane_line(const Plane& a, const Plane& b, double parallelTolerance, Eigen::Vector3d& p0,
+  Eigen::Vector3d& d)
+{
+  const Eigen::Vector3d u = a.normal.cross(b.normal);
+  if (u.norm() <= parallelTolerance)
+  {
+    return false;
+  }
+  d = u.normalized();
+  // The point of the line nearest the world origin, from n.x = h on both planes (unit normals).
+  const double hA = a.normal.dot(a.origin), hB = b.normal.dot(b.origin);
+  const double c = a.normal.dot(b.normal);
+  p0 = ((hA - hB * c) * a.normal + (hB - hA * c) * b.normal) / (1.0 - c * c);
+  return true;
+}
+
+std::vector<PolygonLineCrossing> polygon_line_crossings(
+  const std::vector<const std::vector<Eigen::Vector3d>*>& polygons, const Plane& plane,
+  const Eigen::Vector3d& p0, const Eigen::Vector3d& d)
+{
+  const Eigen::Vector3d m = plane.normal.cross(d);
+  std::vector<PolygonLineCrossing> out;
+  for (int k = 0; k < static_cast<int>(polygons.size()); ++k)
+  {
+    const std::vector<Eigen::Vector3d>& pts = *polygons[k];
+    const int n = static_cast<int>(pts.size());
+    for (int i = 0; i < n; ++i)
+    {
+      const Eigen::Vector3d& a = pts[i];
+      const Eigen::Vector3d& b = pts[(i + 1) % n];
+      const double sa = (a - p0).dot(m), sb = (b - p0).dot(m);
+      // Zero counts as positive: a vertex on the line is nudged off it symbolically.
+      if ((sa >= 0) == (sb >= 0))
+      {
+        continue;
+      }
+      const double w = sa / (sa - sb);
+      const double ta = (a - p0).dot(d), tb = (b - p0).dot(d);
+      out.push_back({ ta + w * (tb - ta), k, i, w });
+    }
+  }
+  std::sort(out.begin(), out.end(),
+    [](const PolygonLineCrossing& x, const PolygonLineCrossing& y) { return x.t < y.t; });
+  return out;
+}
+
+} // namespace tcr
