@@ -239,15 +239,26 @@ bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& option
   // 6. Fairing with the curve vertices held fixed.
   start = Clock::now();
   p.stage(0.75, 0.20);
-  FairingReport fairReport;
-  if (!fair_surface(glued, options.fairing, result.surface, fairReport, error))
+  // A surface fairing cannot take is still a valid reconstruction: it is returned unfaired,
+  // and the user is told (the command line says so in its exit message).
+  if (fair_surface(glued, options.fairing, result.surface, result.fairing, error))
   {
-    return finish(ReconstructionStatus::Failed, "fairing: " + error);
+    result.fairingRan = options.fairing.iterations > 0 &&
+      options.fairing.smoothing != FairingSmoothing::None;
+    if (result.fairing.stopped)
+    {
+      result.fairingMessage = "fairing stopped: " + result.fairing.stopReason;
+    }
   }
-  if (fairReport.rolledBack)
+  else
   {
-    result.warnings.push_back("fairing stopped after " + std::to_string(fairReport.iterationsKept) +
-      " iterations: " + fairReport.rollbackReason);
+    result.surface = glued;
+    result.fairingMessage = "fairing could not run (" + error + "); the surface is the raw glued tiles";
+    result.warnings.push_back(result.fairingMessage);
+  }
+  for (const std::string& w : result.fairing.warnings)
+  {
+    result.warnings.push_back(w);
   }
   timed("fair", start);
   if (!p(1.0))
@@ -296,6 +307,22 @@ std::string reconstruction_report_json(const ReconstructionResult& r, const Reco
     j["reachableSearchedUpTo"] = r.selection.report.reachableSearchedUpTo;
   }
   const SurfaceReport& c = r.check;
+  const FairingReport& f = r.fairing;
+  const SurfaceQuality& q = f.outputQuality;
+  j["quality"] = { { "dihedralMeanDegrees", q.dihedralMean },
+    { "dihedralP95Degrees", q.dihedralP95 }, { "curveEdgeDihedralMeanDegrees", q.curveDihedralMean },
+    { "otherEdgeDihedralMeanDegrees", q.otherDihedralMean }, { "curveEdges", q.curveEdges },
+    { "minTriangleAngleDegrees", q.minAngle } };
+  j["fairing"] = { { "ran", r.fairingRan }, { "mode", to_string(o.fairing.smoothing) },
+    { "iterationsRequested", f.iterationsRequested }, { "iterationsReached", f.iterationsReached },
+    { "steps", f.steps }, { "stopped", f.stopped }, { "stopReason", f.stopReason },
+    { "message", r.fairingMessage }, { "remeshPassesUndone", f.remeshUndone },
+    { "defectsRepaired", f.defectsRepaired }, { "verticesDamped", f.verticesDamped },
+    { "verticesReverted", f.verticesReverted }, { "targetEdgeLength", f.targetEdgeLength },
+    { "rawDihedralMeanDegrees", f.inputQuality.dihedralMean },
+    { "rawCurveEdgeDihedralMeanDegrees", f.inputQuality.curveDihedralMean },
+    { "seconds", f.seconds }, { "remeshSeconds", f.remeshSeconds },
+    { "smoothSeconds", f.smoothSeconds }, { "repairSeconds", f.repairSeconds } };
   j["checks"] = { { "closed", c.closed() }, { "manifold", c.manifold() },
     { "oriented", c.oriented() }, { "components", c.components }, { "euler", c.euler },
     { "genus", c.genus }, { "selfIntersections", c.selfIntersections },

@@ -64,6 +64,9 @@ struct ReconstructionResult
   SurfaceReport check;   // checks of the result
   ValidationReport validation;
   SelectionResult selection;
+  FairingReport fairing;  // iterations reached, local repairs, surface quality
+  bool fairingRan = false; // false: the raw glued tiles were returned (fairingMessage says why)
+  std::string fairingMessage;
   std::vector<int> candidatesPerCell; // #cells
   int cells = 0;
   int exploredCells = 0;
@@ -85,8 +88,9 @@ VTKTOPORECONLOGIC_EXPORT bool reconstruct(CrossSectionSet set,
 /// "success", "invalid-input", "unreachable", "failed", "cancelled"
 VTKTOPORECONLOGIC_EXPORT const char* to_string(ReconstructionStatus status);
 
-/// The run as JSON: status, message, genus, score, checks, stage times, cells, candidates per
-/// cell, selection statistics, warnings (for `toporecon reconstruct --report`).
+/// The run as JSON: status, message, genus, score, checks, surface quality (dihedral angles,
+/// fairing iterations reached), stage times, cells, candidates per cell, selection statistics,
+/// warnings (for `toporecon reconstruct --report`).
 VTKTOPORECONLOGIC_EXPORT std::string reconstruction_report_json(const ReconstructionResult& r,
   const ReconstructionOptions& options);
 

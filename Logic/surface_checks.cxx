@@ -12,6 +12,7 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <numeric>
@@ -149,6 +150,52 @@ std::string SurfaceReport::problem(int wantedGenus) const
   return std::string();
 }
 
+bool self_intersecting_pairs(
+  const TriangleSurface& surface, std::vector<std::pair<int, int>>& pairs)
+{
+  pairs.clear();
+  using Mesh = CGAL::Surface_mesh<Point3>;
+  Mesh mesh;
+  const int nv = static_cast<int>(surface.points.size());
+  std::vector<Mesh::Vertex_index> ids(nv);
+  for (int v = 0; v < nv; ++v)
+  {
+    const Eigen::Vector3d& p = surface.points[v];
+    if (!p.allFinite())
+    {
+      return false;
+    }
+    ids[v] = mesh.add_vertex(Point3(p.x(), p.y(), p.z()));
+  }
+  for (const std::array<int, 3>& tri : surface.triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (tri[k] < 0 || tri[k] >= nv)
+      {
+        return false;
+      }
+    }
+    if (mesh.add_face(ids[tri[0]], ids[tri[1]], ids[tri[2]]) == Mesh::null_face())
+    {
+      return false;
+    }
+  }
+  // Faces are numbered in the order they were added, so a face index is a triangle index.
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> found;
+  CGAL::Polygon_mesh_processing::self_intersections<CGAL::Sequential_tag>(
+    mesh, std::back_inserter(found));
+  pairs.reserve(found.size());
+  for (const auto& [f, g] : found)
+  {
+    const int a = static_cast<int>(f.idx());
+    const int b = static_cast<int>(g.idx());
+    pairs.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  std::sort(pairs.begin(), pairs.end());
+  return true;
+}
+
 SurfaceReport check_surface(const TriangleSurface& surface, const SurfaceCheckOptions& options)
 {
   SurfaceReport r;
@@ -248,32 +295,10 @@ SurfaceReport check_surface(const TriangleSurface& surface, const SurfaceCheckOp
     r.nonManifoldVertices == 0 && r.inconsistentEdges == 0;
   if (options.selfIntersections && wellFormed && nf > 0)
   {
-    CGAL::Surface_mesh<Point3> mesh;
-    std::vector<CGAL::Surface_mesh<Point3>::Vertex_index> ids(nv);
-    for (int v = 0; v < nv; ++v)
-    {
-      const Eigen::Vector3d& p = surface.points[v];
-      ids[v] = mesh.add_vertex(Point3(p.x(), p.y(), p.z()));
-    }
-    bool built = true;
-    for (const std::array<int, 3>& tri : surface.triangles)
-    {
-      built = built &&
-        mesh.add_face(ids[tri[0]], ids[tri[1]], ids[tri[2]]) !=
-          CGAL::Surface_mesh<Point3>::null_face();
-    }
-    if (built)
-    {
-      std::vector<std::pair<CGAL::Surface_mesh<Point3>::Face_index,
-        CGAL::Surface_mesh<Point3>::Face_index>>
-        pairs;
-      CGAL::Polygon_mesh_processing::self_intersections(mesh, std::back_inserter(pairs));
-      r.selfIntersections = static_cast<int>(pairs.size());
-    }
-    else
-    {
-      r.selfIntersections = kSelfIntersectionsUnchecked;
-    }
+    std::vector<std::pair<int, int>> pairs;
+    r.selfIntersections = self_intersecting_pairs(surface, pairs)
+      ? static_cast<int>(pairs.size())
+      : kSelfIntersectionsUnchecked;
   }
 
   if (!options.curveVertices.empty() && nf > 0)

@@ -15,6 +15,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tcr
@@ -65,6 +66,13 @@ struct SurfaceCheckOptions
   std::vector<Eigen::Vector3d> curveVertices;
   double curveTolerance = 1e-9;
 };
+
+/// The pairs of triangles of `surface` that intersect (CGAL's exact test: triangles sharing a
+/// vertex or an edge count only when they meet elsewhere too), as (smaller, larger) triangle
+/// indices in increasing order.
+/// @return false when the triangles do not form a mesh CGAL can build (pairs is then empty)
+VTKTOPORECONLOGIC_EXPORT bool self_intersecting_pairs(
+  const TriangleSurface& surface, std::vector<std::pair<int, int>>& pairs);
 
 /// Runs the checks on `surface`.
 VTKTOPORECONLOGIC_EXPORT SurfaceReport check_surface(

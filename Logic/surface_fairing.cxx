@@ -1,25 +1,29 @@
 // Refinement and fairing with the curves fixed (see surface_fairing.h for the iteration).
 //
-// The working mesh is a CGAL::Surface_mesh with three properties: "v:fixed" (curve vertices),
-// "e:constrained" (edges between two fixed vertices, recomputed before each remeshing pass since
-// flips can create new ones) and "f:patch" (index of the face's (cell, contour) tile). CGAL
-// gives faces made by splits the patch of the face they were cut from, so the per-triangle
-// origin survives refinement. Patch borders are curve edges (a tile meets another tile only
-// along the curves), so the patch map adds no constraint of its own.
+// The working mesh is a CGAL::Surface_mesh with these properties: "v:fixed" (curve vertices),
+// "v:fixedPoint" (their input coordinates), "v:mobility" (the share of a step a vertex takes:
+// 1, halved each time the local repair had to shorten its move), "e:constrained" (edges
+// between two fixed vertices, recomputed before each remeshing pass since flips can create new
+// ones) and "f:patch" (index of the face's (cell, contour) tile). CGAL gives faces made by
+// splits the patch of the face they were cut from, so the per-triangle origin survives
+// refinement. Patch borders are curve edges (a tile meets another tile only along the curves),
+// so the patch map adds no constraint of its own.
 //
-// Why these CGAL functions: isotropic_remeshing is CGAL's well-tested refinement with exactly the
+// Every moving step (relaxation, flow, Taubin pair, CGAL smoothing) is computed as a proposal
+// of new positions on the plain arrays, scaled per vertex by its mobility, repaired locally
+// (repair_step_defects) and then written back. Remeshing changes the connectivity, so it cannot
+// be repaired vertex by vertex: a pass that breaks a check is undone as a whole.
+//
+// Why these CGAL functions: isotropic_remeshing's splits, collapses and flips have exactly the
 // constraints we need (constrained vertices untouched, protected edges neither split nor
-// collapsed, collapses guarded by the link condition so the topology cannot change). CGAL has no
-// surface-diffusion flow; its smooth_shape is mean curvature flow, whose steady state with the
-// curves fixed is the minimal surface they span (two caps of a sphere glued along one curve
-// flatten onto the curve's disc), so it loses volume every step. Taubin's lambda|mu filter is
-// the usual volume-friendly low-pass stand-in for the fourth-order flow; it is a few lines and
-// is the default (Docs/Surfacing.md has the measured volumes).
-//
-// Rollback: the mesh is copied before each iteration; after it, the result is converted to a
-// TriangleSurface and checked. Topology is compared with the input, self-intersections with the
-// last kept mesh (so fairing may remove intersections that snapping made, never add one).
+// collapsed, collapses guarded by the link condition so the topology cannot change). Its
+// tangential relaxation is switched off (number_of_relaxation_steps 0), and so is its
+// projection (it projects onto the input surface, which splits already lie on): CGAL 5.5's
+// relaxation faulted (SIGSEGV) on two reconstructed surfaces. Our relaxation replaces it.
 #include "surface_fairing.h"
+
+#include "surface_diffusion_flow.h"
+#include "tangential_relaxation.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
@@ -31,11 +35,30 @@
 #include <CGAL/Polygon_mesh_processing/smooth_shape.h>
 
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <utility>
 
 namespace tcr
 {
+
+const char* to_string(FairingSmoothing smoothing)
+{
+  switch (smoothing)
+  {
+    case FairingSmoothing::None:
+      return "none";
+    case FairingSmoothing::SurfaceDiffusion:
+      return "diffusion";
+    case FairingSmoothing::Taubin:
+      return "taubin";
+    case FairingSmoothing::MeanCurvatureFlow:
+      return "flow";
+    case FairingSmoothing::Fair:
+      return "fair";
+  }
+  return "none";
+}
 
 namespace
 {
@@ -49,7 +72,8 @@ struct WorkMesh
 {
   Mesh mesh;
   Mesh::Property_map<VertexIndex, bool> fixed;
-  Mesh::Property_map<VertexIndex, Point3> fixedPoint; // the input coordinates of fixed vertices
+  Mesh::Property_map<VertexIndex, Point3> fixedPoint;
+  Mesh::Property_map<VertexIndex, double> mobility;
   Mesh::Property_map<Mesh::Edge_index, bool> constrained;
   Mesh::Property_map<Mesh::Face_index, int> patch;
 
@@ -57,6 +81,7 @@ struct WorkMesh
   {
     fixed = mesh.add_property_map<VertexIndex, bool>("v:fixed", false).first;
     fixedPoint = mesh.add_property_map<VertexIndex, Point3>("v:fixedPoint", Point3()).first;
+    mobility = mesh.add_property_map<VertexIndex, double>("v:mobility", 1.0).first;
     constrained = mesh.add_property_map<Mesh::Edge_index, bool>("e:constrained", false).first;
     patch = mesh.add_property_map<Mesh::Face_index, int>("f:patch", -1).first;
   }
@@ -93,64 +118,64 @@ void restore_fixed(WorkMesh& w)
   }
 }
 
-// The working mesh as plain arrays; patches map back through `tiles`.
-void to_glued(const WorkMesh& w, const std::vector<std::pair<int, int>>& tiles, GluedSurface& out)
+// The working mesh as arrays. The mesh has no garbage (collect_garbage after every pass), so
+// vertex and face indices are 0..n-1 and equal the array positions.
+TriangleSurface to_surface(const WorkMesh& w)
 {
-  out = GluedSurface();
-  std::map<VertexIndex, int> id;
+  TriangleSurface s;
+  s.points.reserve(w.mesh.number_of_vertices());
   for (VertexIndex v : w.mesh.vertices())
   {
     const Point3& p = w.mesh.point(v);
-    id[v] = static_cast<int>(out.surface.points.size());
-    out.surface.points.emplace_back(p.x(), p.y(), p.z());
-    out.curveVertex.push_back(w.fixed[v] ? 1 : 0);
+    s.points.emplace_back(p.x(), p.y(), p.z());
   }
+  s.triangles.reserve(w.mesh.number_of_faces());
   for (Mesh::Face_index f : w.mesh.faces())
   {
     std::array<int, 3> tri;
     int k = 0;
     for (VertexIndex v : CGAL::vertices_around_face(w.mesh.halfedge(f), w.mesh))
     {
-      tri[k++] = id[v];
+      tri[k++] = static_cast<int>(v.idx());
     }
-    out.surface.triangles.push_back(tri);
+    s.triangles.push_back(tri);
+  }
+  return s;
+}
+
+std::vector<char> fixed_flags(const WorkMesh& w)
+{
+  std::vector<char> flags;
+  flags.reserve(w.mesh.number_of_vertices());
+  for (VertexIndex v : w.mesh.vertices())
+  {
+    flags.push_back(w.fixed[v] ? 1 : 0);
+  }
+  return flags;
+}
+
+void set_points(WorkMesh& w, const std::vector<Eigen::Vector3d>& points)
+{
+  for (VertexIndex v : w.mesh.vertices())
+  {
+    const Eigen::Vector3d& p = points[v.idx()];
+    w.mesh.point(v) = Point3(p.x(), p.y(), p.z());
+  }
+  restore_fixed(w);
+}
+
+GluedSurface to_glued(const WorkMesh& w, const std::vector<std::pair<int, int>>& tiles)
+{
+  GluedSurface out;
+  out.surface = to_surface(w);
+  out.curveVertex = fixed_flags(w);
+  for (Mesh::Face_index f : w.mesh.faces())
+  {
     const int p = w.patch[f];
     out.triangleCell.push_back(p >= 0 ? tiles[p].first : -1);
     out.triangleContour.push_back(p >= 0 ? tiles[p].second : -1);
   }
-}
-
-void taubin(WorkMesh& w, int steps, double lambda, double mu)
-{
-  Mesh& m = w.mesh;
-  std::vector<VertexIndex> free;
-  for (VertexIndex v : m.vertices())
-  {
-    if (!w.fixed[v])
-    {
-      free.push_back(v);
-    }
-  }
-  std::vector<Kernel::Vector_3> move(free.size());
-  for (int s = 0; s < 2 * steps; ++s)
-  {
-    const double factor = s % 2 == 0 ? lambda : mu;
-    for (std::size_t i = 0; i < free.size(); ++i)
-    {
-      Kernel::Vector_3 sum(0, 0, 0);
-      int n = 0;
-      for (VertexIndex u : CGAL::vertices_around_target(m.halfedge(free[i]), m))
-      {
-        sum = sum + (m.point(u) - m.point(free[i]));
-        ++n;
-      }
-      move[i] = n > 0 ? sum * (factor / n) : Kernel::Vector_3(0, 0, 0);
-    }
-    for (std::size_t i = 0; i < free.size(); ++i)
-    {
-      m.point(free[i]) = m.point(free[i]) + move[i];
-    }
-  }
+  return out;
 }
 
 double mean_length(const WorkMesh& w, bool constrainedOnly)
@@ -170,11 +195,64 @@ double mean_length(const WorkMesh& w, bool constrainedOnly)
   return n > 0 ? sum / n : 0.0;
 }
 
-// "" when `r` keeps the input's topology and has no more intersections than `allowed`.
-std::string iteration_fault(const SurfaceReport& r,
-  const SurfaceReport& input,
-  int allowed,
-  bool checkIntersections)
+// One Taubin lambda|mu pair (umbrella weights) on the arrays.
+std::vector<Eigen::Vector3d> taubin_pair(
+  const TriangleSurface& s, const std::vector<char>& fixed, double lambda, double mu)
+{
+  std::vector<std::vector<int>> ring(s.points.size());
+  for (const std::array<int, 3>& t : s.triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ring[t[k]].push_back(t[(k + 1) % 3]); // each neighbour once per oriented edge
+    }
+  }
+  std::vector<Eigen::Vector3d> p = s.points;
+  for (const double factor : { lambda, mu })
+  {
+    std::vector<Eigen::Vector3d> next = p;
+    for (std::size_t v = 0; v < p.size(); ++v)
+    {
+      if (fixed[v] || ring[v].empty())
+      {
+        continue;
+      }
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (int u : ring[v])
+      {
+        sum += p[u] - p[v];
+      }
+      next[v] = p[v] + factor / static_cast<double>(ring[v].size()) * sum;
+    }
+    p = std::move(next);
+  }
+  return p;
+}
+
+// Why CGAL's remeshing must not see this mesh, or "" when it may.
+std::string remesh_guard(const TriangleSurface& s, double target)
+{
+  const double minArea = 1e-10 * target * target;
+  for (const Eigen::Vector3d& p : s.points)
+  {
+    if (!p.allFinite())
+    {
+      return "a vertex coordinate is not finite";
+    }
+  }
+  for (const std::array<int, 3>& t : s.triangles)
+  {
+    if (!(0.5 * (s.points[t[1]] - s.points[t[0]]).cross(s.points[t[2]] - s.points[t[0]]).norm() >
+          minArea))
+    {
+      return "a triangle has (almost) no area";
+    }
+  }
+  return std::string();
+}
+
+// "" when `r` keeps the input's topology and is well formed.
+std::string topology_fault(const SurfaceReport& r, const SurfaceReport& input)
 {
   if (!r.closed() || !r.manifold() || !r.oriented() || r.degenerateTriangles > 0)
   {
@@ -183,16 +261,246 @@ std::string iteration_fault(const SurfaceReport& r,
   if (r.components != input.components || r.genus != input.genus)
   {
     return "the topology changed: " + std::to_string(r.components) + " components of genus " +
-           std::to_string(r.genus) + " instead of " + std::to_string(input.components) +
-           " of genus " + std::to_string(input.genus);
-  }
-  if (checkIntersections && (r.selfIntersections < 0 || r.selfIntersections > allowed))
-  {
-    return std::to_string(r.selfIntersections) + " pairs of triangles intersect (" +
-           std::to_string(allowed) + " before the iteration)";
+      std::to_string(r.genus) + " instead of " + std::to_string(input.components) +
+      " of genus " + std::to_string(input.genus);
   }
   return std::string();
 }
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The fairing of one surface: the working mesh and what happens to it.
+class Fairing
+{
+public:
+  Fairing(const FairingOptions& options, FairingReport& report, const SurfaceReport& input)
+    : Options(options)
+    , Report(report)
+    , Input(input)
+  {
+  }
+
+  WorkMesh W;
+  int Pairs = 0; // intersecting pairs of W (kept up to date by remesh and apply)
+
+  // One refinement pass; undone as a whole when it breaks a check.
+  void remesh(int iteration)
+  {
+    const Clock::time_point start = Clock::now();
+    remesh_pass(iteration);
+    Report.remeshSeconds += seconds_since(start);
+  }
+
+  void remesh_pass(int iteration)
+  {
+    const TriangleSurface before = to_surface(W);
+    const std::string guard = remesh_guard(before, Report.targetEdgeLength);
+    if (!guard.empty())
+    {
+      undone(iteration, "skipped: " + guard);
+      return;
+    }
+    const int intersectionsBefore = Pairs;
+    const WorkMesh kept = W;
+    mark_constraints(W);
+    PMP::isotropic_remeshing(faces(W.mesh),
+      Report.targetEdgeLength,
+      W.mesh,
+      PMP::parameters::number_of_iterations(1)
+        .vertex_is_constrained_map(W.fixed)
+        .edge_is_constrained_map(W.constrained)
+        .protect_constraints(true)
+        .face_patch_map(W.patch)
+        .number_of_relaxation_steps(0)
+        .do_project(false));
+    W.mesh.collect_garbage();
+    restore_fixed(W);
+    SurfaceCheckOptions checks;
+    checks.selfIntersections = Options.checkSelfIntersections;
+    const SurfaceReport r = check_surface(to_surface(W), checks);
+    std::string fault = topology_fault(r, Input);
+    if (fault.empty() && Options.checkSelfIntersections &&
+      (r.selfIntersections < 0 || r.selfIntersections > intersectionsBefore))
+    {
+      fault = std::to_string(r.selfIntersections) + " pairs of triangles intersect (" +
+        std::to_string(intersectionsBefore) + " before)";
+    }
+    if (!fault.empty())
+    {
+      W = kept;
+      undone(iteration, "undone: " + fault);
+      return;
+    }
+    Pairs = r.selfIntersections;
+  }
+
+  // Before the first refinement: Taubin pairs with umbrella weights, which need no triangle
+  // shape, take the marching-tetrahedra crumple out, so that the refinement's collapses and
+  // flips (and the flow's cotangent weights) work on a surface that no longer folds onto itself.
+  void presmooth()
+  {
+    const Clock::time_point start = Clock::now();
+    const TriangleSurface surface = to_surface(W);
+    const std::vector<char> fixed = fixed_flags(W);
+    std::vector<Eigen::Vector3d> points = surface.points;
+    for (int s = 0; s < Options.presmoothingSteps; ++s)
+    {
+      points = taubin_pair(TriangleSurface{ points, surface.triangles }, fixed,
+        Options.taubinLambda, Options.taubinMu);
+      ++Report.steps;
+    }
+    Report.smoothSeconds += seconds_since(start);
+    apply(surface, std::move(points));
+  }
+
+  // The iteration's moves: relaxation passes, then smoothing steps, chained on the arrays and
+  // checked once as one move (one exact intersection test per iteration, not one per step).
+  // False (with Report.stopReason) when a smoothing step could not be taken; the steps before
+  // it are kept.
+  bool move(int iteration)
+  {
+    const Clock::time_point start = Clock::now();
+    const TriangleSurface surface = to_surface(W);
+    const std::vector<char> fixed = fixed_flags(W);
+    TriangleSurface moving = surface;
+    std::string why;
+    for (int r = 0; Options.remesh && r < Options.relaxationSteps; ++r)
+    {
+      moving.points = relax_tangentially(moving, fixed);
+      ++Report.steps;
+    }
+    bool ok = true;
+    for (int s = 0; ok && s < Options.smoothingSteps; ++s)
+    {
+      std::vector<Eigen::Vector3d> next;
+      ok = smoothing_step(moving, fixed, next, why);
+      if (ok)
+      {
+        moving.points = std::move(next);
+        ++Report.steps;
+      }
+    }
+    Report.smoothSeconds += seconds_since(start);
+    if (Options.iterationHook)
+    {
+      Options.iterationHook(iteration, moving);
+    }
+    apply(surface, std::move(moving.points));
+    return ok || stop(iteration, why);
+  }
+
+private:
+  // One smoothing step of the chosen kind from `s`.
+  bool smoothing_step(const TriangleSurface& s, const std::vector<char>& fixed,
+    std::vector<Eigen::Vector3d>& next, std::string& why)
+  {
+    switch (Options.smoothing)
+    {
+      case FairingSmoothing::None:
+        next = s.points;
+        return true;
+      case FairingSmoothing::SurfaceDiffusion:
+      {
+        DiffusionFlowOptions flow;
+        flow.time = Options.diffusionTime;
+        DiffusionFlowReport flowReport;
+        return surface_diffusion_step(s, fixed, flow, next, flowReport, why);
+      }
+      case FairingSmoothing::Taubin:
+        next = taubin_pair(s, fixed, Options.taubinLambda, Options.taubinMu);
+        return true;
+      case FairingSmoothing::MeanCurvatureFlow:
+      case FairingSmoothing::Fair:
+      {
+        WorkMesh copy = W;
+        set_points(copy, s.points);
+        if (Options.smoothing == FairingSmoothing::MeanCurvatureFlow)
+        {
+          const double time = Options.flowTime * Report.targetEdgeLength * Report.targetEdgeLength;
+          PMP::smooth_shape(copy.mesh, time,
+            PMP::parameters::number_of_iterations(1).vertex_is_constrained_map(copy.fixed));
+        }
+        else
+        {
+          std::vector<VertexIndex> free;
+          for (VertexIndex v : copy.mesh.vertices())
+          {
+            if (!copy.fixed[v])
+            {
+              free.push_back(v);
+            }
+          }
+          if (!PMP::fair(copy.mesh, free))
+          {
+            why = "the fairing system could not be solved";
+            return false;
+          }
+        }
+        restore_fixed(copy);
+        next = to_surface(copy).points;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  const FairingOptions& Options;
+  FairingReport& Report;
+  const SurfaceReport& Input;
+
+  // Scales the proposal by each vertex's mobility, repairs what it broke, keeps the rest.
+  void apply(const TriangleSurface& surface, std::vector<Eigen::Vector3d> proposal)
+  {
+    for (VertexIndex v : W.mesh.vertices())
+    {
+      const std::size_t i = v.idx();
+      if (W.fixed[v] || !proposal[i].allFinite())
+      {
+        proposal[i] = surface.points[i];
+        continue;
+      }
+      proposal[i] = surface.points[i] + W.mobility[v] * (proposal[i] - surface.points[i]);
+    }
+    const Clock::time_point start = Clock::now();
+    if (Options.checkSelfIntersections)
+    {
+      IntersectionRepairReport repair;
+      repair_step_defects(surface.triangles, surface.points, proposal, Options.repair, repair);
+      Report.defectsRepaired += repair.defects;
+      Report.verticesDamped += repair.verticesDamped;
+      Report.verticesReverted += repair.verticesReverted;
+      Pairs = repair.pairsAfter;
+      for (int i : repair.damped)
+      {
+        W.mobility[VertexIndex(static_cast<Mesh::size_type>(i))] *= 0.5;
+      }
+    }
+    Report.repairSeconds += seconds_since(start);
+    set_points(W, proposal);
+    ++Report.steps;
+  }
+
+  void undone(int iteration, const std::string& what)
+  {
+    ++Report.remeshUndone;
+    Report.warnings.push_back("fairing iteration " + std::to_string(iteration + 1) +
+      ": the refinement pass was " + what);
+  }
+
+  bool stop(int iteration, const std::string& why)
+  {
+    Report.stopped = true;
+    Report.stopReason = "iteration " + std::to_string(iteration + 1) + ": " + why;
+    Report.warnings.push_back("fairing stopped after " + std::to_string(iteration) + " of " +
+      std::to_string(Options.iterations) + " iterations: " + Report.stopReason);
+    return false;
+  }
+};
 } // namespace
 
 bool fair_surface(const GluedSurface& input,
@@ -203,28 +511,41 @@ bool fair_surface(const GluedSurface& input,
 {
   const auto start = std::chrono::steady_clock::now();
   report = FairingReport();
+  report.iterationsRequested = std::max(options.iterations, 0);
   output = GluedSurface();
   error.clear();
   SurfaceCheckOptions checks;
   checks.selfIntersections = options.checkSelfIntersections;
+  for (const Eigen::Vector3d& p : input.surface.points)
+  {
+    if (!p.allFinite())
+    {
+      error = "fairing needs finite vertex coordinates";
+      return false;
+    }
+  }
   report.input = check_surface(input.surface, checks);
   const SurfaceReport& in = report.input;
   if (!in.closed() || !in.manifold() || !in.oriented() || in.degenerateTriangles > 0)
   {
     error = "fairing needs a closed, manifold, oriented surface without degenerate triangles: " +
-            in.problem(in.genus);
+      in.problem(in.genus);
     return false;
   }
+  report.inputQuality = measure_surface_quality(input.surface, input.curveVertex);
 
   if (options.iterations <= 0)
   {
     output = input;
     report.output = report.input;
+    report.outputQuality = report.inputQuality;
     return true;
   }
 
   // Build the working mesh; tiles are numbered by (cell, contour).
-  WorkMesh w;
+  Fairing fairing(options, report, in);
+  fairing.Pairs = std::max(in.selfIntersections, 0);
+  WorkMesh& w = fairing.W;
   w.attach();
   std::vector<std::pair<int, int>> tiles;
   std::map<std::pair<int, int>, int> tileId;
@@ -255,6 +576,15 @@ bool fair_surface(const GluedSurface& input,
     }
     w.patch[f] = inserted.first->second;
   }
+  // Vertices no triangle uses would break the array view (and mean nothing to the surface).
+  for (VertexIndex v : w.mesh.vertices())
+  {
+    if (w.mesh.is_isolated(v))
+    {
+      w.mesh.remove_vertex(v);
+    }
+  }
+  w.mesh.collect_garbage();
   mark_constraints(w);
   report.targetEdgeLength =
     options.targetEdgeLength > 0.0 ? options.targetEdgeLength : mean_length(w, true);
@@ -263,86 +593,25 @@ bool fair_surface(const GluedSurface& input,
     report.targetEdgeLength = mean_length(w, false);
   }
 
-  int allowed = std::max(in.selfIntersections, 0);
+  if (options.presmoothingSteps > 0 && options.smoothing != FairingSmoothing::None)
+  {
+    fairing.presmooth();
+  }
   for (int iteration = 0; iteration < options.iterations; ++iteration)
   {
-    const WorkMesh kept = w;
     if (options.remesh)
     {
-      mark_constraints(w);
-      PMP::isotropic_remeshing(faces(w.mesh),
-        report.targetEdgeLength,
-        w.mesh,
-        PMP::parameters::number_of_iterations(1)
-          .vertex_is_constrained_map(w.fixed)
-          .edge_is_constrained_map(w.constrained)
-          .protect_constraints(true)
-          .face_patch_map(w.patch)
-          .number_of_relaxation_steps(static_cast<unsigned int>(options.relaxationSteps)));
-      w.mesh.collect_garbage();
-      restore_fixed(w);
+      fairing.remesh(iteration);
     }
-    if (options.smoothing == FairingSmoothing::Taubin)
+    if (!fairing.move(iteration))
     {
-      taubin(w, options.smoothingSteps, options.taubinLambda, options.taubinMu);
-    }
-    else if (options.smoothing == FairingSmoothing::MeanCurvatureFlow)
-    {
-      const double time = options.flowTime * report.targetEdgeLength * report.targetEdgeLength;
-      PMP::smooth_shape(w.mesh,
-        time,
-        PMP::parameters::number_of_iterations(static_cast<unsigned int>(options.smoothingSteps))
-          .vertex_is_constrained_map(w.fixed));
-      restore_fixed(w);
-    }
-    else if (options.smoothing == FairingSmoothing::Fair)
-    {
-      std::vector<VertexIndex> free;
-      for (VertexIndex v : w.mesh.vertices())
-      {
-        if (!w.fixed[v])
-        {
-          free.push_back(v);
-        }
-      }
-      if (!PMP::fair(w.mesh, free))
-      {
-        w = kept;
-        report.rolledBack = true;
-        report.rollbackReason = "iteration " + std::to_string(iteration + 1) +
-          ": the fairing system could not be solved";
-        break;
-      }
-      restore_fixed(w);
-    }
-    GluedSurface current;
-    to_glued(w, tiles, current);
-    if (options.iterationHook)
-    {
-      options.iterationHook(iteration, current.surface);
-      int i = 0;
-      for (VertexIndex v : w.mesh.vertices())
-      {
-        const Eigen::Vector3d& p = current.surface.points[i++];
-        w.mesh.point(v) = Point3(p.x(), p.y(), p.z());
-      }
-      restore_fixed(w);
-      to_glued(w, tiles, current);
-    }
-    const SurfaceReport r = check_surface(current.surface, checks);
-    const std::string fault = iteration_fault(r, in, allowed, options.checkSelfIntersections);
-    if (!fault.empty())
-    {
-      w = kept;
-      report.rolledBack = true;
-      report.rollbackReason = "iteration " + std::to_string(iteration + 1) + ": " + fault;
       break;
     }
-    allowed = std::max(r.selfIntersections, 0);
-    ++report.iterationsKept;
+    ++report.iterationsReached;
   }
-  to_glued(w, tiles, output);
+  output = to_glued(w, tiles);
   report.output = check_surface(output.surface, checks);
+  report.outputQuality = measure_surface_quality(output.surface, output.curveVertex);
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return true;
 }

@@ -1,26 +1,30 @@
 // Quality improvement of the glued surface (paper Sec. 6, last paragraph): the paper alternates
 // Delaunay-based refinement [Liepa 2003] and surface-diffusion fairing [Xu et al. 2006], both
 // constrained by the section curves. Here each iteration is
-//  1. refinement: CGAL Polygon Mesh Processing isotropic_remeshing (one pass of splits,
-//     collapses, Delaunay-like flips and tangential relaxation with projection onto the current
-//     surface) towards a target edge length, with the curve vertices constrained (never moved or
-//     removed) and every edge between two curve vertices protected (never split or collapsed),
-//     and the tile (cell, contour) of every face kept as its patch id;
-//  2. fairing: Taubin lambda|mu smoothing (umbrella weights) of the free vertices (default), or
-//     CGAL's smooth_shape (implicit mean curvature flow) as an option;
-//  3. check (check_surface): closed, manifold, oriented, no degenerate triangles, the input's
-//     component count and genus, and no more self-intersecting pairs than the last kept mesh.
-//     An iteration that fails is rolled back: the last kept mesh is the result and fairing
-//     stops, with the reason in the report.
-// Curve vertices keep their coordinates bit for bit (they are also written back after each
-// step, so no solver round-off reaches them). Docs/Surfacing.md has the measurements
-// behind the defaults (why Taubin rather than mean curvature flow: the flow with the curves
-// fixed converges to the minimal surface spanning them and loses volume every step).
+//  1. refinement: CGAL Polygon Mesh Processing isotropic_remeshing (splits, link-condition
+//     guarded collapses and Delaunay-like flips) towards a target edge length, with the curve
+//     vertices constrained (never moved or removed), every edge between two curve vertices
+//     protected (never split or collapsed), and the tile (cell, contour) of every face kept as
+//     its patch id; then our own tangential relaxation (tangential_relaxation.h) instead of
+//     CGAL's, which faulted on degenerate input;
+//  2. fairing: steps of surface-diffusion flow (surface_diffusion_flow.h, the default), which
+//     also bends the surface smooth across the fixed curves, or, for comparison, Taubin
+//     lambda|mu smoothing, CGAL's mean curvature flow or CGAL's fair();
+//  3. after every moving step, local repair (intersection_repair.h): where a step made two
+//     triangles intersect, or turned or squashed a triangle, only the vertices around it go
+//     back (first part of the way, then fully), and they move half as far in later steps. A
+//     refinement pass that changed the topology or made an intersection is undone as a whole
+//     (it is a single pass, and the fairing goes on without it).
+// There is no whole-surface rollback: every step keeps what it could do safely.
+// Curve vertices keep their coordinates bit for bit. Docs/Surfacing.md has the measurements
+// behind the defaults.
 // Kernel header: no VTK, no CGAL (CGAL stays in surface_fairing.cxx).
 #ifndef tcr_surface_fairing_h
 #define tcr_surface_fairing_h
 
+#include "intersection_repair.h"
 #include "surface_checks.h"
+#include "surface_quality.h"
 #include "tile_gluing.h"
 #include "vtkTopoReconLogicModule.h"
 
@@ -34,11 +38,16 @@ namespace tcr
 enum class FairingSmoothing
 {
   None,
-  Taubin,            // lambda|mu low-pass, little shrinkage (default)
-  MeanCurvatureFlow, // CGAL::Polygon_mesh_processing::smooth_shape
+  SurfaceDiffusion,  // fourth-order flow, smooth across the curves (default)
+  Taubin,            // lambda|mu low-pass; keeps creases at the fixed curves
+  MeanCurvatureFlow, // CGAL::Polygon_mesh_processing::smooth_shape; shrinks towards the
+                     // minimal surface spanning the curves
   Fair,              // CGAL::Polygon_mesh_processing::fair: the free vertices as one
                      // tangent-continuous (C1) patch through the fixed curves
 };
+
+/// "none", "diffusion", "taubin", "flow", "fair"
+VTKTOPORECONLOGIC_EXPORT const char* to_string(FairingSmoothing smoothing);
 
 struct FairingOptions
 {
@@ -48,27 +57,42 @@ struct FairingOptions
   // the mean edge length when there are none.
   double targetEdgeLength = 0.0;
   bool remesh = true;
-  int relaxationSteps = 1; // CGAL number_of_relaxation_steps per remeshing pass
-  FairingSmoothing smoothing = FairingSmoothing::Taubin;
-  int smoothingSteps = 5; // Taubin lambda|mu pairs, or flow steps, per iteration
+  int relaxationSteps = 2; // tangential relaxation passes after each remeshing pass
+  FairingSmoothing smoothing = FairingSmoothing::SurfaceDiffusion;
+  int presmoothingSteps = 5; // Taubin pairs on the raw surface before the first refinement
+  int smoothingSteps = 3;    // flow steps (or Taubin pairs) per iteration
+  double diffusionTime = 2.0; // surface-diffusion step, in units of h^4 (h: mean edge length)
   double taubinLambda = 0.5;
   double taubinMu = -0.53; // |mu| > lambda: pass band k_PB = 1/lambda + 1/mu ~ 0.11
   double flowTime = 0.05;  // smooth_shape time step, in units of target length^2
-  bool checkSelfIntersections = true;
-  // Test hook: called after each iteration's smoothing with the current surface; it may move
-  // points (not change triangles). Empty by default.
+  IntersectionRepairOptions repair;
+  bool checkSelfIntersections = true; // the local repair's intersection test and the checks
+  // Test hook: called after each iteration's last smoothing step with the moved surface,
+  // before the step's repair; it may move points (not change triangles). Empty by default.
   std::function<void(int iteration, TriangleSurface& surface)> iterationHook;
 };
 
 struct FairingReport
 {
-  int iterationsKept = 0;     // iterations that passed their check
-  bool rolledBack = false;    // an iteration failed and was undone
-  std::string rollbackReason; // its failed check
+  int iterationsRequested = 0;
+  int iterationsReached = 0;    // iterations run to their end
+  bool stopped = false;         // a step could not be taken; fairing ended there
+  std::string stopReason;       // why (the iteration and the step)
+  int steps = 0;                // smoothing and relaxation steps taken
+  int remeshUndone = 0;         // refinement passes undone (they broke a check)
+  int defectsRepaired = 0;      // defects made by steps and repaired locally
+  int verticesDamped = 0;       // vertex moves shortened or undone by the repair (summed)
+  int verticesReverted = 0;     // of those, moves undone fully
   double targetEdgeLength = 0.0;
-  SurfaceReport input;  // check of the input
-  SurfaceReport output; // check of the result
+  SurfaceReport input;          // check of the input
+  SurfaceReport output;         // check of the result
+  SurfaceQuality inputQuality;  // dihedral angles of the input (curve edges apart)
+  SurfaceQuality outputQuality; // and of the result
+  std::vector<std::string> warnings; // what the user should know (undone passes, a stop)
   double seconds = 0.0;
+  double remeshSeconds = 0.0; // refinement passes and their checks
+  double smoothSeconds = 0.0; // relaxation and smoothing proposals
+  double repairSeconds = 0.0; // local repair (intersection tests)
 };
 
 /// Refines and fairs a glued surface with its curve vertices fixed.
@@ -76,10 +100,11 @@ struct FairingReport
 /// @param[in] options  iterations, target length, smoothing
 /// @param[out] output  the improved surface; triangleCell / triangleContour follow the faces
 ///   through refinement, curveVertex marks the fixed vertices
-/// @param[out] report  iterations kept, rollback, checks
+/// @param[out] report  iterations reached, repairs, checks, quality
 /// @param[out] error  why the input was refused; empty on success
 /// @return false only when the input is not a closed, manifold, oriented, non-degenerate
-///   surface (output is then empty); a rolled-back iteration is not a failure
+///   surface with finite coordinates (output is then empty); a step that could not be taken
+///   is not a failure (report.stopped, with the surface as far as it got)
 VTKTOPORECONLOGIC_EXPORT bool fair_surface(const GluedSurface& input,
   const FairingOptions& options,
   GluedSurface& output,

@@ -36,7 +36,8 @@ const char* const kReconstructUsage =
   "                       diagonal (default 0.04); smaller is finer and slower\n"
   "  --tet-volume F       largest tetrahedron as a fraction of its cell (default 5e-4)\n"
   "  --smoothing N        refinement and fairing iterations (default 3; 0 keeps the raw tiles)\n"
-  "  --fairing MODE       taubin (default), fair (C1 patch through the curves), flow, none\n"
+  "  --fairing MODE       diffusion (default: surface-diffusion flow, smooth across the\n"
+  "                       curves), taubin, fair (CGAL C1 patch), flow (mean curvature), none\n"
   "  --beam K             keep the K best states per selection step (default 0: exact)\n"
   "  --report FILE.json   write stage timings, achieved genus, checks, candidates per cell\n"
   "  --plane-tolerance T, --crossing-tolerance T   as for inspect\n"
@@ -136,26 +137,21 @@ int reconstruct_command(const std::vector<std::string>& argv)
     args.get_double("tet-volume", options.exploration.exploration.mesh.maxVolumeFraction);
   options.fairing.iterations = args.get_int("smoothing", options.fairing.iterations);
   options.beamWidth = args.get_int("beam", 0);
-  const std::string fairing = args.get("fairing", "taubin");
-  if (fairing == "taubin")
+  const std::string fairing = args.get("fairing", "diffusion");
+  bool knownFairing = false;
+  for (const tcr::FairingSmoothing mode : { tcr::FairingSmoothing::SurfaceDiffusion,
+         tcr::FairingSmoothing::Taubin, tcr::FairingSmoothing::Fair,
+         tcr::FairingSmoothing::MeanCurvatureFlow, tcr::FairingSmoothing::None })
   {
-    options.fairing.smoothing = tcr::FairingSmoothing::Taubin;
+    if (fairing == tcr::to_string(mode))
+    {
+      options.fairing.smoothing = mode;
+      knownFairing = true;
+    }
   }
-  else if (fairing == "fair")
+  if (!knownFairing)
   {
-    options.fairing.smoothing = tcr::FairingSmoothing::Fair;
-  }
-  else if (fairing == "flow")
-  {
-    options.fairing.smoothing = tcr::FairingSmoothing::MeanCurvatureFlow;
-  }
-  else if (fairing == "none")
-  {
-    options.fairing.smoothing = tcr::FairingSmoothing::None;
-  }
-  else
-  {
-    throw UsageError("--fairing takes taubin, fair, flow or none");
+    throw UsageError("--fairing takes diffusion, taubin, fair, flow or none");
   }
   if (!(options.exploration.triangulation.density > 0 && options.exploration.triangulation.density < 1) ||
     !(options.exploration.exploration.mesh.maxVolumeFraction > 0) || options.fairing.iterations < 0 ||
@@ -216,6 +212,11 @@ int reconstruct_command(const std::vector<std::string>& argv)
   std::cout << "wrote " << output << ": genus " << result.check.genus << ", "
             << result.check.vertices << " vertices, " << result.check.triangles << " triangles, "
             << result.cells << " cells, " << result.totalSeconds << " s\n";
+  if (!result.fairingMessage.empty())
+  {
+    // The surface is valid but not (fully) faired: say so where the user looks last.
+    std::cerr << "toporecon reconstruct: " << result.fairingMessage << "\n";
+  }
   return 0;
 }
 

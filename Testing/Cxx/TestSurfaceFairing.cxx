@@ -1,7 +1,8 @@
 // Refinement and fairing with the curves fixed (surface_fairing.h): a jagged sphere and a
 // jagged torus keep their genus, their fixed vertices bit for bit and their tiles, get smoother
-// and do not self-intersect; an iteration that breaks a check is rolled back; the time per 10k
-// triangles and the volume kept by Taubin and by mean curvature flow are printed for the docs.
+// and do not self-intersect; a vertex pushed through the surface is repaired locally while the
+// rest keeps its progress; degenerate input is refused or kept away from CGAL's remesher; the
+// time per 10k triangles and the volume each smoothing keeps are printed for the docs.
 #include "cell_mesh.h"
 #include "surface_checks.h"
 #include "surface_fairing.h"
@@ -167,7 +168,7 @@ void expect_improved(const tcr::GluedSurface& in,
   const tcr::FairingReport& report,
   int genus)
 {
-  EXPECT_FALSE(report.rolledBack) << report.rollbackReason;
+  EXPECT_FALSE(report.stopped) << report.stopReason;
   EXPECT_EQ(report.output.problem(genus), "");
   EXPECT_EQ(report.output.selfIntersections, 0);
   EXPECT_EQ(fixed_points(out), fixed_points(in)) << "fixed vertices must stay bit-identical";
@@ -189,7 +190,7 @@ TEST(SurfaceFairing, JaggedSphereGetsSmootherKeepingItsCurveAndTiles)
   tcr::FairingReport report;
   std::string error;
   ASSERT_TRUE(tcr::fair_surface(in, tcr::FairingOptions(), out, report, error)) << error;
-  EXPECT_EQ(report.iterationsKept, 3);
+  EXPECT_EQ(report.iterationsReached, 3);
   expect_improved(in, out, report, 0);
   // Tiles follow the faces: the equator is a patch border, so every face stays on its side.
   for (std::size_t t = 0; t < out.surface.triangles.size(); ++t)
@@ -213,7 +214,10 @@ TEST(SurfaceFairing, JaggedTorusKeepsItsGenus)
   expect_improved(in, out, report, 1);
 }
 
-TEST(SurfaceFairing, CGALFairingMakesOneSmoothPatchThroughTheFixedCurve)
+// CGAL's fair() makes the free vertices one C1 patch through the fixed curve; with only the
+// equator fixed that patch flattens both caps towards the equator's disc, so the local repair
+// must keep the caps apart: the result stays a valid sphere through the fixed curve.
+TEST(SurfaceFairing, CGALFairingStaysAValidSurface)
 {
   const tcr::GluedSurface in = jagged_sphere(16, 32, 0.08);
   tcr::FairingOptions options;
@@ -223,17 +227,20 @@ TEST(SurfaceFairing, CGALFairingMakesOneSmoothPatchThroughTheFixedCurve)
   tcr::FairingReport report;
   std::string error;
   ASSERT_TRUE(tcr::fair_surface(in, options, out, report, error)) << error;
-  EXPECT_EQ(report.iterationsKept, 1) << report.rollbackReason;
-  expect_improved(in, out, report, 0);
+  EXPECT_EQ(report.iterationsReached, 1) << report.stopReason;
+  EXPECT_EQ(report.output.problem(0), "");
+  EXPECT_EQ(report.output.selfIntersections, 0);
+  EXPECT_EQ(fixed_points(out), fixed_points(in));
 }
 
-TEST(SurfaceFairing, AnIterationThatBreaksACheckIsRolledBack)
+TEST(SurfaceFairing, AVertexPushedThroughTheSurfaceIsRepairedLocally)
 {
   const tcr::GluedSurface in = jagged_sphere(12, 24, 0.05);
   tcr::FairingOptions options;
   options.iterations = 4;
-  // In the second iteration, push one free vertex (the north pole region) through the sphere.
-  options.iterationHook = [](int iteration, tcr::TriangleSurface& s)
+  // In the second iteration, push the topmost free vertex through the sphere.
+  Vec pushedFrom(0, 0, 0);
+  options.iterationHook = [&](int iteration, tcr::TriangleSurface& s)
   {
     if (iteration == 1)
     {
@@ -242,6 +249,7 @@ TEST(SurfaceFairing, AnIterationThatBreaksACheckIsRolledBack)
       {
         top = s.points[v].z() > s.points[top].z() ? static_cast<int>(v) : top;
       }
+      pushedFrom = s.points[top];
       s.points[top] = -1.5 * s.points[top];
     }
   };
@@ -249,11 +257,56 @@ TEST(SurfaceFairing, AnIterationThatBreaksACheckIsRolledBack)
   tcr::FairingReport report;
   std::string error;
   ASSERT_TRUE(tcr::fair_surface(in, options, out, report, error)) << error;
-  EXPECT_TRUE(report.rolledBack);
-  EXPECT_EQ(report.iterationsKept, 1);
-  EXPECT_NE(report.rollbackReason.find("iteration 2"), std::string::npos) << report.rollbackReason;
-  EXPECT_NE(report.rollbackReason.find("intersect"), std::string::npos) << report.rollbackReason;
-  EXPECT_EQ(report.output.problem(0), "") << "the result is the last good mesh";
+  // Every iteration ran: nothing was rolled back as a whole.
+  EXPECT_FALSE(report.stopped) << report.stopReason;
+  EXPECT_EQ(report.iterationsReached, 4);
+  EXPECT_GE(report.defectsRepaired, 1);
+  // Only the neighbourhood of the pushed vertex went back.
+  EXPECT_GE(report.verticesDamped, 1);
+  // (the topmost vertex is a pole, whose fan has 24 triangles: its two rings are ~20 %)
+  EXPECT_LT(report.verticesDamped, static_cast<int>(out.surface.points.size()) / 4);
+  EXPECT_EQ(report.output.problem(0), "");
+  EXPECT_EQ(report.output.selfIntersections, 0);
+  EXPECT_EQ(fixed_points(out), fixed_points(in));
+  // The rest kept its progress: the surface is as smooth as an undisturbed run's, nearly.
+  const double before = mean_dihedral_deviation(in.surface);
+  EXPECT_LT(mean_dihedral_deviation(out.surface), 0.7 * before);
+  // No vertex stayed on the far side.
+  double lowest = 0.0;
+  for (const Vec& p : out.surface.points)
+  {
+    lowest = std::min(lowest, p.z());
+  }
+  EXPECT_GT(lowest, -1.2) << "the pushed vertex (from " << pushedFrom.transpose() << ") came back";
+}
+
+TEST(SurfaceFairing, RefusesNonFiniteCoordinates)
+{
+  tcr::GluedSurface in = jagged_sphere(8, 16, 0.05);
+  in.surface.points[3].x() = std::nan("");
+  tcr::GluedSurface out;
+  tcr::FairingReport report;
+  std::string error;
+  EXPECT_FALSE(tcr::fair_surface(in, tcr::FairingOptions(), out, report, error));
+  EXPECT_NE(error.find("finite"), std::string::npos) << error;
+}
+
+// Regression for the CGAL remeshing fault: a surface with needle triangles of almost no area
+// (two vertices of a triangle nearly on top of each other) must not reach CGAL's remesher,
+// and the fairing still runs and gives a valid surface.
+TEST(SurfaceFairing, ANearlyDegenerateSurfaceIsFairedWithoutTheRemesher)
+{
+  tcr::GluedSurface in = jagged_sphere(10, 20, 0.05);
+  // Move a free vertex almost onto its neighbour in the same ring.
+  const int v = 1 + 2 * 20 + 3;
+  in.surface.points[v] = in.surface.points[v + 1] + Vec(1e-9, 0, 0);
+  ASSERT_EQ(tcr::check_surface(in.surface).degenerateTriangles, 0);
+  tcr::GluedSurface out;
+  tcr::FairingReport report;
+  std::string error;
+  ASSERT_TRUE(tcr::fair_surface(in, tcr::FairingOptions(), out, report, error)) << error;
+  EXPECT_EQ(report.iterationsReached, 3) << report.stopReason;
+  EXPECT_EQ(report.output.problem(0), "");
   EXPECT_EQ(fixed_points(out), fixed_points(in));
 }
 
@@ -289,8 +342,8 @@ TEST(SurfaceFairing, ZeroIterationsReturnTheInput)
 TEST(SurfaceFairing, FiguresForTheDocs)
 {
   const tcr::GluedSurface in = jagged_sphere(70, 140, 0.03); // ~19.5k triangles
-  for (const auto smoothing :
-    { tcr::FairingSmoothing::Taubin, tcr::FairingSmoothing::MeanCurvatureFlow })
+  for (const auto smoothing : { tcr::FairingSmoothing::SurfaceDiffusion,
+         tcr::FairingSmoothing::Taubin, tcr::FairingSmoothing::MeanCurvatureFlow })
   {
     tcr::FairingOptions options;
     options.smoothing = smoothing;
@@ -298,13 +351,13 @@ TEST(SurfaceFairing, FiguresForTheDocs)
     tcr::FairingReport report;
     std::string error;
     ASSERT_TRUE(tcr::fair_surface(in, options, out, report, error)) << error;
-    EXPECT_FALSE(report.rolledBack) << report.rollbackReason;
+    EXPECT_FALSE(report.stopped) << report.stopReason;
     EXPECT_EQ(report.output.problem(0), "");
     const double perTenK = report.seconds * 1e4 / static_cast<double>(in.surface.triangles.size());
     std::printf("[figures] %s: %zu -> %zu triangles, %.3f s (%.3f s per 10k input triangles, "
                 "3 iterations with checks), volume %.4f (input %.4f, sphere %.4f), mean normal "
                 "deviation %.4f -> %.4f rad\n",
-      smoothing == tcr::FairingSmoothing::Taubin ? "Taubin" : "mean curvature flow",
+      tcr::to_string(smoothing),
       in.surface.triangles.size(),
       out.surface.triangles.size(),
       report.seconds,
@@ -322,7 +375,8 @@ TEST(SurfaceFairing, FiguresForTheDocs)
   tcr::FairingReport report;
   std::string error;
   ASSERT_TRUE(tcr::fair_surface(in, unchecked, out, report, error)) << error;
-  std::printf("[figures] Taubin without self-intersection checks: %.3f s\n", report.seconds);
+  std::printf("[figures] surface diffusion without self-intersection checks: %.3f s\n",
+    report.seconds);
 }
 
 // The whole surfacing chain on hand-built cells: cap | tube | cap, stacked along z with a disc
@@ -382,7 +436,7 @@ TEST(SurfaceFairing, CapTubeCapCellsBecomeAFairedSphereThroughTheCurves)
   tcr::GluedSurface faired;
   tcr::FairingReport report;
   ASSERT_TRUE(tcr::fair_surface(glued, tcr::FairingOptions(), faired, report, error)) << error;
-  EXPECT_FALSE(report.rolledBack) << report.rollbackReason;
+  EXPECT_FALSE(report.stopped) << report.stopReason;
   const tcr::SurfaceReport final = tcr::check_surface(faired.surface, checks);
   EXPECT_EQ(final.problem(0), "");
   EXPECT_EQ(final.curveVerticesOff, 0);

@@ -1,0 +1,91 @@
+// Surface quality and accuracy against the truth: the synthetic shapes (torus, double torus,
+// trefoil, genus 3, cup, sphere) cut by parallel, orthogonal and oblique plane sets, rebuilt at
+// their own genus with each fairing mode, and compared with the analytic shape they were cut
+// from (shape_accuracy.h). One run per case; the figures are counters:
+//   bin/BenchmarkSurfaceAccuracy --benchmark_counters_tabular=true
+//   bin/BenchmarkSurfaceAccuracy --benchmark_filter='BM_SurfaceAccuracy/[0-9]+/[0-9]+/0/'
+//     (arguments: shape, plane set, fairing mode; mode 0 diffusion, 1 Taubin, 2 none)
+// Docs/Accuracy.md has the table. A case that does not reconstruct is reported with
+// SkipWithError and its message.
+#include "reconstruction.h"
+#include "shape_accuracy.h"
+#include "slice_shape.h"
+#include "surface_quality.h"
+#include "synthetic_shapes.h"
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+namespace
+{
+const char* const kShapes[] = { "torus", "double-torus", "trefoil", "genus3", "cup", "sphere" };
+const char* const kPlanes[] = { "parallel:8", "orthogonal:3", "oblique:8:1" };
+const tcr::FairingSmoothing kModes[] = { tcr::FairingSmoothing::SurfaceDiffusion,
+  tcr::FairingSmoothing::Taubin, tcr::FairingSmoothing::None };
+
+void BM_SurfaceAccuracy(benchmark::State& state)
+{
+  const std::string shapeName = kShapes[state.range(0)];
+  const std::string planes = kPlanes[state.range(1)];
+  const tcr::FairingSmoothing mode = kModes[state.range(2)];
+  state.SetLabel(shapeName + " " + planes + " " + tcr::to_string(mode));
+  std::string error;
+  const tcr::ImplicitShape shape = tcr::make_shape(shapeName, &error);
+  tcr::SliceOptions slicing;
+  slicing.relativeResolution = 0.01;
+  const tcr::CrossSectionSet set = tcr::generate_cross_sections(shape, planes, slicing, &error);
+  if (!error.empty())
+  {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  tcr::ReconstructionOptions options;
+  options.genus = shape.genus;
+  options.fairing.smoothing = mode;
+  if (mode == tcr::FairingSmoothing::None)
+  {
+    options.fairing.iterations = 0;
+  }
+  tcr::ReconstructionResult result;
+  for (auto _ : state)
+  {
+    tcr::reconstruct(set, options, tcr::IntensitySampler(), result);
+  }
+  if (result.status != tcr::ReconstructionStatus::Success)
+  {
+    state.SkipWithError(result.message.c_str());
+    return;
+  }
+  const tcr::SurfaceQuality& q = result.fairing.outputQuality;
+  const tcr::ShapeAccuracy a =
+    tcr::compare_with_shape(result.surface.surface, shape, 0.005 * shape.bounds.diagonal());
+  state.counters["triangles"] = static_cast<double>(result.check.triangles);
+  state.counters["dihedral"] = q.dihedralMean;
+  state.counters["curveDihedral"] = q.curveDihedralMean;
+  state.counters["p95"] = q.dihedralP95;
+  state.counters["meanDist"] = a.meanDistance / shape.bounds.diagonal();
+  state.counters["hausdorff"] = a.hausdorff / shape.bounds.diagonal();
+  state.counters["IoU"] = a.volumeOverlap;
+  state.counters["normalDeg"] = a.normalDeviationDegrees;
+  state.counters["iterations"] = result.fairing.iterationsReached;
+  state.counters["fairSeconds"] = result.fairing.seconds;
+}
+
+void cases(benchmark::internal::Benchmark* b)
+{
+  for (int m = 0; m < 3; ++m)
+  {
+    for (int s = 0; s < 6; ++s)
+    {
+      for (int p = 0; p < 3; ++p)
+      {
+        b->Args({ s, p, m });
+      }
+    }
+  }
+}
+} // namespace
+
+BENCHMARK(BM_SurfaceAccuracy)->Apply(cases)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_MAIN();

@@ -1,0 +1,91 @@
+// Local repair of a step (intersection_repair.h): a step that pushes one vertex of a sheet
+// through another sheet is undone near that vertex only; a harmless move elsewhere is kept; a
+// step without defects is untouched; intersections the surface already had are allowed.
+#include "intersection_repair.h"
+#include "surface_test_meshes.h"
+
+#include <gtest/gtest.h>
+
+namespace
+{
+// Two parallel 9 x 9 sheets, z = 0 and z = 1 (the second's vertices follow the first's).
+tcr::TriangleSurface two_sheets()
+{
+  tcr::TriangleSurface a = tcr_test::flat_grid(9);
+  const int n = static_cast<int>(a.points.size());
+  const tcr::TriangleSurface b = a;
+  for (const Eigen::Vector3d& p : b.points)
+  {
+    a.points.push_back(p + Eigen::Vector3d(0, 0, 1));
+  }
+  for (const auto& t : b.triangles)
+  {
+    a.triangles.push_back({ t[0] + n, t[1] + n, t[2] + n });
+  }
+  return a;
+}
+} // namespace
+
+TEST(IntersectionRepair, APiercingVertexGoesBackAndAFarMoveStays)
+{
+  const tcr::TriangleSurface s = two_sheets();
+  const int centre = 81 + 4 * 9 + 4; // the upper sheet's centre
+  const int corner = 81 + 80;        // the upper sheet's far corner
+  std::vector<Eigen::Vector3d> after = s.points;
+  after[centre].z() = -0.5;          // through the lower sheet
+  after[corner].z() = 1.2;           // harmless
+  tcr::IntersectionRepairReport report;
+  tcr::repair_step_defects(s.triangles, s.points, after, tcr::IntersectionRepairOptions(), report);
+  EXPECT_GT(report.defects, 0);
+  EXPECT_EQ(report.pairsAfter, 0);
+  EXPECT_GT(after[centre].z(), 0.0) << "the centre is back above the lower sheet";
+  EXPECT_EQ(after[corner].z(), 1.2) << "the far move is kept";
+  EXPECT_GE(report.verticesDamped, 1);
+  EXPECT_LE(report.verticesDamped, 2) << "only vertices that moved can be damped";
+  tcr::TriangleSurface repaired{ after, s.triangles };
+  std::vector<std::pair<int, int>> pairs;
+  ASSERT_TRUE(tcr::self_intersecting_pairs(repaired, pairs));
+  EXPECT_TRUE(pairs.empty());
+}
+
+TEST(IntersectionRepair, AStepWithoutDefectsIsUntouched)
+{
+  const tcr::TriangleSurface s = two_sheets();
+  std::vector<Eigen::Vector3d> after = s.points;
+  for (std::size_t v = 81; v < after.size(); ++v)
+  {
+    after[v].z() += 0.3;
+  }
+  const std::vector<Eigen::Vector3d> stepped = after;
+  tcr::IntersectionRepairReport report;
+  tcr::repair_step_defects(s.triangles, s.points, after, tcr::IntersectionRepairOptions(), report);
+  EXPECT_EQ(report.defects, 0);
+  EXPECT_EQ(report.verticesDamped, 0);
+  EXPECT_EQ(after, stepped);
+}
+
+TEST(IntersectionRepair, IntersectionsThatWereThereBeforeAreAllowed)
+{
+  tcr::TriangleSurface s = two_sheets();
+  const int centre = 81 + 4 * 9 + 4;
+  s.points[centre].z() = -0.5; // the surface already pierces itself
+  std::vector<Eigen::Vector3d> after = s.points;
+  after[81].z() = 1.1; // an unrelated move
+  tcr::IntersectionRepairReport report;
+  tcr::repair_step_defects(s.triangles, s.points, after, tcr::IntersectionRepairOptions(), report);
+  EXPECT_EQ(report.defects, 0);
+  EXPECT_GT(report.pairsAfter, 0);
+  EXPECT_EQ(after[81].z(), 1.1);
+}
+
+TEST(IntersectionRepair, ASquashedTriangleIsADefect)
+{
+  const tcr::TriangleSurface s = tcr_test::flat_grid(5);
+  std::vector<Eigen::Vector3d> after = s.points;
+  const int centre = 2 * 5 + 2;
+  after[centre] = after[centre + 1]; // every triangle at the edge centre - centre+1 collapses
+  tcr::IntersectionRepairReport report;
+  tcr::repair_step_defects(s.triangles, s.points, after, tcr::IntersectionRepairOptions(), report);
+  EXPECT_GT(report.defects, 0);
+  EXPECT_NE(after[centre], after[centre + 1]);
+}

@@ -1,0 +1,71 @@
+// End to end against the truth: synthetic shapes of known genus cut by parallel, orthogonal
+// and oblique planes, reconstructed at their genus, and compared with the analytic shape the
+// curves were cut from (shape_accuracy.h). The bounds are generous (the measured figures are in
+// Docs/Accuracy.md, from BenchmarkSurfaceAccuracy); what must hold everywhere: fairing runs to
+// its iteration count, the surface is smooth (no facets: mean dihedral angle small, and far
+// below the raw glued tiles'), no crease along the curves, close to the truth.
+#include "pipeline_test_inputs.h"
+#include "reconstruction.h"
+#include "shape_accuracy.h"
+
+#include <gtest/gtest.h>
+
+namespace
+{
+struct Case
+{
+  const char* shape;
+  const char* planes;
+};
+
+class ReconstructionAccuracy : public ::testing::TestWithParam<Case>
+{
+};
+
+TEST_P(ReconstructionAccuracy, SmoothAndCloseToTheShape)
+{
+  const Case c = GetParam();
+  std::string error;
+  const tcr::ImplicitShape shape = tcr::make_shape(c.shape, &error);
+  const tcr::CrossSectionSet set = tcr_test::generated_sections(c.shape, c.planes);
+  tcr::ReconstructionOptions options;
+  options.genus = shape.genus;
+  tcr::ReconstructionResult result;
+  ASSERT_TRUE(tcr::reconstruct(set, options, tcr::IntensitySampler(), result)) << result.message;
+  EXPECT_EQ(result.check.genus, shape.genus);
+  const tcr::FairingReport& f = result.fairing;
+  EXPECT_TRUE(result.fairingRan);
+  EXPECT_EQ(f.iterationsReached, f.iterationsRequested) << f.stopReason;
+  const tcr::SurfaceQuality& q = f.outputQuality;
+  EXPECT_LT(q.dihedralMean, 12.0);
+  EXPECT_LT(q.dihedralMean, 0.5 * f.inputQuality.dihedralMean) << "faired against raw";
+  EXPECT_LT(q.curveDihedralMean, 2.5 * q.dihedralMean) << "a crease along the curves";
+  EXPECT_LT(q.curveDihedralMean, 0.4 * f.inputQuality.curveDihedralMean);
+  const double diagonal = shape.bounds.diagonal();
+  const tcr::ShapeAccuracy a =
+    tcr::compare_with_shape(result.surface.surface, shape, 0.008 * diagonal);
+  EXPECT_LT(a.meanDistance, 0.02 * diagonal);
+  EXPECT_LT(a.hausdorff, 0.2 * diagonal);
+  EXPECT_GT(a.volumeOverlap, 0.6);
+  EXPECT_LT(a.normalDeviationDegrees, 25.0);
+  std::printf("[figures] %s %s: dihedral %.2f (raw %.2f), curve edges %.2f (raw %.2f), mean "
+              "distance %.4f, Hausdorff %.4f of the diagonal, IoU %.3f, normals %.1f deg\n",
+    c.shape, c.planes, q.dihedralMean, f.inputQuality.dihedralMean, q.curveDihedralMean,
+    f.inputQuality.curveDihedralMean, a.meanDistance / diagonal, a.hausdorff / diagonal,
+    a.volumeOverlap, a.normalDeviationDegrees);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, ReconstructionAccuracy,
+  ::testing::Values(Case{ "torus", "parallel:8" }, Case{ "torus", "oblique:8:1" },
+    Case{ "double-torus", "orthogonal:3" }, Case{ "trefoil", "parallel:8" },
+    Case{ "genus3", "parallel:8" }, Case{ "cup", "orthogonal:3" },
+    Case{ "sphere", "oblique:8:1" }),
+  [](const ::testing::TestParamInfo<Case>& info) {
+    std::string name = std::string(info.param.shape) + "_" + info.param.planes;
+    for (char& ch : name)
+    {
+      ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+    }
+    return name;
+  });
+} // namespace

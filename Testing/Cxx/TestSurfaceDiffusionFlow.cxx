@@ -1,0 +1,131 @@
+// One step of surface-diffusion flow (surface_diffusion_flow.h): a plane is a steady state,
+// noise on a plane is damped, fixed vertices stay bit for bit, a crease at a fixed curve is
+// smoothed, and a sphere stays round and keeps its volume within a few per cent.
+#include "surface_diffusion_flow.h"
+#include "surface_quality.h"
+#include "surface_test_meshes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace
+{
+double volume(const tcr::TriangleSurface& s)
+{
+  double v = 0.0;
+  for (const auto& t : s.triangles)
+  {
+    v += s.points[t[0]].dot(s.points[t[1]].cross(s.points[t[2]])) / 6.0;
+  }
+  return v;
+}
+
+tcr::TriangleSurface flow(tcr::TriangleSurface s, const std::vector<char>& fixed, int steps, double time)
+{
+  tcr::DiffusionFlowOptions options;
+  options.time = time;
+  for (int i = 0; i < steps; ++i)
+  {
+    std::vector<Eigen::Vector3d> moved;
+    tcr::DiffusionFlowReport report;
+    std::string error;
+    EXPECT_TRUE(tcr::surface_diffusion_step(s, fixed, options, moved, report, error)) << error;
+    s.points = moved;
+  }
+  return s;
+}
+} // namespace
+
+TEST(SurfaceDiffusionFlow, APlaneStaysWhereItIs)
+{
+  // Two fixed rings along the border, so that every free vertex's neighbours have full rings:
+  // the cotangent Laplacian of a linear function is zero there, and nothing moves.
+  const int n = 9;
+  tcr::TriangleSurface grid = tcr_test::flat_grid(n);
+  std::vector<char> boundary(grid.points.size(), 0);
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      boundary[j * n + i] = std::min(std::min(i, j), std::min(n - 1 - i, n - 1 - j)) < 2 ? 1 : 0;
+    }
+  }
+  const tcr::TriangleSurface moved = flow(grid, boundary, 3, 2.0);
+  for (std::size_t v = 0; v < grid.points.size(); ++v)
+  {
+    EXPECT_NEAR(moved.points[v].z(), 0.0, 1e-9) << "vertex " << v;
+    EXPECT_NEAR((moved.points[v] - grid.points[v]).norm(), 0.0, 1e-6) << "vertex " << v;
+  }
+}
+
+TEST(SurfaceDiffusionFlow, NoiseOnAPlaneIsDampedAndFixedVerticesStayBitForBit)
+{
+  std::vector<char> boundary;
+  tcr::TriangleSurface grid = tcr_test::flat_grid(15, &boundary);
+  for (std::size_t v = 0; v < grid.points.size(); ++v)
+  {
+    grid.points[v].z() = boundary[v] ? 0.0 : 0.2 * (v % 2 == 0 ? 1.0 : -1.0);
+  }
+  double before = 0.0;
+  double after = 0.0;
+  const tcr::TriangleSurface moved = flow(grid, boundary, 1, 1.0);
+  for (std::size_t v = 0; v < grid.points.size(); ++v)
+  {
+    before = std::max(before, std::abs(grid.points[v].z()));
+    after = std::max(after, std::abs(moved.points[v].z()));
+    if (boundary[v])
+    {
+      EXPECT_EQ(moved.points[v], grid.points[v]) << "fixed vertex " << v;
+    }
+  }
+  EXPECT_LT(after, 0.3 * before) << "the checkerboard wiggle is the highest frequency";
+}
+
+TEST(SurfaceDiffusionFlow, ACreaseAtAFixedCurveIsSmoothed)
+{
+  std::vector<char> equator;
+  const tcr::TriangleSurface lens = tcr_test::creased_lens(24, 48, 0.5, &equator);
+  const double crease = tcr::measure_surface_quality(lens, equator).curveDihedralMean;
+  const tcr::TriangleSurface faired = flow(lens, equator, 10, 2.0);
+  const tcr::SurfaceQuality q = tcr::measure_surface_quality(faired, equator);
+  EXPECT_LT(q.curveDihedralMean, 0.35 * crease)
+    << "crease " << crease << " -> " << q.curveDihedralMean << " degrees";
+  for (std::size_t v = 0; v < lens.points.size(); ++v)
+  {
+    if (equator[v])
+    {
+      EXPECT_EQ(faired.points[v], lens.points[v]);
+    }
+  }
+}
+
+TEST(SurfaceDiffusionFlow, ASphereKeepsItsVolume)
+{
+  const tcr::TriangleSurface sphere = tcr_test::uv_sphere(24, 48);
+  std::vector<char> none(sphere.points.size(), 0);
+  const double v0 = volume(sphere);
+  const tcr::TriangleSurface faired = flow(sphere, none, 5, 2.0);
+  // Five steps shrink it by a few per cent (the flow is linearised per step; the UV sphere's
+  // pole fans are its least regular part), and it stays round.
+  EXPECT_NEAR(volume(faired) / v0, 1.0, 0.05);
+  double low = 1e9;
+  double high = 0.0;
+  for (const Eigen::Vector3d& p : faired.points)
+  {
+    low = std::min(low, p.norm());
+    high = std::max(high, p.norm());
+  }
+  EXPECT_LT(high - low, 0.03);
+}
+
+TEST(SurfaceDiffusionFlow, RefusesNonFiniteInput)
+{
+  tcr::TriangleSurface s = tcr_test::flat_grid(4);
+  s.points[5].y() = std::nan("");
+  std::vector<Eigen::Vector3d> moved;
+  tcr::DiffusionFlowReport report;
+  std::string error;
+  EXPECT_FALSE(tcr::surface_diffusion_step(s, {}, tcr::DiffusionFlowOptions(), moved, report, error));
+  EXPECT_NE(error.find("finite"), std::string::npos) << error;
+}
