@@ -452,3 +452,19 @@ TEST(SurfaceFairing, CapTubeCapCellsBecomeAFairedSphereThroughTheCurves)
     mean_dihedral_deviation(glued.surface),
     mean_dihedral_deviation(faired.surface));
 }
+
+// The same input gives the same surface bit for bit (serial assembly, serial CG, sorted
+// intersection pairs): a second run must not differ in a single coordinate.
+TEST(SurfaceFairing, TheSameInputGivesTheSameSurface)
+{
+  const tcr::GluedSurface in = jagged_torus(48, 16, 0.04);
+  tcr::GluedSurface first;
+  tcr::GluedSurface second;
+  tcr::FairingReport report;
+  std::string error;
+  ASSERT_TRUE(tcr::fair_surface(in, tcr::FairingOptions(), first, report, error)) << error;
+  ASSERT_TRUE(tcr::fair_surface(in, tcr::FairingOptions(), second, report, error)) << error;
+  EXPECT_EQ(first.surface.triangles, second.surface.triangles);
+  EXPECT_EQ(first.surface.points, second.surface.points);
+  EXPECT_EQ(first.triangleCell, second.triangleCell);
+}
