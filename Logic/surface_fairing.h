@@ -11,7 +11,7 @@
 //     also bends the surface smooth across the fixed curves, or, for comparison, Taubin
 //     lambda|mu smoothing, CGAL's mean curvature flow or CGAL's fair();
 //  3. after every moving step, local repair (intersection_repair.h): where a step made two
-//     triangles intersect, or turned or squashed a triangle, only the vertices around it go
+//     triangles intersect, or squashed a triangle to nothing, only the vertices around it go
 //     back (first part of the way, then fully), and they move half as far in later steps. A
 //     refinement pass that changed the topology or made an intersection is undone as a whole
 //     (it is a single pass, and the fairing goes on without it).

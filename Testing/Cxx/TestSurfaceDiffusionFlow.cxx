@@ -11,16 +11,6 @@
 
 namespace
 {
-double volume(const tcr::TriangleSurface& s)
-{
-  double v = 0.0;
-  for (const auto& t : s.triangles)
-  {
-    v += s.points[t[0]].dot(s.points[t[1]].cross(s.points[t[2]])) / 6.0;
-  }
-  return v;
-}
-
 tcr::TriangleSurface flow(tcr::TriangleSurface s, const std::vector<char>& fixed, int steps, double time)
 {
   tcr::DiffusionFlowOptions options;
@@ -104,11 +94,11 @@ TEST(SurfaceDiffusionFlow, ASphereKeepsItsVolume)
 {
   const tcr::TriangleSurface sphere = tcr_test::uv_sphere(24, 48);
   std::vector<char> none(sphere.points.size(), 0);
-  const double v0 = volume(sphere);
+  const double v0 = tcr_test::enclosed_volume(sphere);
   const tcr::TriangleSurface faired = flow(sphere, none, 5, 2.0);
   // Five steps shrink it by a few per cent (the flow is linearised per step; the UV sphere's
   // pole fans are its least regular part), and it stays round.
-  EXPECT_NEAR(volume(faired) / v0, 1.0, 0.05);
+  EXPECT_NEAR(tcr_test::enclosed_volume(faired) / v0, 1.0, 0.05);
   double low = 1e9;
   double high = 0.0;
   for (const Eigen::Vector3d& p : faired.points)

@@ -6,6 +6,7 @@
 #include "cell_mesh.h"
 #include "surface_checks.h"
 #include "surface_fairing.h"
+#include "surface_test_meshes.h"
 #include "tile_candidates.h"
 #include "tile_extraction.h"
 #include "tile_gluing.h"
@@ -137,16 +138,6 @@ double mean_dihedral_deviation(const tcr::TriangleSurface& s)
     weight += w;
   }
   return sum / weight;
-}
-
-double volume(const tcr::TriangleSurface& s)
-{
-  double v = 0.0;
-  for (const auto& t : s.triangles)
-  {
-    v += s.points[t[0]].dot(s.points[t[1]].cross(s.points[t[2]])) / 6.0;
-  }
-  return v;
 }
 
 std::set<std::array<double, 3>> fixed_points(const tcr::GluedSurface& g)
@@ -362,8 +353,8 @@ TEST(SurfaceFairing, FiguresForTheDocs)
       out.surface.triangles.size(),
       report.seconds,
       perTenK,
-      volume(out.surface),
-      volume(in.surface),
+      tcr_test::enclosed_volume(out.surface),
+      tcr_test::enclosed_volume(in.surface),
       4.0 / 3.0 * M_PI,
       mean_dihedral_deviation(in.surface),
       mean_dihedral_deviation(out.surface));

@@ -104,6 +104,17 @@ inline tcr::TriangleSurface creased_lens(int rings, int segments, double height,
   return s;
 }
 
+/// The volume a closed, outward surface encloses (divergence theorem).
+inline double enclosed_volume(const tcr::TriangleSurface& s)
+{
+  double v = 0.0;
+  for (const auto& t : s.triangles)
+  {
+    v += s.points[t[0]].dot(s.points[t[1]].cross(s.points[t[2]])) / 6.0;
+  }
+  return v;
+}
+
 /// The unit cube [0,1]^3, two triangles a face, outward.
 inline tcr::TriangleSurface unit_cube()
 {
