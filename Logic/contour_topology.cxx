@@ -11,6 +11,7 @@
 #include "union_find.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <numeric>
 #include <queue>
@@ -322,8 +323,18 @@ bool cell_contour_tree(const TetMesh& mesh, const TetTopology& topology,
   {
     if (mesh.seed[v] < 0)
     {
+      if (!std::isfinite(f[v]))
+      {
+        message = "the indicator is not finite at vertex " + std::to_string(v);
+        return false;
+      }
+      // An interior value lies strictly between the seeds' 0 and 1 (strong maximum principle),
+      // but rounding can make it exactly 0 or 1 where all neighbours are seeds of one label.
+      // Held strictly inside, it cannot tie with a region, so every region stays an extremum
+      // of the order (a region in the middle of an arc has no link to measure below).
+      const double inside = std::min(std::max(f[v], std::nextafter(0.0, 1.0)), std::nextafter(1.0, 0.0));
       result.nodeOfVertex[v] = nodes++;
-      result.nodeValue.push_back(f[v]);
+      result.nodeValue.push_back(inside);
     }
   }
   std::vector<std::array<int, 2>> edges;
@@ -458,6 +469,12 @@ bool cell_contour_tree(const TetMesh& mesh, const TetTopology& topology,
         }
       }
     }
+    if (viaArc[to] == -2)
+    {
+      message = "loop " + std::to_string(L) + ": its inside and outside regions are not joined "
+        "in the contour tree";
+      return false;
+    }
     for (int x = to; x != from;)
     {
       const int a = viaArc[x];
@@ -495,6 +512,10 @@ bool cell_contour_tree(const TetMesh& mesh, const TetTopology& topology,
   auto euler_change = [&](int n)
   {
     const int v = vertexOfNode[n];
+    if (v < 0)
+    {
+      return 1; // a region inside an arc (cannot happen after the clamp above): cut there
+    }
     std::vector<int> linkVertices;
     std::vector<std::array<int, 2>> linkEdges;
     int chi[2] = { 0, 0 }; // [0]: lower link, [1]: upper link

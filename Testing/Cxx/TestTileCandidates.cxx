@@ -270,3 +270,56 @@ TEST(TileCandidates, GenusRuleIsAParameter)
   ASSERT_TRUE(e.ok) << e.error;
   EXPECT_GE(e.candidates.size(), 2u);
 }
+
+// Rounding can make an interior value exactly 1 (or 0) where every neighbour is a seed of one
+// label. Such a vertex used to tie with its region and push the region into the middle of a
+// contour-tree arc, where the Euler-change measure read outside its arrays (a SIGSEGV in the
+// soak run, sphere cut by 10 oblique planes). The values must now be held strictly inside.
+TEST(TileCandidates, InteriorValuesOfExactlyZeroOrOneKeepTheRegionsExtremal)
+{
+  ExplorationOptions options;
+  CellExploration e;
+  tcr::explore_cell(two_disc_box(0.3, 0.35, 10), options, {}, e);
+  ASSERT_TRUE(e.ok) << e.error;
+  std::vector<double> f = e.probability;
+  int ones = 0, zeros = 0;
+  for (std::size_t v = 0; v < f.size(); ++v)
+  {
+    if (e.mesh.seed[v] < 0 && f[v] > 0.5 && ones < 5)
+    {
+      f[v] = 1.0;
+      ++ones;
+    }
+    else if (e.mesh.seed[v] < 0 && f[v] < 0.5 && zeros < 5)
+    {
+      f[v] = 0.0;
+      ++zeros;
+    }
+  }
+  ASSERT_EQ(ones, 5);
+  ASSERT_EQ(zeros, 5);
+  tcr::CellContourTree tree;
+  std::string message;
+  ASSERT_TRUE(tcr::cell_contour_tree(e.mesh, f, tree, message)) << message;
+  // Every region node is still an extremum: no arc passes through one.
+  for (const auto& arc : tree.tree.arcs)
+  {
+    for (int n : arc.vertices)
+    {
+      EXPECT_GE(n, tree.regionCount) << "region node " << n << " inside an arc";
+    }
+  }
+  bool anyInterior = false;
+  for (std::size_t v = 0; v < f.size(); ++v)
+  {
+    if (e.mesh.seed[v] < 0)
+    {
+      f[v] = std::nan("");
+      anyInterior = true;
+      break;
+    }
+  }
+  ASSERT_TRUE(anyInterior);
+  EXPECT_FALSE(tcr::cell_contour_tree(e.mesh, f, tree, message));
+  EXPECT_NE(message.find("not finite"), std::string::npos) << message;
+}
