@@ -20,6 +20,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <numeric>
@@ -194,6 +195,13 @@ bool write_all(int fd, const void* data, std::size_t size)
   return true;
 }
 
+std::string format_seconds(double seconds)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", seconds);
+  return text;
+}
+
 // Reads exactly `size` bytes before `deadline`; false on timeout or end of stream.
 bool read_all(int fd, void* data, std::size_t size, std::chrono::steady_clock::time_point deadline,
   bool& expired)
@@ -229,8 +237,12 @@ bool read_all(int fd, void* data, std::size_t size, std::chrono::steady_clock::t
   return true;
 }
 
-std::string run_tetgen_isolated(
-  const CellBoundary& b, const std::string& switches, double timeout, TetGenOutput& out)
+// TetGen in a child with a CPU-time limit (RLIMIT_CPU: the kernel stops the child with SIGXCPU).
+// CPU time, unlike wall time, hardly depends on the machine's load, so whether a run counts as
+// hung (and is retried in another point order) does not change with the load; the wall-time
+// limit is only a safety net, far above the CPU limit, and its expiry is an error, not a retry.
+std::string run_tetgen_isolated(const CellBoundary& b, const std::string& switches,
+  double cpuSeconds, double wallSeconds, TetGenOutput& out)
 {
   int fds[2];
   pid_t pid = -1;
@@ -266,6 +278,10 @@ std::string run_tetgen_isolated(
     struct rlimit limit;
     limit.rlim_cur = limit.rlim_max = static_cast<rlim_t>(8) << 30;
     ::setrlimit(RLIMIT_AS, &limit);
+    const rlim_t cpu = static_cast<rlim_t>(std::ceil(std::max(1.0, cpuSeconds)));
+    limit.rlim_cur = cpu;
+    limit.rlim_max = cpu + 5; // SIGKILL after the SIGXCPU grace period
+    ::setrlimit(RLIMIT_CPU, &limit);
     TetGenOutput result;
     const std::string failure = run_tetgen(b, switches, result);
     const std::uint64_t sizes[3] = { failure.size(), result.points.size(), result.tets.size() };
@@ -278,7 +294,7 @@ std::string run_tetgen_isolated(
   }
   ::close(fds[1]);
   const auto deadline = std::chrono::steady_clock::now() +
-    std::chrono::milliseconds(static_cast<long long>(timeout * 1000.0));
+    std::chrono::milliseconds(static_cast<long long>(wallSeconds * 1000.0));
   std::uint64_t sizes[3] = { 0, 0, 0 };
   std::string failure;
   bool timedOut = false;
@@ -304,13 +320,19 @@ std::string run_tetgen_isolated(
   }
   if (!ok)
   {
+    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU)
+    {
+      return "TetGen did not finish within " + format_seconds(cpuSeconds) + " s of CPU time";
+    }
     if (WIFSIGNALED(status) && !(timedOut && WTERMSIG(status) == SIGKILL))
     {
       return "TetGen crashed (signal " + std::to_string(WTERMSIG(status)) + ")";
     }
     if (timedOut)
     {
-      return "TetGen did not finish within " + std::to_string(timeout) + " s";
+      return "TetGen did not finish within " + format_seconds(wallSeconds) +
+        " s of wall time (the machine is overloaded; the run was not retried, so that the "
+        "result cannot depend on the load)";
     }
     return "TetGen child process ended without a result";
   }
@@ -763,13 +785,14 @@ bool tetrahedralize_cell(const CellBoundary& input, const CellMeshOptions& optio
 
   // TetGen's boundary recovery (-Y: no points on the boundary) can run forever on some inputs,
   // and whether it does depends only on the order of the points (measured on the paper's hip
-  // and hand examples). A run that does not finish is therefore retried with the points in
-  // another, deterministic, order; each attempt gets an equal share of the time limit.
+  // and hand examples). A run that does not finish within its share of the CPU-time limit is
+  // therefore retried with the points in another, deterministic, order. The limit is on CPU
+  // time, not wall time, so that a loaded machine takes the same attempts as an idle one.
   TetGenOutput out;
   std::string failure;
   const int attempts = options.isolate ? std::max(1, options.attempts) : 1;
-  const auto deadline = std::chrono::steady_clock::now() +
-    std::chrono::milliseconds(static_cast<long long>(options.timeoutSeconds * 1000.0));
+  const double cpuSeconds = std::ceil(std::max(1.0, options.timeoutSeconds / attempts));
+  const double wallSeconds = std::max(60.0, 10.0 * cpuSeconds);
   std::string failures;
   for (int attempt = 0; attempt < attempts; ++attempt)
   {
@@ -800,9 +823,7 @@ bool tetrahedralize_cell(const CellBoundary& input, const CellMeshOptions& optio
     out = TetGenOutput();
     if (options.isolate)
     {
-      // Each attempt gets an equal share of the time still left before the cell's deadline.
-      const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
-      failure = run_tetgen_isolated(permuted, report.switches, std::max(0.1, left / (attempts - attempt)), out);
+      failure = run_tetgen_isolated(permuted, report.switches, cpuSeconds, wallSeconds, out);
     }
     else
     {
@@ -831,7 +852,7 @@ bool tetrahedralize_cell(const CellBoundary& input, const CellMeshOptions& optio
     }
     failures += (failures.empty() ? "" : "; ") + failure;
     // Only a hang or a crash depends on the point order; TetGen's own errors do not.
-    const bool orderDependent = failure.rfind("TetGen did not finish", 0) == 0 ||
+    const bool orderDependent = failure.find("of CPU time") != std::string::npos ||
       failure.rfind("TetGen crashed", 0) == 0 || failure.rfind("TetGen child", 0) == 0;
     if (!orderDependent)
     {

@@ -43,8 +43,11 @@ struct CellMeshOptions
   // Run TetGen in a forked child process: a crash or a hang then becomes an error for this
   // cell. In-process runs are serialised by a mutex (TetGen keeps global predicate state).
   bool isolate = true;
-  // Time limit for the cell, shared by `attempts` runs with different point orders (a run
-  // that hangs in boundary recovery often finishes at once with the points reordered).
+  // CPU-time limit for the cell, shared equally by `attempts` runs with different point orders
+  // (a run that hangs in boundary recovery often finishes at once with the points reordered).
+  // CPU time in the child, not wall time, so that the load does not decide which attempt
+  // answers; each share is rounded up to whole seconds (RLIMIT_CPU). Wall time is limited
+  // only as a safety net (10 times a share, at least 60 s), and running out of it is an error.
   double timeoutSeconds = 30.0;
   int attempts = 3;
   // Largest distance of a vertex from its face's plane, relative to the bounding-box diagonal.

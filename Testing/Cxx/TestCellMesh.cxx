@@ -216,6 +216,7 @@ TEST(CellMesh, TimeLimitStopsARunawayTetGen)
   CellMeshReport report;
   std::string error;
   EXPECT_FALSE(tcr::tetrahedralize_cell(two_disc_box(), options, mesh, report, error));
-  EXPECT_NE(error.find("did not finish"), std::string::npos) << error;
+  EXPECT_NE(error.find("did not finish within 1 s of CPU time"), std::string::npos) << error;
   EXPECT_NE(error.find("cell 3"), std::string::npos) << error;
+  EXPECT_EQ(report.attempts, 3); // a run out of CPU time is retried in other point orders
 }
