@@ -36,6 +36,8 @@ if(TOPORECON_WRAP_PYTHON)
     TIMEOUT 120)
 endif()
 
+add_subdirectory(Soak)
+
 if(TOPORECON_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
 endif()
