@@ -257,20 +257,19 @@ void merge_tiles(const std::vector<Tile>& tiles, GluedSurface& glued, GlueReport
       // The pinch vertex: the one curve vertex, which other groups use too.
       int c = -1;
       bool ok = true;
+      // A bubble has one curve vertex: a group with two is rejected at once (the main surface
+      // is one large group, so this check comes before any per-group bookkeeping).
       std::vector<int> others;
-      std::map<std::pair<int, int>, int> edgeUses;
-      for (int t : list)
+      for (std::size_t i = 0; ok && i < list.size(); ++i)
       {
-        for (int k = 0; k < 3; ++k)
+        for (const int v : kept[list[i]])
         {
-          const int v = kept[t][k], w = kept[t][(k + 1) % 3];
-          ++edgeUses[{ std::min(v, w), std::max(v, w) }];
           if (curve[v])
           {
             ok = ok && (c < 0 || c == v);
             c = v;
           }
-          else if (std::find(others.begin(), others.end(), v) == others.end())
+          else
           {
             others.push_back(v);
           }
@@ -279,6 +278,17 @@ void merge_tiles(const std::vector<Tile>& tiles, GluedSurface& glued, GlueReport
       if (!ok || c < 0 || groupsOfVertex[c].size() < 2)
       {
         continue;
+      }
+      std::sort(others.begin(), others.end());
+      others.erase(std::unique(others.begin(), others.end()), others.end());
+      std::map<std::pair<int, int>, int> edgeUses;
+      for (int t : list)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          const int v = kept[t][k], w = kept[t][(k + 1) % 3];
+          ++edgeUses[{ std::min(v, w), std::max(v, w) }];
+        }
       }
       for (const auto& [edge, n] : edgeUses)
       {
