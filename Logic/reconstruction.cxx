@@ -241,7 +241,15 @@ bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& option
   p.stage(0.75, 0.20);
   // A surface fairing cannot take is still a valid reconstruction: it is returned unfaired,
   // and the user is told (the command line says so in its exit message).
-  if (fair_surface(glued, options.fairing, result.surface, result.fairing, error))
+  // The surface's edge length follows --mesh-density (a quarter of the face triangulation's
+  // length), not the curves' sampling alone (surface_fairing.h).
+  FairingOptions fairing = options.fairing;
+  if (fairing.preferredEdgeLength <= 0.0)
+  {
+    fairing.preferredEdgeLength =
+      0.25 * options.exploration.triangulation.density * result.validation.diagonal;
+  }
+  if (fair_surface(glued, fairing, result.surface, result.fairing, error))
   {
     result.fairingRan = options.fairing.iterations > 0 &&
       options.fairing.smoothing != FairingSmoothing::None;
@@ -317,6 +325,7 @@ std::string reconstruction_report_json(const ReconstructionResult& r, const Reco
     { "iterationsRequested", f.iterationsRequested }, { "iterationsReached", f.iterationsReached },
     { "steps", f.steps }, { "stopped", f.stopped }, { "stopReason", f.stopReason },
     { "message", r.fairingMessage }, { "remeshPassesUndone", f.remeshUndone },
+    { "remeshPassesLocallyUndone", f.remeshLocallyUndone },
     { "defectsRepaired", f.defectsRepaired }, { "verticesDamped", f.verticesDamped },
     { "verticesReverted", f.verticesReverted }, { "targetEdgeLength", f.targetEdgeLength },
     { "rawDihedralMeanDegrees", f.inputQuality.dihedralMean },

@@ -98,7 +98,7 @@ bool surface_diffusion_step(const TriangleSurface& surface,
     return false;
   }
   report.meanEdgeLength = lengthSum / static_cast<double>(lengths);
-  const double h = report.meanEdgeLength;
+  const double h = options.lengthScale > 0.0 ? options.lengthScale : report.meanEdgeLength;
   report.time = options.time * h * h * h * h;
   if (n == 0)
   {
@@ -134,14 +134,20 @@ bool surface_diffusion_step(const TriangleSurface& surface,
   }
   rhs -= report.time * (Lf * (inverseMass.asDiagonal() * fixedLaplacian));
 
-  // Conjugate gradients from the current positions: the matrix is symmetric positive definite
-  // and well conditioned for steps of a few h^4 (about 100 iterations on the examples, 4x
-  // faster than a sparse Cholesky factorisation of the two-ring stencil).
+  // Conjugate gradients for the displacement d = x' - x, A d = rhs - A x: the matrix is
+  // symmetric positive definite and well conditioned for steps of a few h^4 (4x faster than a
+  // sparse Cholesky factorisation of the two-ring stencil), and a residual relative to the
+  // step itself, not to the coordinates, stops as soon as the step is known well enough.
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
   solver.setTolerance(options.tolerance);
   solver.setMaxIterations(options.maxIterations);
   solver.compute(A);
-  const Eigen::MatrixXd x = solver.solveWithGuess(rhs, guess);
+  const Eigen::MatrixXd residual = rhs - A * guess;
+  Eigen::MatrixXd x = guess;
+  if (residual.norm() > 0.0)
+  {
+    x += solver.solve(residual);
+  }
   report.solverIterations = static_cast<int>(solver.iterations());
   if (!x.allFinite() || solver.info() == Eigen::NumericalIssue)
   {

@@ -33,12 +33,16 @@ struct DiffusionFlowOptions
   // Step length in units of h^4, h = the mean edge length: a step damps a wiggle of wavelength
   // w by 1 / (1 + time (2 pi h / w)^4), so 1 removes facets (w ~ 2h) and keeps w > 10h.
   double time = 1.0;
+  // The length h of `time`; <= 0: the mean edge length. Fixing it keeps the smoothing scale
+  // of the shape independent of how coarse the mesh is.
+  double lengthScale = 0.0;
   // Cotangent weights are clamped to [0, maxCotangent]: an obtuse or sliver triangle would
   // otherwise give negative or huge weights (the operator stays symmetric positive either way).
   double maxCotangent = 20.0;
-  // Conjugate-gradient stopping rule: relative residual, and an iteration cap (a step that
-  // reaches the cap is still taken: the iterate is a partial step from the current positions).
-  double tolerance = 1e-9;
+  // Conjugate-gradient stopping rule: residual relative to that of the current positions (the
+  // step is solved for as a displacement), and an iteration cap (a step that reaches the cap
+  // is still taken: the iterate is a partial step from the current positions).
+  double tolerance = 1e-6;
   int maxIterations = 2000;
 };
 

@@ -27,6 +27,8 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
+
+#include <Eigen/Geometry>
 #include <CGAL/Surface_mesh.h>
 #if !defined(CGAL_EIGEN3_ENABLED)
 #define CGAL_EIGEN3_ENABLED // Eigen is a public dependency of the module; smooth_shape needs it
@@ -229,28 +231,6 @@ std::vector<Eigen::Vector3d> taubin_pair(
   return p;
 }
 
-// Why CGAL's remeshing must not see this mesh, or "" when it may.
-std::string remesh_guard(const TriangleSurface& s, double target)
-{
-  const double minArea = 1e-10 * target * target;
-  for (const Eigen::Vector3d& p : s.points)
-  {
-    if (!p.allFinite())
-    {
-      return "a vertex coordinate is not finite";
-    }
-  }
-  for (const std::array<int, 3>& t : s.triangles)
-  {
-    if (!(0.5 * (s.points[t[1]] - s.points[t[0]]).cross(s.points[t[2]] - s.points[t[0]]).norm() >
-          minArea))
-    {
-      return "a triangle has (almost) no area";
-    }
-  }
-  return std::string();
-}
-
 // "" when `r` keeps the input's topology and is well formed.
 std::string topology_fault(const SurfaceReport& r, const SurfaceReport& input)
 {
@@ -296,47 +276,213 @@ public:
     Report.remeshSeconds += seconds_since(start);
   }
 
-  void remesh_pass(int iteration)
+  // The remesher works on the faces not set in `excluded`; the border of that range is held
+  // like a curve (its edges protected, its vertices constrained), so faces outside it keep
+  // their shape. Returns the check of the result.
+  SurfaceReport remesh_range(const std::vector<char>& excluded)
   {
-    const TriangleSurface before = to_surface(W);
-    const std::string guard = remesh_guard(before, Report.targetEdgeLength);
-    if (!guard.empty())
-    {
-      undone(iteration, "skipped: " + guard);
-      return;
-    }
-    const int intersectionsBefore = Pairs;
-    const WorkMesh kept = W;
+    Mesh::Property_map<VertexIndex, bool> locked =
+      W.mesh.add_property_map<VertexIndex, bool>("v:locked", false).first;
     mark_constraints(W);
-    PMP::isotropic_remeshing(faces(W.mesh),
+    std::vector<Mesh::Face_index> range;
+    for (Mesh::Face_index f : W.mesh.faces())
+    {
+      if (!excluded[f.idx()])
+      {
+        range.push_back(f);
+      }
+    }
+    for (VertexIndex v : W.mesh.vertices())
+    {
+      locked[v] = W.fixed[v];
+    }
+    for (Mesh::Edge_index e : W.mesh.edges())
+    {
+      const Mesh::Halfedge_index h = W.mesh.halfedge(e);
+      if (excluded[W.mesh.face(h).idx()] != excluded[W.mesh.face(W.mesh.opposite(h)).idx()])
+      {
+        W.constrained[e] = true;
+        locked[W.mesh.vertex(e, 0)] = locked[W.mesh.vertex(e, 1)] = true;
+      }
+    }
+    PMP::isotropic_remeshing(range,
       Report.targetEdgeLength,
       W.mesh,
       PMP::parameters::number_of_iterations(1)
-        .vertex_is_constrained_map(W.fixed)
+        .vertex_is_constrained_map(locked)
         .edge_is_constrained_map(W.constrained)
         .protect_constraints(true)
         .face_patch_map(W.patch)
         .number_of_relaxation_steps(0)
         .do_project(false));
+    W.mesh.remove_property_map(locked);
     W.mesh.collect_garbage();
     restore_fixed(W);
     SurfaceCheckOptions checks;
-    checks.selfIntersections = Options.checkSelfIntersections;
-    const SurfaceReport r = check_surface(to_surface(W), checks);
-    std::string fault = topology_fault(r, Input);
-    if (fault.empty() && Options.checkSelfIntersections &&
-      (r.selfIntersections < 0 || r.selfIntersections > intersectionsBefore))
+    checks.selfIntersections = false;
+    return check_surface(to_surface(W), checks);
+  }
+
+  // One refinement pass. Where it breaks a check it is undone locally: the pass is run again
+  // from the mesh before it, with the faces near the trouble left out, a few times; only a
+  // fault that cannot be placed (a change of topology) undoes the whole pass.
+  void remesh_pass(int iteration)
+  {
+    const TriangleSurface before = to_surface(W);
+    const WorkMesh kept = W;
+    std::vector<char> excluded(before.triangles.size(), 0);
+    std::vector<Eigen::AlignedBox3d> trouble;
+    const int skipped = guard_faces(before, Report.targetEdgeLength, excluded);
+    std::string fault;
+    for (int attempt = 0; attempt < 4; ++attempt)
     {
-      fault = std::to_string(r.selfIntersections) + " pairs of triangles intersect (" +
-        std::to_string(intersectionsBefore) + " before)";
+      if (attempt > 0)
+      {
+        W = kept;
+        exclude_near(before, trouble, 2.0 * Report.targetEdgeLength, excluded);
+      }
+      const SurfaceReport r = remesh_range(excluded);
+      fault = topology_fault(r, Input);
+      if (!fault.empty())
+      {
+        break; // nowhere to point at: undo it all
+      }
+      if (!Options.checkSelfIntersections)
+      {
+        return;
+      }
+      std::vector<std::pair<int, int>> pairs;
+      const TriangleSurface after = to_surface(W);
+      if (!self_intersecting_pairs(after, pairs))
+      {
+        fault = "the intersection test could not run";
+        break;
+      }
+      if (static_cast<int>(pairs.size()) <= Pairs)
+      {
+        Pairs = static_cast<int>(pairs.size());
+        if (attempt > 0 || skipped > 0)
+        {
+          ++Report.remeshLocallyUndone;
+        }
+        return;
+      }
+      fault = std::to_string(pairs.size()) + " pairs of triangles intersect (" +
+        std::to_string(Pairs) + " before)";
+      trouble.clear();
+      for (const auto& pair : pairs)
+      {
+        for (const int t : { pair.first, pair.second })
+        {
+          Eigen::AlignedBox3d box;
+          for (const int v : after.triangles[t])
+          {
+            box.extend(after.points[v]);
+          }
+          trouble.push_back(box);
+        }
+      }
     }
-    if (!fault.empty())
+    W = kept;
+    undone(iteration, "undone: " + fault);
+  }
+
+  // Marks the faces CGAL must not see (non-finite corners, almost no area) and two rings
+  // around them; returns how many faces were bad.
+  static int guard_faces(const TriangleSurface& s, double target, std::vector<char>& excluded)
+  {
+    const double minArea = 1e-10 * target * target;
+    std::vector<char> bad(s.points.size(), 0);
+    int count = 0;
+    for (const std::array<int, 3>& t : s.triangles)
     {
-      W = kept;
-      undone(iteration, "undone: " + fault);
-      return;
+      const Eigen::Vector3d& a = s.points[t[0]];
+      const Eigen::Vector3d& b = s.points[t[1]];
+      const Eigen::Vector3d& c = s.points[t[2]];
+      const bool finite = a.allFinite() && b.allFinite() && c.allFinite();
+      if (!finite || !(0.5 * (b - a).cross(c - a).norm() > minArea))
+      {
+        ++count;
+        for (int v : t)
+        {
+          bad[v] = 1;
+        }
+      }
     }
-    Pairs = r.selfIntersections;
+    for (int ring = 0; count > 0 && ring < 2; ++ring)
+    {
+      std::vector<char> grown = bad;
+      for (const std::array<int, 3>& t : s.triangles)
+      {
+        if (bad[t[0]] || bad[t[1]] || bad[t[2]])
+        {
+          grown[t[0]] = grown[t[1]] = grown[t[2]] = 1;
+        }
+      }
+      bad.swap(grown);
+    }
+    for (std::size_t f = 0; count > 0 && f < s.triangles.size(); ++f)
+    {
+      const std::array<int, 3>& t = s.triangles[f];
+      if (bad[t[0]] || bad[t[1]] || bad[t[2]])
+      {
+        excluded[f] = 1;
+      }
+    }
+    return count;
+  }
+
+  // Marks the faces of `s` whose bounding box comes within `margin` of a box in `trouble`
+  // (a grid of cells `margin` wide finds the candidates).
+  static void exclude_near(const TriangleSurface& s, const std::vector<Eigen::AlignedBox3d>& trouble,
+    double margin, std::vector<char>& excluded)
+  {
+    const double cell = std::max(margin, 1e-12);
+    auto key = [cell](const Eigen::Vector3d& p) {
+      return std::array<long long, 3>{ static_cast<long long>(std::floor(p.x() / cell)),
+        static_cast<long long>(std::floor(p.y() / cell)), static_cast<long long>(std::floor(p.z() / cell)) };
+    };
+    std::map<std::array<long long, 3>, std::vector<int>> grid;
+    for (std::size_t i = 0; i < trouble.size(); ++i)
+    {
+      const Eigen::Vector3d lo = trouble[i].min().array() - margin;
+      const Eigen::Vector3d hi = trouble[i].max().array() + margin;
+      const auto a = key(lo), b = key(hi);
+      for (long long x = a[0]; x <= b[0]; ++x)
+        for (long long y = a[1]; y <= b[1]; ++y)
+          for (long long z = a[2]; z <= b[2]; ++z)
+            grid[{ x, y, z }].push_back(static_cast<int>(i));
+    }
+    for (std::size_t f = 0; f < s.triangles.size(); ++f)
+    {
+      Eigen::AlignedBox3d box;
+      for (const int v : s.triangles[f])
+      {
+        box.extend(s.points[v]);
+      }
+      const auto a = key(box.min()), b = key(box.max());
+      for (long long x = a[0]; x <= b[0] && !excluded[f]; ++x)
+        for (long long y = a[1]; y <= b[1] && !excluded[f]; ++y)
+          for (long long z = a[2]; z <= b[2] && !excluded[f]; ++z)
+          {
+            const auto it = grid.find({ x, y, z });
+            if (it == grid.end())
+            {
+              continue;
+            }
+            for (const int i : it->second)
+            {
+              const Eigen::AlignedBox3d near(
+                Eigen::Vector3d(trouble[i].min().array() - margin),
+                Eigen::Vector3d(trouble[i].max().array() + margin));
+              if (near.intersects(box))
+              {
+                excluded[f] = 1;
+                break;
+              }
+            }
+          }
+    }
   }
 
   // Before the first refinement: Taubin pairs with umbrella weights, which need no triangle
@@ -408,6 +554,7 @@ private:
       {
         DiffusionFlowOptions flow;
         flow.time = Options.diffusionTime;
+        flow.lengthScale = Report.flowLengthScale;
         DiffusionFlowReport flowReport;
         return surface_diffusion_step(s, fixed, flow, next, flowReport, why);
       }
@@ -586,8 +733,23 @@ bool fair_surface(const GluedSurface& input,
   }
   w.mesh.collect_garbage();
   mark_constraints(w);
-  report.targetEdgeLength =
-    options.targetEdgeLength > 0.0 ? options.targetEdgeLength : mean_length(w, true);
+  report.targetEdgeLength = options.targetEdgeLength;
+  if (!(report.targetEdgeLength > 0.0))
+  {
+    // The curves' sampling, coarsened towards the requested length where the curves are
+    // denser than it (dense segmentation contours), but never beyond maxCoarsening times it:
+    // the triangles along the fixed curve edges would become needles.
+    const double curves = mean_length(w, true);
+    report.targetEdgeLength = curves;
+    if (curves > 0.0 && options.preferredEdgeLength > curves)
+    {
+      report.targetEdgeLength =
+        std::min(options.preferredEdgeLength, std::max(1.0, options.maxCoarsening) * curves);
+      // The flow keeps smoothing at the curves' scale: on a coarser mesh a step in units of
+      // its own edge length would smooth the shape itself away (thin parts became spikes).
+      report.flowLengthScale = curves;
+    }
+  }
   if (!(report.targetEdgeLength > 0.0))
   {
     report.targetEdgeLength = mean_length(w, false);

@@ -52,16 +52,22 @@ VTKTOPORECONLOGIC_EXPORT const char* to_string(FairingSmoothing smoothing);
 struct FairingOptions
 {
   int iterations = 3; // refinement + fairing rounds; 0 returns the input
-  // Target edge length of the refinement; <= 0: the mean length of the edges joining two curve
-  // vertices (the curves' sampling, which protect_constraints needs within a factor of 2), or
-  // the mean edge length when there are none.
+  // Target edge length of the refinement; <= 0: the mean length L of the edges joining two
+  // curve vertices (the curves' sampling), or the mean edge length when there are none. Where
+  // the curves are denser than preferredEdgeLength (> 0), L is coarsened towards it, by at
+  // most maxCoarsening: surface size then follows the requested density rather than the
+  // number of vertices the curves happen to have, and the triangles along the fixed curve
+  // edges do not become needles (measured: Docs/Surfacing.md).
   double targetEdgeLength = 0.0;
+  double preferredEdgeLength = 0.0;
+  double maxCoarsening = 2.0;
   bool remesh = true;
   int relaxationSteps = 2; // tangential relaxation passes after each remeshing pass
   FairingSmoothing smoothing = FairingSmoothing::SurfaceDiffusion;
   int presmoothingSteps = 5; // Taubin pairs on the raw surface before the first refinement
   int smoothingSteps = 3;    // flow steps (or Taubin pairs) per iteration
-  double diffusionTime = 2.0; // surface-diffusion step, in units of h^4 (h: mean edge length)
+  double diffusionTime = 2.0; // surface-diffusion step, in units of h^4 (h: mean edge length,
+                              // or the curves' sampling when the mesh is coarsened)
   double taubinLambda = 0.5;
   double taubinMu = -0.53; // |mu| > lambda: pass band k_PB = 1/lambda + 1/mu ~ 0.11
   double flowTime = 0.05;  // smooth_shape time step, in units of target length^2
@@ -80,10 +86,12 @@ struct FairingReport
   std::string stopReason;       // why (the iteration and the step)
   int steps = 0;                // smoothing and relaxation steps taken
   int remeshUndone = 0;         // refinement passes undone (they broke a check)
+  int remeshLocallyUndone = 0;  // passes kept with the faces near a fault left as they were
   int defectsRepaired = 0;      // defects made by steps and repaired locally
   int verticesDamped = 0;       // vertex moves shortened or undone by the repair (summed)
   int verticesReverted = 0;     // of those, moves undone fully
   double targetEdgeLength = 0.0;
+  double flowLengthScale = 0.0; // h of the flow's step (the curves' sampling; 0: mean edge)
   SurfaceReport input;          // check of the input
   SurfaceReport output;         // check of the result
   SurfaceQuality inputQuality;  // dihedral angles of the input (curve edges apart)

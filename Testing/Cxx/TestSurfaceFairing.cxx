@@ -285,19 +285,49 @@ TEST(SurfaceFairing, RefusesNonFiniteCoordinates)
 // Regression for the CGAL remeshing fault: a surface with needle triangles of almost no area
 // (two vertices of a triangle nearly on top of each other) must not reach CGAL's remesher,
 // and the fairing still runs and gives a valid surface.
-TEST(SurfaceFairing, ANearlyDegenerateSurfaceIsFairedWithoutTheRemesher)
+// The remesher never sees the almost flat triangles: their neighbourhood is left out of the
+// pass (undone locally), the rest of the surface is refined, and the flow moves the bad corner.
+TEST(SurfaceFairing, ANearlyDegenerateSurfaceIsRemeshedAroundTheBadTriangles)
 {
   tcr::GluedSurface in = jagged_sphere(10, 20, 0.05);
   // Move a free vertex almost onto its neighbour in the same ring.
   const int v = 1 + 2 * 20 + 3;
-  in.surface.points[v] = in.surface.points[v + 1] + Vec(1e-9, 0, 0);
+  in.surface.points[v] = in.surface.points[v + 1] + Vec(1e-13, 0, 0); // below the remesh guard
   ASSERT_EQ(tcr::check_surface(in.surface).degenerateTriangles, 0);
   tcr::GluedSurface out;
   tcr::FairingReport report;
   std::string error;
-  ASSERT_TRUE(tcr::fair_surface(in, tcr::FairingOptions(), out, report, error)) << error;
+  tcr::FairingOptions options;
+  options.presmoothingSteps = 0; // the first refinement pass sees the flat triangles
+  ASSERT_TRUE(tcr::fair_surface(in, options, out, report, error)) << error;
   EXPECT_EQ(report.iterationsReached, 3) << report.stopReason;
   EXPECT_EQ(report.output.problem(0), "");
+  EXPECT_EQ(fixed_points(out), fixed_points(in));
+  EXPECT_EQ(report.remeshUndone, 0);
+  EXPECT_GE(report.remeshLocallyUndone, 1);
+}
+
+// Curves sampled much more finely than the requested length: the refinement coarsens towards
+// it by at most maxCoarsening, the flow keeps the curves' length scale, the curve stays exact.
+TEST(SurfaceFairing, DenseCurvesAreCoarsenedTowardsThePreferredLength)
+{
+  const tcr::GluedSurface in = jagged_sphere(12, 96, 0.02); // equator edges ~1/4 of the rings'
+  tcr::FairingOptions fine;
+  tcr::GluedSurface fineOut, out;
+  tcr::FairingReport fineReport, report;
+  std::string error;
+  ASSERT_TRUE(tcr::fair_surface(in, fine, fineOut, fineReport, error)) << error;
+  tcr::FairingOptions coarse;
+  coarse.preferredEdgeLength = 1.0; // far coarser than the curve
+  ASSERT_TRUE(tcr::fair_surface(in, coarse, out, report, error)) << error;
+  const double curve = 2.0 * std::sin(M_PI / 96); // the equator's edge length
+  EXPECT_NEAR(fineReport.targetEdgeLength, curve, 1e-9);
+  EXPECT_EQ(fineReport.flowLengthScale, 0.0);
+  EXPECT_NEAR(report.targetEdgeLength, 2.0 * curve, 1e-9);
+  EXPECT_NEAR(report.flowLengthScale, curve, 1e-9);
+  EXPECT_LT(out.surface.triangles.size(), 0.6 * fineOut.surface.triangles.size());
+  EXPECT_EQ(report.output.problem(0), "");
+  EXPECT_EQ(report.iterationsReached, 3);
   EXPECT_EQ(fixed_points(out), fixed_points(in));
 }
 
