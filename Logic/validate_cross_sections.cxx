@@ -526,9 +526,10 @@ struct Edit
 };
 
 // Applies crossing snaps to the curves of one plane: moves a nearby unpinned vertex onto q or
-// inserts q into the segment. Returns the number of inserted points.
+// inserts q into the segment. Returns the number of inserted points; counts the moved vertices
+// and the longest move in `report`.
 int apply_snaps(CrossSectionSet& set, std::vector<std::vector<char>>& pinned,
-  std::vector<Edit> edits, double snapRadius)
+  std::vector<Edit> edits, double snapRadius, ValidationReport& report)
 {
   int inserted = 0;
   // Work from the end of each curve so that earlier segment indices stay valid.
@@ -548,6 +549,8 @@ int apply_snaps(CrossSectionSet& set, std::vector<std::vector<char>>& pinned,
     const int near = e.along < 0.5 ? i0 : i1;
     if (!pin[near] && (pts[near] - e.q).norm() <= snapRadius)
     {
+      ++report.verticesMoved;
+      report.largestMove = std::max(report.largestMove, (pts[near] - e.q).norm());
       pts[near] = e.q;
       pin[near] = 1;
       continue;
@@ -669,8 +672,8 @@ bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& 
         ea.push_back({ xa[k].curve, xa[k].segment, xa[k].along, q });
         eb.push_back({ xb[k].curve, xb[k].segment, xb[k].along, q });
       }
-      r.report.crossingPointsInserted += apply_snaps(set, pinned, ea, snapRadius);
-      r.report.crossingPointsInserted += apply_snaps(set, pinned, eb, snapRadius);
+      r.report.crossingPointsInserted += apply_snaps(set, pinned, ea, snapRadius, r.report);
+      r.report.crossingPointsInserted += apply_snaps(set, pinned, eb, snapRadius, r.report);
       if (worst > opt.planeTolerance * diag)
       {
         Finding& f = r.add(Severity::Warning, "crossing-snapped",
@@ -734,6 +737,16 @@ ValidationReport validate_cross_sections(CrossSectionSet& set, const ValidationO
   if (!check_crossings(set, byPlane, options, diag, r) || !options.repair)
   {
     return report;
+  }
+  // Every repair is reported: the user's curves changed.
+  if (report.crossingPointsInserted > 0 || report.verticesMoved > 0)
+  {
+    r.add(Severity::Warning, "crossing-repair",
+      fmt("where planes cross, %d crossing points were inserted into the curves and %d curve "
+          "vertices were moved onto the planes' common lines (by at most %.3g, %.2g of the "
+          "bounding-box diagonal), so that both planes' curves share them",
+        report.crossingPointsInserted, report.verticesMoved, report.largestMove,
+        report.largestMove / diag));
   }
   // Snapping moves points by up to the snap radius and inserts others off their segments by up
   // to half the crossing tolerance: the curves must still be simple afterwards.

@@ -60,6 +60,8 @@ struct VTKTOPORECONLOGIC_EXPORT ValidationReport
   std::vector<Finding> findings;
   double diagonal = 0.0;       // bounding-box diagonal the tolerances were scaled by
   int crossingPointsInserted = 0;
+  int verticesMoved = 0;    // curve vertices snapped onto a crossing line by the repair
+  double largestMove = 0.0; // the longest of those moves (absolute)
 
   bool ok() const { return errors() == 0; }
   int errors() const;

@@ -114,6 +114,7 @@ int inspect_command(const std::vector<std::string>& argv)
   }
   out["validation"] = { { "valid", report.ok() }, { "errors", report.errors() },
     { "warnings", report.warnings() }, { "crossingPointsInserted", report.crossingPointsInserted },
+      { "verticesMoved", report.verticesMoved }, { "largestMove", report.largestMove },
     { "findings", findings } };
   int status = report.ok() ? 0 : 2;
   const bool cells = args.has("cells");

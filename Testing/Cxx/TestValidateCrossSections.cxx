@@ -104,6 +104,34 @@ TEST(ValidateCrossSections, AgreeingCrossingPlanesGetSharedCrossingPoints)
   }
 }
 
+// Every repair that changes the user's curves is reported with its numbers (a warning naming
+// how many points were inserted, how many vertices moved and how far at most); a second run,
+// which changes nothing, reports nothing.
+TEST(ValidateCrossSections, CrossingRepairIsReportedWithItsNumbers)
+{
+  CrossSectionSet s = sphere_two_planes();
+  const tcr::ValidationReport r = tcr::validate_cross_sections(s);
+  ASSERT_TRUE(r.ok()) << r.first_error();
+  ASSERT_GT(r.crossingPointsInserted + r.verticesMoved, 0);
+  const tcr::Finding* repair = nullptr;
+  for (const tcr::Finding& f : r.findings)
+  {
+    repair = f.code == "crossing-repair" ? &f : repair;
+  }
+  ASSERT_NE(repair, nullptr);
+  EXPECT_EQ(repair->severity, tcr::Severity::Warning);
+  EXPECT_NE(repair->message.find(std::to_string(r.crossingPointsInserted) + " crossing points"),
+    std::string::npos) << repair->message;
+  EXPECT_NE(repair->message.find(std::to_string(r.verticesMoved) + " curve vertices"),
+    std::string::npos) << repair->message;
+  EXPECT_LE(r.largestMove, 1e-3 * r.diagonal); // within the snap radius
+  const tcr::ValidationReport again = tcr::validate_cross_sections(s);
+  for (const tcr::Finding& f : again.findings)
+  {
+    EXPECT_NE(f.code, "crossing-repair") << f.message;
+  }
+}
+
 TEST(ValidateCrossSections, SecondRunInsertsNothing)
 {
   CrossSectionSet s = sphere_two_planes();
