@@ -22,6 +22,7 @@
 #include "curve_arrangement.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <map>
 
@@ -48,6 +49,20 @@ namespace
 std::string num(int i)
 {
   return std::to_string(i);
+}
+
+// " at (x, y, z) on planes a, b, ..." (1-based plane numbers, as the validation names them).
+std::string vertex_text(const ArrangementVertex& v)
+{
+  char text[96];
+  std::snprintf(text, sizeof(text), " at (%.6g, %.6g, %.6g) on planes", v.position.x(),
+    v.position.y(), v.position.z());
+  std::string s = text;
+  for (std::size_t k = 0; k < v.planes.size(); ++k)
+  {
+    s += (k ? ", " : " ") + std::to_string(v.planes[k] + 1);
+  }
+  return s;
 }
 
 // Side of a point set against a plane: the sign of its farthest point (+ when all are ON).
@@ -601,8 +616,8 @@ bool build_curve_arrangement(const CrossSectionSet& set, const PlaneArrangement&
         if (it == leaving.end())
         {
           error = "cell " + num(cell) + ": the loop through crossing point " + num(end) +
-            " does not continue (no arc of a neighbouring face leaves it); the curves do not "
-            "meet there on both planes";
+            vertex_text(out.vertices[end]) + " does not continue (no arc of a neighbouring "
+            "face leaves it); the curves do not meet there on both planes";
           return false;
         }
         i = static_cast<std::size_t>(it->second);
