@@ -12,7 +12,9 @@
 // Every moving step (relaxation, flow, Taubin pair, CGAL smoothing) is computed as a proposal
 // of new positions on the plain arrays, scaled per vertex by its mobility, repaired locally
 // (repair_step_defects) and then written back. Remeshing changes the connectivity, so it cannot
-// be repaired vertex by vertex: a pass that breaks a check is undone as a whole.
+// be repaired vertex by vertex: a pass that makes an intersection is re-run from the mesh
+// before it with the faces near the intersection left out, and only a change of topology (which
+// has no place to point at) undoes the whole pass.
 //
 // Why these CGAL functions: isotropic_remeshing's splits, collapses and flips have exactly the
 // constraints we need (constrained vertices untouched, protected edges neither split nor
@@ -268,7 +270,7 @@ public:
   WorkMesh W;
   int Pairs = 0; // intersecting pairs of W (kept up to date by remesh and apply)
 
-  // One refinement pass; undone as a whole when it breaks a check.
+  // One refinement pass (remesh_pass says how it is undone where it breaks a check).
   void remesh(int iteration)
   {
     const Clock::time_point start = Clock::now();

@@ -13,8 +13,9 @@
 //  3. after every moving step, local repair (intersection_repair.h): where a step made two
 //     triangles intersect, or squashed a triangle to nothing, only the vertices around it go
 //     back (first part of the way, then fully), and they move half as far in later steps. A
-//     refinement pass that changed the topology or made an intersection is undone as a whole
-//     (it is a single pass, and the fairing goes on without it).
+//     refinement pass that made an intersection is run again with the faces near it left out
+//     (and faces with almost no area are never handed to CGAL); only a pass that changed the
+//     topology is undone as a whole (the fairing goes on without it).
 // There is no whole-surface rollback: every step keeps what it could do safely.
 // Curve vertices keep their coordinates bit for bit. Docs/Surfacing.md has the measurements
 // behind the defaults.
