@@ -12,10 +12,14 @@ namespace
 {
 struct Defects
 {
-  std::vector<int> triangles; // triangles taking part in a defect, increasing, unique
+  std::vector<int> squashed;                // triangles squashed (or non-finite) by the step
+  std::vector<std::pair<int, int>> pairList; // every intersecting pair of `after`, sorted
+  bool checked = true;                      // false when the intersection test could not run
+  // From classify(): the triangles taking part in a defect (increasing, unique), and how many
+  // defects (squashed triangles and pairs `before` did not have).
+  std::vector<int> triangles;
   int count = 0;
   int pairs = 0; // all intersecting pairs, allowed ones included
-  bool checked = true;
 };
 
 Eigen::Vector3d triangle_normal(const std::array<int, 3>& t, const std::vector<Eigen::Vector3d>& p)
@@ -23,17 +27,14 @@ Eigen::Vector3d triangle_normal(const std::array<int, 3>& t, const std::vector<E
   return (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]);
 }
 
-// The defects of `after` that `before` does not have. `allowedPairs` are before's intersecting
-// pairs (sorted).
-Defects find_defects(const std::vector<std::array<int, 3>>& triangles,
+// The squashed triangles and the intersecting pairs of `after` (one exact test).
+Defects test_step(const std::vector<std::array<int, 3>>& triangles,
   const std::vector<Eigen::Vector3d>& before,
   const std::vector<Eigen::Vector3d>& after,
-  const std::vector<std::pair<int, int>>& allowedPairs,
   double meanArea,
   const IntersectionRepairOptions& options)
 {
   Defects d;
-  std::vector<int> found;
   for (std::size_t t = 0; t < triangles.size(); ++t)
   {
     const Eigen::Vector3d n0 = triangle_normal(triangles[t], before);
@@ -44,20 +45,24 @@ Defects find_defects(const std::vector<std::array<int, 3>>& triangles,
       !(a0 < options.minAreaFraction * 2.0 * meanArea);
     if (squashed || !n1.allFinite())
     {
-      found.push_back(static_cast<int>(t));
-      ++d.count;
+      d.squashed.push_back(static_cast<int>(t));
     }
   }
   TriangleSurface moved;
   moved.points = after;
   moved.triangles = triangles;
-  std::vector<std::pair<int, int>> pairs;
-  if (!self_intersecting_pairs(moved, pairs))
-  {
-    d.checked = false;
-  }
-  d.pairs = static_cast<int>(pairs.size());
-  for (const std::pair<int, int>& pair : pairs)
+  d.checked = self_intersecting_pairs(moved, d.pairList);
+  d.pairs = static_cast<int>(d.pairList.size());
+  return d;
+}
+
+// Fills d.triangles and d.count with the defects `before` did not have; `allowedPairs` are
+// before's intersecting pairs (sorted).
+void classify(Defects& d, const std::vector<std::pair<int, int>>& allowedPairs)
+{
+  std::vector<int> found = d.squashed;
+  d.count = static_cast<int>(d.squashed.size());
+  for (const std::pair<int, int>& pair : d.pairList)
   {
     if (!std::binary_search(allowedPairs.begin(), allowedPairs.end(), pair))
     {
@@ -69,7 +74,6 @@ Defects find_defects(const std::vector<std::array<int, 3>>& triangles,
   std::sort(found.begin(), found.end());
   found.erase(std::unique(found.begin(), found.end()), found.end());
   d.triangles = std::move(found);
-  return d;
 }
 } // namespace
 
@@ -89,8 +93,8 @@ void repair_step_defects(const std::vector<std::array<int, 3>>& triangles,
   const double meanArea = triangles.empty() ? 0.0 : areaSum / static_cast<double>(triangles.size());
 
   // Cheap exit first: most steps make no defect at all, and then before's pairs are not needed.
-  const std::vector<std::pair<int, int>> none;
-  Defects defects = find_defects(triangles, before, after, none, meanArea, options);
+  Defects defects = test_step(triangles, before, after, meanArea, options);
+  classify(defects, {});
   report.checked = defects.checked;
   report.pairsAfter = defects.pairs;
   if (defects.triangles.empty())
@@ -104,7 +108,7 @@ void repair_step_defects(const std::vector<std::array<int, 3>>& triangles,
     old.triangles = triangles;
     self_intersecting_pairs(old, allowed);
   }
-  defects = find_defects(triangles, before, after, allowed, meanArea, options);
+  classify(defects, allowed); // `after` is unchanged: its pairs are known already
   report.defects = defects.count;
   report.pairsAfter = defects.pairs;
   if (defects.triangles.empty())
@@ -150,7 +154,8 @@ void repair_step_defects(const std::vector<std::array<int, 3>>& triangles,
       after[v] = before[v] + keep[v] * (stepped[v] - before[v]);
     }
     ++round;
-    defects = find_defects(triangles, before, after, allowed, meanArea, options);
+    defects = test_step(triangles, before, after, meanArea, options);
+    classify(defects, allowed);
     if (!defects.checked)
     {
       // Without the exact test nothing can be trusted: undo the whole step.
