@@ -29,14 +29,14 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
-
-#include <Eigen/Geometry>
 #include <CGAL/Surface_mesh.h>
 #if !defined(CGAL_EIGEN3_ENABLED)
 #define CGAL_EIGEN3_ENABLED // Eigen is a public dependency of the module; smooth_shape needs it
 #endif
 #include <CGAL/Polygon_mesh_processing/fair.h>
 #include <CGAL/Polygon_mesh_processing/smooth_shape.h>
+
+#include <Eigen/Geometry>
 
 #include <chrono>
 #include <cmath>
@@ -444,16 +444,17 @@ public:
       return std::array<long long, 3>{ static_cast<long long>(std::floor(p.x() / cell)),
         static_cast<long long>(std::floor(p.y() / cell)), static_cast<long long>(std::floor(p.z() / cell)) };
     };
+    std::vector<Eigen::AlignedBox3d> near; // the trouble boxes grown by the margin
     std::map<std::array<long long, 3>, std::vector<int>> grid;
-    for (std::size_t i = 0; i < trouble.size(); ++i)
+    for (const Eigen::AlignedBox3d& box : trouble)
     {
-      const Eigen::Vector3d lo = trouble[i].min().array() - margin;
-      const Eigen::Vector3d hi = trouble[i].max().array() + margin;
-      const auto a = key(lo), b = key(hi);
+      near.emplace_back(Eigen::Vector3d(box.min().array() - margin),
+        Eigen::Vector3d(box.max().array() + margin));
+      const auto a = key(near.back().min()), b = key(near.back().max());
       for (long long x = a[0]; x <= b[0]; ++x)
         for (long long y = a[1]; y <= b[1]; ++y)
           for (long long z = a[2]; z <= b[2]; ++z)
-            grid[{ x, y, z }].push_back(static_cast<int>(i));
+            grid[{ x, y, z }].push_back(static_cast<int>(near.size()) - 1);
     }
     for (std::size_t f = 0; f < s.triangles.size(); ++f)
     {
@@ -468,20 +469,9 @@ public:
           for (long long z = a[2]; z <= b[2] && !excluded[f]; ++z)
           {
             const auto it = grid.find({ x, y, z });
-            if (it == grid.end())
+            for (std::size_t k = 0; it != grid.end() && k < it->second.size() && !excluded[f]; ++k)
             {
-              continue;
-            }
-            for (const int i : it->second)
-            {
-              const Eigen::AlignedBox3d near(
-                Eigen::Vector3d(trouble[i].min().array() - margin),
-                Eigen::Vector3d(trouble[i].max().array() + margin));
-              if (near.intersects(box))
-              {
-                excluded[f] = 1;
-                break;
-              }
+              excluded[f] = near[it->second[k]].intersects(box) ? 1 : 0;
             }
           }
     }

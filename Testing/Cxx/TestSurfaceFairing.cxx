@@ -283,10 +283,9 @@ TEST(SurfaceFairing, RefusesNonFiniteCoordinates)
 }
 
 // Regression for the CGAL remeshing fault: a surface with needle triangles of almost no area
-// (two vertices of a triangle nearly on top of each other) must not reach CGAL's remesher,
-// and the fairing still runs and gives a valid surface.
-// The remesher never sees the almost flat triangles: their neighbourhood is left out of the
-// pass (undone locally), the rest of the surface is refined, and the flow moves the bad corner.
+// (two vertices of a triangle nearly on top of each other) must not reach CGAL's remesher.
+// Their neighbourhood is left out of the pass (undone locally), the rest of the surface is
+// refined, and the fairing still runs and gives a valid surface.
 TEST(SurfaceFairing, ANearlyDegenerateSurfaceIsRemeshedAroundTheBadTriangles)
 {
   tcr::GluedSurface in = jagged_sphere(10, 20, 0.05);
