@@ -2,26 +2,17 @@
 // and however often it runs: on a paper example and on a dense generated case (curves of a few
 // hundred vertices, parallel and oblique planes). The command line runs as a child process with
 // VTK_SMP_MAX_THREADS set, as a user would run it.
+#include "file_utilities.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 
 namespace
 {
 std::string cli()
 {
   return std::string("'") + TOPORECON_CLI + "'";
-}
-
-std::string bytes(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // Runs reconstruct with `threads` threads into `output` and returns the written bytes.
@@ -33,7 +24,9 @@ std::string reconstruct(const std::string& input, int genus, int threads, const 
       "' --quiet",
     &out, &err);
   EXPECT_EQ(code, 0) << err;
-  return bytes(output);
+  std::string bytes;
+  EXPECT_TRUE(tcr::read_file_to_string(output, bytes, &err)) << err;
+  return bytes;
 }
 
 void expect_identical_runs(const std::string& input, int genus)

@@ -19,6 +19,7 @@
 // failed. Usage: SoakReconstruction --toporecon PATH --out DIR [--cases N] [--seed S]
 // [--max-resolution R] [--threads-check K] [--timeout SECONDS]
 #include "cross_section_io.h"
+#include "file_utilities.h"
 #include "slice_shape.h"
 #include "surface_checks.h"
 #include "surface_polydata.h"
@@ -34,7 +35,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <random>
@@ -190,14 +190,6 @@ bool make_case(const Settings& settings, int index, Case& c, std::string& why)
   return false;
 }
 
-std::string read_text(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string last_line(const std::string& text)
 {
   std::istringstream in(text);
@@ -275,7 +267,9 @@ Outcome run(const std::vector<std::string>& args, const std::string& log, double
   }
   o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   o.megabytes = usage.ru_maxrss / 1024.0;
-  o.message = last_line(read_text(log));
+  std::string text;
+  tcr::read_file_to_string(log, text, nullptr); // no log: no message
+  o.message = last_line(text);
   if (timedOut)
   {
     o.kind = "timeout";
@@ -307,13 +301,6 @@ std::string check_output(const std::string& path, int genus)
   }
   const tcr::SurfaceReport report = tcr::check_surface(surface);
   return report.problem(genus);
-}
-
-// A refusal must say why: an unreachable genus lists the reachable ones, an input defect names
-// what is wrong. Exit 2 with an empty message counts as a failure.
-bool refusal_explained(const Outcome& o)
-{
-  return !o.message.empty();
 }
 
 bool parse(int argc, char** argv, Settings& s)
@@ -380,7 +367,7 @@ int main(int argc, char** argv)
   }
   fs::create_directories(settings.out);
   std::map<std::string, int> counts;
-  std::vector<double> seconds, perVertex;
+  std::vector<double> seconds;
   double maxMegabytes = 0.0;
   std::vector<std::string> problems;
   int generatorSkips = 0;
@@ -396,9 +383,12 @@ int main(int argc, char** argv)
     }
     const std::string output = settings.out + "/case" + std::to_string(i) + ".vtp";
     fs::remove(output);
-    const std::vector<std::string> args = { settings.toporecon, "reconstruct", c.file, "--genus",
-      std::to_string(c.genus), "-o", output, "--quiet" };
-    Outcome o = run(args, settings.out + "/case" + std::to_string(i) + ".log", settings.timeout, 0);
+    const auto reconstruct_args = [&](const std::string& to) {
+      return std::vector<std::string>{ settings.toporecon, "reconstruct", c.file, "--genus",
+        std::to_string(c.genus), "-o", to, "--quiet" };
+    };
+    Outcome o = run(reconstruct_args(output), settings.out + "/case" + std::to_string(i) + ".log",
+      settings.timeout, 0);
     if (o.kind == "ok")
     {
       const std::string problem = check_output(output, c.genus);
@@ -410,11 +400,12 @@ int main(int argc, char** argv)
       else if (settings.threadsCheck > 0 && i % settings.threadsCheck == 0)
       {
         const std::string single = settings.out + "/case" + std::to_string(i) + ".1thread.vtp";
-        std::vector<std::string> again = args;
-        again[6] = single;
-        const Outcome o1 = run(again, settings.out + "/case" + std::to_string(i) + ".1thread.log",
+        const Outcome o1 = run(reconstruct_args(single), settings.out + "/case" + std::to_string(i) + ".1thread.log",
           settings.timeout, 1);
-        if (o1.kind != "ok" || read_text(single) != read_text(output))
+        std::string a, b;
+        const bool same = tcr::read_file_to_string(output, a, nullptr) &&
+          tcr::read_file_to_string(single, b, nullptr) && a == b;
+        if (o1.kind != "ok" || !same)
         {
           o.kind = "differs";
           o.message = "one thread: " + o1.kind + (o1.kind == "ok" ? " with other bytes" : ": " + o1.message);
@@ -422,7 +413,9 @@ int main(int argc, char** argv)
         fs::remove(single);
       }
     }
-    else if (o.kind == "refused" && !refusal_explained(o))
+    // A refusal must say why (an unreachable genus lists the reachable ones, an input defect
+    // names what is wrong): exit 2 with no message is a failure.
+    else if (o.kind == "refused" && o.message.empty())
     {
       o.kind = "failed";
       o.message = "exit 2 without a reason";
@@ -435,7 +428,6 @@ int main(int argc, char** argv)
     }
     ++counts[o.kind];
     seconds.push_back(o.seconds);
-    perVertex.push_back(o.seconds / std::max(1, c.vertices) * 1000.0);
     maxMegabytes = std::max(maxMegabytes, o.megabytes);
     char line[512];
     std::snprintf(line, sizeof(line), "case %d: %s genus %d (shape %d) %s res %.4f: %d curves %d vertices: %s %.1f s %.0f MB",
