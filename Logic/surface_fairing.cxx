@@ -280,8 +280,8 @@ public:
 
   // The remesher works on the faces not set in `excluded`; the border of that range is held
   // like a curve (its edges protected, its vertices constrained), so faces outside it keep
-  // their shape. Returns the check of the result.
-  SurfaceReport remesh_range(const std::vector<char>& excluded)
+  // their shape. Returns the result as arrays.
+  TriangleSurface remesh_range(const std::vector<char>& excluded)
   {
     Mesh::Property_map<VertexIndex, bool> locked =
       W.mesh.add_property_map<VertexIndex, bool>("v:locked", false).first;
@@ -320,9 +320,7 @@ public:
     W.mesh.remove_property_map(locked);
     W.mesh.collect_garbage();
     restore_fixed(W);
-    SurfaceCheckOptions checks;
-    checks.selfIntersections = false;
-    return check_surface(to_surface(W), checks);
+    return to_surface(W);
   }
 
   // One refinement pass. Where it breaks a check it is undone locally: the pass is run again
@@ -343,8 +341,10 @@ public:
         W = kept;
         exclude_near(before, trouble, 2.0 * Report.targetEdgeLength, excluded);
       }
-      const SurfaceReport r = remesh_range(excluded);
-      fault = topology_fault(r, Input);
+      const TriangleSurface after = remesh_range(excluded);
+      SurfaceCheckOptions checks;
+      checks.selfIntersections = false; // tested below, pair by pair
+      fault = topology_fault(check_surface(after, checks), Input);
       if (!fault.empty())
       {
         break; // nowhere to point at: undo it all
@@ -354,7 +354,6 @@ public:
         return;
       }
       std::vector<std::pair<int, int>> pairs;
-      const TriangleSurface after = to_surface(W);
       if (!self_intersecting_pairs(after, pairs))
       {
         fault = "the intersection test could not run";
