@@ -5,13 +5,14 @@
  *  1. the plane equation, the counts (bounded by the bytes left in the file, so that a count of
  *     10^12 is an error and not a 10^12-element allocation), the vertices and the edges;
  *  2. edge checks: indices in range, distinct ends, the two labels different, at most one of
- *     them non-zero (multi-material edges are refused) and one material in the whole file;
+ *     them non-zero (an edge between two materials is refused: each material needs its own
+ *     curves, since the reconstruction runs once per label);
  *  3. vertex degrees: every used vertex must have exactly two edges (one closed curve through
  *     it); an unused vertex is dropped with a warning;
  *  4. the sign of d that fits the vertices (or a refit, see the header);
  *  5. cycles: walk each closed curve from its lowest vertex; the edge labels must keep the
- *     material on one side along the whole cycle; the cycle is turned so that the material is
- *     on its left.
+ *     same material on one side along the whole cycle; the cycle is turned so that the material
+ *     is on its left.
  * Errors are thrown as ParseError with "file:line:" and caught in read_contour_stream.
  */
 #include "contour_format.h"
@@ -35,10 +36,6 @@ namespace tcr
 
 namespace
 {
-
-// Plane equations fit the shipped vertices to ~1e-6 of a ~2-unit model; 1e-4 of the diagonal
-// tells the two signs of d apart on any sensible input and leaves the fine check to validation.
-constexpr double kPlaneFitTolerance = 1e-4;
 
 struct Edge
 {
@@ -117,8 +114,8 @@ void read_plane(TextTokens& tokens, int p, RawPlane& raw)
 }
 
 // Checks one plane's edges and turns them into oriented curves appended to `set`.
-void build_curves(const TextTokens& tokens, int p, const RawPlane& raw, int& material,
-  int& materialLine, CrossSectionSet& set, std::vector<std::string>& warnings)
+void build_curves(const TextTokens& tokens, int p, const RawPlane& raw, CrossSectionSet& set,
+  std::vector<std::string>& warnings)
 {
   const std::string name = plane_name(p);
   const int nv = static_cast<int>(raw.vertices.size());
@@ -146,21 +143,9 @@ void build_curves(const TextTokens& tokens, int p, const RawPlane& raw, int& mat
     if (edge.left != 0 && edge.right != 0)
     {
       fail_at(tokens, edge.line, what + ": labels " + std::to_string(edge.left) + " and " +
-        std::to_string(edge.right) + " on its two sides; multi-material input is not supported "
-        "(the reconstruction is binary): relabel to 0 (outside) and one material");
-    }
-    const int label = std::max(edge.left, edge.right);
-    if (material == 0)
-    {
-      material = label;
-      materialLine = edge.line;
-    }
-    else if (label != material)
-    {
-      fail_at(tokens, edge.line, what + ": material label " + std::to_string(label) +
-        ", but line " + std::to_string(materialLine) + " has material " +
-        std::to_string(material) + "; multi-material input is not supported (the "
-        "reconstruction is binary): relabel to 0 (outside) and one material");
+        std::to_string(edge.right) + " on its two sides; a boundary shared by two materials is "
+        "not supported (each label is reconstructed on its own): give each material its own "
+        "curve, with label 0 (outside) on the other side");
     }
     for (int end : { edge.i, edge.j })
     {
@@ -205,15 +190,22 @@ void build_curves(const TextTokens& tokens, int p, const RawPlane& raw, int& mat
   }
   Plane plane;
   std::string detail;
-  switch (plane_from_equation(raw.abc, raw.d, used, kPlaneFitTolerance, plane, &detail))
+  std::vector<Eigen::Vector3d> vertices = raw.vertices; // projected when the plane is refitted
+  switch (plane_from_equation(raw.abc, raw.d, used, PlaneEquationTolerances(), plane, &detail))
   {
     case PlaneEquationFit::Stated:
     case PlaneEquationFit::FlippedD:
       break;
     case PlaneEquationFit::Refitted:
+    {
+      std::ostringstream moved;
+      moved << project_onto_plane(plane, vertices);
       warnings.push_back(tokens.source() + ":" + std::to_string(raw.line) + ": " + name + ": " +
-        detail + "; using the plane fitted to the vertices instead");
+        detail + "; using the plane fitted to the vertices instead, onto which its " +
+        std::to_string(used.size()) + " vertices were projected (moved by up to " +
+        moved.str() + ")");
       break;
+    }
     case PlaneEquationFit::Mismatch:
       fail_at(tokens, raw.line, name + ": the plane equation does not match its " +
         std::to_string(used.size()) + " vertices: " + detail);
@@ -232,9 +224,11 @@ void build_curves(const TextTokens& tokens, int p, const RawPlane& raw, int& mat
     std::vector<int> cycle;
     int forward = 0, backward = 0;
     int firstFlip = -1;
+    int firstOther = -1; // first edge whose material differs from the cycle's first edge
     int v = s;
     int e = incident[s][0];
     bool firstForward = true;
+    const int material = std::max(raw.edges[e].left, raw.edges[e].right);
     while (true)
     {
       done[v] = 1;
@@ -253,6 +247,10 @@ void build_curves(const TextTokens& tokens, int p, const RawPlane& raw, int& mat
         firstFlip = e;
       }
       (isForward ? forward : backward) += 1;
+      if (std::max(edge.left, edge.right) != material && firstOther < 0)
+      {
+        firstOther = e;
+      }
       if (w == s)
       {
         break;
@@ -272,6 +270,14 @@ void build_curves(const TextTokens& tokens, int p, const RawPlane& raw, int& mat
         std::to_string(s) + ": the material changes sides along the curve at this edge (labels "
         "must keep the same side of a closed curve)");
     }
+    if (firstOther >= 0)
+    {
+      const Edge& other = raw.edges[firstOther];
+      fail_at(tokens, other.line, name + ", curve through vertex " + std::to_string(s) +
+        ": material " + std::to_string(std::max(other.left, other.right)) + " at this edge, "
+        "but material " + std::to_string(material) + " at line " +
+        std::to_string(raw.edges[incident[s][0]].line) + "; a closed curve bounds one material");
+    }
     if (backward > 0)
     {
       std::reverse(cycle.begin() + 1, cycle.end());
@@ -282,7 +288,7 @@ void build_curves(const TextTokens& tokens, int p, const RawPlane& raw, int& mat
     curve.points.reserve(cycle.size());
     for (int k : cycle)
     {
-      curve.points.push_back(raw.vertices[k]);
+      curve.points.push_back(vertices[k]);
     }
     set.curves.push_back(std::move(curve));
   }
@@ -318,12 +324,11 @@ bool read_contour_stream(std::istream& in, const std::string& source, CrossSecti
     // Every plane takes at least six numbers (a b c d nv ne).
     tokens.require_tokens(static_cast<std::uint64_t>(planes) * 6,
       std::to_string(planes) + " planes");
-    int material = 0, materialLine = 0;
     for (int p = 0; p < planes; ++p)
     {
       RawPlane raw;
       read_plane(tokens, p, raw);
-      build_curves(tokens, p, raw, material, materialLine, result, found);
+      build_curves(tokens, p, raw, result, found);
     }
     std::string_view extra;
     if (tokens.next(extra))

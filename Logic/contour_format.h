@@ -17,8 +17,12 @@
 //
 // The sign of d: some tools write the opposite sign. Per plane the reader keeps the sign whose
 // plane fits the vertices (within 1e-4 of the vertices' bounding-box diagonal); if neither does,
-// it refits the plane to the vertices (warning) when they are coplanar and the refit normal is
-// within ~8 degrees of (a, b, c), and refuses the file otherwise.
+// it refits the plane to the vertices and projects them onto it (warning, with the longest
+// move) when they lie within 1 % of their size of the fitted plane (noise) and the refit normal
+// is within ~8 degrees of (a, b, c), and refuses the file otherwise (plane_equation.h).
+//
+// Labels: every curve bounds one material against the outside (label 0); different curves may
+// bound different materials (several organs), an edge between two materials is refused.
 #ifndef tcr_contour_format_h
 #define tcr_contour_format_h
 

@@ -7,8 +7,10 @@
 // - Orientation carries inside/outside: seen from the tip of the plane normal, every curve runs
 //   counter-clockwise around the region that is inside (material), i.e. the inside lies on the
 //   left. A hole in an inside region therefore runs clockwise.
-// - `label` is the material label of the curve's inside (left) side; 0 is outside. The
-//   reconstruction is binary (inside = any non-zero label); readers refuse multi-material edges.
+// - `label` is the material label of the curve's inside (left) side; 0 is outside. A set may
+//   hold several labels (organs); each label is one binary problem on its own (its curves,
+//   nested among themselves, say what is inside; label_sets.h splits a set by label). A curve
+//   bounds one material against the outside: readers refuse edges between two materials.
 // - Planes may hold no curve: such a plane says "all outside here" and still cuts cells.
 #ifndef tcr_cross_section_set_h
 #define tcr_cross_section_set_h

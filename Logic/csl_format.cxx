@@ -10,6 +10,7 @@
 #include "text_tokens.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -23,10 +24,9 @@ namespace tcr
 namespace
 {
 
-constexpr double kPlaneFitTolerance = 1e-4; // as in contour_format.cxx
-
-// Orients the curves of one plane by nesting depth: even depth counter-clockwise (material
-// inside), odd depth clockwise (a hole). Reversal keeps the first point.
+// Orients the curves of one plane by their nesting depth among the curves of their own label:
+// even depth counter-clockwise (material inside), odd depth clockwise (a hole). Reversal keeps
+// the first point.
 void orient_by_nesting(const Plane& plane, std::vector<Curve*>& curves)
 {
   std::vector<std::vector<Eigen::Vector2d>> polygons;
@@ -41,7 +41,8 @@ void orient_by_nesting(const Plane& plane, std::vector<Curve*>& curves)
     for (std::size_t j = 0; j < curves.size(); ++j)
     {
       // Curves do not cross (validation checks that), so one vertex decides containment.
-      if (j != i && point_in_polygon(polygons[i][0], polygons[j]))
+      if (j != i && curves[j]->label == curves[i]->label &&
+        point_in_polygon(polygons[i][0], polygons[j]))
       {
         ++depth;
       }
@@ -52,6 +53,133 @@ void orient_by_nesting(const Plane& plane, std::vector<Curve*>& curves)
     {
       std::reverse(curves[i]->points.begin() + 1, curves[i]->points.end());
     }
+  }
+}
+
+// One component line: "<vertex count>[h<parent>] <label> <indices...>".
+struct Component
+{
+  std::vector<int> cycle;
+  int label = 0;   // as stated; a hole's is its parent's once resolved
+  int parent = -1; // for a hole, the 0-based component of the same plane it lies in
+  int line = 0;
+  std::size_t curve = 0; // index into set.curves
+};
+
+// Reads "<count>" or "<count>h<parent>" (the hole syntax).
+void read_component_size(TextTokens& tokens, const std::string& what, long long maxCount,
+  long long& count, int& parent)
+{
+  std::string_view token;
+  if (!tokens.next(token))
+  {
+    tokens.fail("expected the vertex count of " + what + ", found the end of the file");
+  }
+  const std::size_t h = token.find_first_of("hH");
+  const std::string_view countText = token.substr(0, h);
+  auto parse_integer = [](std::string_view text, long long& value) {
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    return ec == std::errc() && end == text.data() + text.size() && !text.empty();
+  };
+  long long parentValue = -1;
+  if (!parse_integer(countText, count) || count < 0 || count > maxCount ||
+    (h != std::string_view::npos &&
+      (!parse_integer(token.substr(h + 1), parentValue) || parentValue < 0 ||
+        parentValue > maxCount)))
+  {
+    tokens.fail("expected the vertex count of " + what +
+      " (an integer, or <count>h<component> for a hole), found '" + std::string(token) + "'");
+  }
+  parent = static_cast<int>(parentValue);
+}
+
+std::string point_text(const Eigen::Vector3d& x)
+{
+  std::ostringstream text;
+  text << "(" << x.x() << ", " << x.y() << ", " << x.z() << ")";
+  return text.str();
+}
+
+// Checks the holes of one plane against their parents and gives every component its label:
+// a hole takes its parent's; an unmarked component with label 0 belongs to the innermost
+// labelled component around it (a hole written without the mark) or, around nothing, waits for
+// the file's material (-1 here).
+void resolve_plane_labels(const TextTokens& tokens, const std::string& name,
+  const Plane& plane, std::vector<Component>& components, CrossSectionSet& set)
+{
+  std::vector<std::vector<Eigen::Vector2d>> polygons;
+  for (const Component& c : components)
+  {
+    polygons.push_back(project_to_plane(plane, set.curves[c.curve].points));
+  }
+  const int n = static_cast<int>(components.size());
+  auto fail_at = [&](const Component& c, const std::string& message) {
+    throw ParseError(tokens.source() + ":" + std::to_string(c.line) + ": " + message);
+  };
+  for (int k = 0; k < n; ++k)
+  {
+    const Component& c = components[k];
+    const std::string what = name + ", component " + std::to_string(k);
+    if (c.parent < 0)
+    {
+      continue;
+    }
+    if (c.parent >= n || c.parent == k)
+    {
+      fail_at(c, what + ": marked as a hole of component " + std::to_string(c.parent) +
+        (c.parent == k ? ", itself"
+                       : ", but the plane has components 0 to " + std::to_string(n - 1)));
+    }
+    const Component& parent = components[c.parent];
+    if (parent.parent >= 0)
+    {
+      fail_at(c, what + ": marked as a hole of component " + std::to_string(c.parent) +
+        ", which is itself a hole");
+    }
+    // Curves do not cross (validation checks that), so one vertex decides containment.
+    if (!point_in_polygon(polygons[k][0], polygons[c.parent]))
+    {
+      fail_at(c, what + ": marked as a hole of component " + std::to_string(c.parent) +
+        ", but it lies outside that component (its first vertex is at " +
+        point_text(set.curves[c.curve].points[0]) + ")");
+    }
+    if (c.label != 0 && parent.label != 0 && c.label != parent.label)
+    {
+      fail_at(c, what + ": a hole with label " + std::to_string(c.label) + " in component " +
+        std::to_string(c.parent) + " of label " + std::to_string(parent.label) +
+        "; a hole belongs to the material around it (label 0 or " +
+        std::to_string(parent.label) + ")");
+    }
+  }
+  std::vector<int> label(n);
+  for (int k = 0; k < n; ++k)
+  {
+    const Component& c = components[k];
+    // The parent's label; a parent with label 0 is resolved like any unmarked component.
+    const Component& owner = c.parent >= 0 ? components[c.parent] : c;
+    const int self = c.parent >= 0 ? c.parent : k;
+    label[k] = owner.label;
+    if (owner.label != 0)
+    {
+      continue;
+    }
+    int inner = -1;
+    double innerArea = 0.0;
+    for (int m = 0; m < n; ++m)
+    {
+      const double area = std::abs(signed_area(polygons[m]));
+      if (m != self && components[m].label != 0 && components[m].parent < 0 &&
+        point_in_polygon(polygons[self][0], polygons[m]) && (inner < 0 || area < innerArea))
+      {
+        inner = m;
+        innerArea = area;
+      }
+    }
+    label[k] = inner >= 0 ? components[inner].label : -1;
+  }
+  for (int k = 0; k < n; ++k)
+  {
+    set.curves[components[k].curve].label = label[k];
   }
 }
 
@@ -68,7 +196,8 @@ void parse(TextTokens& tokens, CrossSectionSet& set, std::vector<std::string>& w
   // A plane takes at least seven numbers (index, counts, a b c d).
   tokens.require_tokens(static_cast<std::uint64_t>(planes) * 7,
     std::to_string(planes) + " planes");
-  int material = 0, materialLine = 0;
+  std::vector<int> materials; // distinct non-zero labels, in order of appearance
+  std::vector<std::pair<std::size_t, int>> unlabelled; // curve, line: label 0 around nothing
   for (int p = 0; p < planes; ++p)
   {
     const std::string name = "plane " + std::to_string(p);
@@ -99,32 +228,25 @@ void parse(TextTokens& tokens, CrossSectionSet& set, std::vector<std::string>& w
       }
     }
     const int planeIndex = static_cast<int>(set.planes.size());
-    const std::size_t firstCurve = set.curves.size();
     std::vector<int> owner(static_cast<std::size_t>(nv), -1);
     std::vector<Eigen::Vector3d> used;
+    std::vector<Component> components;
     for (long long c = 0; c < nc; ++c)
     {
       const std::string what = name + ", component " + std::to_string(c);
-      const long long m = tokens.read_integer("the vertex count of " + what, 0, maxCount);
-      const int line = tokens.line();
-      const int label = static_cast<int>(
+      Component component;
+      long long m = 0;
+      read_component_size(tokens, what, maxCount, m, component.parent);
+      component.line = tokens.line();
+      component.label = static_cast<int>(
         tokens.read_integer("the label of " + what, 0, std::numeric_limits<int>::max()));
-      if (label != 0)
+      if (component.label != 0 &&
+        std::find(materials.begin(), materials.end(), component.label) == materials.end())
       {
-        if (material == 0)
-        {
-          material = label;
-          materialLine = line;
-        }
-        else if (label != material)
-        {
-          tokens.fail(what + ": label " + std::to_string(label) + ", but line " +
-            std::to_string(materialLine) + " has label " + std::to_string(material) +
-            "; multi-material input is not supported (the reconstruction is binary)");
-        }
+        materials.push_back(component.label);
       }
       tokens.require_tokens(static_cast<std::uint64_t>(m), what);
-      std::vector<int> cycle;
+      std::vector<int>& cycle = component.cycle;
       cycle.reserve(static_cast<std::size_t>(m));
       for (long long k = 0; k < m; ++k)
       {
@@ -151,23 +273,26 @@ void parse(TextTokens& tokens, CrossSectionSet& set, std::vector<std::string>& w
       curve.plane = planeIndex;
       for (int index : cycle)
       {
-        if (owner[index] >= 0)
+        if (owner[index] == c)
         {
-          tokens.fail(what + ": vertex " + std::to_string(index) + " is used twice (" +
-            (owner[index] == c ? std::string("in this component")
-                               : "also by component " + std::to_string(owner[index])) +
-            "); curves must be simple and must not touch");
+          tokens.fail(what + ": vertex " + std::to_string(index) +
+            " is used twice in this component; a curve must be simple");
         }
+        // A vertex shared with another component is two curves touching (two lobes of a
+        // segmentation): each gets its own copy, and validation separates them (with a
+        // warning) or refuses them.
         owner[index] = static_cast<int>(c);
         curve.points.push_back(vertices[index]);
         used.push_back(vertices[index]);
       }
+      component.curve = set.curves.size();
       set.curves.push_back(std::move(curve));
+      components.push_back(std::move(component));
     }
     Plane plane;
     std::string detail;
     const PlaneEquationFit fit =
-      plane_from_equation(abc, d, used, kPlaneFitTolerance, plane, &detail);
+      plane_from_equation(abc, d, used, PlaneEquationTolerances(), plane, &detail);
     if (fit == PlaneEquationFit::Mismatch)
     {
       throw ParseError(tokens.source() + ":" + std::to_string(planeLine) + ": " + name +
@@ -175,20 +300,27 @@ void parse(TextTokens& tokens, CrossSectionSet& set, std::vector<std::string>& w
     }
     if (fit == PlaneEquationFit::Refitted)
     {
+      double moved = 0.0;
+      for (const Component& c : components)
+      {
+        moved = std::max(moved, project_onto_plane(plane, set.curves[c.curve].points));
+      }
+      std::ostringstream text;
+      text << moved;
       warnings.push_back(tokens.source() + ":" + std::to_string(planeLine) + ": " + name + ": " +
-        detail + "; using the plane fitted to the vertices instead");
+        detail + "; using the plane fitted to the vertices instead, onto which its " +
+        std::to_string(used.size()) + " vertices were projected (moved by up to " + text.str() +
+        ")");
     }
     set.planes.push_back(plane);
-    std::vector<Curve*> onPlane;
-    for (std::size_t c = firstCurve; c < set.curves.size(); ++c)
+    resolve_plane_labels(tokens, name, plane, components, set);
+    for (const Component& c : components)
     {
-      onPlane.push_back(&set.curves[c]);
+      if (set.curves[c.curve].label < 0)
+      {
+        unlabelled.emplace_back(c.curve, c.line);
+      }
     }
-    orient_by_nesting(plane, onPlane);
-  }
-  for (Curve& c : set.curves)
-  {
-    c.label = material == 0 ? 1 : material;
   }
   std::string_view extra;
   if (tokens.next(extra))
@@ -196,6 +328,59 @@ void parse(TextTokens& tokens, CrossSectionSet& set, std::vector<std::string>& w
     tokens.fail("unexpected data after the last of the " + std::to_string(planes) +
       " planes (is the plane count or a vertex or component count wrong?)");
   }
+  // Label 0 around nothing: the file's one material (1 when every label is 0).
+  if (!unlabelled.empty() && materials.size() > 1)
+  {
+    throw ParseError(tokens.source() + ":" + std::to_string(unlabelled.front().second) +
+      ": the component has label 0 and lies inside no labelled component, and the file has " +
+      std::to_string(materials.size()) + " materials: which one it bounds is unknown");
+  }
+  for (const auto& [curve, line] : unlabelled)
+  {
+    set.curves[curve].label = materials.empty() ? 1 : materials.front();
+  }
+  // Inside and outside by nesting, per label (see the header).
+  std::vector<std::vector<Curve*>> onPlane(set.planes.size());
+  for (Curve& c : set.curves)
+  {
+    onPlane[c.plane].push_back(&c);
+  }
+  for (std::size_t p = 0; p < set.planes.size(); ++p)
+  {
+    orient_by_nesting(set.planes[p], onPlane[p]);
+  }
+}
+
+// For each curve of one plane (ids into set.curves), the position in `ids` of the curve it is
+// a hole of, or -1: a clockwise curve is a hole of the smallest counter-clockwise curve of its
+// label around it.
+std::vector<int> hole_parents(const CrossSectionSet& set, const std::vector<int>& ids)
+{
+  std::vector<std::vector<Eigen::Vector2d>> polygons;
+  std::vector<double> areas;
+  for (int c : ids)
+  {
+    polygons.push_back(project_to_plane(set.planes[set.curves[c].plane], set.curves[c].points));
+    areas.push_back(signed_area(polygons.back()));
+  }
+  std::vector<int> parents(ids.size(), -1);
+  for (std::size_t k = 0; k < ids.size(); ++k)
+  {
+    if (areas[k] >= 0)
+    {
+      continue;
+    }
+    for (std::size_t m = 0; m < ids.size(); ++m)
+    {
+      if (m != k && areas[m] > 0 && set.curves[ids[m]].label == set.curves[ids[k]].label &&
+        point_in_polygon(polygons[k][0], polygons[m]) &&
+        (parents[k] < 0 || areas[m] < areas[parents[k]]))
+      {
+        parents[k] = static_cast<int>(m);
+      }
+    }
+  }
+  return parents;
 }
 
 } // namespace
@@ -304,11 +489,17 @@ bool write_csl(const CrossSectionSet& set, const std::string& path, std::string*
           }
         }
         out << "\n";
+        const std::vector<int> parents = hole_parents(set, curvesOf[p]);
         std::size_t base = 0;
-        for (int c : curvesOf[p])
+        for (std::size_t k = 0; k < curvesOf[p].size(); ++k)
         {
-          const Curve& curve = set.curves[c];
-          out << curve.points.size() << " " << curve.label;
+          const Curve& curve = set.curves[curvesOf[p][k]];
+          out << curve.points.size();
+          if (parents[k] >= 0)
+          {
+            out << "h" << parents[k];
+          }
+          out << " " << curve.label;
           for (std::size_t k = 0; k < curve.points.size(); ++k)
           {
             out << " " << base + k;

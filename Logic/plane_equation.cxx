@@ -9,8 +9,8 @@ namespace tcr
 {
 
 PlaneEquationFit plane_from_equation(const Eigen::Vector3d& abc, double d,
-  const std::vector<Eigen::Vector3d>& vertices, double relativeTolerance, Plane& plane,
-  std::string* detail)
+  const std::vector<Eigen::Vector3d>& vertices, const PlaneEquationTolerances& tolerances,
+  Plane& plane, std::string* detail)
 {
   const double scale = abc.norm();
   const Eigen::Vector3d n = abc / scale;
@@ -30,7 +30,8 @@ PlaneEquationFit plane_from_equation(const Eigen::Vector3d& abc, double d,
     minus = std::max(minus, std::abs(n.dot(x) - dn));
   }
   // A single point or coincident points have no extent: fall back to an absolute scale.
-  const double tolerance = relativeTolerance * std::max(box.diagonal(), 1e-12);
+  const double size = std::max(box.diagonal(), 1e-12);
+  const double tolerance = tolerances.stated * size;
   if (plus <= tolerance)
   {
     return PlaneEquationFit::Stated;
@@ -49,11 +50,19 @@ PlaneEquationFit plane_from_equation(const Eigen::Vector3d& abc, double d,
   std::ostringstream text;
   text << "vertices are up to " << std::min(plus, minus)
        << " from the plane with either sign of d (tolerance " << tolerance << ")";
-  const bool ok = residual <= tolerance && fitted.normal.dot(n) >= 0.99;
+  const double noise = tolerances.noise * size;
+  const double cosine = std::clamp(fitted.normal.dot(n), -1.0, 1.0);
+  const bool ok = residual <= noise && cosine >= tolerances.normalCosine;
+  text << "; the best-fit plane through them has normal (" << fitted.normal.x() << ", "
+       << fitted.normal.y() << ", " << fitted.normal.z() << "), "
+       << std::acos(cosine) * 180.0 / 3.14159265358979323846
+       << " degrees from the stated one, and residual " << residual;
   if (!ok)
   {
-    text << "; the best-fit plane through them has normal (" << fitted.normal.x() << ", "
-         << fitted.normal.y() << ", " << fitted.normal.z() << ") and residual " << residual;
+    text << " (noise tolerance " << noise << " = " << tolerances.noise
+         << " of the curves' size, and at most "
+         << std::acos(tolerances.normalCosine) * 180.0 / 3.14159265358979323846
+         << " degrees): the curve is not planar or the equation is wrong";
   }
   if (detail)
   {
@@ -65,6 +74,18 @@ PlaneEquationFit plane_from_equation(const Eigen::Vector3d& abc, double d,
   }
   plane = fitted;
   return PlaneEquationFit::Refitted;
+}
+
+double project_onto_plane(const Plane& plane, std::vector<Eigen::Vector3d>& points)
+{
+  double longest = 0.0;
+  for (Eigen::Vector3d& x : points)
+  {
+    const double distance = plane.normal.dot(x - plane.origin);
+    longest = std::max(longest, std::abs(distance));
+    x -= distance * plane.normal;
+  }
+  return longest;
 }
 
 } // namespace tcr

@@ -23,6 +23,7 @@
 #include <cstdarg>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numeric>
 
 namespace tcr
@@ -130,6 +131,359 @@ struct Segment
   Eigen::Vector2d a, b;
   double minX, maxX;
 };
+
+// Calls visit(s, t) for every pair of segments whose bounding boxes, grown by eps, overlap
+// (a sweep along x; sorts `segs`). visit returns false to stop.
+template <class Visit>
+void close_segment_pairs(std::vector<Segment>& segs, double eps, Visit visit)
+{
+  std::sort(segs.begin(), segs.end(),
+    [](const Segment& s, const Segment& t) { return s.minX < t.minX; });
+  for (std::size_t i = 0; i < segs.size(); ++i)
+  {
+    const Segment& s = segs[i];
+    for (std::size_t j = i + 1; j < segs.size() && segs[j].minX <= s.maxX + eps; ++j)
+    {
+      const Segment& t = segs[j];
+      if (std::min(s.a.y(), s.b.y()) > std::max(t.a.y(), t.b.y()) + eps ||
+        std::min(t.a.y(), t.b.y()) > std::max(s.a.y(), s.b.y()) + eps)
+      {
+        continue;
+      }
+      if (!visit(s, t))
+      {
+        return;
+      }
+    }
+  }
+}
+
+// The segments of a plane's curves (k indexes `polygons`).
+std::vector<Segment> plane_segments(const std::vector<std::vector<Eigen::Vector2d>>& polygons)
+{
+  std::vector<Segment> segs;
+  for (int k = 0; k < static_cast<int>(polygons.size()); ++k)
+  {
+    const auto& q = polygons[k];
+    const int n = static_cast<int>(q.size());
+    for (int i = 0; i < n; ++i)
+    {
+      const Eigen::Vector2d& a = q[i];
+      const Eigen::Vector2d& b = q[(i + 1) % n];
+      segs.push_back({ k, i, a, b, std::min(a.x(), b.x()), std::max(a.x(), b.x()) });
+    }
+  }
+  return segs;
+}
+
+// Whether segments ab and cd cross at a single interior point of both (no touching).
+bool segments_cross_properly(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+  const Eigen::Vector2d& c, const Eigen::Vector2d& d, double& t)
+{
+  const double o1 = orient(a, b, c), o2 = orient(a, b, d);
+  const double o3 = orient(c, d, a), o4 = orient(c, d, b);
+  if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
+  {
+    t = o3 / (o3 - o4); // where along ab
+    return true;
+  }
+  return false;
+}
+
+double polyline_length(const std::vector<Eigen::Vector3d>& p, std::size_t from, std::size_t to)
+{
+  double length = 0.0;
+  for (std::size_t i = from; i < to; ++i)
+  {
+    length += (p[i + 1] - p[i]).norm();
+  }
+  return length;
+}
+
+// Pass 5a: a curve that crosses itself in a small loop (a segmentation's contour around a
+// pixel, a slip of the mouse) has the loop cut off at the crossing. "Small" is against the
+// curve's length (options.smallLoopFraction); a larger crossing is left for pass 5's error.
+// The inside differs from the even-odd reading of the curve only within the loop.
+void untangle_small_loops(CrossSectionSet& set, double fraction, double eps, bool repair,
+  Reporter& r)
+{
+  for (int c = 0; c < static_cast<int>(set.curves.size()); ++c)
+  {
+    Curve& curve = set.curves[c];
+    const Plane& plane = set.planes[curve.plane];
+    int loops = 0, largestLoop = 0;
+    double largestShare = 0.0;
+    Eigen::Vector3d first = Eigen::Vector3d::Zero();
+    // Each cut removes at least one vertex, so this ends; the bound only caps hostile input.
+    for (int round = 0; round < 1000 && curve.points.size() > 3; ++round)
+    {
+      std::vector<Eigen::Vector3d>& p = curve.points;
+      const int n = static_cast<int>(p.size());
+      std::vector<Segment> segs = plane_segments({ project_to_plane(plane, p) });
+      int si = -1, sj = -1;
+      double along = 0.0;
+      close_segment_pairs(segs, eps, [&](const Segment& s, const Segment& t) {
+        const int d = std::abs(s.index - t.index);
+        double u = 0.0;
+        if (d > 1 && d < n - 1 && segments_cross_properly(s.a, s.b, t.a, t.b, u))
+        {
+          si = std::min(s.index, t.index);
+          sj = std::max(s.index, t.index);
+          along = s.index == si ? u : 0.0;
+          if (s.index != si)
+          {
+            segments_cross_properly(t.a, t.b, s.a, s.b, along);
+          }
+          return false;
+        }
+        return true;
+      });
+      if (si < 0)
+      {
+        break;
+      }
+      // Segments si (p[si] -> p[si+1]) and sj cross at x: one loop is x, p[si+1..sj], the
+      // other x, p[sj+1..], p[..si].
+      const Eigen::Vector3d x = p[si] + along * (p[si + 1] - p[si]);
+      const double total = polyline_length(p, 0, n - 1) + (p[0] - p[n - 1]).norm();
+      const double inner = (x - p[si + 1]).norm() + polyline_length(p, si + 1, sj) +
+        (p[sj] - x).norm();
+      const bool cutInner = inner <= total - inner;
+      const double loop = std::min(inner, total - inner);
+      if (loop > fraction * total)
+      {
+        break;
+      }
+      if (loops == 0)
+      {
+        first = x;
+      }
+      ++loops;
+      const int loopVertices = cutInner ? sj - si : n - (sj - si);
+      largestLoop = std::max(largestLoop, loopVertices);
+      largestShare = std::max(largestShare, loop / total);
+      if (!repair)
+      {
+        break;
+      }
+      std::vector<Eigen::Vector3d> kept;
+      if (cutInner)
+      {
+        kept.assign(p.begin(), p.begin() + si + 1);
+        kept.push_back(x);
+        kept.insert(kept.end(), p.begin() + sj + 1, p.end());
+      }
+      else
+      {
+        kept.push_back(x);
+        kept.insert(kept.end(), p.begin() + si + 1, p.begin() + sj + 1);
+      }
+      if (kept.size() < 3)
+      {
+        break;
+      }
+      p = std::move(kept);
+    }
+    if (loops > 0)
+    {
+      Finding& f = r.add(Severity::Warning, "small-loop",
+        fmt("curve %d on plane %d crosses itself near %s in a small loop (%d in all, the "
+            "largest %d vertices, %.2g %% of the curve's length); %s",
+          c + 1, curve.plane + 1, point_text(first).c_str(), loops, largestLoop,
+          100.0 * largestShare,
+          repair ? "cut off at the crossing" : "not cut off (repair is off)"));
+      f.plane = curve.plane;
+      f.curve = c;
+    }
+  }
+}
+
+// Whether replacing vertex v of polygon k by q keeps the plane's curves apart: the two new
+// segments must stay more than eps from every other segment (the curve's own neighbouring
+// segments only must not fold back onto them).
+bool move_keeps_curves_apart(const std::vector<std::vector<Eigen::Vector2d>>& polygons, int k,
+  int v, const Eigen::Vector2d& q, double eps)
+{
+  const int n = static_cast<int>(polygons[k].size());
+  const Eigen::Vector2d& prev = polygons[k][(v + n - 1) % n];
+  const Eigen::Vector2d& next = polygons[k][(v + 1) % n];
+  for (int m = 0; m < static_cast<int>(polygons.size()); ++m)
+  {
+    const auto& poly = polygons[m];
+    const int pn = static_cast<int>(poly.size());
+    for (int i = 0; i < pn; ++i)
+    {
+      const Eigen::Vector2d& a = poly[i];
+      const Eigen::Vector2d& b = poly[(i + 1) % pn];
+      if (m == k)
+      {
+        const int before = (v + n - 1) % n, after = (v + 1) % n;
+        if (i == v || i == before)
+        {
+          continue; // the two segments being replaced
+        }
+        if (i == (before + n - 1) % n || i == after)
+        {
+          // Shares prev (or next) with a new segment: fails only by folding back.
+          const Eigen::Vector2d& far = i == after ? b : a;
+          if (point_segment_distance(far, i == after ? q : prev, i == after ? next : q) <= eps ||
+            point_segment_distance(q, a, b) <= eps)
+          {
+            return false;
+          }
+          continue;
+        }
+      }
+      if (segments_meet(prev, q, a, b, eps) || segments_meet(q, next, a, b, eps))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// Pass 5b: two curves of a plane that touch (share a vertex, or a vertex lies on the other's
+// segment; segmentations of two lobes do this) are separated by moving the touching vertex
+// away from the other curve, across its own bisector, by a tenth of its shorter edge (small
+// against the curve's sampling, large against every tolerance downstream). A move that would
+// meet another curve is not made; pass 5 then reports the touch.
+void separate_touching_curves(CrossSectionSet& set, const std::vector<std::vector<int>>& byPlane,
+  double separation, double eps, bool repair, Reporter& r)
+{
+  for (int p = 0; p < static_cast<int>(byPlane.size()); ++p)
+  {
+    const Plane& plane = set.planes[p];
+    Eigen::Vector3d u, v;
+    plane_basis(plane.normal, u, v);
+    std::vector<std::vector<Eigen::Vector2d>> polygons;
+    for (int c : byPlane[p])
+    {
+      polygons.push_back(project_to_plane(plane, set.curves[c].points));
+    }
+    // Touching vertices: an end of one curve's segment within eps of another curve's segment,
+    // without the two crossing (a crossing is an error, not a touch).
+    std::vector<std::pair<int, int>> touching; // (polygon, vertex)
+    std::vector<Segment> segs = plane_segments(polygons);
+    close_segment_pairs(segs, eps, [&](const Segment& s, const Segment& t) {
+      double along = 0.0;
+      if (s.curve == t.curve || segments_cross_properly(s.a, s.b, t.a, t.b, along))
+      {
+        return true;
+      }
+      const auto add = [&](const Segment& from, bool end, const Segment& onto) {
+        const Eigen::Vector2d& x = end ? from.b : from.a;
+        if (point_segment_distance(x, onto.a, onto.b) <= eps)
+        {
+          const int n = static_cast<int>(polygons[from.curve].size());
+          touching.emplace_back(from.curve, end ? (from.index + 1) % n : from.index);
+        }
+      };
+      add(s, false, t);
+      add(s, true, t);
+      add(t, false, s);
+      add(t, true, s);
+      return touching.size() <= 10000; // hostile input: stop collecting, pass 5 refuses it
+    });
+    std::sort(touching.begin(), touching.end());
+    touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
+    int moved = 0;
+    double longest = 0.0;
+    Eigen::Vector3d where = Eigen::Vector3d::Zero();
+    std::vector<std::pair<int, int>> curvePairs;
+    for (const auto& [k, i] : touching)
+    {
+      std::vector<Eigen::Vector2d>& poly = polygons[k];
+      const int n = static_cast<int>(poly.size());
+      const Eigen::Vector2d x = poly[i];
+      // Still touching? (moving the other curve's shared vertex may have parted them.)
+      int other = -1;
+      double edge = std::min((poly[(i + 1) % n] - x).norm(), (poly[(i + n - 1) % n] - x).norm());
+      for (int m = 0; m < static_cast<int>(polygons.size()); ++m)
+      {
+        const int mn = static_cast<int>(polygons[m].size());
+        for (int j = 0; m != k && j < mn; ++j)
+        {
+          const Eigen::Vector2d& a = polygons[m][j];
+          const Eigen::Vector2d& b = polygons[m][(j + 1) % mn];
+          if (point_segment_distance(x, a, b) <= eps)
+          {
+            other = m;
+            edge = std::min(edge, (b - a).norm());
+          }
+        }
+      }
+      if (other < 0)
+      {
+        continue;
+      }
+      const Eigen::Vector2d chord = poly[(i + 1) % n] - poly[(i + n - 1) % n];
+      if (chord.norm() == 0.0 || !repair)
+      {
+        continue;
+      }
+      const Eigen::Vector2d normal = Eigen::Vector2d(-chord.y(), chord.x()).normalized();
+      const double step = separation * edge;
+      // Of the two sides, the one that keeps the curves apart and lies farther from the
+      // other curve.
+      int best = 0;
+      double bestGap = -1.0;
+      for (const int side : { 1, -1 })
+      {
+        const Eigen::Vector2d q = x + side * step * normal;
+        if (!move_keeps_curves_apart(polygons, k, i, q, eps))
+        {
+          continue;
+        }
+        double gap = std::numeric_limits<double>::infinity();
+        const int mn = static_cast<int>(polygons[other].size());
+        for (int j = 0; j < mn; ++j)
+        {
+          gap = std::min(gap,
+            point_segment_distance(q, polygons[other][j], polygons[other][(j + 1) % mn]));
+        }
+        if (gap > bestGap)
+        {
+          bestGap = gap;
+          best = side;
+        }
+      }
+      if (best == 0)
+      {
+        continue;
+      }
+      poly[i] = x + best * step * normal;
+      Eigen::Vector3d& point = set.curves[byPlane[p][k]].points[i];
+      point += best * step * (normal.x() * u + normal.y() * v);
+      if (moved == 0)
+      {
+        where = point;
+      }
+      ++moved;
+      longest = std::max(longest, step);
+      const std::pair<int, int> pair(
+        std::min(byPlane[p][k], byPlane[p][other]), std::max(byPlane[p][k], byPlane[p][other]));
+      if (std::find(curvePairs.begin(), curvePairs.end(), pair) == curvePairs.end())
+      {
+        curvePairs.push_back(pair);
+      }
+    }
+    if (moved > 0)
+    {
+      Finding& f = r.add(Severity::Warning, "touching-curves",
+        fmt("curves %d and %d on plane %d touch near %s%s; %d vertices were moved apart, by "
+            "up to %.3g",
+          curvePairs.front().first + 1, curvePairs.front().second + 1, p + 1,
+          point_text(where).c_str(),
+          curvePairs.size() > 1 ? fmt(" (and %zu more pairs)", curvePairs.size() - 1).c_str()
+                                : "",
+          moved, longest));
+      f.plane = p;
+      f.curve = curvePairs.front().first;
+      f.otherCurve = curvePairs.front().second;
+    }
+  }
+}
 
 // Pass 1: numbers and indices.
 bool check_numbers(CrossSectionSet& set, Reporter& r)
@@ -324,94 +678,75 @@ bool check_simplicity(const CrossSectionSet& set, const std::vector<std::vector<
   {
     const Plane& plane = set.planes[p];
     std::vector<std::vector<Eigen::Vector2d>> poly;
-    std::vector<Segment> segs;
-    for (int k = 0; k < static_cast<int>(byPlane[p].size()); ++k)
+    for (int c : byPlane[p])
     {
-      poly.push_back(project_to_plane(plane, set.curves[byPlane[p][k]].points));
-      const auto& q = poly.back();
-      const int n = static_cast<int>(q.size());
-      for (int i = 0; i < n; ++i)
-      {
-        const Eigen::Vector2d& a = q[i];
-        const Eigen::Vector2d& b = q[(i + 1) % n];
-        segs.push_back({ k, i, a, b, std::min(a.x(), b.x()), std::max(a.x(), b.x()) });
-      }
+      poly.push_back(project_to_plane(plane, set.curves[c].points));
     }
-    std::sort(segs.begin(), segs.end(),
-      [](const Segment& s, const Segment& t) { return s.minX < t.minX; });
+    std::vector<Segment> segs = plane_segments(poly);
     // Report each offending pair of curves once.
     std::vector<std::pair<int, int>> reported;
-    for (std::size_t i = 0; i < segs.size(); ++i)
-    {
-      const Segment& s = segs[i];
-      for (std::size_t j = i + 1; j < segs.size() && segs[j].minX <= s.maxX + eps; ++j)
+    close_segment_pairs(segs, eps, [&](const Segment& s, const Segment& t) {
+      if (s.curve == t.curve)
       {
-        const Segment& t = segs[j];
-        if (std::min(s.a.y(), s.b.y()) > std::max(t.a.y(), t.b.y()) + eps ||
-          std::min(t.a.y(), t.b.y()) > std::max(s.a.y(), s.b.y()) + eps)
+        const int n = static_cast<int>(poly[s.curve].size());
+        const int d = std::abs(s.index - t.index);
+        if (d == 1 || d == n - 1)
         {
-          continue;
-        }
-        if (s.curve == t.curve)
-        {
-          const int n = static_cast<int>(poly[s.curve].size());
-          const int d = std::abs(s.index - t.index);
-          if (d == 1 || d == n - 1)
+          // Neighbours share a vertex; they only fail when the curve folds back on itself.
+          const bool sFirst = (s.index + 1) % n == t.index;
+          const Segment& first = sFirst ? s : t;
+          const Segment& second = sFirst ? t : s;
+          if (point_segment_distance(second.b, first.a, first.b) > eps &&
+            point_segment_distance(first.a, second.a, second.b) > eps)
           {
-            // Neighbours share a vertex; they only fail when the curve folds back on itself.
-            const bool sFirst = (s.index + 1) % n == t.index;
-            const Segment& first = sFirst ? s : t;
-            const Segment& second = sFirst ? t : s;
-            if (point_segment_distance(second.b, first.a, first.b) > eps &&
-              point_segment_distance(first.a, second.a, second.b) > eps)
-            {
-              continue;
-            }
-          }
-          else if (!segments_meet(s.a, s.b, t.a, t.b, eps))
-          {
-            continue;
+            return true;
           }
         }
         else if (!segments_meet(s.a, s.b, t.a, t.b, eps))
         {
-          continue;
+          return true;
         }
-        const std::pair<int, int> key(std::min(s.curve, t.curve), std::max(s.curve, t.curve));
-        if (std::find(reported.begin(), reported.end(), key) != reported.end())
-        {
-          continue;
-        }
-        reported.push_back(key);
-        const int ca = byPlane[p][s.curve], cb = byPlane[p][t.curve];
-        const Eigen::Vector3d where = set.curves[ca].points[s.index];
-        if (s.curve == t.curve)
-        {
-          Finding& f = r.add(Severity::Error, "self-intersection",
-            fmt("curve %d on plane %d intersects itself near %s (segments %d and %d)", ca + 1,
-              p + 1, point_text(where).c_str(), std::min(s.index, t.index) + 1,
-              std::max(s.index, t.index) + 1));
-          f.plane = p;
-          f.curve = ca;
-          f.vertex = s.index;
-        }
-        else
-        {
-          Finding& f = r.add(Severity::Error, "curves-cross",
-            fmt("curves %d and %d on plane %d cross or touch near %s", std::min(ca, cb) + 1,
-              std::max(ca, cb) + 1, p + 1, point_text(where).c_str()));
-          f.plane = p;
-          f.curve = std::min(ca, cb);
-          f.otherCurve = std::max(ca, cb);
-        }
-        ok = false;
       }
-    }
+      else if (!segments_meet(s.a, s.b, t.a, t.b, eps))
+      {
+        return true;
+      }
+      const std::pair<int, int> key(std::min(s.curve, t.curve), std::max(s.curve, t.curve));
+      if (std::find(reported.begin(), reported.end(), key) != reported.end())
+      {
+        return true;
+      }
+      reported.push_back(key);
+      const int ca = byPlane[p][s.curve], cb = byPlane[p][t.curve];
+      const Eigen::Vector3d where = set.curves[ca].points[s.index];
+      if (s.curve == t.curve)
+      {
+        Finding& f = r.add(Severity::Error, "self-intersection",
+          fmt("curve %d on plane %d intersects itself near %s (segments %d and %d)", ca + 1,
+            p + 1, point_text(where).c_str(), std::min(s.index, t.index) + 1,
+            std::max(s.index, t.index) + 1));
+        f.plane = p;
+        f.curve = ca;
+        f.vertex = s.index;
+      }
+      else
+      {
+        Finding& f = r.add(Severity::Error, "curves-cross",
+          fmt("curves %d and %d on plane %d cross or touch near %s", std::min(ca, cb) + 1,
+            std::max(ca, cb) + 1, p + 1, point_text(where).c_str()));
+        f.plane = p;
+        f.curve = std::min(ca, cb);
+        f.otherCurve = std::max(ca, cb);
+      }
+      ok = false;
+      return true;
+    });
   }
   return ok;
 }
 
-// Pass 6: orientation from nesting. A curve at even depth bounds an inside region (CCW).
+// Pass 6: orientation from nesting among the curves of one label. A curve at even depth
+// bounds an inside region (CCW).
 bool check_orientation(CrossSectionSet& set, const std::vector<std::vector<int>>& byPlane,
   bool repair, Reporter& r)
 {
@@ -431,7 +766,8 @@ bool check_orientation(CrossSectionSet& set, const std::vector<std::vector<int>>
       double parentArea = 0.0;
       for (std::size_t m = 0; m < ids.size(); ++m)
       {
-        if (m != k && point_in_polygon(poly[k][0], poly[m]))
+        if (m != k && set.curves[ids[m]].label == set.curves[ids[k]].label &&
+          point_in_polygon(poly[k][0], poly[m]))
         {
           ++depth;
           const double a = std::abs(signed_area(poly[m]));
@@ -596,6 +932,25 @@ bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& 
     pinned[c].assign(set.curves[c].points.size(), 0);
   }
   const int n = static_cast<int>(set.planes.size());
+  // Each label is its own object: its curves' intervals must agree on every crossing line.
+  std::vector<int> labels;
+  for (const Curve& c : set.curves)
+  {
+    labels.push_back(c.label);
+  }
+  std::sort(labels.begin(), labels.end());
+  labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+  std::vector<std::vector<std::vector<int>>> byLabel(
+    labels.size(), std::vector<std::vector<int>>(n));
+  for (int p = 0; p < n; ++p)
+  {
+    for (int c : byPlane[p])
+    {
+      const std::size_t l =
+        std::lower_bound(labels.begin(), labels.end(), set.curves[c].label) - labels.begin();
+      byLabel[l][p].push_back(c);
+    }
+  }
   for (int i = 0; i < n; ++i)
   {
     for (int j = i + 1; j < n; ++j)
@@ -607,8 +962,10 @@ bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& 
       {
         continue;
       }
-      const std::vector<Crossing> xa = line_crossings(set, byPlane[i], A, p0, d);
-      const std::vector<Crossing> xb = line_crossings(set, byPlane[j], B, p0, d);
+      for (const std::vector<std::vector<int>>& labelled : byLabel)
+      {
+      const std::vector<Crossing> xa = line_crossings(set, labelled[i], A, p0, d);
+      const std::vector<Crossing> xb = line_crossings(set, labelled[j], B, p0, d);
       bool agree = xa.size() == xb.size();
       std::size_t bad = 0;
       double worst = 0.0;
@@ -683,6 +1040,7 @@ bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& 
         f.plane = i;
         f.otherPlane = j;
       }
+      }
     }
   }
   return ok;
@@ -724,6 +1082,10 @@ ValidationReport validate_cross_sections(CrossSectionSet& set, const ValidationO
   {
     byPlane[set.curves[c].plane].push_back(c);
   }
+  untangle_small_loops(set, options.smallLoopFraction, options.duplicateTolerance * diag,
+    options.repair, r);
+  separate_touching_curves(set, byPlane, options.touchSeparation,
+    options.duplicateTolerance * diag, options.repair, r);
   if (!check_simplicity(set, byPlane, options.duplicateTolerance * diag, r))
   {
     return report;

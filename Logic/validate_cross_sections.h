@@ -6,12 +6,17 @@
 //  3. planarity: every point within `planeTolerance` of its plane (projected onto it, so that
 //     every face built later is exactly planar); beyond it an error naming the vertex;
 //  4. planes: coincident planes (same plane within tolerance) holding curves is an error;
-//  5. simplicity: self-intersecting curves and curves crossing each other on a plane;
-//  6. orientation: nesting depth on each plane decides which side is inside. Where the source
+//  5. simplicity: a curve crossing itself in a small loop (at most smallLoopFraction of its
+//     length) has the loop cut off at the crossing, and two curves that touch (a shared vertex,
+//     a vertex on the other's segment) are moved apart by touchSeparation of the local edge
+//     length (both repairs, warnings with the position); other self-intersections and curves
+//     crossing or touching each other on a plane are errors;
+//  6. orientation: nesting depth on each plane, among the curves of one label, decides which
+//     side is inside. Where the source
 //     stated labels, a curve whose stated inside disagrees with its nesting is an inconsistent
 //     label (error); where it did not, a reversed curve is turned around (warning);
-//  7. crossings: for every pair of non-parallel planes, the inside intervals of both planes'
-//     curves on their common line must agree within `crossingTolerance`. Matching crossing
+//  7. crossings: for every pair of non-parallel planes and every label, the inside intervals of
+//     both planes' curves on their common line must agree within `crossingTolerance`. Matching crossing
 //     points are snapped to their midpoint on the line and inserted into both curves, so that
 //     later stages find them as exact shared vertices; a disagreement is an error naming both
 //     planes and the distance.
@@ -52,6 +57,8 @@ struct ValidationOptions
   double crossingTolerance = 2e-2; // max disagreement of two planes' curves on their line
   double duplicateTolerance = 1e-9; // consecutive points closer than this are one point
   double parallelTolerance = 1e-9; // |n1 x n2| below this: the planes are parallel
+  double smallLoopFraction = 0.05; // a self-crossing loop this short (of the curve) is cut off
+  double touchSeparation = 0.1;    // touching vertices move this fraction of the local edge
   bool repair = true;              // apply the safe repairs (warnings) to the set
 };
 

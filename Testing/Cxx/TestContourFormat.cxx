@@ -225,6 +225,47 @@ TEST(ContourFormat, WrongDIsRefittedWithAWarning)
   EXPECT_NEAR(set.planes[0].normal.z(), 1.0, 1e-12);
 }
 
+TEST(ContourFormat, NoisyPlaneIsRefittedAndItsVerticesProjected)
+{
+  // Vertices up to 0.01 off z = 2 (real planes carry noise): far beyond the exact tolerance
+  // (1e-4 of the 5.7 diagonal), well inside 1 % of it.
+  std::string noisy = kRing;
+  noisy.replace(noisy.find("4 4 2\n"), 6, "4 4 2.01\n");
+  noisy.replace(noisy.find("1 1 2\n"), 6, "1 1 1.995\n");
+  tcr::CrossSectionSet set;
+  std::string error;
+  std::vector<std::string> warnings;
+  ASSERT_TRUE(read_text(noisy, set, &error, &warnings)) << error;
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("test.contour:2: plane 0"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("projected"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("moved by up to"), std::string::npos) << warnings[0];
+  for (const tcr::Curve& c : set.curves)
+  {
+    for (const Eigen::Vector3d& x : c.points)
+    {
+      EXPECT_NEAR(set.planes[0].normal.dot(x - set.planes[0].origin), 0.0, 1e-12);
+      EXPECT_NEAR(x.z(), 2.0, 0.02);
+    }
+  }
+}
+
+TEST(ContourFormat, CurvesOfDifferentMaterialsKeepTheirLabels)
+{
+  // A triangle of material 1 and one of material 2 on one plane (two organs).
+  tcr::CrossSectionSet set;
+  std::string error;
+  ASSERT_TRUE(read_text("1\n0 0 1 0\n6 6\n0 0 0\n1 0 0\n0 1 0\n5 0 0\n6 0 0\n5 1 0\n"
+                        "0 2 0 1\n2 1 0 1\n1 0 0 1\n3 5 0 2\n5 4 0 2\n4 3 0 2\n",
+    set, &error))
+    << error;
+  ASSERT_EQ(set.curves.size(), 2u);
+  EXPECT_EQ(set.curves[0].label, 1);
+  EXPECT_EQ(set.curves[1].label, 2);
+  EXPECT_GT(tcr::signed_area(set.planes[0], set.curves[0]), 0);
+  EXPECT_GT(tcr::signed_area(set.planes[0], set.curves[1]), 0);
+}
+
 TEST(ContourFormat, PlaneThatFitsNoVerticesIsAnError)
 {
   // One vertex lifted by 1: neither the equation nor a refit fits.
@@ -336,12 +377,12 @@ TEST(ContourFormat, TopologyErrorsNameThePlaneVertexAndLine)
   // Same label on both sides.
   expect_error("1\n0 0 1 0\n3 3\n0 0 0\n1 0 0\n0 1 0\n0 1 1 1\n1 2 0 1\n2 0 0 1\n",
     { "test.contour:7:", "both sides have label 1" });
-  // Two materials on one edge, and two materials on two curves.
+  // Two materials on one edge; one curve whose edges change material.
   expect_error("1\n0 0 1 0\n3 3\n0 0 0\n1 0 0\n0 1 0\n0 1 2 1\n1 2 0 1\n2 0 0 1\n",
-    { "test.contour:7:", "multi-material", "not supported" });
-  expect_error("1\n0 0 1 0\n6 6\n0 0 0\n1 0 0\n0 1 0\n5 0 0\n6 0 0\n5 1 0\n"
-               "0 2 0 1\n2 1 0 1\n1 0 0 1\n3 5 0 2\n5 4 0 2\n4 3 0 2\n",
-    { "test.contour:13:", "material label 2", "line 10 has material 1", "multi-material" });
+    { "test.contour:7:", "labels 2 and 1", "shared by two materials", "not supported" });
+  expect_error("1\n0 0 1 0\n3 3\n0 0 0\n1 0 0\n0 1 0\n0 2 0 1\n2 1 0 1\n1 0 0 2\n",
+    { "test.contour:9:", "material 2 at this edge", "material 1 at line 7",
+      "bounds one material" });
   // Labels that switch sides along one curve.
   expect_error("1\n0 0 1 0\n3 3\n0 0 0\n1 0 0\n0 1 0\n0 1 0 1\n1 2 1 0\n2 0 0 1\n",
     { "plane 0, curve through vertex 0", "changes sides" });

@@ -387,3 +387,166 @@ TEST(ValidateCrossSections, ThreePlanesThroughOneLineShareOnePointPerCrossing)
     }
   }
 }
+
+namespace
+{
+// Whether any two curves of plane 0 (or one curve with itself) still meet: validation's own
+// verdict after repair.
+bool simple_after_repair(CrossSectionSet& s)
+{
+  tcr::ValidationOptions check;
+  check.repair = false;
+  CrossSectionSet copy = s;
+  return !has(tcr::validate_cross_sections(copy, check), "self-intersection", Severity::Error) &&
+    !has(tcr::validate_cross_sections(copy, check), "curves-cross", Severity::Error);
+}
+}
+
+TEST(ValidateCrossSections, SmallSelfCrossingLoopIsCutOffWithAWarning)
+{
+  // A 64-gon with a little curl at vertex 10 (a mouse slip), ~1 % of the length.
+  CrossSectionSet s;
+  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
+  std::vector<Eigen::Vector3d> pts =
+    circle(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), 1.0, 64);
+  // In (t, n) coordinates about vertex 10 (t along the next edge, n outward), the curve runs
+  // (0,0) (2h,0) (2h,h) (h,h) (h,-h) and on: segment (h,h)-(h,-h) crosses (0,0)-(2h,0).
+  const Eigen::Vector3d a = pts[10];
+  const Eigen::Vector3d t = (pts[11] - a).normalized(), n = a.normalized();
+  const double h = 0.02;
+  std::vector<Eigen::Vector3d> loop = { a, a + 2 * h * t, a + 2 * h * t + h * n,
+    a + h * t + h * n, a + h * t - h * n };
+  pts.erase(pts.begin() + 10);
+  pts.insert(pts.begin() + 10, loop.begin(), loop.end());
+  add_curve(s, 0, pts);
+  {
+    CrossSectionSet raw = s;
+    tcr::ValidationOptions check;
+    check.repair = false;
+    ASSERT_TRUE(has(tcr::validate_cross_sections(raw, check), "self-intersection", Severity::Error))
+      << "the fixture must cross itself";
+  }
+  const std::size_t before = s.curves[0].points.size();
+  const tcr::ValidationReport r = tcr::validate_cross_sections(s);
+  ASSERT_TRUE(r.ok()) << r.first_error();
+  const tcr::Finding* f = find(r, "small-loop");
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(f->severity, Severity::Warning);
+  EXPECT_NE(f->message.find("curve 1 on plane 1 crosses itself near"), std::string::npos)
+    << f->message;
+  EXPECT_LT(s.curves[0].points.size(), before);
+  EXPECT_GT(s.curves[0].points.size(), 60u);
+  EXPECT_TRUE(simple_after_repair(s));
+  EXPECT_GT(tcr::signed_area(s.planes[0], s.curves[0]), 3.0);
+}
+
+TEST(ValidateCrossSections, LargeSelfCrossingIsStillAnError)
+{
+  // A figure eight: both loops are half the curve.
+  CrossSectionSet s;
+  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
+  std::vector<Eigen::Vector3d> eight;
+  for (int i = 0; i < 64; ++i)
+  {
+    const double t = 2.0 * M_PI * i / 64 + 0.01;
+    eight.emplace_back(std::sin(t), std::sin(t) * std::cos(t), 0.0);
+  }
+  add_curve(s, 0, eight);
+  const tcr::ValidationReport r = tcr::validate_cross_sections(s);
+  EXPECT_TRUE(has(r, "self-intersection", Severity::Error));
+  EXPECT_EQ(find(r, "small-loop"), nullptr);
+}
+
+TEST(ValidateCrossSections, TouchingCurvesAreMovedApartWithAWarning)
+{
+  const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Y = Eigen::Vector3d::UnitY();
+  // 1. Two lobes sharing a vertex (as a .csl component list sharing an index gives them).
+  // 2. A vertex of one curve on the middle of the other's segment.
+  // 3. A hole touching its outer curve from inside.
+  std::vector<std::vector<std::vector<Eigen::Vector3d>>> cases = {
+    { { { 0, 0, 0 }, { 2, 0, 0 }, { 2, 2, 0 }, { 0, 2, 0 } },
+      { { 2, 2, 0 }, { 4, 2, 0 }, { 4, 4, 0 }, { 2, 4, 0 } } },
+    { { { 0, 0, 0 }, { 2, 0, 0 }, { 2, 2, 0 }, { 0, 2, 0 } },
+      { { 2, 1, 0 }, { 4, 0, 0 }, { 4, 2, 0 } } },
+    { circle(Eigen::Vector3d::Zero(), X, Y, 2.0, 48),
+      { { 2, 0, 0 }, { 1, 0.5, 0 }, { 1, -0.5, 0 } } },
+  };
+  for (std::size_t k = 0; k < cases.size(); ++k)
+  {
+    CrossSectionSet s;
+    add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
+    for (const auto& curve : cases[k])
+    {
+      add_curve(s, 0, curve);
+    }
+    const tcr::ValidationReport r = tcr::validate_cross_sections(s);
+    ASSERT_TRUE(r.ok()) << "case " << k << ": " << r.first_error();
+    const tcr::Finding* f = find(r, "touching-curves");
+    ASSERT_NE(f, nullptr) << "case " << k;
+    EXPECT_EQ(f->severity, Severity::Warning);
+    EXPECT_NE(f->message.find("curves 1 and 2 on plane 1 touch near"), std::string::npos)
+      << f->message;
+    EXPECT_NE(f->message.find("moved apart"), std::string::npos) << f->message;
+    EXPECT_TRUE(simple_after_repair(s)) << "case " << k;
+    // The move is small against the curves (orientation repair may have reversed a curve, so
+    // each original point is matched to the nearest repaired one).
+    double moved = 0.0;
+    for (std::size_t c = 0; c < 2; ++c)
+    {
+      ASSERT_EQ(s.curves[c].points.size(), cases[k][c].size());
+      for (const Eigen::Vector3d& x : cases[k][c])
+      {
+        double nearest = 1e300;
+        for (const Eigen::Vector3d& y : s.curves[c].points)
+        {
+          nearest = std::min(nearest, (x - y).norm());
+        }
+        moved = std::max(moved, nearest);
+      }
+    }
+    EXPECT_GT(moved, 0.0);
+    EXPECT_LE(moved, 0.21) << "case " << k << ": a tenth of the edges there";
+  }
+}
+
+TEST(ValidateCrossSections, EachLabelIsNestedAndCrossedOnItsOwn)
+{
+  // Plane z = 0: label 1 a disc of radius 1 around the origin, label 2 a disc of radius 0.3
+  // around (3, 0): each is outermost for its own label. Plane x = 3 crosses only label 2's
+  // disc; its curve there is label 2 and agrees with it. The label-1 disc is not inside any
+  // label-2 curve and must not be taken for a hole.
+  CrossSectionSet s;
+  const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Y = Eigen::Vector3d::UnitY(),
+                        Z = Eigen::Vector3d::UnitZ();
+  add_plane(s, Eigen::Vector3d::Zero(), Z);
+  add_plane(s, Eigen::Vector3d(3, 0, 0), X);
+  add_curve(s, 0, circle(Eigen::Vector3d::Zero(), X, Y, 1.0, 32, 0.1));
+  add_curve(s, 0, circle(Eigen::Vector3d(3, 0, 0), X, Y, 0.3, 32, 0.1));
+  s.curves[1].label = 2;
+  add_curve(s, 1, circle(Eigen::Vector3d(3, 0, 0), Y, Z, 0.3, 32, 0.1));
+  s.curves[2].label = 2;
+  s.labelsExplicit = true;
+  tcr::ValidationReport r = tcr::validate_cross_sections(s);
+  ASSERT_TRUE(r.ok()) << r.first_error();
+  EXPECT_GT(r.crossingPointsInserted, 0);
+
+  // A label-2 curve around the label-1 disc is another material's outline, not its hole:
+  // both stay counter-clockwise.
+  CrossSectionSet nested;
+  add_plane(nested, Eigen::Vector3d::Zero(), Z);
+  add_curve(nested, 0, circle(Eigen::Vector3d::Zero(), X, Y, 2.0, 32));
+  add_curve(nested, 0, circle(Eigen::Vector3d::Zero(), X, Y, 1.0, 32));
+  nested.curves[0].label = 2;
+  nested.labelsExplicit = true;
+  r = tcr::validate_cross_sections(nested);
+  EXPECT_TRUE(r.ok()) << r.first_error();
+
+  // But label 1 on plane z = 0 disagreeing with a label-1 curve on x = 0.5 is a mismatch,
+  // whatever label 2 does there.
+  CrossSectionSet mismatch = s;
+  mismatch.planes[1].origin = Eigen::Vector3d(0.5, 0, 0);
+  mismatch.curves[2].points = circle(Eigen::Vector3d(0.5, 0, 0), Y, Z, 0.3, 32, 0.1);
+  mismatch.curves[2].label = 1;
+  r = tcr::validate_cross_sections(mismatch);
+  EXPECT_TRUE(has(r, "crossing-mismatch", Severity::Error));
+}
