@@ -120,6 +120,20 @@ void read_curve(const json& markup, const std::string& name, LooseCurve& curve,
     warnings.push_back(name + ": " + std::to_string(entry.second) + " control point(s) with "
       "positionStatus '" + entry.first + "' have no position and were skipped");
   }
+  // Slicer draws a smooth loop through three points; their polygon, which is what is used
+  // here, is a triangle nobody drew. A repeated closing point does not count.
+  std::size_t distinct = curve.points.size();
+  if (distinct > 1 && curve.points.front() == curve.points.back())
+  {
+    --distinct;
+  }
+  if (distinct < kMinimumControlPoints)
+  {
+    throw Failure{ name + ": " + std::to_string(distinct) + " control points; a drawn "
+      "cross-section needs at least " + std::to_string(kMinimumControlPoints) +
+      " (the curve is their polygon, and " + std::to_string(distinct) +
+      " points make too coarse an outline): add points along the outline in Slicer" };
+  }
   curve.name = name;
 }
 

@@ -7,7 +7,9 @@
 //   "preview") carry no usable position and are skipped, with a warning naming the markup.
 // - The curve is the polygon of the control points, not the spline Slicer draws through them:
 //   the control points are what the user placed, the polygon interpolates them exactly, and
-//   it needs no resampling parameter. Place points densely where the shape bends.
+//   it needs no resampling parameter. Place points densely where the shape bends. A closed
+//   curve needs at least kMinimumControlPoints (4) defined points: Slicer shows a round loop
+//   through 3, whose polygon would be a triangle.
 // - Parent transforms are not applied (a .mrk.json does not store them); harden them in Slicer
 //   before saving.
 // - An open curve (`type` "Curve") is an error, since a cross-section must be closed; other
@@ -25,6 +27,9 @@
 
 namespace tcr
 {
+
+/// Fewest defined control points of a ClosedCurve markup.
+inline constexpr std::size_t kMinimumControlPoints = 4;
 
 /// Reads the closed curves of one markups JSON text without grouping them.
 /// @param[in]  text      the JSON document

@@ -6,6 +6,8 @@
 // parallel batches), so a VTK filter can forward it as ProgressEvent.
 #include "reconstruction.h"
 
+#include "label_sets.h"
+
 #include <nlohmann/json.hpp>
 
 #include <chrono>
@@ -121,6 +123,14 @@ bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& option
   };
 
   // 1. Validation and repair.
+  const std::vector<int> labels = material_labels(set);
+  if (labels.size() > 1)
+  {
+    return finish(ReconstructionStatus::InvalidInput,
+      "the curves bound " + std::to_string(labels.size()) + " materials (labels " +
+        labels_text(labels) + "); each is reconstructed on its own (reconstruct_labels, as "
+        "`toporecon reconstruct` does, or select_label)");
+  }
   Clock::time_point start = Clock::now();
   p.stage(0.0, 0.02);
   result.validation = validate_cross_sections(set, options.validation);

@@ -708,4 +708,38 @@ CrossSectionSet generate_cross_sections(const ImplicitShape& shape, const std::s
   return set;
 }
 
+CrossSectionSet generate_labelled_cross_sections(const std::vector<ImplicitShape>& shapes,
+  double gap, const std::string& spec, const SliceOptions& options, std::string* error)
+{
+  std::vector<ImplicitShape> placed;
+  const ImplicitShape row = side_by_side(shapes, gap, &placed);
+  CrossSectionSet set = generate_cross_sections(row, spec, options, error);
+  if (error && !error->empty())
+  {
+    return set;
+  }
+  // A curve lies on one shape's surface (the shapes are apart): the one whose |f| is least
+  // at its vertices.
+  for (Curve& curve : set.curves)
+  {
+    std::size_t best = 0;
+    double bestSum = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < placed.size(); ++k)
+    {
+      double sum = 0.0;
+      for (const Eigen::Vector3d& x : curve.points)
+      {
+        sum += std::abs(placed[k].f(x));
+      }
+      if (sum < bestSum)
+      {
+        bestSum = sum;
+        best = k;
+      }
+    }
+    curve.label = static_cast<int>(best) + 1;
+  }
+  return set;
+}
+
 } // namespace tcr

@@ -93,6 +93,13 @@ VTKTOPORECONLOGIC_EXPORT CrossSectionSet generate_cross_sections(const ImplicitS
   const std::string& spec, const SliceOptions& options = SliceOptions(),
   std::string* error = nullptr, ValidationReport* report = nullptr);
 
+/// Several shapes side by side (side_by_side, `gap` mm apart) cut by the same planes: the
+/// curves of shape k get label k + 1. Planes are drawn over the row and conditioned for the
+/// union, as generate_cross_sections does for one shape.
+VTKTOPORECONLOGIC_EXPORT CrossSectionSet generate_labelled_cross_sections(
+  const std::vector<ImplicitShape>& shapes, double gap, const std::string& spec,
+  const SliceOptions& options = SliceOptions(), std::string* error = nullptr);
+
 } // namespace tcr
 
 #endif

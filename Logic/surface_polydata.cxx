@@ -3,6 +3,9 @@
 #include "file_utilities.h"
 
 #include <vtkCellArray.h>
+#include <vtkCompositeDataSet.h>
+#include <vtkInformation.h>
+#include <vtkMultiBlockDataSet.h>
 #include <vtkCellData.h>
 #include <vtkIdList.h>
 #include <vtkIntArray.h>
@@ -14,9 +17,13 @@
 #include <vtkPolyDataWriter.h>
 #include <vtkSTLWriter.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkXMLMultiBlockDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
+#include <stdlib.h>
 
 namespace tcr
 {
@@ -175,6 +182,74 @@ bool write_surface_file(vtkPolyData* polydata, const std::string& path, std::str
       return true;
     },
     error);
+}
+
+bool write_surface_blocks(
+  const std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>>& blocks,
+  const std::string& path, std::string* error)
+{
+  namespace fs = std::filesystem;
+  auto fail = [&](const std::string& message) {
+    if (error)
+    {
+      *error = path + ": " + message;
+    }
+    return false;
+  };
+  if (file_format_extension(path) != ".vtm")
+  {
+    return fail("a multi-block file must end in .vtm");
+  }
+  const fs::path target(path);
+  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  const std::string stem = target.stem().string();
+  std::string pattern = (folder / ("." + stem + ".vtm.XXXXXX")).string();
+  if (!::mkdtemp(pattern.data()))
+  {
+    return fail(std::string("cannot create a temporary folder (") + std::strerror(errno) + ")");
+  }
+  const fs::path temporary(pattern);
+  std::error_code ec;
+  vtkNew<vtkMultiBlockDataSet> data;
+  data->SetNumberOfBlocks(static_cast<unsigned int>(blocks.size()));
+  for (unsigned int b = 0; b < blocks.size(); ++b)
+  {
+    data->SetBlock(b, blocks[b].second);
+    data->GetMetaData(b)->Set(vtkCompositeDataSet::NAME(), blocks[b].first.c_str());
+  }
+  vtkNew<vtkXMLMultiBlockDataWriter> writer;
+  writer->SetInputData(data);
+  writer->SetFileName((temporary / (stem + ".vtm")).string().c_str());
+  writer->SetDataModeToAppended();
+  writer->SetCompressorTypeToZLib();
+  if (!writer->Write())
+  {
+    fs::remove_all(temporary, ec);
+    return fail("write error (disk full?)");
+  }
+  // The blocks' folder first (replacing an earlier output's), the .vtm that names them last.
+  const fs::path pieces = folder / stem;
+  fs::remove_all(pieces, ec);
+  fs::rename(temporary / stem, pieces, ec);
+  if (!ec)
+  {
+    fs::rename(temporary / (stem + ".vtm"), target, ec);
+  }
+  if (ec)
+  {
+    const std::string reason = ec.message();
+    fs::remove_all(pieces, ec);
+    fs::remove_all(temporary, ec);
+    return fail("cannot move the written files into place (" + reason + ")");
+  }
+  fs::remove_all(temporary, ec);
+  return true;
+}
+
+std::string label_surface_path(const std::string& path, int label)
+{
+  const std::string ext = file_format_extension(path);
+  return path.substr(0, path.size() - ext.size()) + "-label" + std::to_string(label) + ext;
 }
 
 } // namespace tcr

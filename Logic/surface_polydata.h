@@ -15,6 +15,8 @@
 #include <vtkSmartPointer.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace tcr
 {
@@ -31,6 +33,17 @@ VTKTOPORECONLOGIC_EXPORT bool polydata_to_surface(
 
 /// Whether `path` ends in .vtp, .vtk, .stl, .ply or .obj.
 VTKTOPORECONLOGIC_EXPORT bool can_write_surface(const std::string& path);
+
+/// Writes named surfaces as a VTK multi-block file (.vtm, with the blocks as .vtp files in the
+/// folder of the same name beside it, as vtkXMLMultiBlockDataWriter lays them out; each block's
+/// vtkCompositeDataSet::NAME() is its name). Everything is written into a temporary folder
+/// first and moved into place, the .vtm last: a failure leaves no file.
+VTKTOPORECONLOGIC_EXPORT bool write_surface_blocks(
+  const std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>>& blocks,
+  const std::string& path, std::string* error = nullptr);
+
+/// The path of one label's surface beside `path`: "out.vtp" -> "out-label4.vtp".
+VTKTOPORECONLOGIC_EXPORT std::string label_surface_path(const std::string& path, int label);
 
 /// Writes a surface by extension (.vtp XML, .vtk legacy, .stl binary, .ply binary, .obj),
 /// through a temporary file renamed into place: a failure leaves no file.

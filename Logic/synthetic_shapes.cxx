@@ -268,6 +268,46 @@ std::vector<std::string> shape_names()
   return { "sphere", "torus", "double-torus", "trefoil", "genus3", "cup" };
 }
 
+ImplicitShape side_by_side(
+  const std::vector<ImplicitShape>& shapes, double gap, std::vector<ImplicitShape>* placed)
+{
+  double width = gap * (shapes.empty() ? 0.0 : static_cast<double>(shapes.size() - 1));
+  for (const ImplicitShape& s : shapes)
+  {
+    width += s.bounds.max.x() - s.bounds.min.x();
+  }
+  std::vector<ImplicitShape> moved;
+  ImplicitShape row;
+  double cursor = -0.5 * width;
+  for (const ImplicitShape& s : shapes)
+  {
+    const Eigen::Vector3d offset(cursor - s.bounds.min.x(), 0.0, 0.0);
+    ImplicitShape m = s;
+    m.bounds.min += offset;
+    m.bounds.max += offset;
+    m.f = [f = s.f, offset](const Eigen::Vector3d& x) { return f(x - offset); };
+    cursor += s.bounds.max.x() - s.bounds.min.x() + gap;
+    row.name += (row.name.empty() ? "" : "+") + s.name;
+    row.genus += s.genus;
+    row.bounds.add(m.bounds.min);
+    row.bounds.add(m.bounds.max);
+    moved.push_back(std::move(m));
+  }
+  row.f = [moved](const Eigen::Vector3d& x) {
+    double value = std::numeric_limits<double>::infinity();
+    for (const ImplicitShape& m : moved)
+    {
+      value = std::min(value, m.f(x));
+    }
+    return value;
+  };
+  if (placed)
+  {
+    *placed = std::move(moved);
+  }
+  return row;
+}
+
 ImplicitShape make_shape(const std::string& name, std::string* error)
 {
   if (name == "sphere")

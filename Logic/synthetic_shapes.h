@@ -40,6 +40,13 @@ VTKTOPORECONLOGIC_EXPORT std::vector<std::string> shape_names();
 /// `error` is given, a message listing the known names.
 VTKTOPORECONLOGIC_EXPORT ImplicitShape make_shape(const std::string& name, std::string* error = nullptr);
 
+/// Several shapes side by side along x (in the order given, each moved so that consecutive
+/// bounding boxes are `gap` mm apart, the row centred on the origin), for multi-label cases:
+/// the union is returned (f = the smallest of the moved shapes' f, name "torus+sphere", genus
+/// the sum), and the moved shapes in `placed`.
+VTKTOPORECONLOGIC_EXPORT ImplicitShape side_by_side(const std::vector<ImplicitShape>& shapes,
+  double gap, std::vector<ImplicitShape>* placed = nullptr);
+
 /// Topology of the solid {f < 0} as seen on a cubical grid: the complex whose cells are the grid
 /// vertices, edges, squares and cubes with every corner inside. For a solid without cavities
 /// genus = components - (V - E + F - C); on a grid finer than the thinnest feature it equals the

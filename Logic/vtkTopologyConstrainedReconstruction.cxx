@@ -4,6 +4,7 @@
 
 #include "cross_section_polydata.h"
 #include "image_sampling.h"
+#include "label_sets.h"
 #include "reconstruction.h"
 #include "surface_polydata.h"
 
@@ -13,6 +14,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <memory>
 
 vtkStandardNewMacro(vtkTopologyConstrainedReconstruction);
@@ -61,6 +63,18 @@ int vtkTopologyConstrainedReconstruction::RequestData(
     this->LastError = "cannot read the curves: " + error;
     vtkErrorMacro(<< this->LastError);
     return 0;
+  }
+  if (this->Label > 0)
+  {
+    const std::vector<int> labels = tcr::material_labels(set);
+    if (!std::binary_search(labels.begin(), labels.end(), this->Label))
+    {
+      this->LastError = "no curve has label " + std::to_string(this->Label) +
+        " (the curves have labels " + tcr::labels_text(labels) + ")";
+      vtkErrorMacro(<< this->LastError);
+      return 0;
+    }
+    set = tcr::select_label(set, this->Label);
   }
   tcr::IntensitySampler intensity;
   if (image)
@@ -128,6 +142,7 @@ void vtkTopologyConstrainedReconstruction::PrintSelf(ostream& os, vtkIndent inde
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "TargetGenus: " << this->TargetGenus << "\n";
+  os << indent << "Label: " << this->Label << "\n";
   os << indent << "Beta: " << this->Beta << "\n";
   os << indent << "MeshDensity: " << this->MeshDensity << "\n";
   os << indent << "TetVolumeFraction: " << this->TetVolumeFraction << "\n";

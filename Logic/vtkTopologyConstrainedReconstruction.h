@@ -60,6 +60,14 @@ public:
   ///@}
 
   ///@{
+  /// The label (material) to reconstruct when the curves hold several (organs of one scan;
+  /// the "Label" cell data): only its curves are used, with every plane. 0 (the default) takes
+  /// the curves' one label and is an error, naming the labels, when they hold several.
+  vtkSetClampMacro(Label, int, 0, VTK_INT_MAX);
+  vtkGetMacro(Label, int);
+  ///@}
+
+  ///@{
   /// Eq. 2 weight fall-off for the intensity volume (normalised to [0, 1]); used only with a
   /// volume on port 1. Default 100.
   vtkSetClampMacro(Beta, double, 0.0, VTK_DOUBLE_MAX);
@@ -118,6 +126,7 @@ protected:
     vtkInformationVector* outputVector) override;
 
   int TargetGenus = 0;
+  int Label = 0;
   double Beta = 100.0;
   double MeshDensity = 0.04;
   double TetVolumeFraction = 5e-4;

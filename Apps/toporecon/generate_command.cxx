@@ -17,7 +17,9 @@ namespace toporecon
 
 const char* const kGenerateUsage =
   "usage: toporecon generate SHAPE --planes SPEC -o FILE [--resolution R]\n"
-  "  SHAPE: sphere, torus, double-torus, trefoil, genus3, cup\n"
+  "  SHAPE: sphere, torus, double-torus, trefoil, genus3, cup; several joined by ','\n"
+  "         (torus,sphere) stand side by side, --gap G mm apart (default 15), and their\n"
+  "         curves get labels 1, 2, ... (one surface per label when reconstructed)\n"
   "  SPEC:  parallel:N[:x|y|z|DX,DY,DZ]  N evenly spaced parallel planes\n"
   "         orthogonal[:K]               K planes per axis (3K in all)\n"
   "         oblique:N[:SEED]             N random oblique planes, reproducible from SEED\n"
@@ -28,18 +30,33 @@ const char* const kGenerateUsage =
 int generate_command(const std::vector<std::string>& argv)
 {
   const Args args(argv,
-    { "planes", "output", "resolution", "volume", "volume-spacing", "noise", "seed" }, {});
+    { "planes", "output", "resolution", "volume", "volume-spacing", "noise", "seed", "gap" }, {});
   if (args.positional().size() != 1)
   {
-    throw UsageError("generate takes one shape name");
+    throw UsageError("generate takes one shape name (or several joined by ',')");
   }
   const std::string output = args.require("output");
   std::string error;
-  const tcr::ImplicitShape shape = tcr::make_shape(args.positional()[0], &error);
-  if (!error.empty())
+  // "torus,sphere": shapes side by side, one label each.
+  std::vector<tcr::ImplicitShape> shapes;
+  const std::string names = args.positional()[0];
+  for (std::size_t begin = 0; begin <= names.size();)
   {
-    throw UsageError(error);
+    const std::size_t end = std::min(names.find(',', begin), names.size());
+    shapes.push_back(tcr::make_shape(names.substr(begin, end - begin), &error));
+    if (!error.empty())
+    {
+      throw UsageError(error);
+    }
+    begin = end + 1;
   }
+  const double gap = args.get_double("gap", 15.0);
+  if (!(gap > 0))
+  {
+    throw UsageError("--gap must be positive");
+  }
+  const tcr::ImplicitShape shape =
+    shapes.size() == 1 ? shapes[0] : tcr::side_by_side(shapes, gap);
   tcr::SliceOptions options;
   if (args.has("resolution"))
   {
@@ -49,8 +66,9 @@ int generate_command(const std::vector<std::string>& argv)
       throw UsageError("--resolution must lie between 0 and 0.5");
     }
   }
-  const tcr::CrossSectionSet set =
-    tcr::generate_cross_sections(shape, args.require("planes"), options, &error);
+  const tcr::CrossSectionSet set = shapes.size() == 1
+    ? tcr::generate_cross_sections(shape, args.require("planes"), options, &error)
+    : tcr::generate_labelled_cross_sections(shapes, gap, args.require("planes"), options, &error);
   if (!error.empty())
   {
     throw InputError(error);

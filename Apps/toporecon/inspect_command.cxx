@@ -5,6 +5,7 @@
 
 #include "arrangement_exploration.h"
 #include "cross_section_arrangement.h"
+#include "label_sets.h"
 #include "validate_cross_sections.h"
 
 #include <nlohmann/json.hpp>
@@ -79,6 +80,7 @@ int inspect_command(const std::vector<std::string>& argv)
   out["files"] = args.positional();
   out["planeCount"] = set.planes.size();
   out["curveCount"] = set.curves.size();
+  out["labels"] = tcr::material_labels(set);
   out["vertexCount"] = set.vertex_count();
   out["labelsExplicit"] = set.labelsExplicit;
   if (box.valid)

@@ -7,6 +7,8 @@
 
 #include "file_utilities.h"
 #include "image_sampling.h"
+#include "label_sets.h"
+#include "multi_label_reconstruction.h"
 #include "reconstruction.h"
 #include "surface_polydata.h"
 #include "volume_io.h"
@@ -16,6 +18,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <unistd.h>
 
@@ -25,9 +28,13 @@ namespace toporecon
 const char* const kReconstructUsage =
   "usage: toporecon reconstruct CURVES... --genus G -o OUT [options]\n"
   "  Reconstructs one closed surface of genus G interpolating the curves (.contour, .csl,\n"
-  "  .mrk.json, .vtp, .vtk; several files are merged). OUT: .vtp, .vtk, .stl, .ply or .obj.\n"
-  "  Exit code 0 done, 2 bad input (including an unreachable genus, with the reachable\n"
-  "  genera), 1 internal failure. OUT is written only on success.\n"
+  "  .mrk.json, .vtp, .vtk; several files are merged). OUT: .vtp, .vtk, .stl, .ply, .obj,\n"
+  "  or .vtm (a multi-block, one block per label). Exit code 0 done, 2 bad input (including\n"
+  "  an unreachable genus, with the reachable genera), 1 internal failure. OUT is written\n"
+  "  only on success.\n"
+  "  Curves of several labels (organs) give one surface per label: --genus G applies to\n"
+  "  every label, --genus 1:0,4:1 sets it per label; OUT.vtm holds them as blocks named by\n"
+  "  label, any other OUT is written as OUT-label1.vtp, OUT-label4.vtp, ... beside it.\n"
   "options:\n"
   "  --volume IMAGE       intensity volume guiding the random walk (.nrrd, .nhdr, .nii,\n"
   "                       .nii.gz, .mha, .mhd, .vti), in the curves' world coordinates\n"
@@ -77,14 +84,12 @@ struct ProgressBar
 }
 
 // Writes --report when asked (atomically); false, with the message on stderr, on failure.
-bool write_report(const Args& args, const tcr::ReconstructionResult& result,
-  const tcr::ReconstructionOptions& options)
+bool write_report_text(const Args& args, const std::string& report)
 {
   if (!args.has("report"))
   {
     return true;
   }
-  const std::string report = tcr::reconstruction_report_json(result, options);
   std::string error;
   const bool written = tcr::write_file_atomically(
     args.get("report"),
@@ -107,6 +112,136 @@ bool write_report(const Args& args, const tcr::ReconstructionResult& result,
   return written;
 }
 
+bool write_report(const Args& args, const tcr::ReconstructionResult& result,
+  const tcr::ReconstructionOptions& options)
+{
+  return write_report_text(args, tcr::reconstruction_report_json(result, options));
+}
+
+// "--genus 2" (every label; genusByLabel stays empty) or "--genus 1:0,4:1" (per label).
+std::map<int, int> parse_genus(const std::string& text, int& genus)
+{
+  const std::string usage = "--genus takes a whole number >= 0, or LABEL:GENUS pairs separated "
+                            "by commas (1:0,4:1); got '" + text + "'";
+  auto whole = [&](const std::string& word) {
+    std::size_t used = 0;
+    int value = -1;
+    try
+    {
+      value = std::stoi(word, &used);
+    }
+    catch (const std::exception&)
+    {
+      throw UsageError(usage);
+    }
+    if (used != word.size() || value < 0)
+    {
+      throw UsageError(usage);
+    }
+    return value;
+  };
+  std::map<int, int> byLabel;
+  genus = -1;
+  if (text.find(':') == std::string::npos)
+  {
+    genus = whole(text);
+    return byLabel;
+  }
+  std::size_t begin = 0;
+  while (begin <= text.size())
+  {
+    const std::size_t end = std::min(text.find(',', begin), text.size());
+    const std::string pair = text.substr(begin, end - begin);
+    const std::size_t colon = pair.find(':');
+    if (colon == std::string::npos)
+    {
+      throw UsageError(usage);
+    }
+    const int label = whole(pair.substr(0, colon));
+    if (label == 0 || !byLabel.emplace(label, whole(pair.substr(colon + 1))).second)
+    {
+      throw UsageError(usage + (label == 0 ? " (label 0 is the outside)"
+                                           : " (label " + std::to_string(label) + " twice)"));
+    }
+    begin = end + 1;
+  }
+  return byLabel;
+}
+
+// Several labels: one surface each, written only when every label succeeded.
+int reconstruct_each_label(const Args& args, const tcr::CrossSectionSet& set,
+  const std::map<int, int>& genusByLabel, const tcr::ReconstructionOptions& options,
+  const tcr::IntensitySampler& intensity, ProgressBar& bar, const std::string& output)
+{
+  tcr::MultiLabelResult result;
+  tcr::reconstruct_labels(set, genusByLabel, options, intensity, result, std::ref(bar));
+  bar.done();
+  for (const std::string& w : result.warnings)
+  {
+    std::cerr << "warning: " << w << "\n";
+  }
+  const std::string report = tcr::multi_label_report_json(result, options);
+  if (result.status != tcr::ReconstructionStatus::Success)
+  {
+    write_report_text(args, report);
+    if (result.status == tcr::ReconstructionStatus::InvalidInput ||
+      result.status == tcr::ReconstructionStatus::Unreachable)
+    {
+      throw InputError(result.message);
+    }
+    std::cerr << "toporecon reconstruct: " << result.message << "\n";
+    return 1;
+  }
+  std::string error;
+  std::vector<std::string> written;
+  bool ok = true;
+  if (tcr::file_format_extension(output) == ".vtm")
+  {
+    std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>> blocks;
+    for (const tcr::LabelReconstruction& l : result.labels)
+    {
+      blocks.emplace_back(std::to_string(l.label), tcr::surface_to_polydata(l.result.surface));
+    }
+    ok = tcr::write_surface_blocks(blocks, output, &error);
+    written.push_back(output);
+  }
+  else
+  {
+    for (const tcr::LabelReconstruction& l : result.labels)
+    {
+      const std::string path = tcr::label_surface_path(output, l.label);
+      ok = tcr::write_surface_file(tcr::surface_to_polydata(l.result.surface), path, &error);
+      if (!ok)
+      {
+        break;
+      }
+      written.push_back(path);
+    }
+  }
+  if (!ok || !write_report_text(args, report))
+  {
+    // All or nothing: the labels written so far go too.
+    for (const std::string& path : written)
+    {
+      std::remove(path.c_str());
+    }
+    if (!ok)
+    {
+      std::cerr << "toporecon reconstruct: " << error << "\n";
+    }
+    return 1;
+  }
+  for (std::size_t k = 0; k < result.labels.size(); ++k)
+  {
+    const tcr::LabelReconstruction& l = result.labels[k];
+    std::cout << "wrote " << (written.size() == 1 ? written[0] : written[k]) << ": label "
+              << l.label << ", genus " << l.result.check.genus << ", " << l.result.check.vertices
+              << " vertices, " << l.result.check.triangles << " triangles, " << l.result.cells
+              << " cells, " << l.result.totalSeconds << " s\n";
+  }
+  return 0;
+}
+
 int reconstruct_command(const std::vector<std::string>& argv)
 {
   const Args args(argv,
@@ -119,16 +254,17 @@ int reconstruct_command(const std::vector<std::string>& argv)
     throw UsageError("no input file");
   }
   const std::string output = args.require("output");
-  if (!tcr::can_write_surface(output))
+  const bool multiBlock = tcr::file_format_extension(output) == ".vtm";
+  if (!multiBlock && !tcr::can_write_surface(output))
   {
-    throw UsageError("cannot write '" + output + "': use .vtp, .vtk, .stl, .ply or .obj");
+    throw UsageError("cannot write '" + output + "': use .vtp, .vtk, .stl, .ply, .obj or .vtm");
   }
   tcr::ReconstructionOptions options;
-  options.genus = args.get_int("genus", -1);
-  if (!args.has("genus") || options.genus < 0)
+  if (!args.has("genus"))
   {
-    throw UsageError("--genus G (a whole number >= 0) is required");
+    throw UsageError("--genus G (a whole number >= 0, or LABEL:G,... per label) is required");
   }
+  const std::map<int, int> genusByLabel = parse_genus(args.get("genus"), options.genus);
   options.validation = validation_options(args);
   options.beta = args.get_double("beta", 100.0);
   options.exploration.triangulation.density =
@@ -177,6 +313,10 @@ int reconstruct_command(const std::vector<std::string>& argv)
 
   ProgressBar bar;
   bar.enabled = !args.has("quiet") && ::isatty(STDERR_FILENO);
+  if (multiBlock || !genusByLabel.empty() || tcr::material_labels(set).size() > 1)
+  {
+    return reconstruct_each_label(args, set, genusByLabel, options, intensity, bar, output);
+  }
   tcr::ReconstructionResult result;
   tcr::reconstruct(set, options, intensity, result, std::ref(bar));
   bar.done();

@@ -276,9 +276,11 @@ TEST(CrossSectionPolyData, MixedFilesMerge)
   // A markup square on z = 3 (the empty plane of the contour file) and one on z = 10.
   const std::string markups = tcr_test::write_text(folder + "/b.mrk.json",
     "{\"markups\": [{\"type\": \"ClosedCurve\", \"coordinateSystem\": \"RAS\", \"controlPoints\": "
-    "[{\"position\": [0, 0, 3]}, {\"position\": [1, 0, 3]}, {\"position\": [1, 1, 3]}]}, "
+    "[{\"position\": [0, 0, 3]}, {\"position\": [1, 0, 3]}, {\"position\": [1, 1, 3]}, "
+    "{\"position\": [0, 1, 3]}]}, "
     "{\"type\": \"ClosedCurve\", \"coordinateSystem\": \"RAS\", \"controlPoints\": "
-    "[{\"position\": [0, 0, 10]}, {\"position\": [1, 0, 10]}, {\"position\": [1, 1, 10]}]}]}");
+    "[{\"position\": [0, 0, 10]}, {\"position\": [1, 0, 10]}, {\"position\": [1, 1, 10]}, "
+    "{\"position\": [0, 1, 10]}]}]}");
   tcr::CrossSectionSet set;
   ASSERT_TRUE(tcr::read_cross_sections({ contour, markups }, set, &error)) << error;
   EXPECT_EQ(set.planes.size(), 4u);

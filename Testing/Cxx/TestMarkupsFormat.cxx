@@ -2,6 +2,8 @@
 // control points, open curves, grouping of coplanar curves, oblique planes, and the writer.
 #include "cross_section_io.h"
 #include "markups_format.h"
+#include "pipeline_test_inputs.h"
+#include "validate_cross_sections.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -238,7 +240,15 @@ TEST(MarkupsFormat, BrokenFilesAreErrors)
   EXPECT_FALSE(tcr::read_markups({ write_file("two.mrk.json",
                  document({ markup({ { 0, 0, 0 }, { 1, 0, 0 } }) })) },
     set, &error));
-  EXPECT_NE(error.find("2 points; a closed curve needs at least 3"), std::string::npos) << error;
+  EXPECT_NE(error.find("2 control points; a drawn cross-section needs at least 4"),
+    std::string::npos)
+    << error;
+  // Three points: Slicer shows a round loop through them, their polygon is a triangle.
+  EXPECT_FALSE(tcr::read_markups({ write_file("three.mrk.json",
+                 document({ markup(square(0)), markup({ { 0, 0, 5 }, { 1, 0, 5 }, { 0, 1, 5 } }) })) },
+    set, &error));
+  EXPECT_NE(error.find("markup 1 ('CC'): 3 control points"), std::string::npos) << error;
+  EXPECT_NE(error.find("add points along the outline"), std::string::npos) << error;
   EXPECT_FALSE(tcr::read_markups({ write_file("pos.mrk.json",
                  document({ "{\"type\": \"ClosedCurve\", \"controlPoints\": [{\"position\": "
                             "[1, 2]}]}" })) },
@@ -268,5 +278,76 @@ TEST(MarkupsFormat, WriterRoundTrip)
   {
     EXPECT_EQ(again.curves[c].points, set.curves[c].points);
     EXPECT_EQ(again.curves[c].plane, set.curves[c].plane);
+  }
+}
+
+TEST(MarkupsFormat, GeneratedSliceViewsInLpsWithNoiseAndOtherMarkups)
+{
+  // What a Slicer user saves: dense closed curves (hundreds of points, as drawn or as a
+  // segmentation's outlines) on oblique reformatted views, a hair off their planes, in LPS,
+  // beside fiducials and a line in the same scene. A torus cut through its hole gives nested
+  // curves on one plane.
+  const tcr::CrossSectionSet truth =
+    tcr_test::generated_sections("torus", "parallel:3:z+oblique:3:21", 0.003);
+  std::size_t densest = 0;
+  bool nested = false;
+  for (int p = 0; p < static_cast<int>(truth.planes.size()); ++p)
+  {
+    nested = nested || truth.curves_on_plane(p) >= 2;
+  }
+  ASSERT_TRUE(nested) << "the fixture must hold a plane with a curve inside another";
+  const double hair = 1e-4 * truth.bounds().diagonal();
+  std::vector<std::string> markups;
+  unsigned state = 12345;
+  auto jitter = [&]() {
+    state = state * 1103515245u + 12345u;
+    return ((state >> 8) % 2001) / 1000.0 - 1.0; // in [-1, 1]
+  };
+  for (const tcr::Curve& c : truth.curves)
+  {
+    densest = std::max(densest, c.points.size());
+    std::vector<std::array<double, 3>> lps;
+    for (const Eigen::Vector3d& x : c.points)
+    {
+      const Eigen::Vector3d off = x + hair * jitter() * truth.planes[c.plane].normal;
+      lps.push_back({ -off.x(), -off.y(), off.z() });
+    }
+    markups.push_back(markup(lps, ", \"coordinateSystem\": \"LPS\""));
+  }
+  markups.push_back(markup({ { 1, 2, 3 } }, "", "Fiducial"));
+  markups.push_back(markup({ { 1, 2, 3 }, { 4, 5, 6 } }, "", "Line"));
+  ASSERT_GE(densest, 200u) << "hundreds of points per curve";
+  const std::string path = write_file("scene.mrk.json", document(markups));
+
+  tcr::CrossSectionSet set;
+  std::string error;
+  std::vector<std::string> warnings;
+  ASSERT_TRUE(tcr::read_cross_sections({ path }, set, &error, &warnings)) << error;
+  EXPECT_EQ(warnings.size(), 2u) << "the fiducial and the line are skipped, with a warning each";
+  ASSERT_EQ(set.planes.size(), truth.planes.size());
+  ASSERT_EQ(set.curves.size(), truth.curves.size());
+  const tcr::ValidationReport report = tcr::validate_cross_sections(set);
+  ASSERT_TRUE(report.ok()) << report.first_error();
+  // Back in RAS, every curve where it was (up to the hair), on a plane parallel to the truth's.
+  for (std::size_t c = 0; c < set.curves.size(); ++c)
+  {
+    const tcr::Plane& plane = set.planes[set.curves[c].plane];
+    const tcr::Plane& truePlane = truth.planes[truth.curves[c].plane];
+    EXPECT_GT(std::abs(plane.normal.dot(truePlane.normal)), 1.0 - 1e-6);
+    double farthest = 0.0;
+    for (const Eigen::Vector3d& x : truth.curves[c].points)
+    {
+      double nearest = 1e300;
+      for (const Eigen::Vector3d& y : set.curves[c].points)
+      {
+        nearest = std::min(nearest, (x - y).norm());
+      }
+      farthest = std::max(farthest, nearest);
+    }
+    EXPECT_LT(farthest, 3 * hair) << "curve " << c;
+    // Orientation from nesting: the same sides as the truth's.
+    EXPECT_EQ(tcr::signed_area(plane, set.curves[c]) > 0,
+      tcr::signed_area(truePlane, truth.curves[c]) > 0)
+      << "curve " << c;
   }
 }

@@ -1,6 +1,15 @@
 // The command line end to end: exit codes, JSON on stdout, messages on stderr, and no output
 // file when anything fails.
+#include "surface_checks.h"
+#include "surface_polydata.h"
 #include "test_support.h"
+
+#include <vtkCompositeDataSet.h>
+#include <vtkInformation.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkXMLMultiBlockDataReader.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -237,4 +246,85 @@ TEST(ToporeconCommand, GenerateWithAnUnknownVolumeFormatWritesNothing)
     << err;
   EXPECT_TRUE(fs::exists(dir + "/v.nrrd"));
   EXPECT_TRUE(fs::exists(dir + "/t.contour"));
+}
+
+TEST(ToporeconCommand, SeveralLabelsGiveOneSurfacePerLabelOrNothing)
+{
+  const std::string dir = tcr_test::temporary_folder();
+  const std::string curves = dir + "/organs.csl";
+  std::string out, err;
+  // A torus (label 1) beside a sphere (label 2), cut by the same planes, through .csl.
+  ASSERT_EQ(tcr_test::run_command(cli() + " generate torus,sphere --planes parallel:6:z+oblique:2:5 -o " +
+                quote(curves), &out, &err),
+    0)
+    << err;
+
+  // Per-label genus into a multi-block: blocks named by label, each surface valid.
+  const std::string vtm = dir + "/organs.vtm";
+  const std::string report = dir + "/organs.json";
+  ASSERT_EQ(tcr_test::run_command(cli() + " reconstruct " + quote(curves) +
+                " --genus 1:1,2:0 --quiet --mesh-density 0.08 -o " + quote(vtm) + " --report " + quote(report),
+              &out, &err),
+    0)
+    << err;
+  EXPECT_NE(out.find("label 1, genus 1"), std::string::npos) << out;
+  EXPECT_NE(out.find("label 2, genus 0"), std::string::npos) << out;
+  vtkNew<vtkXMLMultiBlockDataReader> reader;
+  reader->SetFileName(vtm.c_str());
+  reader->Update();
+  vtkMultiBlockDataSet* blocks = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutput());
+  ASSERT_NE(blocks, nullptr);
+  ASSERT_EQ(blocks->GetNumberOfBlocks(), 2u);
+  const int genus[] = { 1, 0 };
+  for (unsigned int b = 0; b < 2; ++b)
+  {
+    EXPECT_STREQ(blocks->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()),
+      std::to_string(b + 1).c_str());
+    tcr::TriangleSurface surface;
+    ASSERT_TRUE(tcr::polydata_to_surface(vtkPolyData::SafeDownCast(blocks->GetBlock(b)), surface));
+    const tcr::SurfaceReport check = tcr::check_surface(surface);
+    EXPECT_TRUE(check.valid(genus[b])) << "label " << b + 1 << ": " << check.problem(genus[b]);
+  }
+  std::ifstream in(report);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["status"], "success");
+  ASSERT_EQ(j["labels"].size(), 2u);
+  EXPECT_EQ(j["labels"][0]["label"], 1);
+  EXPECT_EQ(j["labels"][0]["genus"], 1);
+  EXPECT_EQ(j["labels"][1]["genus"], 0);
+  EXPECT_TRUE(j["contactsChecked"].get<bool>());
+  EXPECT_TRUE(j["contacts"].empty()) << "the shapes stand 15 mm apart";
+
+  // One genus for every label, one file per label beside OUT.
+  ASSERT_EQ(tcr_test::run_command(cli() + " reconstruct " + quote(curves) +
+                " --genus 1 --quiet --mesh-density 0.08 -o " + quote(dir + "/organs.stl"), &out, &err),
+    0)
+    << err;
+  EXPECT_TRUE(fs::exists(dir + "/organs-label1.stl"));
+  EXPECT_TRUE(fs::exists(dir + "/organs-label2.stl"));
+  EXPECT_FALSE(fs::exists(dir + "/organs.stl"));
+
+  // Nothing is written unless every label succeeds: genus 2 is unreachable for the sphere's
+  // few curves after the torus succeeded.
+  const std::string none = dir + "/none";
+  fs::create_directory(none);
+  EXPECT_EQ(tcr_test::run_command(cli() + " reconstruct " + quote(curves) +
+                " --genus 1:1,2:7 --quiet --mesh-density 0.08 -o " + quote(none + "/x.vtp"), &out, &err),
+    2);
+  EXPECT_NE(err.find("label 2: "), std::string::npos) << err;
+  EXPECT_TRUE(fs::is_empty(none)) << "label 1's surface must not be left behind";
+
+  // Bad per-label genus specifications.
+  for (const char* spec : { "1:1", "1:1,2:0,9:0", "1:x", "0:1,2:0", "1:1,1:2,2:0", "1:-1,2:0" })
+  {
+    EXPECT_EQ(tcr_test::run_command(cli() + " reconstruct " + quote(curves) + " --genus " + spec +
+                  " --quiet -o " + quote(none + "/x.vtm"), &out, &err),
+      2)
+      << spec;
+    EXPECT_TRUE(fs::is_empty(none)) << spec;
+  }
+  EXPECT_EQ(tcr_test::run_command(cli() + " reconstruct " + quote(curves) +
+                " --genus 1:1 --quiet -o " + quote(none + "/x.vtm"), &out, &err),
+    2);
+  EXPECT_NE(err.find("no genus is given for label 2"), std::string::npos) << err;
 }

@@ -144,3 +144,38 @@ TEST(vtkTopologyConstrainedReconstruction, IntensityVolumeRecoversTheTorusFromSp
   EXPECT_LT(with, 0.65 * without) << "mean distance from the torus (mm): with the volume " << with
                                  << ", without " << without;
 }
+
+TEST(vtkTopologyConstrainedReconstruction, LabelSelectsOneMaterialOfSeveral)
+{
+  std::string error;
+  const tcr::CrossSectionSet organs = tcr::generate_labelled_cross_sections(
+    { tcr::make_shape("sphere"), tcr::make_shape("torus") }, 15.0, "parallel:5:z+oblique:2:5",
+    tcr::SliceOptions(), &error);
+  ASSERT_TRUE(error.empty()) << error;
+  vtkNew<vtkTopologyConstrainedReconstruction> filter;
+  Events events(filter);
+  filter->SetInputData(tcr::to_polydata(organs));
+  filter->SetMeshDensity(0.08);
+  filter->SetTargetGenus(1);
+  // Label 0 on a two-label input: an error naming the labels.
+  filter->Update();
+  EXPECT_EQ(events.errors, 1);
+  EXPECT_NE(std::string(filter->GetLastError()).find("labels 1 and 2"), std::string::npos)
+    << filter->GetLastError();
+  filter->SetLabel(3);
+  filter->Update();
+  EXPECT_EQ(events.errors, 2);
+  EXPECT_NE(std::string(filter->GetLastError()).find("no curve has label 3"), std::string::npos)
+    << filter->GetLastError();
+  // Label 2, the torus.
+  filter->SetLabel(2);
+  filter->Update();
+  EXPECT_EQ(events.errors, 2) << filter->GetLastError();
+  EXPECT_EQ(filter->GetAchievedGenus(), 1);
+  tcr::TriangleSurface surface;
+  ASSERT_TRUE(tcr::polydata_to_surface(filter->GetOutput(), surface));
+  for (const Eigen::Vector3d& x : surface.points)
+  {
+    ASSERT_GT(x.x(), 0.0) << "only the torus, which stands right of the sphere";
+  }
+}

@@ -14,13 +14,14 @@
 namespace tcr_test
 {
 /// Cross-sections of a synthetic shape (plane spec as for `toporecon generate`), validated,
-/// at a grid of 1 % of the shape's diagonal (coarse enough for quick tests).
-inline tcr::CrossSectionSet generated_sections(const std::string& shape, const std::string& spec)
+/// at a grid of `resolution` of the shape's diagonal (1 %: coarse enough for quick tests).
+inline tcr::CrossSectionSet generated_sections(
+  const std::string& shape, const std::string& spec, double resolution = 0.01)
 {
   std::string error;
   const tcr::ImplicitShape s = tcr::make_shape(shape, &error);
   tcr::SliceOptions options;
-  options.relativeResolution = 0.01;
+  options.relativeResolution = resolution;
   tcr::CrossSectionSet set = tcr::generate_cross_sections(s, spec, options, &error);
   EXPECT_TRUE(error.empty()) << error;
   return set;
