@@ -14,7 +14,8 @@
 namespace toporecon
 {
 
-tcr::CrossSectionSet read_input(const std::vector<std::string>& paths)
+tcr::CrossSectionSet read_input(
+  const std::vector<std::string>& paths, std::vector<std::string>* readerWarnings)
 {
   tcr::CrossSectionSet set;
   std::string error;
@@ -26,6 +27,10 @@ tcr::CrossSectionSet read_input(const std::vector<std::string>& paths)
   for (const std::string& w : warnings)
   {
     std::cerr << "warning: " << w << "\n";
+  }
+  if (readerWarnings)
+  {
+    readerWarnings->insert(readerWarnings->end(), warnings.begin(), warnings.end());
   }
   return set;
 }

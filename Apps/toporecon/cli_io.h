@@ -15,8 +15,10 @@
 
 namespace toporecon
 {
-/// Reads and merges cross-section files; an InputError names the file and the fault.
-tcr::CrossSectionSet read_input(const std::vector<std::string>& paths);
+/// Reads and merges cross-section files; an InputError names the file and the fault. The
+/// readers' warnings (what they repaired) go to stderr and, when given, to `warnings`.
+tcr::CrossSectionSet read_input(
+  const std::vector<std::string>& paths, std::vector<std::string>* warnings = nullptr);
 
 /// Validation options from --plane-tolerance and --crossing-tolerance.
 tcr::ValidationOptions validation_options(const Args& args);

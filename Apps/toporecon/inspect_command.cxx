@@ -69,7 +69,8 @@ int inspect_command(const std::vector<std::string>& argv)
   {
     throw UsageError("no input file");
   }
-  tcr::CrossSectionSet set = read_input(args.positional());
+  std::vector<std::string> readerWarnings;
+  tcr::CrossSectionSet set = read_input(args.positional(), &readerWarnings);
   const tcr::ValidationOptions options = validation_options(args);
   // Summarise the input as read, then validate a copy: the summary describes the file.
   const tcr::Bounds box = set.bounds();
@@ -83,6 +84,8 @@ int inspect_command(const std::vector<std::string>& argv)
   out["labels"] = tcr::material_labels(set);
   out["vertexCount"] = set.vertex_count();
   out["labelsExplicit"] = set.labelsExplicit;
+  // What the readers repaired (refitted planes, dropped vertices), before validation's own.
+  out["readerWarnings"] = readerWarnings;
   if (box.valid)
   {
     out["bounds"] = { { "min", vec(box.min) }, { "max", vec(box.max) },

@@ -171,7 +171,8 @@ std::map<int, int> parse_genus(const std::string& text, int& genus)
 // Several labels: one surface each, written only when every label succeeded.
 int reconstruct_each_label(const Args& args, const tcr::CrossSectionSet& set,
   const std::map<int, int>& genusByLabel, const tcr::ReconstructionOptions& options,
-  const tcr::IntensitySampler& intensity, ProgressBar& bar, const std::string& output)
+  const tcr::IntensitySampler& intensity, ProgressBar& bar, const std::string& output,
+  const std::vector<std::string>& readerWarnings)
 {
   tcr::MultiLabelResult result;
   tcr::reconstruct_labels(set, genusByLabel, options, intensity, result, std::ref(bar));
@@ -180,6 +181,7 @@ int reconstruct_each_label(const Args& args, const tcr::CrossSectionSet& set,
   {
     std::cerr << "warning: " << w << "\n";
   }
+  result.warnings.insert(result.warnings.begin(), readerWarnings.begin(), readerWarnings.end());
   const std::string report = tcr::multi_label_report_json(result, options);
   if (result.status != tcr::ReconstructionStatus::Success)
   {
@@ -297,7 +299,8 @@ int reconstruct_command(const std::vector<std::string>& argv)
                      "and --beta >= 0 are required");
   }
 
-  tcr::CrossSectionSet set = read_input(args.positional());
+  std::vector<std::string> readerWarnings;
+  tcr::CrossSectionSet set = read_input(args.positional(), &readerWarnings);
   tcr::IntensitySampler intensity;
   if (args.has("volume"))
   {
@@ -315,7 +318,8 @@ int reconstruct_command(const std::vector<std::string>& argv)
   bar.enabled = !args.has("quiet") && ::isatty(STDERR_FILENO);
   if (multiBlock || !genusByLabel.empty() || tcr::material_labels(set).size() > 1)
   {
-    return reconstruct_each_label(args, set, genusByLabel, options, intensity, bar, output);
+    return reconstruct_each_label(
+      args, set, genusByLabel, options, intensity, bar, output, readerWarnings);
   }
   tcr::ReconstructionResult result;
   tcr::reconstruct(set, options, intensity, result, std::ref(bar));
@@ -324,6 +328,8 @@ int reconstruct_command(const std::vector<std::string>& argv)
   {
     std::cerr << "warning: " << w << "\n";
   }
+  // The report lists every repair, the readers' first (already printed by read_input).
+  result.warnings.insert(result.warnings.begin(), readerWarnings.begin(), readerWarnings.end());
   switch (result.status)
   {
     case tcr::ReconstructionStatus::Success:

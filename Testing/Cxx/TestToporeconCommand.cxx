@@ -259,6 +259,9 @@ TEST(ToporeconCommand, SeveralLabelsGiveOneSurfacePerLabelOrNothing)
     0)
     << err;
 
+  ASSERT_EQ(tcr_test::run_command(cli() + " inspect " + quote(curves), &out, &err), 0) << err;
+  EXPECT_EQ(nlohmann::json::parse(out)["labels"], nlohmann::json::array({ 1, 2 }));
+
   // Per-label genus into a multi-block: blocks named by label, each surface valid.
   const std::string vtm = dir + "/organs.vtm";
   const std::string report = dir + "/organs.json";
@@ -327,4 +330,28 @@ TEST(ToporeconCommand, SeveralLabelsGiveOneSurfacePerLabelOrNothing)
                 " --genus 1:1 --quiet -o " + quote(none + "/x.vtm"), &out, &err),
     2);
   EXPECT_NE(err.find("no genus is given for label 2"), std::string::npos) << err;
+}
+
+TEST(ToporeconCommand, CslRepairsAreReportedAndMalformedHoleMarksExitTwoWithTheLine)
+{
+  const std::string dir = tcr_test::temporary_folder();
+  // A square with a marked hole, the hole's plane equation a little noisy.
+  const std::string ok = tcr_test::write_text(dir + "/ring.csl",
+    "CSLC\n1 2\n1 8 2 0 0 1 -0.01\n"
+    "0 0 0\n40 0 0\n40 40 0\n0 40 0\n10 10 0.02\n30 10 0\n30 30 0.02\n10 30 0\n"
+    "4 1 0 1 2 3\n4h0 1 4 5 6 7\n");
+  std::string out, err;
+  ASSERT_EQ(tcr_test::run_command(cli() + " inspect " + quote(ok), &out, &err), 0) << err;
+  const nlohmann::json j = nlohmann::json::parse(out);
+  ASSERT_EQ(j["readerWarnings"].size(), 1u) << out;
+  EXPECT_NE(j["readerWarnings"][0].get<std::string>().find("ring.csl:3: plane 0"),
+    std::string::npos);
+  EXPECT_NE(err.find("warning: "), std::string::npos) << "repairs are also printed";
+  const std::string bad = tcr_test::write_text(dir + "/bad.csl",
+    "CSLC\n1 2\n1 8 2 0 0 1 0\n"
+    "0 0 0\n40 0 0\n40 40 0\n0 40 0\n10 10 0\n30 10 0\n30 30 0\n10 30 0\n"
+    "4 1 0 1 2 3\n4h 1 4 5 6 7\n");
+  EXPECT_EQ(tcr_test::run_command(cli() + " inspect " + quote(bad), &out, &err), 2);
+  EXPECT_NE(err.find("bad.csl:13:"), std::string::npos) << err;
+  EXPECT_NE(err.find("'4h'"), std::string::npos) << err;
 }
