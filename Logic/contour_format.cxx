@@ -198,8 +198,10 @@ void build_curves(const TextTokens& tokens, int p, const RawPlane& raw, CrossSec
       break;
     case PlaneEquationFit::Refitted:
     {
+      // Measured on the vertices kept (unused ones are dropped below).
       std::ostringstream moved;
-      moved << project_onto_plane(plane, vertices);
+      moved << project_onto_plane(plane, used);
+      project_onto_plane(plane, vertices);
       warnings.push_back(tokens.source() + ":" + std::to_string(raw.line) + ": " + name + ": " +
         detail + "; using the plane fitted to the vertices instead, onto which its " +
         std::to_string(used.size()) + " vertices were projected (moved by up to " +

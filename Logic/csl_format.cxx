@@ -24,6 +24,22 @@ namespace tcr
 namespace
 {
 
+// Whether `polygon` lies inside `other`, judged at one of its vertices that is not also a
+// vertex of `other`: components may share vertices (touching curves), and a shared vertex lies
+// on both boundaries, where the even-odd test says nothing. Curves do not cross (validation
+// checks that), so one such vertex decides.
+bool inside(const std::vector<Eigen::Vector2d>& polygon, const std::vector<Eigen::Vector2d>& other)
+{
+  for (const Eigen::Vector2d& x : polygon)
+  {
+    if (std::find(other.begin(), other.end(), x) == other.end())
+    {
+      return point_in_polygon(x, other);
+    }
+  }
+  return false; // the same vertices: not inside
+}
+
 // Orients the curves of one plane by their nesting depth among the curves of their own label:
 // even depth counter-clockwise (material inside), odd depth clockwise (a hole). Reversal keeps
 // the first point.
@@ -40,9 +56,7 @@ void orient_by_nesting(const Plane& plane, std::vector<Curve*>& curves)
     int depth = 0;
     for (std::size_t j = 0; j < curves.size(); ++j)
     {
-      // Curves do not cross (validation checks that), so one vertex decides containment.
-      if (j != i && curves[j]->label == curves[i]->label &&
-        point_in_polygon(polygons[i][0], polygons[j]))
+      if (j != i && curves[j]->label == curves[i]->label && inside(polygons[i], polygons[j]))
       {
         ++depth;
       }
@@ -136,8 +150,7 @@ void resolve_plane_labels(const TextTokens& tokens, const std::string& name,
       fail_at(c, what + ": marked as a hole of component " + std::to_string(c.parent) +
         ", which is itself a hole");
     }
-    // Curves do not cross (validation checks that), so one vertex decides containment.
-    if (!point_in_polygon(polygons[k][0], polygons[c.parent]))
+    if (!inside(polygons[k], polygons[c.parent]))
     {
       fail_at(c, what + ": marked as a hole of component " + std::to_string(c.parent) +
         ", but it lies outside that component (its first vertex is at " +
@@ -169,7 +182,7 @@ void resolve_plane_labels(const TextTokens& tokens, const std::string& name,
     {
       const double area = std::abs(signed_area(polygons[m]));
       if (m != self && components[m].label != 0 && components[m].parent < 0 &&
-        point_in_polygon(polygons[self][0], polygons[m]) && (inner < 0 || area < innerArea))
+        inside(polygons[self], polygons[m]) && (inner < 0 || area < innerArea))
       {
         inner = m;
         innerArea = area;
@@ -309,7 +322,8 @@ void parse(TextTokens& tokens, CrossSectionSet& set, std::vector<std::string>& w
       text << moved;
       warnings.push_back(tokens.source() + ":" + std::to_string(planeLine) + ": " + name + ": " +
         detail + "; using the plane fitted to the vertices instead, onto which its " +
-        std::to_string(used.size()) + " vertices were projected (moved by up to " + text.str() +
+        std::to_string(std::count_if(owner.begin(), owner.end(), [](int o) { return o >= 0; })) +
+        " vertices were projected (moved by up to " + text.str() +
         ")");
     }
     set.planes.push_back(plane);
@@ -373,7 +387,7 @@ std::vector<int> hole_parents(const CrossSectionSet& set, const std::vector<int>
     for (std::size_t m = 0; m < ids.size(); ++m)
     {
       if (m != k && areas[m] > 0 && set.curves[ids[m]].label == set.curves[ids[k]].label &&
-        point_in_polygon(polygons[k][0], polygons[m]) &&
+        inside(polygons[k], polygons[m]) &&
         (parents[k] < 0 || areas[m] < areas[parents[k]]))
       {
         parents[k] = static_cast<int>(m);

@@ -108,20 +108,46 @@ bool reconstruct_labels(const CrossSectionSet& input, const std::map<int, int>& 
   // Curves of different labels must not meet on a plane; that needs the whole set. Everything
   // else is each label's own business (its run validates and repairs it with its own
   // tolerances, so that a label's surface is exactly what the binary method gives it alone).
-  CrossSectionSet copy = input;
   ValidationOptions check = options.validation;
   check.repair = false;
-  result.validation = validate_cross_sections(copy, check);
-  for (const Finding& f : result.validation.findings)
-  {
-    if (f.code == "curves-cross" && f.curve >= 0 && f.otherCurve >= 0 &&
-      input.curves[f.curve].label != input.curves[f.otherCurve].label)
+  // The first error where two labels' curves meet, or "".
+  const auto labels_meet = [&](const CrossSectionSet& curves, const std::string& when) {
+    CrossSectionSet copy = curves;
+    const ValidationReport report = validate_cross_sections(copy, check);
+    for (const Finding& f : report.findings)
     {
-      return finish(ReconstructionStatus::InvalidInput,
-        f.message + ": they bound different materials (labels " +
-          std::to_string(input.curves[f.curve].label) + " and " +
-          std::to_string(input.curves[f.otherCurve].label) + "), which must not meet");
+      if (f.code == "curves-cross" && f.curve >= 0 && f.otherCurve >= 0 &&
+        curves.curves[f.curve].label != curves.curves[f.otherCurve].label)
+      {
+        return f.message + when + ": they bound different materials (labels " +
+          std::to_string(curves.curves[f.curve].label) + " and " +
+          std::to_string(curves.curves[f.otherCurve].label) + "), which must not meet";
+      }
     }
+    return std::string();
+  };
+  std::string meet = labels_meet(input, "");
+  if (meet.empty())
+  {
+    // Each label's repairs (moved apart, snapped, cut) do not see the other labels: check the
+    // repaired curves together too. A label whose own validation fails is left to its run.
+    CrossSectionSet repaired;
+    repaired.planes = input.planes;
+    repaired.source = input.source;
+    for (int label : labels)
+    {
+      CrossSectionSet one = select_label(input, label);
+      if (validate_cross_sections(one, options.validation).ok())
+      {
+        repaired.curves.insert(repaired.curves.end(), one.curves.begin(), one.curves.end());
+      }
+    }
+    meet = labels_meet(repaired,
+      " after each label's own repairs (curves numbered label by label)");
+  }
+  if (!meet.empty())
+  {
+    return finish(ReconstructionStatus::InvalidInput, meet);
   }
   const CrossSectionSet& set = input;
 

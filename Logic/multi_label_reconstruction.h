@@ -5,7 +5,8 @@
 // label's curves with every plane kept, so that each label's surface is exactly the one the
 // binary method gives it alone (validated and repaired with its own tolerances). Before that
 // the whole set is checked for curves of different labels that cross or touch on a plane (an
-// error: different materials must not meet). The surfaces are built independently:
+// error: different materials must not meet), as read and after each label's own repairs. The
+// surfaces are built independently:
 // where two labels' curves lie close, their surfaces may meet between the planes. That is
 // checked (exact triangle-pair tests between the surfaces) and reported per pair of labels as
 // a warning; it is not prevented (a joint reconstruction of all labels, the paper's
@@ -42,7 +43,6 @@ struct MultiLabelResult
   ReconstructionStatus status = ReconstructionStatus::Failed;
   std::string message; // for a failure, prefixed with the label ("label 4: ...")
   int failedLabel = 0; // the label whose reconstruction failed, 0 when none did
-  ValidationReport validation; // of the whole set, repair off (only its cross-label errors count)
   std::vector<std::string> warnings; // every label's, label-prefixed; contacts
   std::vector<LabelReconstruction> labels; // in increasing label order
   std::vector<LabelSurfaceContact> contacts; // pairs of labels whose surfaces intersect

@@ -227,23 +227,64 @@ bool write_surface_blocks(
     fs::remove_all(temporary, ec);
     return fail("write error (disk full?)");
   }
-  // The blocks' folder first (replacing an earlier output's), the .vtm that names them last.
+  // The blocks' folder first, the .vtm that names them last. A folder already standing there is
+  // replaced only when it is an earlier output's (nothing in it but "<stem>_N.vtp" files); it
+  // is moved aside, not deleted, until the new .vtm is in place.
   const fs::path pieces = folder / stem;
-  fs::remove_all(pieces, ec);
-  fs::rename(temporary / stem, pieces, ec);
+  const fs::path aside = temporary / "previous";
+  bool hadPieces = false;
+  if (fs::exists(pieces, ec))
+  {
+    bool earlierOutput = fs::is_directory(pieces, ec);
+    for (fs::directory_iterator it(pieces, ec), end; earlierOutput && !ec && it != end;
+         it.increment(ec))
+    {
+      const std::string name = it->path().filename().string();
+      earlierOutput = it->is_regular_file(ec) && name.rfind(stem + "_", 0) == 0 &&
+        file_format_extension(name) == ".vtp";
+    }
+    if (!earlierOutput || ec)
+    {
+      fs::remove_all(temporary, ec);
+      return fail("'" + pieces.string() + "' exists and is not an earlier output's folder of "
+        "blocks; choose another output name");
+    }
+    fs::rename(pieces, aside, ec);
+    hadPieces = !ec;
+  }
   if (!ec)
   {
-    fs::rename(temporary / (stem + ".vtm"), target, ec);
+    fs::rename(temporary / stem, pieces, ec);
+    if (!ec)
+    {
+      fs::rename(temporary / (stem + ".vtm"), target, ec);
+      if (ec)
+      {
+        std::error_code ignored;
+        fs::rename(pieces, temporary / stem, ignored); // cleaned up with the temporary folder
+      }
+    }
   }
   if (ec)
   {
     const std::string reason = ec.message();
-    fs::remove_all(pieces, ec);
-    fs::remove_all(temporary, ec);
+    std::error_code ignored;
+    if (hadPieces)
+    {
+      fs::rename(aside, pieces, ignored); // the earlier output stands as it was
+    }
+    fs::remove_all(temporary, ignored);
     return fail("cannot move the written files into place (" + reason + ")");
   }
   fs::remove_all(temporary, ec);
   return true;
+}
+
+/// The folder of blocks beside a .vtm written by write_surface_blocks.
+std::string surface_blocks_folder(const std::string& path)
+{
+  const std::filesystem::path target(path);
+  return (target.parent_path() / target.stem()).string();
 }
 
 std::string label_surface_path(const std::string& path, int label)

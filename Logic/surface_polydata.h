@@ -37,10 +37,15 @@ VTKTOPORECONLOGIC_EXPORT bool can_write_surface(const std::string& path);
 /// Writes named surfaces as a VTK multi-block file (.vtm, with the blocks as .vtp files in the
 /// folder of the same name beside it, as vtkXMLMultiBlockDataWriter lays them out; each block's
 /// vtkCompositeDataSet::NAME() is its name). Everything is written into a temporary folder
-/// first and moved into place, the .vtm last: a failure leaves no file.
+/// first and moved into place, the .vtm last: a failure leaves no file and an earlier output
+/// as it was. A folder of that name that is not an earlier output's blocks is an error, never
+/// deleted.
 VTKTOPORECONLOGIC_EXPORT bool write_surface_blocks(
   const std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>>& blocks,
   const std::string& path, std::string* error = nullptr);
+
+/// The folder of blocks beside a .vtm written by write_surface_blocks ("out.vtm" -> "out").
+VTKTOPORECONLOGIC_EXPORT std::string surface_blocks_folder(const std::string& path);
 
 /// The path of one label's surface beside `path`: "out.vtp" -> "out-label4.vtp".
 VTKTOPORECONLOGIC_EXPORT std::string label_surface_path(const std::string& path, int label);

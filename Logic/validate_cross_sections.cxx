@@ -324,10 +324,17 @@ bool move_keeps_curves_apart(const std::vector<std::vector<Eigen::Vector2d>>& po
         }
         if (i == (before + n - 1) % n || i == after)
         {
-          // Shares prev (or next) with a new segment: fails only by folding back.
-          const Eigen::Vector2d& far = i == after ? b : a;
-          if (point_segment_distance(far, i == after ? q : prev, i == after ? next : q) <= eps ||
+          // Shares next (or prev) with one new segment, which fails only by folding back onto
+          // it; the other new segment shares nothing with it (unless the curve is a triangle)
+          // and must not meet it at all.
+          const bool atNext = i == after;
+          const Eigen::Vector2d& far = atNext ? b : a;
+          if (point_segment_distance(far, atNext ? q : prev, atNext ? next : q) <= eps ||
             point_segment_distance(q, a, b) <= eps)
+          {
+            return false;
+          }
+          if (n > 3 && (atNext ? segments_meet(prev, q, a, b, eps) : segments_meet(q, next, a, b, eps)))
           {
             return false;
           }

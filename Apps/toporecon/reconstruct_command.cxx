@@ -16,6 +16,7 @@
 #include <vtkImageData.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -205,7 +206,10 @@ int reconstruct_each_label(const Args& args, const tcr::CrossSectionSet& set,
       blocks.emplace_back(std::to_string(l.label), tcr::surface_to_polydata(l.result.surface));
     }
     ok = tcr::write_surface_blocks(blocks, output, &error);
-    written.push_back(output);
+    if (ok)
+    {
+      written.push_back(output);
+    }
   }
   else
   {
@@ -222,10 +226,15 @@ int reconstruct_each_label(const Args& args, const tcr::CrossSectionSet& set,
   }
   if (!ok || !write_report_text(args, report))
   {
-    // All or nothing: the labels written so far go too.
+    // All or nothing: the labels written so far go too (a .vtm with its folder of blocks).
     for (const std::string& path : written)
     {
-      std::remove(path.c_str());
+      std::error_code ignored;
+      if (tcr::file_format_extension(path) == ".vtm")
+      {
+        std::filesystem::remove_all(tcr::surface_blocks_folder(path), ignored);
+      }
+      std::filesystem::remove(path, ignored);
     }
     if (!ok)
     {

@@ -212,6 +212,16 @@ TEST(CslFormat, ComponentsSharingAVertexAreReadAsTouchingCurves)
   ASSERT_TRUE(read_text(text, set, &error)) << error;
   ASSERT_EQ(set.curves.size(), 2u);
   EXPECT_EQ(set.curves[0].points[2], set.curves[1].points[0]);
+  EXPECT_GT(tcr::signed_area(set.planes[0], set.curves[1]), 0) << "a lobe, not a hole";
+
+  // A marked hole whose first vertex is its parent's corner: containment is judged elsewhere.
+  const char* corner = "CSLC\n1 2\n1 6 2 0 0 1 0\n"
+                       "0 0 0\n4 0 0\n4 4 0\n0 4 0\n3 2 0\n2 3 0\n"
+                       "4 1 0 1 2 3\n3h0 0 2 4 5\n";
+  ASSERT_TRUE(read_text(corner, set, &error)) << error;
+  ASSERT_EQ(set.curves.size(), 2u);
+  EXPECT_EQ(set.curves[1].label, 1);
+  EXPECT_LT(tcr::signed_area(set.planes[0], set.curves[1]), 0) << "the hole runs clockwise";
 }
 
 TEST(CslFormat, NoisyPlaneEquationIsRefittedWithTheMoveReported)

@@ -463,7 +463,12 @@ TEST(ValidateCrossSections, TouchingCurvesAreMovedApartWithAWarning)
   // 1. Two lobes sharing a vertex (as a .csl component list sharing an index gives them).
   // 2. A vertex of one curve on the middle of the other's segment.
   // 3. A hole touching its outer curve from inside.
+  // 4. A lobe touching a curve whose far side comes back close under the touching vertex: of
+  //    the two sides to move to, the one with more room would make the curve cross itself.
   std::vector<std::vector<std::vector<Eigen::Vector3d>>> cases = {
+    { { { -1, 0, 0 }, { 0, 0, 0 }, { 1, 0, 0 }, { -0.5, -0.08, 0 }, { -0.5, -1, 0 },
+        { -1.5, -1, 0 }, { -1.5, 0.5, 0 } },
+      { { 0, 0, 0 }, { 0.3, 1, 0 }, { -0.3, 1, 0 } } },
     { { { 0, 0, 0 }, { 2, 0, 0 }, { 2, 2, 0 }, { 0, 2, 0 } },
       { { 2, 2, 0 }, { 4, 2, 0 }, { 4, 4, 0 }, { 2, 4, 0 } } },
     { { { 0, 0, 0 }, { 2, 0, 0 }, { 2, 2, 0 }, { 0, 2, 0 } },
