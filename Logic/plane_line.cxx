@@ -51,4 +51,34 @@ std::vector<PolygonLineCrossing> polygon_line_crossings(
   return out;
 }
 
+std::vector<PolygonLineCrossing> polygon_line_crossings(
+  const std::vector<const std::vector<Eigen::Vector3d>*>& polygons, const Plane& other,
+  double eps, const Eigen::Vector3d& p0, const Eigen::Vector3d& d)
+{
+  std::vector<PolygonLineCrossing> out;
+  for (int k = 0; k < static_cast<int>(polygons.size()); ++k)
+  {
+    const std::vector<Eigen::Vector3d>& pts = *polygons[k];
+    const int n = static_cast<int>(pts.size());
+    for (int i = 0; i < n; ++i)
+    {
+      const Eigen::Vector3d& a = pts[i];
+      const Eigen::Vector3d& b = pts[(i + 1) % n];
+      const double sa = (a - other.origin).dot(other.normal);
+      const double sb = (b - other.origin).dot(other.normal);
+      if ((sa >= -eps) == (sb >= -eps))
+      {
+        continue;
+      }
+      // The positive end may lie up to eps below the plane: keep the point in the segment.
+      const double w = std::clamp(sa / (sa - sb), 0.0, 1.0);
+      const double ta = (a - p0).dot(d), tb = (b - p0).dot(d);
+      out.push_back({ ta + w * (tb - ta), k, i, w });
+    }
+  }
+  std::sort(out.begin(), out.end(),
+    [](const PolygonLineCrossing& x, const PolygonLineCrossing& y) { return x.t < y.t; });
+  return out;
+}
+
 } // namespace tcr

@@ -35,6 +35,14 @@ VTKTOPORECONLOGIC_EXPORT std::vector<PolygonLineCrossing> polygon_line_crossings
   const std::vector<const std::vector<Eigen::Vector3d>*>& polygons, const Plane& plane,
   const Eigen::Vector3d& p0, const Eigen::Vector3d& d);
 
+/// \overload The side of a vertex is its signed distance to `other`, the plane crossing `plane`
+/// in the line, and a vertex within `eps` of `other` counts as lying on its positive side: the
+/// rule of the arrangement (curve_arrangement.h), so that validation and arrangement see the same
+/// crossings, also where rounding leaves a snapped vertex a hair off the line.
+VTKTOPORECONLOGIC_EXPORT std::vector<PolygonLineCrossing> polygon_line_crossings(
+  const std::vector<const std::vector<Eigen::Vector3d>*>& polygons, const Plane& other,
+  double eps, const Eigen::Vector3d& p0, const Eigen::Vector3d& d);
+
 } // namespace tcr
 
 #endif

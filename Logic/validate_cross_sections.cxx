@@ -9,8 +9,10 @@
 // curves cut out of L must equal B's. Because the curves of a plane are simple and properly
 // nested (checked before), walking along L the inside state flips at every crossing of any curve
 // of the plane; sorting the crossing parameters therefore gives the intervals without needing
-// orientation. Vertices lying exactly on L are treated as lying on its positive side (a
-// symbolic perturbation), so a curve touching L without crossing it adds no crossing.
+// orientation. A vertex of A's curve within 1e-9 of the diagonal of plane B (so on L, or a
+// rounding away from it) counts as lying on B's positive side, exactly as the arrangement
+// decides it (curve_arrangement.h): a curve touching L without crossing it adds no crossing,
+// and validation and arrangement agree on every crossing.
 // Matching crossings are moved to their common midpoint q on L and written into both curves
 // as the same coordinates: an existing vertex within the snap radius is moved there (which
 // keeps short edges out of the later meshes), otherwise q is inserted into the segment. A
@@ -831,7 +833,7 @@ struct Crossing
 
 // The crossings of a plane's curves with a line (plane_line.h), with curve ids.
 std::vector<Crossing> line_crossings(const CrossSectionSet& set, const std::vector<int>& ids,
-  const Plane& plane, const Eigen::Vector3d& p0, const Eigen::Vector3d& d)
+  const Plane& other, double eps, const Eigen::Vector3d& p0, const Eigen::Vector3d& d)
 {
   std::vector<const std::vector<Eigen::Vector3d>*> polygons;
   for (int c : ids)
@@ -839,7 +841,7 @@ std::vector<Crossing> line_crossings(const CrossSectionSet& set, const std::vect
     polygons.push_back(&set.curves[c].points);
   }
   std::vector<Crossing> out;
-  for (const PolygonLineCrossing& x : polygon_line_crossings(polygons, plane, p0, d))
+  for (const PolygonLineCrossing& x : polygon_line_crossings(polygons, other, eps, p0, d))
   {
     out.push_back({ x.t, ids[x.polygon], x.segment, x.along });
   }
@@ -971,8 +973,9 @@ bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& 
       }
       for (const std::vector<std::vector<int>>& labelled : byLabel)
       {
-      const std::vector<Crossing> xa = line_crossings(set, labelled[i], A, p0, d);
-      const std::vector<Crossing> xb = line_crossings(set, labelled[j], B, p0, d);
+      // Sides as the arrangement decides them: of A's curves against B, of B's against A.
+      const std::vector<Crossing> xa = line_crossings(set, labelled[i], B, samePoint, p0, d);
+      const std::vector<Crossing> xb = line_crossings(set, labelled[j], A, samePoint, p0, d);
       bool agree = xa.size() == xb.size();
       std::size_t bad = 0;
       double worst = 0.0;

@@ -1,6 +1,12 @@
 // Validation and repair: each defect the foundation issue lists, on hand-made sets.
 #include "validate_cross_sections.h"
 
+#include "cross_section_io.h"
+#include "cross_section_arrangement.h"
+#include "slice_shape.h"
+#include "synthetic_shapes.h"
+#include "test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -554,4 +560,47 @@ TEST(ValidateCrossSections, EachLabelIsNestedAndCrossedOnItsOwn)
   mismatch.curves[2].label = 1;
   r = tcr::validate_cross_sections(mismatch);
   EXPECT_TRUE(has(r, "crossing-mismatch", Severity::Error));
+}
+
+TEST(ValidateCrossSections, CrossingSidesAreTheArrangementsAndSurviveAFileRoundTrip)
+{
+  // Two generated sets the soak test found (Docs/Robustness.md). In both, a curve runs along a
+  // crossing line for a stretch, and validation used to break the tie of a vertex on the line
+  // towards the other side than the arrangement does: the first set then passed validation and
+  // failed in the arrangement ("the loop ... does not continue"); the second, once written and
+  // read back (its planes from the file's equations, so its snapped vertices a rounding off the
+  // line), failed validation with a sliver interval. Sides now follow the arrangement's rule.
+  struct Case
+  {
+    const char* shape;
+    const char* spec;
+    double resolution;
+  };
+  for (const Case& c : { Case{ "genus3", "parallel:2:0.580,0.801,0.148+oblique:4:12052", 0.0113 },
+         Case{ "genus3", "oblique:7:62865", 0.0104 } })
+  {
+    tcr::SliceOptions options;
+    options.relativeResolution = c.resolution;
+    std::string error;
+    const tcr::CrossSectionSet set =
+      tcr::generate_cross_sections(tcr::make_shape(c.shape), c.spec, options, &error);
+    ASSERT_TRUE(error.empty()) << c.spec << ": " << error;
+    tcr::CrossSectionSet again = set;
+    const tcr::ValidationReport r = tcr::validate_cross_sections(again);
+    ASSERT_TRUE(r.ok()) << c.spec << ": " << r.first_error();
+    tcr::Arrangement arrangement;
+    ASSERT_TRUE(tcr::build_arrangement(again, tcr::ArrangementOptions(), arrangement, error))
+      << c.spec << ": " << error;
+    for (const char* ext : { ".contour", ".csl" })
+    {
+      const std::string path = tcr_test::temporary_folder() + "/set" + ext;
+      ASSERT_TRUE(tcr::write_cross_sections(set, path, &error)) << error;
+      tcr::CrossSectionSet read;
+      ASSERT_TRUE(tcr::read_cross_sections({ path }, read, &error)) << error;
+      const tcr::ValidationReport rr = tcr::validate_cross_sections(read);
+      ASSERT_TRUE(rr.ok()) << c.spec << ext << ": " << rr.first_error();
+      ASSERT_TRUE(tcr::build_arrangement(read, tcr::ArrangementOptions(), arrangement, error))
+        << c.spec << ext << ": " << error;
+    }
+  }
 }
