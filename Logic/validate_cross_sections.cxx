@@ -925,6 +925,96 @@ const Eigen::Vector3d* pinned_vertex_near(const CrossSectionSet& set,
   return nullptr;
 }
 
+// A curve that crosses the line where its plane meets `other` twice within the snap radius
+// only grazes the line: a sliver of inside (or outside) that noise or rounding put on one side,
+// and that the other plane's curves (`theirs`) do not have. When dropping every such pair of
+// crossings makes the two planes' crossings agree within `tol`, the few vertices of each poke
+// (at most 8, each within the snap radius of `other`, none already placed on a line) are moved
+// back to their neighbours' side: onto the line when that side is the positive one (which the
+// side rule counts as positive), else half the snap radius beyond it. Returns the number of
+// vertices moved (and the longest move, the first place); 0 when the lists would not agree.
+int remove_slivers(CrossSectionSet& set, const std::vector<std::vector<char>>& pinned,
+  const std::vector<Crossing>& mine, const std::vector<Crossing>& theirs, const Plane& own,
+  const Plane& other, const Eigen::Vector3d& d, double tol, double eps, double snapRadius,
+  double& longest, Eigen::Vector3d& where)
+{
+  const Eigen::Vector3d m = own.normal.cross(d).normalized(); // in plane, across the line
+  const double rate = m.dot(other.normal); // distance to `other` per unit along m
+  if (std::abs(rate) < 1e-6 || mine.size() <= theirs.size())
+  {
+    return 0;
+  }
+  const auto distance = [&](const Eigen::Vector3d& x) {
+    return (x - other.origin).dot(other.normal);
+  };
+  struct Poke
+  {
+    int curve, from, count;
+  };
+  std::vector<Poke> pokes;
+  std::vector<Crossing> kept;
+  for (std::size_t k = 0; k < mine.size(); ++k)
+  {
+    if (k + 1 < mine.size() && mine[k].curve == mine[k + 1].curve &&
+      mine[k + 1].t - mine[k].t <= snapRadius)
+    {
+      const std::vector<Eigen::Vector3d>& pts = set.curves[mine[k].curve].points;
+      const int n = static_cast<int>(pts.size());
+      // The poke's vertices: after the first crossing's segment up to the second's, the
+      // shorter way round.
+      int from = mine[k].segment, to = mine[k + 1].segment;
+      if ((to - from + n) % n > (from - to + n) % n)
+      {
+        std::swap(from, to);
+      }
+      const int count = (to - from + n) % n;
+      bool movable = count >= 1 && count <= 8;
+      for (int s = 1; movable && s <= count; ++s)
+      {
+        const int v = (from + s) % n;
+        movable = !pinned[mine[k].curve][v] && std::abs(distance(pts[v])) <= snapRadius;
+      }
+      if (movable)
+      {
+        pokes.push_back({ mine[k].curve, from, count });
+        ++k; // both crossings go
+        continue;
+      }
+    }
+    kept.push_back(mine[k]);
+  }
+  bool agree = !pokes.empty() && kept.size() == theirs.size();
+  for (std::size_t k = 0; agree && k < kept.size(); ++k)
+  {
+    agree = std::abs(kept[k].t - theirs[k].t) <= tol;
+  }
+  if (!agree)
+  {
+    return 0;
+  }
+  int moved = 0;
+  for (const Poke& poke : pokes)
+  {
+    std::vector<Eigen::Vector3d>& pts = set.curves[poke.curve].points;
+    const int n = static_cast<int>(pts.size());
+    const bool positiveSide = distance(pts[poke.from]) >= -eps; // the neighbour before it
+    for (int s = 1; s <= poke.count; ++s)
+    {
+      const int v = (poke.from + s) % n;
+      const double target = positiveSide ? 0.0 : -0.5 * snapRadius;
+      const Eigen::Vector3d step = ((target - distance(pts[v])) / rate) * m;
+      if (moved == 0)
+      {
+        where = pts[v];
+      }
+      longest = std::max(longest, step.norm());
+      pts[v] += step;
+      ++moved;
+    }
+  }
+  return moved;
+}
+
 // Pass 7: curves of crossing planes agree on the common line; shared crossing points.
 bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& byPlane,
   const ValidationOptions& opt, double diag, Reporter& r)
@@ -974,8 +1064,33 @@ bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& 
       for (const std::vector<std::vector<int>>& labelled : byLabel)
       {
       // Sides as the arrangement decides them: of A's curves against B, of B's against A.
-      const std::vector<Crossing> xa = line_crossings(set, labelled[i], B, samePoint, p0, d);
-      const std::vector<Crossing> xb = line_crossings(set, labelled[j], A, samePoint, p0, d);
+      std::vector<Crossing> xa = line_crossings(set, labelled[i], B, samePoint, p0, d);
+      std::vector<Crossing> xb = line_crossings(set, labelled[j], A, samePoint, p0, d);
+      if (xa.size() != xb.size() && opt.repair)
+      {
+        // A poke of one plane's curve across the line, thinner than the tolerance.
+        double longest = 0.0;
+        Eigen::Vector3d where = Eigen::Vector3d::Zero();
+        const bool aMore = xa.size() > xb.size();
+        const int moved = aMore
+          ? remove_slivers(set, pinned, xa, xb, A, B, d, tol, samePoint, snapRadius, longest, where)
+          : remove_slivers(set, pinned, xb, xa, B, A, d, tol, samePoint, snapRadius, longest, where);
+        if (moved > 0)
+        {
+          r.report.verticesMoved += moved;
+          r.report.largestMove = std::max(r.report.largestMove, longest);
+          Finding& f = r.add(Severity::Warning, "crossing-sliver",
+            fmt("a curve on plane %d crosses the line where it meets plane %d twice within the "
+                "snap radius near %s, where plane %d's curves do not cross it: %d "
+                "vertices of the poke were moved back across the line (by up to %.3g)",
+              (aMore ? i : j) + 1, (aMore ? j : i) + 1, point_text(where).c_str(),
+              (aMore ? j : i) + 1, moved, longest));
+          f.plane = aMore ? i : j;
+          f.otherPlane = aMore ? j : i;
+          xa = line_crossings(set, labelled[i], B, samePoint, p0, d);
+          xb = line_crossings(set, labelled[j], A, samePoint, p0, d);
+        }
+      }
       bool agree = xa.size() == xb.size();
       std::size_t bad = 0;
       double worst = 0.0;

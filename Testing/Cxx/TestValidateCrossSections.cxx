@@ -604,3 +604,37 @@ TEST(ValidateCrossSections, CrossingSidesAreTheArrangementsAndSurviveAFileRoundT
     }
   }
 }
+
+TEST(ValidateCrossSections, ASliverPokeAcrossACrossingLineIsMovedBack)
+{
+  // Plane z = 0 holds a curve whose one vertex pokes 0.0005 across the line x = 0 (where plane
+  // x = 0 crosses it), a sliver of inside 0.0002 long that the other plane's curve, away from
+  // the line, does not have: noise, not a disagreement.
+  CrossSectionSet s;
+  const Eigen::Vector3d Y = Eigen::Vector3d::UnitY(), Z = Eigen::Vector3d::UnitZ();
+  add_plane(s, Eigen::Vector3d::Zero(), Z);
+  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX());
+  add_curve(s, 0, { { -2, -1, 0 }, { -1, -1, 0 }, { -1, -0.2, 0 }, { 0.0005, 0, 0 },
+                    { -1, 0.2, 0 }, { -1, 1, 0 }, { -2, 1, 0 } });
+  add_curve(s, 1, circle(Eigen::Vector3d(0, 5, 3), Y, Z, 1.0, 32));
+  s.labelsExplicit = true;
+  {
+    CrossSectionSet raw = s;
+    tcr::ValidationOptions check;
+    check.repair = false;
+    EXPECT_TRUE(has(tcr::validate_cross_sections(raw, check), "crossing-mismatch", Severity::Error));
+  }
+  const tcr::ValidationReport r = tcr::validate_cross_sections(s);
+  ASSERT_TRUE(r.ok()) << r.first_error();
+  const tcr::Finding* f = find(r, "crossing-sliver");
+  ASSERT_NE(f, nullptr);
+  EXPECT_NE(f->message.find("a curve on plane 1 crosses the line where it meets plane 2"),
+    std::string::npos)
+    << f->message;
+  EXPECT_LT(s.curves[0].points[3].x(), 0.0) << "the poke is back on its neighbours' side";
+  EXPECT_GT(s.curves[0].points[3].x(), -0.01) << "by a small move";
+  EXPECT_EQ(r.verticesMoved, 1);
+  tcr::Arrangement arrangement;
+  std::string error;
+  EXPECT_TRUE(tcr::build_arrangement(s, tcr::ArrangementOptions(), arrangement, error)) << error;
+}
