@@ -105,12 +105,14 @@ bool reconstruct_labels(const CrossSectionSet& input, const std::map<int, int>& 
     genera.push_back(genus);
   }
 
-  // Curves of different labels must not meet on a plane; that needs the whole set. Everything
+  // Curves of different labels must not cross on a plane; that needs the whole set. Everything
   // else is each label's own business (its run validates and repairs it with its own
   // tolerances, so that a label's surface is exactly what the binary method gives it alone).
-  ValidationOptions check = options.validation;
-  check.repair = false;
-  // The first error where two labels' curves meet, or "".
+  // Repair on (on copies): curves of two labels that only touch are moved apart there and are
+  // not an error (their surfaces may then touch, which the contact test reports); curves that
+  // cross are.
+  const ValidationOptions& check = options.validation;
+  // The first error where two labels' curves cross, or "".
   const auto labels_meet = [&](const CrossSectionSet& curves, const std::string& when) {
     CrossSectionSet copy = curves;
     const ValidationReport report = validate_cross_sections(copy, check);
@@ -121,7 +123,7 @@ bool reconstruct_labels(const CrossSectionSet& input, const std::map<int, int>& 
       {
         return f.message + when + ": they bound different materials (labels " +
           std::to_string(curves.curves[f.curve].label) + " and " +
-          std::to_string(curves.curves[f.otherCurve].label) + "), which must not meet";
+          std::to_string(curves.curves[f.otherCurve].label) + "), which must not cross";
       }
     }
     return std::string();

@@ -4,8 +4,9 @@
 // The paper's method is binary, and this runs it once per label (reconstruction.h) on that
 // label's curves with every plane kept, so that each label's surface is exactly the one the
 // binary method gives it alone (validated and repaired with its own tolerances). Before that
-// the whole set is checked for curves of different labels that cross or touch on a plane (an
-// error: different materials must not meet), as read and after each label's own repairs. The
+// the whole set is checked for curves of different labels that cross on a plane (an error:
+// different materials must not overlap; curves that only touch are not), as read and after
+// each label's own repairs. The
 // surfaces are built independently:
 // where two labels' curves lie close, their surfaces may meet between the planes. That is
 // checked (exact triangle-pair tests between the surfaces) and reported per pair of labels as

@@ -181,4 +181,37 @@ TEST(MultiLabelReconstruction, CurvesOfDifferentLabelsThatCrossAreRefused)
     << result.message;
   EXPECT_NE(result.message.find("different materials (labels 1 and 2)"), std::string::npos)
     << result.message;
+  EXPECT_TRUE(result.labels.empty()) << "refused before anything was built";
+}
+
+TEST(MultiLabelReconstruction, CurvesOfDifferentLabelsThatOnlyTouchAreReconstructed)
+{
+  // Two organs side by side on one slice, their outlines sharing a vertex: not an overlap. Each
+  // label is reconstructed; where the surfaces touch, the contact is reported, not refused.
+  tcr::CrossSectionSet set;
+  set.planes.push_back({ Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ() });
+  for (int label : { 1, 2 })
+  {
+    tcr::Curve c;
+    c.label = label;
+    const double x0 = label == 1 ? -10.0 : 0.0;
+    for (int i = 0; i < 40; ++i)
+    {
+      const double a = 2.0 * M_PI * i / 40;
+      // A circle of radius 5 through the origin (its vertex 20 or 0 is the origin).
+      c.points.emplace_back(x0 + 5.0 + 5.0 * std::cos(a + (label == 1 ? 0.0 : M_PI)),
+        5.0 * std::sin(a + (label == 1 ? 0.0 : M_PI)), 0.0);
+    }
+    set.curves.push_back(c);
+  }
+  tcr::ReconstructionOptions options = fast_options();
+  options.genus = 0;
+  tcr::MultiLabelResult result;
+  ASSERT_TRUE(tcr::reconstruct_labels(set, {}, options, {}, result)) << result.message;
+  ASSERT_EQ(result.labels.size(), 2u);
+  for (const tcr::LabelReconstruction& l : result.labels)
+  {
+    EXPECT_EQ(l.result.check.genus, 0);
+  }
+  EXPECT_TRUE(result.contactsChecked);
 }
