@@ -274,10 +274,14 @@ std::string run_tetgen_isolated(const CellBoundary& b, const std::string& switch
         ::close(fd);
       }
     }
-    // TetGen has been seen to take 8-16 GB on bad input: a child over 8 GB fails alone.
+    // TetGen has been seen to take 8-16 GB on bad input: a child over 8 GB fails alone. Not
+    // under AddressSanitizer, which reserves terabytes of address space for its shadow memory:
+    // there every allocation would fail, and the CPU limit alone bounds the child.
     struct rlimit limit;
+#ifndef __SANITIZE_ADDRESS__
     limit.rlim_cur = limit.rlim_max = static_cast<rlim_t>(8) << 30;
     ::setrlimit(RLIMIT_AS, &limit);
+#endif
     const rlim_t cpu = static_cast<rlim_t>(std::ceil(std::max(1.0, cpuSeconds)));
     limit.rlim_cur = cpu;
     limit.rlim_max = cpu + 5; // SIGKILL after the SIGXCPU grace period

@@ -322,6 +322,9 @@ bool triangulate_face(const Shared& s, int f, FaceTriangulation& ft, std::string
       return false;
     }
     Mesher mesher(cdt, Criteria(s.options->shapeBound, s.h));
+    // CGAL's constructor leaves its seed mark uninitialised and refine_mesh() reads it (found by
+    // UndefinedBehaviorSanitizer): clearing the (empty) seeds sets it.
+    mesher.clear_seeds();
     mesher.refine_mesh();
   }
   catch (const std::exception& x)

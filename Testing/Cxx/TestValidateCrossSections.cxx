@@ -274,7 +274,8 @@ TEST(ValidateCrossSections, CrossingCurvesOnOnePlane)
   const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Y = Eigen::Vector3d::UnitY();
   add_curve(s, 0, circle({ 0, 0, 0 }, X, Y, 1.0, 32));
   add_curve(s, 0, circle({ 1.2, 0, 0 }, X, Y, 1.0, 32));
-  const tcr::Finding* f = find(tcr::validate_cross_sections(s), "curves-cross");
+  const tcr::ValidationReport r = tcr::validate_cross_sections(s);
+  const tcr::Finding* f = find(r, "curves-cross"); // r outlives f
   ASSERT_NE(f, nullptr);
   EXPECT_EQ(f->curve, 0);
   EXPECT_EQ(f->otherCurve, 1);
@@ -317,7 +318,8 @@ TEST(ValidateCrossSections, CoincidentPlanesWithCurvesAreRefused)
   CrossSectionSet s = sphere_two_planes();
   add_plane(s, Eigen::Vector3d(0, 0, 1e-9), -Eigen::Vector3d::UnitZ());
   add_curve(s, 2, circle({ 0, 0, 0 }, Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitY(), 0.5, 16));
-  const tcr::Finding* f = find(tcr::validate_cross_sections(s), "coincident-planes");
+  const tcr::ValidationReport r = tcr::validate_cross_sections(s);
+  const tcr::Finding* f = find(r, "coincident-planes"); // r outlives f
   ASSERT_NE(f, nullptr);
   EXPECT_EQ(f->plane, 0);
   EXPECT_EQ(f->otherPlane, 2);
