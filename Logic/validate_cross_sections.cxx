@@ -309,44 +309,40 @@ bool move_keeps_curves_apart(const std::vector<std::vector<Eigen::Vector2d>>& po
   const int n = static_cast<int>(polygons[k].size());
   const Eigen::Vector2d& prev = polygons[k][(v + n - 1) % n];
   const Eigen::Vector2d& next = polygons[k][(v + 1) % n];
-  for (int m = 0; m < static_cast<int>(polygons.size()); ++m)
+  const int before = (v + n - 1) % n, after = (v + 1) % n;
+  for (const Segment& s : plane_segments(polygons))
   {
-    const auto& poly = polygons[m];
-    const int pn = static_cast<int>(poly.size());
-    for (int i = 0; i < pn; ++i)
+    const Eigen::Vector2d& a = s.a;
+    const Eigen::Vector2d& b = s.b;
+    if (s.curve == k)
     {
-      const Eigen::Vector2d& a = poly[i];
-      const Eigen::Vector2d& b = poly[(i + 1) % pn];
-      if (m == k)
+      const int i = s.index;
+      if (i == v || i == before)
       {
-        const int before = (v + n - 1) % n, after = (v + 1) % n;
-        if (i == v || i == before)
-        {
-          continue; // the two segments being replaced
-        }
-        if (i == (before + n - 1) % n || i == after)
-        {
-          // Shares next (or prev) with one new segment, which fails only by folding back onto
-          // it; the other new segment shares nothing with it (unless the curve is a triangle)
-          // and must not meet it at all.
-          const bool atNext = i == after;
-          const Eigen::Vector2d& far = atNext ? b : a;
-          if (point_segment_distance(far, atNext ? q : prev, atNext ? next : q) <= eps ||
-            point_segment_distance(q, a, b) <= eps)
-          {
-            return false;
-          }
-          if (n > 3 && (atNext ? segments_meet(prev, q, a, b, eps) : segments_meet(q, next, a, b, eps)))
-          {
-            return false;
-          }
-          continue;
-        }
+        continue; // the two segments being replaced
       }
-      if (segments_meet(prev, q, a, b, eps) || segments_meet(q, next, a, b, eps))
+      if (i == (before + n - 1) % n || i == after)
       {
-        return false;
+        // Shares next (or prev) with one new segment, which fails only by folding back onto
+        // it; the other new segment shares nothing with it (unless the curve is a triangle)
+        // and must not meet it at all.
+        const bool atNext = i == after;
+        const Eigen::Vector2d& far = atNext ? b : a;
+        if (point_segment_distance(far, atNext ? q : prev, atNext ? next : q) <= eps ||
+          point_segment_distance(q, a, b) <= eps)
+        {
+          return false;
+        }
+        if (n > 3 && (atNext ? segments_meet(prev, q, a, b, eps) : segments_meet(q, next, a, b, eps)))
+        {
+          return false;
+        }
+        continue;
       }
+    }
+    if (segments_meet(prev, q, a, b, eps) || segments_meet(q, next, a, b, eps))
+    {
+      return false;
     }
   }
   return true;
@@ -408,18 +404,12 @@ void separate_touching_curves(CrossSectionSet& set, const std::vector<std::vecto
       // Still touching? (moving the other curve's shared vertex may have parted them.)
       int other = -1;
       double edge = std::min((poly[(i + 1) % n] - x).norm(), (poly[(i + n - 1) % n] - x).norm());
-      for (int m = 0; m < static_cast<int>(polygons.size()); ++m)
+      for (const Segment& s : plane_segments(polygons))
       {
-        const int mn = static_cast<int>(polygons[m].size());
-        for (int j = 0; m != k && j < mn; ++j)
+        if (s.curve != k && point_segment_distance(x, s.a, s.b) <= eps)
         {
-          const Eigen::Vector2d& a = polygons[m][j];
-          const Eigen::Vector2d& b = polygons[m][(j + 1) % mn];
-          if (point_segment_distance(x, a, b) <= eps)
-          {
-            other = m;
-            edge = std::min(edge, (b - a).norm());
-          }
+          other = s.curve;
+          edge = std::min(edge, (s.b - s.a).norm());
         }
       }
       if (other < 0)

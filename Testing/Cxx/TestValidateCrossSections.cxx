@@ -405,8 +405,8 @@ bool simple_after_repair(CrossSectionSet& s)
   tcr::ValidationOptions check;
   check.repair = false;
   CrossSectionSet copy = s;
-  return !has(tcr::validate_cross_sections(copy, check), "self-intersection", Severity::Error) &&
-    !has(tcr::validate_cross_sections(copy, check), "curves-cross", Severity::Error);
+  const tcr::ValidationReport r = tcr::validate_cross_sections(copy, check);
+  return !has(r, "self-intersection", Severity::Error) && !has(r, "curves-cross", Severity::Error);
 }
 }
 
