@@ -333,7 +333,8 @@ std::string reconstruction_report_json(const ReconstructionResult& r, const Reco
     { "minTriangleAngleDegrees", q.minAngle } };
   j["fairing"] = { { "ran", r.fairingRan }, { "mode", to_string(o.fairing.smoothing) },
     { "iterationsRequested", f.iterationsRequested }, { "iterationsReached", f.iterationsReached },
-    { "steps", f.steps }, { "stopped", f.stopped }, { "stopReason", f.stopReason },
+    { "steps", f.steps }, { "shapeSteps", f.shapeSteps }, { "stopped", f.stopped },
+    { "stopReason", f.stopReason },
     { "message", r.fairingMessage }, { "remeshPassesUndone", f.remeshUndone },
     { "remeshPassesLocallyUndone", f.remeshLocallyUndone },
     { "defectsRepaired", f.defectsRepaired }, { "verticesDamped", f.verticesDamped },

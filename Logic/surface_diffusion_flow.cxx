@@ -5,6 +5,7 @@
 
 #include <Eigen/Sparse>
 #include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <cmath>
@@ -137,28 +138,65 @@ bool surface_diffusion_step(const TriangleSurface& surface,
   // Conjugate gradients for the displacement d = x' - x, A d = rhs - A x: the matrix is
   // symmetric positive definite and well conditioned for steps of a few h^4 (4x faster than a
   // sparse Cholesky factorisation of the two-ring stencil), and a residual relative to the
-  // step itself, not to the coordinates, stops as soon as the step is known well enough.
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
-  solver.setTolerance(options.tolerance);
-  solver.setMaxIterations(options.maxIterations);
-  solver.compute(A);
+  // step itself, not to the coordinates, stops as soon as the step is known well enough. A long
+  // step's matrix is ill conditioned (its condition number grows as t / h^4), so it is factored
+  // instead.
   const Eigen::MatrixXd residual = rhs - A * guess;
   Eigen::MatrixXd x = guess;
-  if (residual.norm() > 0.0)
+  bool solved = true;
+  if (options.factorize)
   {
-    x += solver.solve(residual);
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
+    solved = solver.info() == Eigen::Success;
+    if (solved && residual.norm() > 0.0)
+    {
+      x += solver.solve(residual);
+      solved = solver.info() == Eigen::Success;
+    }
   }
-  report.solverIterations = static_cast<int>(solver.iterations());
-  if (!x.allFinite() || solver.info() == Eigen::NumericalIssue)
+  else
+  {
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
+    solver.setTolerance(options.tolerance);
+    solver.setMaxIterations(options.maxIterations);
+    solver.compute(A);
+    if (residual.norm() > 0.0)
+    {
+      x += solver.solve(residual);
+    }
+    report.solverIterations = static_cast<int>(solver.iterations());
+    solved = solver.info() != Eigen::NumericalIssue;
+  }
+  if (!x.allFinite() || !solved)
   {
     error = "the flow's linear system could not be solved";
     return false;
+  }
+  // Area-weighted vertex normals of the current surface, for a move along the normal only.
+  std::vector<Eigen::Vector3d> normals;
+  if (options.normalOnly)
+  {
+    normals.assign(nv, Eigen::Vector3d::Zero());
+    for (const std::array<int, 3>& tri : surface.triangles)
+    {
+      const Eigen::Vector3d n = (surface.points[tri[1]] - surface.points[tri[0]])
+                                  .cross(surface.points[tri[2]] - surface.points[tri[0]]);
+      for (const int v : tri)
+      {
+        normals[v] += n;
+      }
+    }
   }
   for (int v = 0; v < nv; ++v)
   {
     if (unknown[v] >= 0)
     {
       moved[v] = x.row(unknown[v]).transpose();
+      if (options.normalOnly && normals[v].norm() > 0.0)
+      {
+        const Eigen::Vector3d n = normals[v].normalized();
+        moved[v] = surface.points[v] + n * n.dot(moved[v] - surface.points[v]);
+      }
       report.largestMove = std::max(report.largestMove, (moved[v] - surface.points[v]).norm());
     }
   }

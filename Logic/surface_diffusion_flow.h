@@ -36,6 +36,10 @@ struct DiffusionFlowOptions
   // The length h of `time`; <= 0: the mean edge length. Fixing it keeps the smoothing scale
   // of the shape independent of how coarse the mesh is.
   double lengthScale = 0.0;
+  // Keep only each free vertex's move along its normal. A long step (lengthScale at the
+  // shape's scale, not the mesh's) moves vertices far, and its tangential part on an irregular
+  // mesh folds triangles; the normal part is the change of shape.
+  bool normalOnly = false;
   // Cotangent weights are clamped to [0, maxCotangent]: an obtuse or sliver triangle would
   // otherwise give negative or huge weights (the operator stays symmetric positive either way).
   double maxCotangent = 20.0;
@@ -44,6 +48,9 @@ struct DiffusionFlowOptions
   // is still taken: the iterate is a partial step from the current positions).
   double tolerance = 1e-6;
   int maxIterations = 2000;
+  // Solve by a sparse Cholesky factorisation (Eigen's SimplicialLDLT) instead: for long steps,
+  // whose system conjugate gradients need thousands of iterations for.
+  bool factorize = false;
 };
 
 struct DiffusionFlowReport

@@ -1,8 +1,7 @@
 // Refinement and fairing with the curves fixed (see surface_fairing.h for the iteration).
 //
 // The working mesh is a CGAL::Surface_mesh with these properties: "v:fixed" (curve vertices),
-// "v:fixedPoint" (their input coordinates), "v:mobility" (the share of a step a vertex takes:
-// 1, halved each time the local repair had to shorten its move), "e:constrained" (edges
+// "v:fixedPoint" (their input coordinates), "e:constrained" (edges
 // between two fixed vertices, recomputed before each remeshing pass since flips can create new
 // ones) and "f:patch" (index of the face's (cell, contour) tile). CGAL gives faces made by
 // splits the patch of the face they were cut from, so the per-triangle origin survives
@@ -10,7 +9,7 @@
 // so the patch map adds no constraint of its own.
 //
 // Every moving step (relaxation, flow, Taubin pair, CGAL smoothing) is computed as a proposal
-// of new positions on the plain arrays, scaled per vertex by its mobility, repaired locally
+// of new positions on the plain arrays, repaired locally
 // (repair_step_defects) and then written back. Remeshing changes the connectivity, so it cannot
 // be repaired vertex by vertex: a pass that makes an intersection is re-run from the mesh
 // before it with the faces near the intersection left out, and only a change of topology (which
@@ -77,7 +76,6 @@ struct WorkMesh
   Mesh mesh;
   Mesh::Property_map<VertexIndex, bool> fixed;
   Mesh::Property_map<VertexIndex, Point3> fixedPoint;
-  Mesh::Property_map<VertexIndex, double> mobility;
   Mesh::Property_map<Mesh::Edge_index, bool> constrained;
   Mesh::Property_map<Mesh::Face_index, int> patch;
 
@@ -85,7 +83,6 @@ struct WorkMesh
   {
     fixed = mesh.add_property_map<VertexIndex, bool>("v:fixed", false).first;
     fixedPoint = mesh.add_property_map<VertexIndex, Point3>("v:fixedPoint", Point3()).first;
-    mobility = mesh.add_property_map<VertexIndex, double>("v:mobility", 1.0).first;
     constrained = mesh.add_property_map<Mesh::Edge_index, bool>("e:constrained", false).first;
     patch = mesh.add_property_map<Mesh::Face_index, int>("f:patch", -1).first;
   }
@@ -512,6 +509,17 @@ public:
       ++Report.steps;
     }
     bool ok = true;
+    for (int s = 0; ok && s < shape_steps(); ++s)
+    {
+      std::vector<Eigen::Vector3d> next;
+      ok = shape_step(moving, fixed, next, why);
+      if (ok)
+      {
+        moving.points = std::move(next);
+        ++Report.steps;
+        ++Report.shapeSteps;
+      }
+    }
     for (int s = 0; ok && s < Options.smoothingSteps; ++s)
     {
       std::vector<Eigen::Vector3d> next;
@@ -532,6 +540,43 @@ public:
   }
 
 private:
+  int shape_steps() const
+  {
+    return Options.smoothing == FairingSmoothing::SurfaceDiffusion && Options.shapeLength > 0.0
+      ? Options.shapeSteps
+      : 0;
+  }
+
+  // One long surface-diffusion step at the shape's scale (FairingOptions::shapeLength), the
+  // moves along the normals only.
+  bool shape_step(const TriangleSurface& s, const std::vector<char>& fixed,
+    std::vector<Eigen::Vector3d>& next, std::string& why)
+  {
+    // The mean thickness 3 V / A (the radius of a ball, the radius of a long tube x 1.5).
+    double volume = 0.0, area = 0.0;
+    for (const std::array<int, 3>& t : s.triangles)
+    {
+      const Eigen::Vector3d& a = s.points[t[0]];
+      const Eigen::Vector3d& b = s.points[t[1]];
+      const Eigen::Vector3d& c = s.points[t[2]];
+      volume += a.dot(b.cross(c)) / 6.0;
+      area += 0.5 * (b - a).cross(c - a).norm();
+    }
+    const double thickness = area > 0.0 ? 3.0 * std::abs(volume) / area : 0.0;
+    next = s.points;
+    if (!(thickness > 0.0) || !std::isfinite(thickness))
+    {
+      return true;
+    }
+    DiffusionFlowOptions flow;
+    flow.time = 1.0;
+    flow.lengthScale = Options.shapeLength * thickness;
+    flow.normalOnly = true;
+    flow.factorize = true;
+    DiffusionFlowReport flowReport;
+    return surface_diffusion_step(s, fixed, flow, next, flowReport, why);
+  }
+
   // One smoothing step of the chosen kind from `s`.
   bool smoothing_step(const TriangleSurface& s, const std::vector<char>& fixed,
     std::vector<Eigen::Vector3d>& next, std::string& why)
@@ -591,7 +636,9 @@ private:
   FairingReport& Report;
   const SurfaceReport& Input;
 
-  // Scales the proposal by each vertex's mobility, repairs what it broke, keeps the rest.
+  // Repairs what the proposal broke, keeps the rest. A vertex the repair sent back is as free
+  // as any other in the next step: a lasting penalty kept the raw surface's crumple in place
+  // wherever the presmoothing had made an intersection (specks on dense surfaces).
   void apply(const TriangleSurface& surface, std::vector<Eigen::Vector3d> proposal)
   {
     for (VertexIndex v : W.mesh.vertices())
@@ -600,9 +647,7 @@ private:
       if (W.fixed[v] || !proposal[i].allFinite())
       {
         proposal[i] = surface.points[i];
-        continue;
       }
-      proposal[i] = surface.points[i] + W.mobility[v] * (proposal[i] - surface.points[i]);
     }
     const Clock::time_point start = Clock::now();
     if (Options.checkSelfIntersections)
@@ -613,10 +658,6 @@ private:
       Report.verticesDamped += repair.verticesDamped;
       Report.verticesReverted += repair.verticesReverted;
       Pairs = repair.pairsAfter;
-      for (int i : repair.damped)
-      {
-        W.mobility[VertexIndex(static_cast<Mesh::size_type>(i))] *= 0.5;
-      }
     }
     Report.repairSeconds += seconds_since(start);
     set_points(W, proposal);

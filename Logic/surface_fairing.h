@@ -8,11 +8,13 @@
 //     its patch id; then our own tangential relaxation (tangential_relaxation.h) instead of
 //     CGAL's, which faulted on degenerate input;
 //  2. fairing: steps of surface-diffusion flow (surface_diffusion_flow.h, the default), which
-//     also bends the surface smooth across the fixed curves, or, for comparison, Taubin
-//     lambda|mu smoothing, CGAL's mean curvature flow or CGAL's fair();
+//     also bends the surface smooth across the fixed curves: one long step at the shape's scale
+//     (normal moves only), which lifts the tiles' sag between the curves, then short steps at
+//     the mesh's scale; or, for comparison, Taubin lambda|mu smoothing, CGAL's mean curvature
+//     flow or CGAL's fair();
 //  3. after every moving step, local repair (intersection_repair.h): where a step made two
 //     triangles intersect, or squashed a triangle to nothing, only the vertices around it go
-//     back (first part of the way, then fully), and they move half as far in later steps. A
+//     back (first part of the way, then fully). A
 //     refinement pass that made an intersection is run again with the faces near it left out
 //     (and faces with almost no area are never handed to CGAL); only a pass that changed the
 //     topology is undone as a whole (the fairing goes on without it).
@@ -69,6 +71,16 @@ struct FairingOptions
   int smoothingSteps = 3;    // flow steps (or Taubin pairs) per iteration
   double diffusionTime = 2.0; // surface-diffusion step, in units of h^4 (h: mean edge length,
                               // or the curves' sampling when the mesh is coarsened)
+  // Shape steps, before each iteration's flow steps (diffusion mode): one long step of the same
+  // flow, of time (shapeLength x the surface's mean thickness 3 V / A)^4, moving the vertices
+  // along their normals only. The short steps smooth at the mesh's scale; the random walk's
+  // tiles sag between the curves at the scale of the cells (grooves along every curve of a
+  // dense sphere), which only a step at that scale removes. The thickness, not the bounding
+  // box, sets the length: at 6 % of the diagonal the paper's knot, whose tubes are thin, blew
+  // up into bulbs. Independent of the sampling and of --mesh-density; 0 switches it off
+  // (measured: Docs/Surfacing.md).
+  int shapeSteps = 1;
+  double shapeLength = 0.2;
   double taubinLambda = 0.5;
   double taubinMu = -0.53; // |mu| > lambda: pass band k_PB = 1/lambda + 1/mu ~ 0.11
   double flowTime = 0.05;  // smooth_shape time step, in units of target length^2
@@ -86,6 +98,7 @@ struct FairingReport
   bool stopped = false;         // a step could not be taken; fairing ended there
   std::string stopReason;       // why (the iteration and the step)
   int steps = 0;                // smoothing and relaxation steps taken
+  int shapeSteps = 0;           // of those, long steps at the shape's scale
   int remeshUndone = 0;         // refinement passes undone (they broke a check)
   int remeshLocallyUndone = 0;  // passes kept with the faces near a fault left as they were
   int defectsRepaired = 0;      // defects made by steps and repaired locally

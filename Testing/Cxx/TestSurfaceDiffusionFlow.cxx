@@ -1,6 +1,7 @@
 // One step of surface-diffusion flow (surface_diffusion_flow.h): a plane is a steady state,
 // noise on a plane is damped, fixed vertices stay bit for bit, a crease at a fixed curve is
-// smoothed, and a sphere stays round and keeps its volume within a few per cent.
+// smoothed, a sphere stays round and keeps its volume within a few per cent, a long step along
+// the normals moves no vertex sideways, and the factorised solve is the conjugate gradients'.
 #include "surface_diffusion_flow.h"
 #include "surface_quality.h"
 #include "surface_test_meshes.h"
@@ -118,4 +119,77 @@ TEST(SurfaceDiffusionFlow, RefusesNonFiniteInput)
   std::string error;
   EXPECT_FALSE(tcr::surface_diffusion_step(s, {}, tcr::DiffusionFlowOptions(), moved, report, error));
   EXPECT_NE(error.find("finite"), std::string::npos) << error;
+}
+
+namespace
+{
+// A sphere whose free vertices are pushed radially by a deterministic wiggle.
+tcr::TriangleSurface wiggled_sphere(std::vector<char>& fixed)
+{
+  std::vector<int> ring;
+  tcr::TriangleSurface s = tcr_test::uv_sphere(16, 32, 1.0, &ring);
+  fixed.assign(s.points.size(), 0);
+  for (std::size_t v = 0; v < s.points.size(); ++v)
+  {
+    fixed[v] = ring[v] == 8 ? 1 : 0;
+    if (!fixed[v])
+    {
+      s.points[v] *= 1.0 + 0.05 * std::sin(7.0 * static_cast<double>(v));
+    }
+  }
+  return s;
+}
+} // namespace
+
+TEST(SurfaceDiffusionFlow, ANormalOnlyStepMovesNoVertexSideways)
+{
+  std::vector<char> fixed;
+  const tcr::TriangleSurface s = wiggled_sphere(fixed);
+  std::vector<Eigen::Vector3d> normal(s.points.size(), Eigen::Vector3d::Zero());
+  for (const std::array<int, 3>& t : s.triangles)
+  {
+    const Eigen::Vector3d n = (s.points[t[1]] - s.points[t[0]]).cross(s.points[t[2]] - s.points[t[0]]);
+    for (int v : t)
+    {
+      normal[v] += n;
+    }
+  }
+  tcr::DiffusionFlowOptions options;
+  options.lengthScale = 0.5; // a long step: half the radius
+  options.normalOnly = true;
+  options.factorize = true;
+  std::vector<Eigen::Vector3d> moved;
+  tcr::DiffusionFlowReport report;
+  std::string error;
+  ASSERT_TRUE(tcr::surface_diffusion_step(s, fixed, options, moved, report, error)) << error;
+  EXPECT_GT(report.largestMove, 0.01);
+  for (std::size_t v = 0; v < s.points.size(); ++v)
+  {
+    const Eigen::Vector3d d = moved[v] - s.points[v];
+    if (fixed[v])
+    {
+      EXPECT_EQ(moved[v], s.points[v]);
+      continue;
+    }
+    EXPECT_LT(d.cross(normal[v].normalized()).norm(), 1e-12 + 1e-9 * d.norm()) << "vertex " << v;
+  }
+}
+
+TEST(SurfaceDiffusionFlow, TheFactorisedSolveGivesTheConjugateGradientsStep)
+{
+  std::vector<char> fixed;
+  const tcr::TriangleSurface s = wiggled_sphere(fixed);
+  tcr::DiffusionFlowOptions options;
+  options.time = 2.0;
+  options.tolerance = 1e-12;
+  std::vector<Eigen::Vector3d> iterated, factorised;
+  tcr::DiffusionFlowReport report;
+  std::string error;
+  ASSERT_TRUE(tcr::surface_diffusion_step(s, fixed, options, iterated, report, error)) << error;
+  options.factorize = true;
+  ASSERT_TRUE(tcr::surface_diffusion_step(s, fixed, options, factorised, report, error)) << error;
+  for (std::size_t v = 0; v < s.points.size(); ++v)
+  {
+    EXPECT_NEAR((iterated[v] - factorised[v]).norm(), 0.0, 1e-9) << "vertex " << v;
+  }
 }

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <iostream>
 #include <set>
 
 namespace
@@ -107,6 +108,46 @@ tcr::GluedSurface jagged_torus(int nu, int nv, double jag)
     }
   }
   return g;
+}
+
+// A unit sphere with a fixed latitude circle every `every` rings (cells numbered by band from
+// north to south), whose bands between two circles sag inwards by up to `sag` of the radius
+// midway, as the random walk's tiles sag between the curves of closely spaced planes; the polar
+// caps are exact.
+tcr::GluedSurface sagging_sphere(int rings, int segments, int every, double sag)
+{
+  tcr::GluedSurface g;
+  std::vector<int> ring;
+  g.surface = tcr_test::uv_sphere(rings, segments, 1.0, &ring);
+  const int last = (rings - 1) / every * every; // the southernmost circle
+  for (std::size_t v = 0; v < g.surface.points.size(); ++v)
+  {
+    const int r = ring[v];
+    g.curveVertex.push_back(r > 0 && r < rings && r % every == 0 ? 1 : 0);
+    if (r > every && r < last && r % every != 0)
+    {
+      const double u = static_cast<double>(r % every) / every;
+      g.surface.points[v] *= 1.0 - sag * std::sin(M_PI * u) * std::sin(M_PI * u);
+    }
+  }
+  for (const std::array<int, 3>& t : g.surface.triangles)
+  {
+    const int r = std::max({ ring[t[0]], ring[t[1]], ring[t[2]] });
+    g.triangleCell.push_back((r - 1) / every);
+    g.triangleContour.push_back(0);
+  }
+  return g;
+}
+
+// The largest distance of a vertex from the unit sphere.
+double largest_radius_error(const tcr::TriangleSurface& s)
+{
+  double e = 0.0;
+  for (const Vec& p : s.points)
+  {
+    e = std::max(e, std::abs(p.norm() - 1.0));
+  }
+  return e;
 }
 
 // Area-weighted mean angle (radians) between the normals of edge-adjacent triangles.
@@ -487,4 +528,32 @@ TEST(SurfaceFairing, TheSameInputGivesTheSameSurface)
   EXPECT_EQ(first.surface.triangles, second.surface.triangles);
   EXPECT_EQ(first.surface.points, second.surface.points);
   EXPECT_EQ(first.triangleCell, second.triangleCell);
+}
+
+TEST(SurfaceFairing, TheShapeStepLiftsASagBetweenTwoCurves)
+{
+  // Surface diffusion with only short steps keeps the sag (it moves volume at the mesh's scale);
+  // the long step at the shape's scale brings the band back onto the sphere through the curves.
+  const tcr::GluedSurface in = sagging_sphere(72, 144, 12, 0.1); // circles 30 degrees apart
+  ASSERT_EQ(tcr::check_surface(in.surface).problem(0), "");
+  tcr::FairingOptions options;
+  std::string error;
+  tcr::GluedSurface lifted, kept;
+  tcr::FairingReport report;
+  ASSERT_TRUE(tcr::fair_surface(in, options, lifted, report, error)) << error;
+  EXPECT_EQ(report.shapeSteps, 3);
+  EXPECT_EQ(report.output.problem(0), "");
+  EXPECT_EQ(fixed_points(lifted), fixed_points(in));
+  options.shapeLength = 0.0;
+  tcr::FairingReport without;
+  ASSERT_TRUE(tcr::fair_surface(in, options, kept, without, error)) << error;
+  EXPECT_EQ(without.shapeSteps, 0);
+  const double before = largest_radius_error(in.surface);
+  const double shortSteps = largest_radius_error(kept.surface);
+  const double withShape = largest_radius_error(lifted.surface);
+  std::cout << "[figures] sag " << before << ": short steps alone " << shortSteps
+            << ", with the shape step " << withShape << " (" << report.seconds << " s against "
+            << without.seconds << " s, " << lifted.surface.triangles.size() << " triangles)\n";
+  EXPECT_GT(shortSteps, 0.5 * before) << "short steps alone keep most of the sag: " << shortSteps;
+  EXPECT_LT(withShape, 0.25 * before) << "sag " << before << " -> " << withShape << " (short steps alone: " << shortSteps << ")";
 }
