@@ -1,6 +1,7 @@
 // File helpers; see file_utilities.h.
 #include "file_utilities.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cctype>
 #include <charconv>
@@ -65,9 +66,14 @@ bool write_file_atomically(const std::string& path,
     }
     return false;
   }
-  // Same folder as the target so that the final rename stays on one file system (atomic).
-  fs::path temporary = target;
-  temporary += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  // Same folder as the target so that the final rename stays on one file system (atomic). The
+  // name keeps the target's extension at its end: some writers add theirs otherwise (VTK's PLY
+  // writer wrote "x.ply.tmp-1-0.ply" and the output was lost).
+  const std::string name = target.filename().string();
+  const std::size_t extension = name.size() - std::min(name.size(), file_format_extension(path).size());
+  fs::path temporary = target.parent_path() /
+    ("." + name.substr(0, extension) + ".tmp-" + std::to_string(::getpid()) + "-" +
+      std::to_string(counter++) + name.substr(extension));
   std::string message;
   bool ok = false;
   try
@@ -128,6 +134,24 @@ std::string file_format_extension(const std::string& path)
     return std::string();
   }
   return name.substr(dot);
+}
+
+bool write_text_atomically(const std::string& path, const std::string& text, std::string* error)
+{
+  return write_file_atomically(
+    path,
+    [&](const std::string& temporary, std::string* message) {
+      std::ofstream f(temporary, std::ios::binary);
+      f << text << "\n";
+      f.close();
+      if (!f)
+      {
+        *message = path + ": write error";
+        return false;
+      }
+      return true;
+    },
+    error);
 }
 
 } // namespace tcr

@@ -27,6 +27,10 @@ VTKTOPORECONLOGIC_EXPORT bool write_file_atomically(const std::string& path,
 /// of the process locale.
 VTKTOPORECONLOGIC_EXPORT std::string format_double(double value);
 
+/// write_file_atomically of a text (a report): `text` and a final newline, or nothing.
+VTKTOPORECONLOGIC_EXPORT bool write_text_atomically(
+  const std::string& path, const std::string& text, std::string* error);
+
 /// Lower-case file name extension including compound ones: ".contour", ".csl", ".mrk.json",
 /// ".json", ".vtp", ".vtk"; "" when there is none.
 VTKTOPORECONLOGIC_EXPORT std::string file_format_extension(const std::string& path);

@@ -10,12 +10,14 @@
 #include <vtkIdList.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkFieldData.h>
 #include <vtkOBJWriter.h>
 #include <vtkPLYWriter.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyDataWriter.h>
 #include <vtkSTLWriter.h>
+#include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLMultiBlockDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
@@ -23,6 +25,8 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <stdlib.h>
 
 namespace tcr
@@ -128,14 +132,27 @@ bool write_surface_file(vtkPolyData* polydata, const std::string& path, std::str
     }
     return false;
   }
+  // Our coordinates are RAS; every format gets the mark 3D Slicer reads (vtkMRMLModelStorageNode:
+  // "SPACE" in the field data of XML files, "SPACE=RAS" in the header or comments of the
+  // others). Without it Slicer takes a model file to be LPS and shows it mirrored.
+  const char* const space = "SPACE=RAS";
   return write_file_atomically(
     path,
     [&](const std::string& temporary, std::string* message) {
       int ok = 0;
       if (ext == ".vtp")
       {
+        vtkNew<vtkPolyData> marked;
+        marked->ShallowCopy(polydata);
+        vtkNew<vtkFieldData> fields;
+        fields->DeepCopy(polydata->GetFieldData());
+        vtkNew<vtkStringArray> system;
+        system->SetName("SPACE");
+        system->InsertNextValue("RAS");
+        fields->AddArray(system);
+        marked->SetFieldData(fields);
         vtkNew<vtkXMLPolyDataWriter> w;
-        w->SetInputData(polydata);
+        w->SetInputData(marked);
         w->SetFileName(temporary.c_str());
         w->SetDataModeToAppended();
         w->SetCompressorTypeToZLib();
@@ -146,6 +163,7 @@ bool write_surface_file(vtkPolyData* polydata, const std::string& path, std::str
         vtkNew<vtkPolyDataWriter> w;
         w->SetInputData(polydata);
         w->SetFileName(temporary.c_str());
+        w->SetHeader(space);
         w->SetFileTypeToBinary();
         ok = w->Write();
       }
@@ -154,6 +172,7 @@ bool write_surface_file(vtkPolyData* polydata, const std::string& path, std::str
         vtkNew<vtkSTLWriter> w;
         w->SetInputData(polydata);
         w->SetFileName(temporary.c_str());
+        w->SetHeader(space);
         w->SetFileTypeToBinary();
         ok = w->Write();
       }
@@ -162,6 +181,7 @@ bool write_surface_file(vtkPolyData* polydata, const std::string& path, std::str
         vtkNew<vtkPLYWriter> w;
         w->SetInputData(polydata);
         w->SetFileName(temporary.c_str());
+        w->AddComment(space);
         w->SetFileTypeToBinary();
         ok = w->Write();
       }
@@ -171,6 +191,17 @@ bool write_surface_file(vtkPolyData* polydata, const std::string& path, std::str
         w->SetInputData(polydata);
         w->SetFileName(temporary.c_str());
         ok = w->Write();
+        if (ok == 1)
+        {
+          // VTK's OBJ writer takes no comment: the mark goes in front of its first line.
+          std::ifstream in(temporary, std::ios::binary);
+          const std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+          in.close();
+          std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+          out << "# " << space << "\n" << body;
+          out.close();
+          ok = out ? 1 : 0;
+        }
       }
       std::error_code ec;
       if (ok != 1 || !std::filesystem::exists(temporary, ec) ||

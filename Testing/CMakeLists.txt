@@ -14,7 +14,8 @@ foreach(source IN LISTS toporecon_test_sources)
   add_executable(${name} "${source}" "${CMAKE_CURRENT_SOURCE_DIR}/Cxx/test_support.cxx")
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
   target_link_libraries(${name} PRIVATE TopoRecon::Logic GTest::gtest GTest::gtest_main
-    nlohmann_json::nlohmann_json VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
+    nlohmann_json::nlohmann_json VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy
+    VTK::IOGeometry VTK::IOPLY)
   target_compile_definitions(${name} PRIVATE
     TOPORECON_PAPER_DATA_DIR="${TOPORECON_PAPER_DATA_DIR}"
     TOPORECON_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/Resources"
