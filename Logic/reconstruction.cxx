@@ -324,6 +324,18 @@ std::string reconstruction_report_json(const ReconstructionResult& r, const Reco
     j["reachableGenera"] = r.selection.report.reachableGenera;
     j["reachableSearchedUpTo"] = r.selection.report.reachableSearchedUpTo;
   }
+  // The best score of every genus the search reached (0 to the target, or to the wider bound
+  // when the target was unreachable): what another genus would cost the user.
+  nlohmann::ordered_json genusScores = nlohmann::ordered_json::array();
+  for (const GenusOutcome& g : r.selection.perGenus)
+  {
+    if (g.reachable)
+    {
+      genusScores.push_back({ { "genus", g.genus }, { "score", g.score } });
+    }
+  }
+  j["genusScores"] = genusScores;
+  j["genusScoresSearchedUpTo"] = r.selection.report.reachableSearchedUpTo;
   const SurfaceReport& c = r.check;
   const FairingReport& f = r.fairing;
   const SurfaceQuality& q = f.outputQuality;

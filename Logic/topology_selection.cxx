@@ -711,14 +711,23 @@ void select_topology(
         options.memoryBudgetBytes, nullptr, nullptr, wide);
       if (wide.status == SelectionStatus::Success)
       {
+        // The wider search's bests replace the main search's, so that the user sees the score
+        // of every genus the curves can reach.
         upTo = bound;
         report.reachableGenera.clear();
+        result.perGenus.clear();
         for (int g = 0; g <= bound; ++g)
         {
-          if (wide.finalState[g] >= 0)
+          GenusOutcome go;
+          go.genus = g;
+          go.reachable = wide.finalState[g] >= 0;
+          if (go.reachable)
           {
+            go.score = wide.finalScore[g];
+            go.chosen = read_back(plan, wide, wide.finalState[g], cells);
             report.reachableGenera.push_back(g);
           }
+          result.perGenus.push_back(std::move(go));
         }
       }
     }

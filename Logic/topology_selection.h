@@ -99,7 +99,9 @@ struct SelectionResult
   // #cells: the chosen candidate of each cell; -1 for a loop-less cell's implicit empty tile.
   // In AllGenusUpTo mode, the selection of the best-scoring genus.
   std::vector<int> chosen;
-  std::vector<GenusOutcome> perGenus; // genus 0..searched bound, best of each
+  // Genus 0..searched bound, best of each: the main search's (up to the target), or, when the
+  // target is unreachable, the wider search's that named the reachable genera.
+  std::vector<GenusOutcome> perGenus;
   SelectionReport report;
 };
 

@@ -195,7 +195,16 @@ TEST(TopologySelection, FourArcsAtPlaneCrossingsTwoBlobs)
     expect_selection_is(p, r.chosen, g, expected[g], "genus " + std::to_string(g));
   }
   EXPECT_EQ(run(p, 0).chosen, (std::vector<int> { 0, 1, 0, 0 }));
-  EXPECT_EQ(run(p, 4).status, SelectionStatus::Unreachable);
+  // Unreachable: the best score of every genus below is still known (the report shows them).
+  const SelectionResult g4 = run(p, 4);
+  EXPECT_EQ(g4.status, SelectionStatus::Unreachable);
+  ASSERT_EQ(g4.perGenus.size(), 5u);
+  for (int g = 0; g <= 3; ++g)
+  {
+    EXPECT_TRUE(g4.perGenus[g].reachable) << "genus " << g;
+    EXPECT_NEAR(g4.perGenus[g].score, expected[g], 1e-12) << "genus " << g;
+  }
+  EXPECT_FALSE(g4.perGenus[4].reachable);
 }
 
 TEST(TopologySelection, FourArcsAtPlaneCrossingsTorus)
@@ -226,6 +235,12 @@ TEST(TopologySelection, FourArcsAtPlaneCrossingsTorus)
   EXPECT_EQ(g0.report.reachableGenera, (std::vector<int> { 1, 2 }));
   EXPECT_NE(g0.message.find("reachable genera (searched 0 to 2): 1, 2"), std::string::npos)
     << g0.message;
+  // The wider search that found genera 1 and 2 gives their best scores too.
+  ASSERT_EQ(g0.perGenus.size(), 3u);
+  EXPECT_FALSE(g0.perGenus[0].reachable);
+  EXPECT_NEAR(g0.perGenus[1].score, -4.0, 1e-12);
+  EXPECT_NEAR(g0.perGenus[2].score, -8.0, 1e-12);
+  EXPECT_EQ(g0.perGenus[2].chosen, (std::vector<int> { 0, 0, 1, 0 }));
 }
 
 // The property the issue asks for: on small random inputs the DP's optimum equals the best of

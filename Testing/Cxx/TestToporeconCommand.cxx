@@ -192,6 +192,13 @@ TEST(ToporeconCommand, ReconstructWritesTheSurfaceAndAReport)
   EXPECT_EQ(j["checks"]["curveVerticesOffSurface"], 0);
   EXPECT_EQ(j["cells"], 8);
   EXPECT_EQ(j["candidatesPerCell"].size(), 8u);
+  // The best score of each genus searched (0 and 1 here): the chosen genus's is the score.
+  ASSERT_TRUE(j["genusScores"].is_array());
+  ASSERT_FALSE(j["genusScores"].empty());
+  const nlohmann::json& last = j["genusScores"].back();
+  EXPECT_EQ(last["genus"], 1);
+  EXPECT_EQ(last["score"].get<double>(), j["score"].get<double>());
+  EXPECT_EQ(j["genusScoresSearchedUpTo"], 1);
   for (const char* stage : { "validate", "arrange", "explore", "select", "surface", "fair", "total" })
   {
     EXPECT_TRUE(j["seconds"].contains(stage)) << stage;
@@ -203,13 +210,26 @@ TEST(ToporeconCommand, ReconstructUnreachableGenusExitsTwoAndWritesNothing)
   const std::string example = std::string(TOPORECON_RESOURCES_DIR) + "/Examples/torus-orthogonal.contour";
   const std::string dir = tcr_test::temporary_folder();
   const std::string output = dir + "/torus.vtp";
+  const std::string report = tcr_test::temporary_folder() + "/report.json";
   std::string out, err;
-  EXPECT_EQ(tcr_test::run_command(
-              cli() + " reconstruct " + quote(example) + " --genus 0 -o " + quote(output), &out, &err),
+  EXPECT_EQ(tcr_test::run_command(cli() + " reconstruct " + quote(example) + " --genus 0 -o " +
+                quote(output) + " --report " + quote(report), &out, &err),
     2);
   EXPECT_NE(err.find("reachable"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(output));
   EXPECT_TRUE(fs::is_empty(dir)) << "no temporary file may be left behind";
+  // The report names every reachable genus with its best score.
+  std::ifstream in(report);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["status"], "unreachable");
+  ASSERT_FALSE(j["genusScores"].empty());
+  std::vector<int> scored;
+  for (const nlohmann::json& g : j["genusScores"])
+  {
+    scored.push_back(g["genus"].get<int>());
+    EXPECT_TRUE(g["score"].is_number());
+  }
+  EXPECT_EQ(scored, j["reachableGenera"].get<std::vector<int>>());
 }
 
 TEST(ToporeconCommand, ReconstructRefusesBadArguments)
