@@ -24,11 +24,21 @@ option(TOPORECON_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
 
 # All components in one call: Debian's VTK config finds the dependencies of a component (X11,
 # GLEW for rendering) only when that component is asked for by the first find_package.
-find_package(VTK 9 REQUIRED COMPONENTS
+set(toporecon_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMisc
   IOCore IOLegacy IOXML IOGeometry IOPLY IOImage
   FiltersCore FiltersGeneral FiltersGeometry
   RenderingCore RenderingOpenGL2)
+if(SlicerMRML_DIR)
+  # Slicer's MRML libraries (the kit's SlicerMRMLConfig.cmake) ask for more of VTK, and for the
+  # reason above they must be asked for here, in the first call.
+  list(APPEND toporecon_vtk_components CommonMath CommonSystem CommonTransforms
+    FiltersExtraction FiltersModeling FiltersSources FiltersHybrid FiltersFlowPaths
+    ImagingCore ImagingMath ImagingStencil ImagingStatistics ImagingGeneral ImagingSources
+    ImagingMorphological ImagingColor IOExport IOXMLParser IOSQL RenderingFreeType
+    InteractionStyle zlib eigen)
+endif()
+find_package(VTK 9 REQUIRED COMPONENTS ${toporecon_vtk_components})
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -70,9 +80,23 @@ endif()
 
 add_subdirectory(Apps/toporecon)
 
-if(Slicer_DIR)
-  # Thin adapters over the tested core; see MRML/README.md and Module/README.md.
+# Slicer's MRML libraries from the build kit (a full Slicer build brings its own, Slicer_DIR).
+if(SlicerMRML_DIR AND NOT Slicer_DIR)
+  find_package(SlicerMRML REQUIRED)
+endif()
+if(Slicer_DIR OR SlicerMRML_DIR)
   add_subdirectory(MRML)
+  add_subdirectory(Logic/Slicer)
+endif()
+
+# The Slicer CLI module needs only SlicerExecutionModel: a full Slicer build (Slicer_DIR) or the
+# kit in ../shared/slicer (SlicerExecutionModel_DIR; Utilities/setup.sh builds it when present).
+if(Slicer_DIR OR SlicerExecutionModel_DIR)
+  add_subdirectory(Module/CLI)
+endif()
+
+if(Slicer_DIR)
+  # The loadable module (Slicer's Qt libraries); see Module/README.md.
   add_subdirectory(Module)
 endif()
 

@@ -24,6 +24,7 @@
 #include "volume_io.h"
 
 #include "file_utilities.h"
+#include "image_sampling.h"
 
 #include <itkImageIOBase.h>
 #include <itkMacro.h> // itk::ExceptionObject
@@ -50,6 +51,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include <unistd.h>
@@ -769,6 +771,18 @@ bool write_intensity_volume(vtkImageData* image, const std::string& path, std::s
       return write_itk(image, scalars, format, staged, message);
     },
     error);
+}
+
+std::function<double(const std::array<double, 3>&)> read_intensity_sampler(
+  const std::string& path, std::string* error)
+{
+  vtkSmartPointer<vtkImageData> image = read_intensity_volume(path, error);
+  auto volume = std::make_shared<NormalisedVolume>();
+  if (!image || !normalised_volume(image, *volume, error))
+  {
+    return {};
+  }
+  return volume_sampler(volume);
 }
 
 } // namespace tcr

@@ -27,6 +27,8 @@
 
 #include <vtkSmartPointer.h>
 
+#include <array>
+#include <functional>
 #include <string>
 
 class vtkImageData;
@@ -41,6 +43,12 @@ VTKTOPORECONLOGIC_EXPORT std::string intensity_volume_extensions();
 /// Reads a scalar 3D volume. Returns nullptr on failure with "path: reason" in `error`.
 VTKTOPORECONLOGIC_EXPORT vtkSmartPointer<vtkImageData> read_intensity_volume(
   const std::string& path, std::string* error = nullptr);
+
+/// Reads a scalar volume and normalises it for the random walk (image_sampling.h): the
+/// sampler the exploration takes, sharing ownership of the normalised grid. Returns an empty
+/// function on failure with "path: reason" in `error`.
+VTKTOPORECONLOGIC_EXPORT std::function<double(const std::array<double, 3>&)>
+read_intensity_sampler(const std::string& path, std::string* error = nullptr);
 
 /// Writes the image's point scalars (one component required), keeping the scalar type, with
 /// world RAS geometry converted to the file's convention (LPS for the ITK formats). NRRD and

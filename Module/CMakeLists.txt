@@ -1,3 +1,4 @@
-# Configured only when Slicer_DIR is given. The module arrives with the pipeline filter; until
-# then this folder builds nothing.
-message(STATUS "TopoRecon: Slicer module not built yet (placeholder)")
+# The loadable module; configured only when Slicer_DIR is given (it needs Slicer's Qt
+# libraries). The CLI module in CLI/ is configured from the top level whenever
+# SlicerExecutionModel is found. Not written yet: see Docs/Slicer.md.
+message(STATUS "TopoRecon: Slicer loadable module not built yet (placeholder)")

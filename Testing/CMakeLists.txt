@@ -38,6 +38,7 @@ if(TOPORECON_WRAP_PYTHON)
 endif()
 
 add_subdirectory(Soak)
+add_subdirectory(Slicer)
 
 if(TOPORECON_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)

@@ -7,6 +7,13 @@
 #
 # The install step is idempotent and fast when everything is present: it only calls apt when a
 # package is missing. BUILD_DIR overrides the build folder (default: build/ in the checkout).
+#
+# Slicer side: when the Slicer build kit is present (../shared/slicer beside the checkout, or
+# TOPORECON_SLICER_KIT), its real Slicer 5.2 MRML and SlicerExecutionModel libraries are built
+# once into TOPORECON_SLICER_PREFIX (default ~/.cache/toporecon/slicerkit; a stamp makes later
+# calls instant, ccache makes a rebuild fast) and the CLI module and the Slicer-side tests are
+# built against them. Without the kit they are skipped (said so below); against a full Slicer
+# build, configure with -DSlicer_DIR instead. TOPORECON_SLICER_KIT=none skips the kit.
 set -euo pipefail
 
 job="${1:-demo}"
@@ -22,6 +29,13 @@ packages=(
   libcgal-dev
   xvfb xauth
 )
+kit="${TOPORECON_SLICER_KIT:-$root/../shared/slicer}"
+if [ "$kit" != none ] && [ -f "$kit/build.sh" ]; then
+  # What the kit's build.sh needs (its README), and ccache for fast rebuilds.
+  packages+=(ninja-build libteem-dev libarchive-dev libcurl4-openssl-dev rapidjson-dev zlib1g-dev ccache)
+else
+  kit=""
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -39,7 +53,22 @@ if [ "${#missing[@]}" -gt 0 ]; then
 fi
 
 jobs="$(nproc 2>/dev/null || echo 2)"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
+slicer_flags=()
+if [ -n "$kit" ]; then
+  prefix="${TOPORECON_SLICER_PREFIX:-$HOME/.cache/toporecon/slicerkit}"
+  echo "setup: Slicer libraries from $kit into $prefix (about 10 minutes the first time)"
+  mkdir -p "$build"
+  bash "$kit/build.sh" "$prefix" > "$build/slicerkit.log" 2>&1 || {
+    tail -n 40 "$build/slicerkit.log" >&2
+    echo "setup: building the Slicer kit failed (log: $build/slicerkit.log)" >&2
+    exit 1
+  }
+  slicer_flags=(-DSlicerExecutionModel_DIR="$prefix/build/SEM" -DSlicerMRML_DIR="$prefix/build/mrml")
+else
+  echo "setup: no Slicer build kit (../shared/slicer or TOPORECON_SLICER_KIT): the Slicer CLI"
+  echo "       module and the Slicer-side tests are skipped; -DSlicer_DIR builds them against a Slicer"
+fi
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "${slicer_flags[@]}"
 cmake --build "$build" -j"$jobs"
 
 case "$job" in

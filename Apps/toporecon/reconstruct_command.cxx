@@ -6,21 +6,16 @@
 #include "commands.h"
 
 #include "file_utilities.h"
-#include "image_sampling.h"
 #include "label_sets.h"
 #include "multi_label_reconstruction.h"
 #include "reconstruction.h"
 #include "surface_polydata.h"
 #include "volume_io.h"
 
-#include <vtkImageData.h>
-
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
-#include <memory>
 #include <unistd.h>
 
 namespace toporecon
@@ -92,20 +87,7 @@ bool write_report_text(const Args& args, const std::string& report)
     return true;
   }
   std::string error;
-  const bool written = tcr::write_file_atomically(
-    args.get("report"),
-    [&](const std::string& temporary, std::string* message) {
-      std::ofstream f(temporary, std::ios::binary);
-      f << report << "\n";
-      f.close();
-      if (!f)
-      {
-        *message = args.get("report") + ": write error";
-        return false;
-      }
-      return true;
-    },
-    &error);
+  const bool written = tcr::write_text_atomically(args.get("report"), report, &error);
   if (!written)
   {
     std::cerr << "toporecon reconstruct: " << error << "\n";
@@ -314,13 +296,11 @@ int reconstruct_command(const std::vector<std::string>& argv)
   if (args.has("volume"))
   {
     std::string error;
-    vtkSmartPointer<vtkImageData> image = tcr::read_intensity_volume(args.get("volume"), &error);
-    auto volume = std::make_shared<tcr::NormalisedVolume>();
-    if (!image || !tcr::normalised_volume(image, *volume, &error))
+    intensity = tcr::read_intensity_sampler(args.get("volume"), &error);
+    if (!intensity)
     {
       throw InputError(error);
     }
-    intensity = tcr::volume_sampler(volume);
   }
 
   ProgressBar bar;
