@@ -80,8 +80,13 @@ endif()
 
 add_subdirectory(Apps/toporecon)
 
-# Slicer's MRML libraries from the build kit (a full Slicer build brings its own, Slicer_DIR).
-if(SlicerMRML_DIR AND NOT Slicer_DIR)
+# A full Slicer build (Slicer_DIR) brings its macros (SlicerMacroBuildModuleMRML, the CLI
+# defaults) and libraries through its use file; the build kit brings Slicer's MRML libraries.
+# Only the kit path is built and tested here (Docs/Slicer.md).
+if(Slicer_DIR)
+  find_package(Slicer REQUIRED)
+  include(${Slicer_USE_FILE})
+elseif(SlicerMRML_DIR)
   find_package(SlicerMRML REQUIRED)
 endif()
 if(Slicer_DIR OR SlicerMRML_DIR)

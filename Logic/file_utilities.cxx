@@ -6,8 +6,10 @@
 #include <cctype>
 #include <charconv>
 #include <cstring>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <system_error>
 
@@ -71,9 +73,13 @@ bool write_file_atomically(const std::string& path,
   // writer wrote "x.ply.tmp-1-0.ply" and the output was lost).
   const std::string name = target.filename().string();
   const std::size_t extension = name.size() - std::min(name.size(), file_format_extension(path).size());
+  // A random part too: processes in two containers sharing a folder can have the same pid.
+  std::random_device random;
+  char token[9];
+  std::snprintf(token, sizeof token, "%08x", static_cast<unsigned>(random()));
   fs::path temporary = target.parent_path() /
     ("." + name.substr(0, extension) + ".tmp-" + std::to_string(::getpid()) + "-" +
-      std::to_string(counter++) + name.substr(extension));
+      std::to_string(counter++) + "-" + token + name.substr(extension));
   std::string message;
   bool ok = false;
   try

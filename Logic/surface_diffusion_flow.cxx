@@ -107,7 +107,9 @@ bool surface_diffusion_step(const TriangleSurface& surface,
   }
   // A vertex of zero mass (only degenerate triangles around it) gets the mass of a regular
   // vertex, so that M^-1 exists; its row then only pulls it towards its neighbours.
-  const double regularMass = std::sqrt(3.0) / 4.0 * h * h * 2.0;
+  // Scaled by the mesh's edge length, not the step's (a shape step's is far longer).
+  const double regularMass =
+    std::sqrt(3.0) / 4.0 * report.meanEdgeLength * report.meanEdgeLength * 2.0;
   for (int v = 0; v < nv; ++v)
   {
     if (!(mass[v] > 1e-12 * regularMass))
@@ -192,9 +194,11 @@ bool surface_diffusion_step(const TriangleSurface& surface,
     if (unknown[v] >= 0)
     {
       moved[v] = x.row(unknown[v]).transpose();
-      if (options.normalOnly && normals[v].norm() > 0.0)
+      if (options.normalOnly)
       {
-        const Eigen::Vector3d n = normals[v].normalized();
+        // A vertex without a normal (only degenerate triangles around it) stays.
+        const Eigen::Vector3d n =
+          normals[v].norm() > 0.0 ? normals[v].normalized() : Eigen::Vector3d::Zero();
         moved[v] = surface.points[v] + n * n.dot(moved[v] - surface.points[v]);
       }
       report.largestMove = std::max(report.largestMove, (moved[v] - surface.points[v]).norm());

@@ -512,8 +512,9 @@ public:
     for (int s = 0; ok && s < shape_steps(); ++s)
     {
       std::vector<Eigen::Vector3d> next;
-      ok = shape_step(moving, fixed, next, why);
-      if (ok)
+      bool taken = false;
+      ok = shape_step(moving, fixed, next, taken, why);
+      if (ok && taken)
       {
         moving.points = std::move(next);
         ++Report.steps;
@@ -549,9 +550,12 @@ private:
 
   // One long surface-diffusion step at the shape's scale (FairingOptions::shapeLength), the
   // moves along the normals only.
+  // `taken` is false when the surface has no thickness to scale the step by (it is then not
+  // counted).
   bool shape_step(const TriangleSurface& s, const std::vector<char>& fixed,
-    std::vector<Eigen::Vector3d>& next, std::string& why)
+    std::vector<Eigen::Vector3d>& next, bool& taken, std::string& why)
   {
+    taken = false;
     // The mean thickness 3 V / A (the radius of a ball, the radius of a long tube x 1.5).
     double volume = 0.0, area = 0.0;
     for (const std::array<int, 3>& t : s.triangles)
@@ -574,7 +578,8 @@ private:
     flow.normalOnly = true;
     flow.factorize = true;
     DiffusionFlowReport flowReport;
-    return surface_diffusion_step(s, fixed, flow, next, flowReport, why);
+    taken = surface_diffusion_step(s, fixed, flow, next, flowReport, why);
+    return taken;
   }
 
   // One smoothing step of the chosen kind from `s`.

@@ -174,6 +174,14 @@ bool vtkSlicerTopoReconReconstructionLogic::Apply(vtkMRMLTopoReconParametersNode
   {
     return fail("invalid-input", "no output model: choose or create the model to write to", "");
   }
+  if (model->GetParentTransformNode())
+  {
+    // The surface is in world coordinates; under a transform it would be moved a second time.
+    return fail("invalid-input",
+      std::string("the output model '") + (model->GetName() ? model->GetName() : "") +
+        "' is under a transform: take it out of the transform (or choose another model)",
+      "");
+  }
   std::string error;
   vtkSmartPointer<vtkPolyData> curves = CurvesAsPolyData(parameters, error);
   if (!curves)
@@ -203,11 +211,12 @@ bool vtkSlicerTopoReconReconstructionLogic::Apply(vtkMRMLTopoReconParametersNode
   progress->SetClientData(this);
   progress->SetCallback([](vtkObject* caller, unsigned long, void* self, void* data) {
     auto* logic = static_cast<vtkSlicerTopoReconReconstructionLogic*>(self);
+    // Observers first: a cancel asked for from one of them takes effect at once.
+    logic->InvokeEvent(vtkCommand::ProgressEvent, data);
     if (logic->CancelRequested)
     {
       static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
     }
-    logic->InvokeEvent(vtkCommand::ProgressEvent, data);
   });
   filter->AddObserver(vtkCommand::ProgressEvent, progress);
   filter->Update();

@@ -35,11 +35,13 @@ public:
 
   /// Runs the reconstruction the parameter node describes. Returns true when the output model
   /// holds the new surface. Progress: vtkCommand::ProgressEvent on this logic with a double*
-  /// in [0, 1] as call data.
+  /// in [0, 1] as call data. Call it from the thread that owns the scene (Slicer's main
+  /// thread): it edits MRML nodes. An output model under a transform is refused.
   bool Apply(vtkMRMLTopoReconParametersNode* parameters);
 
-  /// Asks a running Apply (from a progress observer or another thread) to stop; it returns
-  /// false with the status "cancelled".
+  /// Asks the running Apply to stop (from a progress observer, or from another thread: the
+  /// flag is atomic); it returns false with the status "cancelled". Apply clears the flag when
+  /// it starts, so a request made before a run does not cancel it.
   void RequestCancel() { this->CancelRequested = true; }
 
   /// The curves of the parameter node as the filter's input: one closed polyline per closed-curve

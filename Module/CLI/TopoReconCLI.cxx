@@ -17,7 +17,9 @@
 #include "surface_polydata.h"
 #include "volume_io.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <exception>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -39,7 +41,11 @@ struct FilterProgress
   int shown = -1;
   bool operator()(double fraction)
   {
-    const int percent = static_cast<int>(fraction * 100.0);
+    if (!(fraction >= 0.0))
+    {
+      return true;
+    }
+    const int percent = static_cast<int>(std::min(fraction, 1.0) * 100.0);
     if (percent != shown)
     {
       shown = percent;
@@ -117,7 +123,15 @@ int main(int argc, char* argv[])
   }
 
   tcr::ReconstructionResult result;
-  tcr::reconstruct(set, options, intensity, result, FilterProgress());
+  try
+  {
+    tcr::reconstruct(set, options, intensity, result, FilterProgress());
+  }
+  catch (const std::exception& e)
+  {
+    // Out of memory or an internal error: a message, never std::terminate.
+    return fail(kFailure, std::string("internal error: ") + e.what());
+  }
   for (const std::string& w : result.warnings)
   {
     std::cerr << "TopoRecon warning: " << w << std::endl;

@@ -16,7 +16,7 @@
       <longflag>curves</longflag>
       <label>Closed curves</label>
       <channel>input</channel>
-      <description><![CDATA[Closed-curve markups (one curve each, on any plane; several files). Read in the coordinate system each file states (Slicer writes LPS).]]></description>
+      <description><![CDATA[Closed-curve markups files (one curve or several per file, each curve on any plane). Read in the coordinate system each file states (Slicer writes LPS). Slicer's generic CLI panel offers one node here; pass several curves from Python (slicer.cli.run) or the command line (--curves a.mrk.json --curves b.mrk.json ...).]]></description>
     </pointfile>
     <image type="scalar">
       <name>inputVolume</name>

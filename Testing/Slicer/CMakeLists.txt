@@ -1,34 +1,35 @@
 # Slicer-side tests, against real Slicer libraries (../shared/slicer's kit, or a full Slicer):
-# configured when the CLI module is built (SlicerExecutionModel found); the scene tests also need
-# Slicer's MRML libraries (SlicerMRML_DIR from the kit, or Slicer_DIR).
-if(NOT TARGET TopoReconCLI)
-  message(STATUS "TopoRecon: Slicer-side tests skipped (no SlicerExecutionModel_DIR or Slicer_DIR)")
-  return()
+# the CLI module's when it is built (SlicerExecutionModel found), the scene tests when Slicer's
+# MRML libraries are (SlicerMRML_DIR from the kit, or Slicer_DIR).
+if(TARGET TopoReconCLI)
+  find_package(SlicerExecutionModel REQUIRED)
+  include(${SlicerExecutionModel_USE_FILE})
+  add_executable(TestTopoReconCLIDescription TestTopoReconCLIDescription.cxx)
+  target_include_directories(TestTopoReconCLIDescription PRIVATE ${ModuleDescriptionParser_INCLUDE_DIRS})
+  target_link_libraries(TestTopoReconCLIDescription PRIVATE ModuleDescriptionParser
+    GTest::gtest GTest::gtest_main)
+  target_compile_definitions(TestTopoReconCLIDescription PRIVATE
+    TOPORECON_SLICER_CLI="$<TARGET_FILE:TopoReconCLI>")
+  add_dependencies(TestTopoReconCLIDescription TopoReconCLI)
+  gtest_discover_tests(TestTopoReconCLIDescription DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+else()
+  message(STATUS "TopoRecon: Slicer CLI tests skipped (no SlicerExecutionModel_DIR or Slicer_DIR)")
 endif()
 
-find_package(SlicerExecutionModel REQUIRED)
-include(${SlicerExecutionModel_USE_FILE})
-add_executable(TestTopoReconCLIDescription TestTopoReconCLIDescription.cxx)
-target_include_directories(TestTopoReconCLIDescription PRIVATE ${ModuleDescriptionParser_INCLUDE_DIRS})
-target_link_libraries(TestTopoReconCLIDescription PRIVATE ModuleDescriptionParser
-  GTest::gtest GTest::gtest_main)
-target_compile_definitions(TestTopoReconCLIDescription PRIVATE
-  TOPORECON_SLICER_CLI="$<TARGET_FILE:TopoReconCLI>")
-add_dependencies(TestTopoReconCLIDescription TopoReconCLI)
-gtest_discover_tests(TestTopoReconCLIDescription DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
-
-if(NOT SlicerMRML_DIR AND NOT Slicer_DIR)
+if(NOT TARGET vtkSlicerTopoReconModuleMRML)
   message(STATUS "TopoRecon: Slicer scene tests skipped (no SlicerMRML_DIR or Slicer_DIR)")
   return()
 endif()
-add_executable(TestTopoReconCLIModule TestTopoReconCLIModule.cxx)
-target_link_libraries(TestTopoReconCLIModule PRIVATE TopoRecon::Logic vtkSlicerMarkupsModuleMRML
-  MRMLCore MRMLLogic ITKFactoryRegistration GTest::gtest GTest::gtest_main VTK::IOLegacy)
-target_compile_definitions(TestTopoReconCLIModule PRIVATE
-  TOPORECON_SLICER_CLI="$<TARGET_FILE:TopoReconCLI>"
-  TOPORECON_CLI="$<TARGET_FILE:toporecon>")
-add_dependencies(TestTopoReconCLIModule TopoReconCLI toporecon)
-gtest_discover_tests(TestTopoReconCLIModule DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+if(TARGET TopoReconCLI)
+  add_executable(TestTopoReconCLIModule TestTopoReconCLIModule.cxx)
+  target_link_libraries(TestTopoReconCLIModule PRIVATE TopoRecon::Logic vtkSlicerMarkupsModuleMRML
+    MRMLCore MRMLLogic ITKFactoryRegistration GTest::gtest GTest::gtest_main VTK::IOLegacy)
+  target_compile_definitions(TestTopoReconCLIModule PRIVATE
+    TOPORECON_SLICER_CLI="$<TARGET_FILE:TopoReconCLI>"
+    TOPORECON_CLI="$<TARGET_FILE:toporecon>")
+  add_dependencies(TestTopoReconCLIModule TopoReconCLI toporecon)
+  gtest_discover_tests(TestTopoReconCLIModule DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()
 
 add_executable(TestTopoReconParametersNode TestTopoReconParametersNode.cxx)
 target_link_libraries(TestTopoReconParametersNode PRIVATE vtkSlicerTopoReconModuleMRML

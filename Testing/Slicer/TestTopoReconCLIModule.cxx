@@ -223,7 +223,8 @@ TEST_F(TopoReconCLIModule, GivesTheCommandLinesSurfaceOnTheFilesSlicerWrites)
     {
       double p[3];
       curve->GetNthControlPointPositionWorld(k, p);
-      // Within a float's precision: the .vtk file stores float coordinates.
+      // Within 1e-3 mm: the file's points are the surface's doubles, the tolerance only guards
+      // the lookup.
       auto it = vertices.lower_bound({ p[0] - 1e-3, -1e300, -1e300 });
       bool found = false;
       for (; it != vertices.end() && (*it)[0] <= p[0] + 1e-3 && !found; ++it)

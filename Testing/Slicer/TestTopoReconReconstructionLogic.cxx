@@ -273,6 +273,14 @@ TEST_F(TopoReconReconstructionLogic, CancelStopsTheRunAndKeepsTheModel)
 
 TEST_F(TopoReconReconstructionLogic, MissingOrBadInputsAreNamed)
 {
+  // An output model under a transform: the world-space surface would be moved twice.
+  auto* transform = scene->AddNewNodeByClass("vtkMRMLLinearTransformNode", "Shift");
+  model->SetAndObserveTransformNodeID(transform->GetID());
+  EXPECT_FALSE(logic->Apply(parameters));
+  EXPECT_NE(parameters->GetLastMessage().find("under a transform"), std::string::npos)
+    << parameters->GetLastMessage();
+  model->SetAndObserveTransformNodeID(nullptr);
+
   curves[2]->RemoveNthControlPoint(0);
   while (curves[2]->GetNumberOfControlPoints() > 3)
   {
