@@ -41,6 +41,7 @@ target_link_libraries(TestTopoReconReconstructionLogic PRIVATE vtkSlicerTopoReco
   TopoRecon::Logic vtkSlicerMarkupsModuleMRML MRMLLogic GTest::gtest GTest::gtest_main VTK::IOLegacy
   VTK::FiltersCore)
 target_compile_definitions(TestTopoReconReconstructionLogic PRIVATE
-  TOPORECON_CLI="$<TARGET_FILE:toporecon>")
+  TOPORECON_CLI="$<TARGET_FILE:toporecon>"
+  TOPORECON_PAPER_DATA_DIR="${TOPORECON_PAPER_DATA_DIR}")
 add_dependencies(TestTopoReconReconstructionLogic toporecon)
 gtest_discover_tests(TestTopoReconReconstructionLogic DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -5,6 +5,7 @@
 #include "vtkMRMLTopoReconParametersNode.h"
 #include "vtkSlicerTopoReconReconstructionLogic.h"
 
+#include "cross_section_io.h"
 #include "file_utilities.h"
 #include "image_sampling.h"
 #include "slice_shape.h"
@@ -39,6 +40,7 @@
 #include <iostream>
 
 #include <array>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <set>
@@ -338,4 +340,71 @@ TEST_F(TopoReconReconstructionLogic, TheVolumesDirectionCosinesPlaceItsVoxels)
             << " of the diagonal\n";
   EXPECT_LT(permuted, 0.002 * diagonal) << "a permuted volume with its direction cosines must give the same surface";
   EXPECT_GT(unguided, 5.0 * permuted);
+}
+
+TEST(TopoReconReconstructionLogicFigures, ThePapersVertebraeAsMarkupsGiveTheCommandLinesSurface)
+{
+  // The target: Apply on the vertebrae's curves as closed-curve nodes gives the command
+  // line's surface in about its time. Times are printed for Docs/Slicer.md, never asserted.
+  const fs::path contour = fs::path(TOPORECON_PAPER_DATA_DIR) / "vertebrae.contour";
+  if (!fs::exists(contour))
+  {
+    GTEST_SKIP() << contour << " is absent";
+  }
+  tcr::CrossSectionSet set;
+  std::string error;
+  ASSERT_TRUE(tcr::read_cross_sections({ contour.string() }, set, &error)) << error;
+  vtkNew<vtkMRMLScene> scene;
+  scene->RegisterNodeClass(vtkSmartPointer<vtkMRMLMarkupsClosedCurveNode>::New());
+  scene->RegisterNodeClass(vtkSmartPointer<vtkMRMLMarkupsDisplayNode>::New());
+  scene->RegisterNodeClass(vtkSmartPointer<vtkMRMLMarkupsJsonStorageNode>::New());
+  vtkNew<vtkMRMLApplicationLogic> application;
+  application->SetMRMLScene(scene);
+  vtkNew<vtkSlicerTopoReconReconstructionLogic> logic;
+  logic->SetMRMLScene(scene);
+  auto* parameters = vtkMRMLTopoReconParametersNode::SafeDownCast(
+    scene->AddNewNodeByClass("vtkMRMLTopoReconParametersNode"));
+  const fs::path folder = fs::temp_directory_path() / ("toporecon-vertebrae-" + std::to_string(::getpid()));
+  fs::create_directories(folder);
+  std::string command = TOPORECON_CLI " reconstruct";
+  for (std::size_t c = 0; c < set.curves.size(); ++c)
+  {
+    auto* curve = vtkMRMLMarkupsClosedCurveNode::SafeDownCast(
+      scene->AddNewNodeByClass("vtkMRMLMarkupsClosedCurveNode"));
+    for (const Eigen::Vector3d& p : set.curves[c].points)
+    {
+      curve->AddControlPoint(vtkVector3d(p.x(), p.y(), p.z()));
+    }
+    parameters->AddInputCurveNodeID(curve->GetID());
+    vtkNew<vtkMRMLMarkupsJsonStorageNode> storage;
+    scene->AddNode(storage);
+    const fs::path file = folder / ("c" + std::to_string(c) + ".mrk.json");
+    storage->SetFileName(file.string().c_str());
+    ASSERT_TRUE(storage->WriteData(curve));
+    command += " '" + file.string() + "'";
+  }
+  auto* model = scene->AddNewNodeByClass("vtkMRMLModelNode", "Vertebrae");
+  parameters->SetOutputModelNodeID(model->GetID());
+  parameters->SetGenus(3);
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  ASSERT_TRUE(logic->Apply(parameters)) << parameters->GetLastMessage();
+  const double applySeconds = std::chrono::duration<double>(Clock::now() - start).count();
+  const fs::path out = folder / "vertebrae.vtk";
+  const Clock::time_point cliStart = Clock::now();
+  ASSERT_EQ(std::system((command + " --genus 3 --quiet -o '" + out.string() + "'").c_str()), 0);
+  const double cliSeconds = std::chrono::duration<double>(Clock::now() - cliStart).count();
+  vtkNew<vtkPolyDataReader> reader;
+  reader->SetFileName(out.string().c_str());
+  reader->Update();
+  vtkPolyData* surface = vtkMRMLModelNode::SafeDownCast(model)->GetPolyData();
+  EXPECT_EQ(parameters->GetAchievedGenus(), 3);
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPolys(), surface->GetNumberOfPolys());
+  EXPECT_TRUE(point_set(reader->GetOutput()) == point_set(surface));
+  std::cout << "[figures] vertebrae, " << set.curves.size() << " curves as closed-curve nodes: Apply "
+            << applySeconds << " s, toporecon reconstruct on the same curves saved by Slicer "
+            << cliSeconds << " s (process start and file reading included), "
+            << surface->GetNumberOfPolys() << " triangles\n";
+  std::error_code ignored;
+  fs::remove_all(folder, ignored);
 }
