@@ -80,6 +80,14 @@ endif()
 
 add_subdirectory(Apps/toporecon)
 
+# The Qt parameters panel (plain Qt5; Debian's qtbase5-dev).
+find_package(Qt5 5.12 COMPONENTS Widgets Test)
+if(Qt5Widgets_FOUND)
+  add_subdirectory(Widgets)
+else()
+  message(STATUS "TopoRecon: Qt5 not found, the parameters panel is skipped")
+endif()
+
 # A full Slicer build (Slicer_DIR) brings its macros (SlicerMacroBuildModuleMRML, the CLI
 # defaults) and libraries through its use file; the build kit brings Slicer's MRML libraries.
 # Only the kit path is built and tested here (Docs/Slicer.md).

@@ -39,6 +39,7 @@ endif()
 
 add_subdirectory(Soak)
 add_subdirectory(Slicer)
+add_subdirectory(Widgets)
 
 if(TOPORECON_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
