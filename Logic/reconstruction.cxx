@@ -259,8 +259,13 @@ bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& option
     fairing.preferredEdgeLength =
       0.25 * options.exploration.triangulation.density * result.validation.diagonal;
   }
+  fairing.progress = std::ref(p); // a cancel reaches the fairing between its passes
   if (fair_surface(glued, fairing, result.surface, result.fairing, error))
   {
+    if (p.cancelled)
+    {
+      return cancelled();
+    }
     result.fairingRan = options.fairing.iterations > 0 &&
       options.fairing.smoothing != FairingSmoothing::None;
     if (result.fairing.stopped)

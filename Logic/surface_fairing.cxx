@@ -796,17 +796,32 @@ bool fair_surface(const GluedSurface& input,
   {
     fairing.presmooth();
   }
+  // A cancel is checked between passes: a pass is at most a few seconds on the largest meshes.
+  auto carry_on = [&](double done) {
+    if (!options.progress || options.progress(done))
+    {
+      return true;
+    }
+    report.stopped = true;
+    report.stopReason = "cancelled";
+    return false;
+  };
+  const double passes = 2.0 * std::max(1, options.iterations);
   for (int iteration = 0; iteration < options.iterations; ++iteration)
   {
     if (options.remesh)
     {
       fairing.remesh(iteration);
     }
-    if (!fairing.move(iteration))
+    if (!carry_on((2.0 * iteration + 1.0) / passes) || !fairing.move(iteration))
     {
       break;
     }
     ++report.iterationsReached;
+    if (!carry_on((2.0 * iteration + 2.0) / passes))
+    {
+      break;
+    }
   }
   output = to_glued(w, tiles);
   report.output = check_surface(output.surface, checks);

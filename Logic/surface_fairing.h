@@ -86,6 +86,10 @@ struct FairingOptions
   double flowTime = 0.05;  // smooth_shape time step, in units of target length^2
   IntersectionRepairOptions repair;
   bool checkSelfIntersections = true; // the local repair's intersection test and the checks
+  // Called after each refinement pass and each iteration's moves with the fraction done; false
+  // stops the fairing there (report.stopped, stopReason "cancelled"), the surface as it is
+  // then, valid. Empty: never asked.
+  std::function<bool(double)> progress;
   // Test hook: called after each iteration's last smoothing step with the moved surface,
   // before the step's repair; it may move points (not change triangles). Empty by default.
   std::function<void(int iteration, TriangleSurface& surface)> iterationHook;

@@ -109,8 +109,14 @@ void qTopoReconParametersWidget::setProgress(double fraction)
   {
     return;
   }
-  Progress = std::min(1.0, std::max(0.0, fraction));
+  const double clamped = std::min(1.0, std::max(0.0, fraction));
+  const bool moved = clamped != Progress;
+  Progress = clamped;
   ui->progressBar->setValue(static_cast<int>(std::lround(Progress * ui->progressBar->maximum())));
+  if (moved)
+  {
+    emit progressChanged(Progress);
+  }
 }
 
 void qTopoReconParametersWidget::clearResult()

@@ -67,6 +67,8 @@ signals:
   void parametersChanged();
   void applyRequested();
   void cancelRequested();
+  /// The progress bar moved (setProgress with a new value).
+  void progressChanged(double fraction);
 
 private:
   QScopedPointer<Ui::qTopoReconParametersWidget> ui;

@@ -2,12 +2,15 @@
 // screenshots.
 //   toporecon-gui [CURVES...] [--volume IMAGE] [--genus G]
 //   toporecon-gui CURVES... --genus G --screenshot OUT.png   reconstruct, save the window, exit
-// Exit code in screenshot mode: 0 saved after a successful run, 1 otherwise; 2 bad arguments.
+//   toporecon-gui CURVES... --genus G --measure-cancel S      Apply, Cancel S seconds after the
+//       first progress, print how long the first progress and the stop took, exit
+// Exit code in those modes: 0 done (saved; or stopped as cancelled), 1 otherwise; 2 bad arguments.
 #include "TopoReconViewerWindow.h"
 
 #include "qTopoReconParametersWidget.h"
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QImage>
 #include <QSurfaceFormat>
 #include <QTimer>
@@ -24,6 +27,7 @@ int main(int argc, char* argv[])
   std::vector<std::string> curves;
   std::string volume, screenshot;
   int genus = -1;
+  double cancelAfter = -1.0;
   const QStringList args = QApplication::arguments();
   for (int i = 1; i < args.size(); ++i)
   {
@@ -47,6 +51,16 @@ int main(int argc, char* argv[])
     {
       screenshot = args[++i].toStdString();
     }
+    else if (a == "--measure-cancel" && hasValue)
+    {
+      bool ok = false;
+      cancelAfter = args[++i].toDouble(&ok);
+      if (!ok || cancelAfter < 0.0)
+      {
+        std::cerr << "toporecon-gui: --measure-cancel takes seconds >= 0\n";
+        return 2;
+      }
+    }
     else if (!a.empty() && a[0] == '-')
     {
       std::cerr << "usage: toporecon-gui [CURVES...] [--volume IMAGE] [--genus G] [--screenshot OUT.png]\n";
@@ -57,9 +71,9 @@ int main(int argc, char* argv[])
       curves.push_back(a);
     }
   }
-  if (!screenshot.empty() && (curves.empty() || genus < 0))
+  if ((!screenshot.empty() || cancelAfter >= 0.0) && (curves.empty() || genus < 0))
   {
-    std::cerr << "toporecon-gui: --screenshot needs curves and --genus\n";
+    std::cerr << "toporecon-gui: --screenshot and --measure-cancel need curves and --genus\n";
     return 2;
   }
 
@@ -80,6 +94,45 @@ int main(int argc, char* argv[])
     window.panel()->setGenus(genus);
   }
   window.show();
+  if (cancelAfter >= 0.0)
+  {
+    // The panel's latencies as a user meets them: Apply to the first progress on the bar, and
+    // Cancel to the end of the run, through the event loop.
+    QElapsedTimer clock;
+    double firstProgress = -1.0, cancelledAt = -1.0;
+    int code = 1;
+    QObject::connect(window.panel(), &qTopoReconParametersWidget::progressChanged, [&](double) {
+      if (firstProgress < 0.0)
+      {
+        firstProgress = clock.elapsed() / 1000.0;
+        QTimer::singleShot(static_cast<int>(cancelAfter * 1000.0), [&]() {
+          cancelledAt = clock.elapsed() / 1000.0;
+          window.cancel();
+        });
+      }
+    });
+    QObject::connect(&window, &TopoReconViewerWindow::finished, [&](bool success) {
+      const double end = clock.elapsed() / 1000.0;
+      std::cout << "first progress " << firstProgress << " s after Apply; ";
+      if (cancelledAt >= 0.0)
+      {
+        std::cout << "stopped " << end - cancelledAt << " s after Cancel";
+      }
+      else
+      {
+        std::cout << "the run ended before Cancel (" << end << " s)";
+      }
+      std::cout << "; status " << (success ? "success" : "not success") << "\n";
+      code = !success && cancelledAt >= 0.0 ? 0 : 1;
+      application.quit();
+    });
+    QTimer::singleShot(0, [&]() {
+      clock.start();
+      window.apply();
+    });
+    application.exec();
+    return code;
+  }
   if (screenshot.empty())
   {
     return application.exec();

@@ -557,3 +557,25 @@ TEST(SurfaceFairing, TheShapeStepLiftsASagBetweenTwoCurves)
   EXPECT_GT(shortSteps, 0.5 * before) << "short steps alone keep most of the sag: " << shortSteps;
   EXPECT_LT(withShape, 0.25 * before) << "sag " << before << " -> " << withShape << " (short steps alone: " << shortSteps << ")";
 }
+
+TEST(SurfaceFairing, ACancelBetweenPassesStopsWithAValidSurface)
+{
+  const tcr::GluedSurface in = jagged_sphere(16, 32, 0.08);
+  tcr::FairingOptions options;
+  std::vector<double> seen;
+  options.progress = [&](double done) {
+    seen.push_back(done);
+    return seen.size() < 2; // the first refinement pass and moves run, then a cancel
+  };
+  tcr::GluedSurface out;
+  tcr::FairingReport report;
+  std::string error;
+  ASSERT_TRUE(tcr::fair_surface(in, options, out, report, error)) << error;
+  EXPECT_TRUE(report.stopped);
+  EXPECT_EQ(report.stopReason, "cancelled");
+  EXPECT_EQ(report.iterationsReached, 1);
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_LT(seen[0], seen[1]);
+  EXPECT_EQ(report.output.problem(0), "") << "a cancelled fairing still returns a valid surface";
+  EXPECT_EQ(fixed_points(out), fixed_points(in));
+}

@@ -76,8 +76,11 @@ private slots:
     QVERIFY(cancelButton->isEnabled());
     QVERIFY(!w.findChild<QSpinBox*>("genusSpinBox")->isEnabled());
     QCOMPARE(bar->value(), 0);
+    QSignalSpy moved(&w, &qTopoReconParametersWidget::progressChanged);
     w.setProgress(0.42);
     QCOMPARE(bar->value(), 420);
+    w.setProgress(0.42);
+    QCOMPARE(moved.count(), 1); // once per new value
     w.setProgress(std::numeric_limits<double>::quiet_NaN());
     QCOMPARE(bar->value(), 420);
     w.setProgress(3.0);

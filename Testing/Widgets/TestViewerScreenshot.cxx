@@ -8,6 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <iterator>
 #include <filesystem>
 #include <string>
 #include <sys/wait.h>
@@ -64,4 +67,27 @@ TEST(ViewerScreenshot, TheTorusAppearsBesideThePanel)
   EXPECT_GT(panelDistinct, 500) << "the panel is drawn";
   std::error_code ignored;
   fs::remove(picture, ignored);
+}
+
+TEST(ViewerScreenshot, CancelStopsARunStartedFromTheWindow)
+{
+  // Apply from the window, Cancel half a second after the first progress reached the bar: the
+  // run ends as cancelled (the latencies are printed for Docs/Slicer.md, not asserted).
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+  {
+    GTEST_SKIP() << "xvfb-run is not installed";
+  }
+  namespace fs = std::filesystem;
+  const fs::path log = fs::temp_directory_path() / ("toporecon-gui-cancel-" + std::to_string(::getpid()) + ".txt");
+  const std::string command = std::string("xvfb-run -a -s '-screen 0 1280x800x24' '") + TOPORECON_GUI +
+    "' '" + TOPORECON_RESOURCES_DIR + "/Examples/torus-orthogonal.contour' --genus 1 --measure-cancel 0.5 > '" +
+    log.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::cout << "[figures] " << text;
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << text;
+  EXPECT_NE(text.find("stopped"), std::string::npos) << text;
+  std::error_code ignored;
+  fs::remove(log, ignored);
 }
