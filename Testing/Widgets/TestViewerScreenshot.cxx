@@ -16,19 +16,43 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+namespace fs = std::filesystem;
+
+namespace
+{
+bool have_xvfb()
+{
+  return std::system("command -v xvfb-run > /dev/null 2>&1") == 0;
+}
+
+// Runs toporecon-gui on the bundled torus (genus 1) under its own X server with `options`;
+// stdout and stderr go to `log`. True when it exited with 0.
+bool run_viewer(const std::string& options, const fs::path& log)
+{
+  const std::string command = std::string("xvfb-run -a -s '-screen 0 1280x800x24' '") + TOPORECON_GUI +
+    "' '" + TOPORECON_RESOURCES_DIR + "/Examples/torus-orthogonal.contour' --genus 1 " + options +
+    " > '" + log.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+std::string text_of(const fs::path& p)
+{
+  std::ifstream in(p);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+} // namespace
+
 TEST(ViewerScreenshot, TheTorusAppearsBesideThePanel)
 {
-  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+  if (!have_xvfb())
   {
     GTEST_SKIP() << "xvfb-run is not installed";
   }
-  namespace fs = std::filesystem;
-  const fs::path picture = fs::temp_directory_path() / ("toporecon-gui-" + std::to_string(::getpid()) + ".png");
-  const std::string command = std::string("xvfb-run -a -s '-screen 0 1280x800x24' '") + TOPORECON_GUI +
-    "' '" + TOPORECON_RESOURCES_DIR + "/Examples/torus-orthogonal.contour' --genus 1 --screenshot '" +
-    picture.string() + "' > /dev/null 2>&1";
-  const int status = std::system(command.c_str());
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command;
+  const std::string stem = "toporecon-gui-" + std::to_string(::getpid());
+  const fs::path picture = fs::temp_directory_path() / (stem + ".png");
+  const fs::path log = fs::temp_directory_path() / (stem + ".txt");
+  ASSERT_TRUE(run_viewer("--screenshot '" + picture.string() + "'", log)) << text_of(log);
   vtkNew<vtkPNGReader> reader;
   reader->SetFileName(picture.string().c_str());
   reader->Update();
@@ -67,26 +91,22 @@ TEST(ViewerScreenshot, TheTorusAppearsBesideThePanel)
   EXPECT_GT(panelDistinct, 500) << "the panel is drawn";
   std::error_code ignored;
   fs::remove(picture, ignored);
+  fs::remove(log, ignored);
 }
 
 TEST(ViewerScreenshot, CancelStopsARunStartedFromTheWindow)
 {
   // Apply from the window, Cancel half a second after the first progress reached the bar: the
   // run ends as cancelled (the latencies are printed for Docs/Slicer.md, not asserted).
-  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+  if (!have_xvfb())
   {
     GTEST_SKIP() << "xvfb-run is not installed";
   }
-  namespace fs = std::filesystem;
   const fs::path log = fs::temp_directory_path() / ("toporecon-gui-cancel-" + std::to_string(::getpid()) + ".txt");
-  const std::string command = std::string("xvfb-run -a -s '-screen 0 1280x800x24' '") + TOPORECON_GUI +
-    "' '" + TOPORECON_RESOURCES_DIR + "/Examples/torus-orthogonal.contour' --genus 1 --measure-cancel 0.5 > '" +
-    log.string() + "' 2>&1";
-  const int status = std::system(command.c_str());
-  std::ifstream in(log);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const bool ok = run_viewer("--measure-cancel 0.5", log);
+  const std::string text = text_of(log);
   std::cout << "[figures] " << text;
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << text;
+  EXPECT_TRUE(ok) << text;
   EXPECT_NE(text.find("stopped"), std::string::npos) << text;
   std::error_code ignored;
   fs::remove(log, ignored);
