@@ -547,6 +547,27 @@ std::vector<int> read_back(const Plan& plan, const SearchOutcome& out, int final
   return chosen;
 }
 
+// The best outcome of every genus 0..bound of a finished search, and the reachable ones.
+void collect_per_genus(const Plan& plan, const SearchOutcome& out, int bound, int cells,
+  std::vector<GenusOutcome>& perGenus, std::vector<int>& reachable)
+{
+  perGenus.clear();
+  reachable.clear();
+  for (int g = 0; g <= bound; ++g)
+  {
+    GenusOutcome go;
+    go.genus = g;
+    go.reachable = out.finalState[g] >= 0;
+    if (go.reachable)
+    {
+      go.score = out.finalScore[g];
+      go.chosen = read_back(plan, out, out.finalState[g], cells);
+      reachable.push_back(g);
+    }
+    perGenus.push_back(std::move(go));
+  }
+}
+
 std::string genus_list(const std::vector<int>& genera)
 {
   if (genera.empty())
@@ -650,19 +671,7 @@ void select_topology(
     result.message = out.message;
     return;
   }
-  for (int g = 0; g <= options.genus; ++g)
-  {
-    GenusOutcome go;
-    go.genus = g;
-    go.reachable = out.finalState[g] >= 0;
-    if (go.reachable)
-    {
-      go.score = out.finalScore[g];
-      go.chosen = read_back(plan, out, out.finalState[g], cells);
-      report.reachableGenera.push_back(g);
-    }
-    result.perGenus.push_back(std::move(go));
-  }
+  collect_per_genus(plan, out, options.genus, cells, result.perGenus, report.reachableGenera);
   report.reachableSearchedUpTo = options.genus;
 
   const GenusOutcome* winner = nullptr;
@@ -714,21 +723,7 @@ void select_topology(
         // The wider search's bests replace the main search's, so that the user sees the score
         // of every genus the curves can reach.
         upTo = bound;
-        report.reachableGenera.clear();
-        result.perGenus.clear();
-        for (int g = 0; g <= bound; ++g)
-        {
-          GenusOutcome go;
-          go.genus = g;
-          go.reachable = wide.finalState[g] >= 0;
-          if (go.reachable)
-          {
-            go.score = wide.finalScore[g];
-            go.chosen = read_back(plan, wide, wide.finalState[g], cells);
-            report.reachableGenera.push_back(g);
-          }
-          result.perGenus.push_back(std::move(go));
-        }
+        collect_per_genus(plan, wide, bound, cells, result.perGenus, report.reachableGenera);
       }
     }
   }
