@@ -2,6 +2,7 @@
 // own name (no writer may add an extension of its own), reads back with VTK's reader for the
 // format, and carries the "SPACE=RAS" mark 3D Slicer reads (without it Slicer takes a model file
 // for LPS and mirrors it; the Slicer-side test reads these files with Slicer's own storage node).
+#include "surface_file_test_support.h"
 #include "surface_polydata.h"
 
 #include <vtkFieldData.h>
@@ -24,17 +25,6 @@
 namespace
 {
 namespace fs = std::filesystem;
-
-tcr::GluedSurface tetrahedron()
-{
-  tcr::GluedSurface t;
-  t.surface.points = { { 10, 20, 30 }, { 14, 20, 30 }, { 10, 25, 30 }, { 10, 20, 37 } };
-  t.surface.triangles = { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 } };
-  t.curveVertex = { 1, 0, 0, 0 };
-  t.triangleCell = { 0, 0, 0, 0 };
-  t.triangleContour = { 0, 0, 0, 0 };
-  return t;
-}
 
 std::string text_of(const fs::path& p)
 {
@@ -100,7 +90,7 @@ TEST(SurfaceFiles, EveryFormatIsWrittenUnderItsNameWithItsCoordinateSystem)
   const fs::path folder = fs::temp_directory_path() / ("toporecon-surface-files-" + std::to_string(::getpid()));
   fs::remove_all(folder);
   fs::create_directories(folder);
-  const tcr::GluedSurface t = tetrahedron();
+  const tcr::GluedSurface t = tcr_test::off_centre_tetrahedron();
   for (const char* extension : { ".vtp", ".vtk", ".stl", ".ply", ".obj" })
   {
     const fs::path path = folder / (std::string("surface") + extension);
@@ -114,14 +104,7 @@ TEST(SurfaceFiles, EveryFormatIsWrittenUnderItsNameWithItsCoordinateSystem)
     EXPECT_EQ(read->GetNumberOfPolys(), 4) << extension;
     for (const Eigen::Vector3d& p : t.surface.points)
     {
-      double best = 1e300;
-      for (vtkIdType i = 0; i < read->GetNumberOfPoints(); ++i)
-      {
-        double q[3];
-        read->GetPoint(i, q);
-        best = std::min(best, (p - Eigen::Vector3d(q[0], q[1], q[2])).norm());
-      }
-      EXPECT_LT(best, 1e-5) << extension << ": vertex " << p.transpose();
+      EXPECT_LT(tcr_test::distance_to_nearest_point(read, p), 1e-5) << extension << ": vertex " << p.transpose();
     }
   }
   // Nothing but the five outputs: no temporary left, no name with a second extension.

@@ -22,6 +22,7 @@ if(NOT TARGET vtkSlicerTopoReconModuleMRML)
 endif()
 if(TARGET TopoReconCLI)
   add_executable(TestTopoReconCLIModule TestTopoReconCLIModule.cxx)
+  target_include_directories(TestTopoReconCLIModule PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
   target_link_libraries(TestTopoReconCLIModule PRIVATE TopoRecon::Logic vtkSlicerMarkupsModuleMRML
     MRMLCore MRMLLogic ITKFactoryRegistration GTest::gtest GTest::gtest_main VTK::IOLegacy)
   target_compile_definitions(TestTopoReconCLIModule PRIVATE

@@ -8,6 +8,7 @@
 #include "cross_section_set.h"
 #include "file_utilities.h"
 #include "slice_shape.h"
+#include "surface_file_test_support.h"
 #include "surface_polydata.h"
 #include "synthetic_shapes.h"
 #include "synthetic_volume.h"
@@ -74,6 +75,19 @@ std::string bytes(const fs::path& p)
   std::string text;
   EXPECT_TRUE(tcr::read_file_to_string(p.string(), text, nullptr)) << p;
   return text;
+}
+
+// Loads a model file into a new model node of `scene` as Slicer loads a CLI's output model (its
+// storage node honours the file's SPACE mark); null when the storage node cannot read it.
+vtkMRMLModelNode* load_model(vtkMRMLScene* scene, const fs::path& path)
+{
+  vtkNew<vtkMRMLModelNode> model;
+  scene->AddNode(model);
+  vtkNew<vtkMRMLModelStorageNode> storage;
+  scene->AddNode(storage);
+  storage->SetFileName(path.string().c_str());
+  model->SetAndObserveStorageNodeID(storage->GetID());
+  return storage->ReadData(model) ? model.GetPointer() : nullptr;
 }
 
 // A scene as a Slicer user has it after drawing the torus's sections and loading its scan,
@@ -198,13 +212,8 @@ TEST_F(TopoReconCLIModule, GivesTheCommandLinesSurfaceOnTheFilesSlicerWrites)
 
   // Loaded as Slicer loads a CLI's output model: every curve control point of the scene is a
   // vertex of the model (a mirrored model would miss them all).
-  vtkNew<vtkMRMLModelNode> modelNode;
-  scene->AddNode(modelNode);
-  vtkNew<vtkMRMLModelStorageNode> modelStorage;
-  scene->AddNode(modelStorage);
-  modelStorage->SetFileName(model.string().c_str());
-  modelNode->SetAndObserveStorageNodeID(modelStorage->GetID());
-  ASSERT_TRUE(modelStorage->ReadData(modelNode));
+  vtkMRMLModelNode* modelNode = load_model(scene, model);
+  ASSERT_NE(modelNode, nullptr);
   vtkPolyData* surface = modelNode->GetPolyData();
   ASSERT_NE(surface, nullptr);
   std::set<std::array<double, 3>> vertices;
@@ -324,14 +333,8 @@ TEST_F(TopoReconCLIModule, SlicersLPSFilesReadAsTheSceneIsInRAS)
 
 TEST(TopoReconSurfaceFiles, SlicerLoadsEveryOutputFormatWhereItIs)
 {
-  // A tetrahedron well off every symmetry plane: a file Slicer took for LPS would come back with
-  // x and y negated.
-  tcr::GluedSurface tetrahedron;
-  tetrahedron.surface.points = { { 10, 20, 30 }, { 14, 20, 30 }, { 10, 25, 30 }, { 10, 20, 37 } };
-  tetrahedron.surface.triangles = { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 } };
-  tetrahedron.curveVertex = { 1, 0, 0, 0 };
-  tetrahedron.triangleCell = { 0, 0, 0, 0 };
-  tetrahedron.triangleContour = { 0, 0, 0, 0 };
+  // A file Slicer took for LPS would come back with x and y negated.
+  const tcr::GluedSurface tetrahedron = tcr_test::off_centre_tetrahedron();
   const fs::path folder =
     fs::temp_directory_path() / ("toporecon-slicer-formats-" + std::to_string(::getpid()));
   fs::create_directories(folder);
@@ -342,26 +345,14 @@ TEST(TopoReconSurfaceFiles, SlicerLoadsEveryOutputFormatWhereItIs)
     std::string error;
     ASSERT_TRUE(tcr::write_surface_file(tcr::surface_to_polydata(tetrahedron), path.string(), &error))
       << error;
-    vtkNew<vtkMRMLModelNode> model;
-    scene->AddNode(model);
-    vtkNew<vtkMRMLModelStorageNode> storage;
-    scene->AddNode(storage);
-    storage->SetFileName(path.string().c_str());
-    model->SetAndObserveStorageNodeID(storage->GetID());
-    ASSERT_TRUE(storage->ReadData(model)) << extension;
+    vtkMRMLModelNode* model = load_model(scene, path);
+    ASSERT_NE(model, nullptr) << extension;
     vtkPolyData* read = model->GetPolyData();
     ASSERT_NE(read, nullptr) << extension;
-    // STL and OBJ may store a vertex once per triangle: look each original vertex up.
     for (const Eigen::Vector3d& p : tetrahedron.surface.points)
     {
-      double best = 1e300;
-      for (vtkIdType i = 0; i < read->GetNumberOfPoints(); ++i)
-      {
-        double q[3];
-        read->GetPoint(i, q);
-        best = std::min(best, (p - Eigen::Vector3d(q[0], q[1], q[2])).norm());
-      }
-      EXPECT_LT(best, 1e-5) << extension << ": vertex " << p.transpose() << " moved";
+      EXPECT_LT(tcr_test::distance_to_nearest_point(read, p), 1e-5)
+        << extension << ": vertex " << p.transpose() << " moved";
     }
   }
   std::error_code ignored;
