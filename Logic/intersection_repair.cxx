@@ -179,11 +179,10 @@ void repair_step_defects(const std::vector<std::array<int, 3>>& triangles,
   {
     if (keep[v] < 1.0 && stepped[v] != before[v])
     {
-      report.damped.push_back(static_cast<int>(v));
+      ++report.verticesDamped;
       report.verticesReverted += keep[v] == 0.0 ? 1 : 0;
     }
   }
-  report.verticesDamped = static_cast<int>(report.damped.size());
 }
 
 } // namespace tcr

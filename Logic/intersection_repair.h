@@ -37,7 +37,6 @@ struct IntersectionRepairReport
   int verticesReverted = 0; // of those, the ones sent all the way back
   bool checked = true;      // false when the intersection test could not run
   int pairsAfter = 0;       // intersecting pairs of the repaired `after` (those before had)
-  std::vector<int> damped;  // the vertices of verticesDamped, increasing
 };
 
 /// Repairs the defects that moving `triangles` from `before` to `after` made, changing only
