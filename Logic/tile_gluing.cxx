@@ -333,7 +333,8 @@ void merge_tiles(const std::vector<Tile>& tiles, GluedSurface& glued, GlueReport
         ++uses[(static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b)];
       }
     }
-    int merged = 0;
+    int merged = 0, folds = 0;
+    std::unordered_map<std::uint64_t, int> overusedCurveEdges;
     for (const auto& [key, count] : uses)
     {
       if (count < 3)
@@ -341,10 +342,16 @@ void merge_tiles(const std::vector<Tile>& tiles, GluedSurface& glued, GlueReport
         continue;
       }
       const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
+      if (curve[a] && curve[b])
+      {
+        overusedCurveEdges.emplace(key, count);
+      }
       for (const auto& [c, v] : { std::make_pair(a, b), std::make_pair(b, a) })
       {
+        // v may have been snapped onto another curve vertex earlier in this pass: never merge
+        // two curve vertices.
         if (curve[c] && !curve[v] && curveEnd[v] >= 0 && find_root(parent, curveEnd[v]) == c &&
-            find_root(parent, v) != c)
+            !curve[find_root(parent, v)])
         {
           unite(c, v);
           ++merged;
@@ -357,6 +364,34 @@ void merge_tiles(const std::vector<Tile>& tiles, GluedSurface& glued, GlueReport
       merged = collapse_bubbles();
       report.bubblesCollapsed += merged;
     }
+    // The last resort, when neither a pinch nor a bubble explains what is left: a curve edge
+    // (a, b) in three or more triangles, where one cell's tile folds over the curve, its
+    // triangles on both sides of the edge with their third vertex interpolated next to a or b
+    // (found by the soak run: a cup cut by 9 oblique planes). Snapping those vertices onto
+    // their curve end makes the fold's triangles degenerate; the ones that reach the curve
+    // edge from elsewhere (third vertex on a curve or on an edge away from it) stay.
+    for (std::size_t t = 0; merged == 0 && !overusedCurveEdges.empty() && t < kept.size(); ++t)
+    {
+      for (int k = 0; removed[t] == 0 && k < 3; ++k)
+      {
+        const std::uint32_t a = kept[t][k], b = kept[t][(k + 1) % 3];
+        const int v = kept[t][(k + 2) % 3];
+        if (!overusedCurveEdges.count((static_cast<std::uint64_t>(std::min(a, b)) << 32) |
+              std::max(a, b)) ||
+          curve[v] || curveEnd[v] < 0)
+        {
+          continue;
+        }
+        const int end = find_root(parent, curveEnd[v]);
+        if ((end == static_cast<int>(a) || end == static_cast<int>(b)) && !curve[find_root(parent, v)])
+        {
+          unite(end, v);
+          ++report.foldsSnapped;
+          ++folds;
+        }
+      }
+    }
+    merged += folds;
     if (merged == 0)
     {
       break;

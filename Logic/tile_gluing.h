@@ -19,6 +19,10 @@
 //     of a sharp turn (the tile then has an edge (c, v) in four triangles, v on the mesh edge
 //     c-w). Such a v is snapped onto c as well, and passes 3-4 run again, until no edge at a
 //     curve vertex is in more than two triangles. v moves by less than the edge c-w.
+//     Fold repair: a curve edge (a, b) in three or more triangles, where one cell's tile
+//     folds over the curve (triangles of the edge on both of its sides with the third vertex
+//     interpolated on a mesh edge ending at a or b): those third vertices are snapped onto
+//     their curve end, so the fold's triangles become degenerate and go.
 //     Bubble collapse: when v is next to the snapped boundary crossings on both sides of a part
 //     S of the contour (in c's star, the link triangle o1-o2-w does not bound a tetrahedron
 //     (c, o1, o2, w) but encloses more vertices), snapping v closes S into a sphere that touches
@@ -62,6 +66,7 @@ struct GlueReport
   int foldedPairsRemoved = 0;         // pass 4 (pairs)
   int pinchesSnapped = 0;             // pass 4: interpolated vertices snapped to undo a pinch
   int bubblesCollapsed = 0;           // pass 4: vertices of closed bubbles at a curve vertex snapped
+  int foldsSnapped = 0;               // pass 4: interpolated vertices snapped to undo a fold over a curve edge
   int unsnappedBoundaryCrossings = 0; // summed over the tiles (should be 0)
   SurfaceReport check;                // of the result (no self-intersection test)
 };

@@ -1005,6 +1005,102 @@ int remove_slivers(CrossSectionSet& set, const std::vector<std::vector<char>>& p
   return moved;
 }
 
+// A curve vertex on the line where its plane A meets plane B that is not a crossing (the side
+// rule puts it and both neighbours on B's positive side) touches the line. The face
+// triangulation would make it a point of the line shared by the four faces around it, a curve
+// point (seed 1) on the faces it lies on and an outside point on the other two: the cells on
+// B's negative side would see an inside region bounded by no loop of theirs (found by the soak
+// run: "no tiling set of contour topologies"). Lifting it a little into B's positive side, where
+// the side rule already counts it, keeps every crossing as it was and makes the sides agree.
+// The lift is at most half the snap radius, half its neighbours' height above the line and a
+// tenth of its edges, so the curve stays simple and near where it was. Returns the number of
+// vertices moved (the longest move and the first place in `longest` and `where`).
+int lift_touching_vertices(CrossSectionSet& set, const std::vector<std::vector<char>>& pinned,
+  double onLine, double eps, double snapRadius, double parallelTolerance, double& longest,
+  Eigen::Vector3d& where)
+{
+  // The move must not carry the vertex across, or onto, any other plane's line.
+  const auto sides_kept = [&](int A, int B, const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+    for (int C = 0; C < static_cast<int>(set.planes.size()); ++C)
+    {
+      if (C == A || C == B)
+      {
+        continue;
+      }
+      const double h0 = (from - set.planes[C].origin).dot(set.planes[C].normal);
+      const double h1 = (to - set.planes[C].origin).dot(set.planes[C].normal);
+      if ((h0 >= -eps) != (h1 >= -eps) || (std::abs(h1) <= onLine && std::abs(h0) > onLine))
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  int moved = 0;
+  const int planes = static_cast<int>(set.planes.size());
+  for (std::size_t c = 0; c < set.curves.size(); ++c)
+  {
+    std::vector<Eigen::Vector3d>& pts = set.curves[c].points;
+    const int n = static_cast<int>(pts.size());
+    const int A = set.curves[c].plane;
+    if (n < 3 || A < 0 || A >= planes)
+    {
+      continue;
+    }
+    for (int B = 0; B < planes; ++B)
+    {
+      const Plane& own = set.planes[A];
+      const Plane& other = set.planes[B];
+      const Eigen::Vector3d d = own.normal.cross(other.normal);
+      if (B == A || d.norm() <= parallelTolerance)
+      {
+        continue;
+      }
+      const Eigen::Vector3d m = own.normal.cross(d.normalized()); // in plane A, across the line
+      const double rate = m.dot(other.normal);
+      const auto height = [&](const Eigen::Vector3d& x) {
+        return (x - other.origin).dot(other.normal);
+      };
+      for (int v = 0; v < n; ++v)
+      {
+        const Eigen::Vector3d& prev = pts[(v + n - 1) % n];
+        const Eigen::Vector3d& next = pts[(v + 1) % n];
+        if (pinned[c][v] || std::abs(height(pts[v])) > onLine || height(pts[v]) < -eps ||
+          height(prev) < -eps || height(next) < -eps)
+        {
+          continue; // off the line, a crossing, or a vertex placed on a line on purpose
+        }
+        double target = std::min(0.5 * snapRadius, 0.1 * std::min((prev - pts[v]).norm(),
+          (next - pts[v]).norm()));
+        for (const Eigen::Vector3d* w : { &prev, &next })
+        {
+          if (height(*w) > onLine)
+          {
+            target = std::min(target, 0.5 * height(*w));
+          }
+        }
+        if (!(target > 2.0 * onLine) || std::abs(rate) < 1e-6)
+        {
+          continue; // nowhere to go: the arrangement reports what remains
+        }
+        const Eigen::Vector3d step = ((target - height(pts[v])) / rate) * m;
+        if (!sides_kept(A, B, pts[v], pts[v] + step))
+        {
+          continue;
+        }
+        if (moved == 0)
+        {
+          where = pts[v];
+        }
+        longest = std::max(longest, step.norm());
+        pts[v] += step;
+        ++moved;
+      }
+    }
+  }
+  return moved;
+}
+
 // Pass 7: curves of crossing planes agree on the common line; shared crossing points.
 bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& byPlane,
   const ValidationOptions& opt, double diag, Reporter& r)
@@ -1156,6 +1252,25 @@ bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& 
         f.otherPlane = j;
       }
       }
+    }
+  }
+  if (ok && opt.repair)
+  {
+    double longest = 0.0;
+    Eigen::Vector3d where = Eigen::Vector3d::Zero();
+    // Well above the arrangement's ON test (1e-9 of its diagonal) and far below the snap radius.
+    const double onLine = 1e-7 * diag;
+    const int lifted =
+      lift_touching_vertices(
+      set, pinned, onLine, samePoint, snapRadius, opt.parallelTolerance, longest, where);
+    if (lifted > 0)
+    {
+      r.report.verticesMoved += lifted;
+      r.report.largestMove = std::max(r.report.largestMove, longest);
+      r.add(Severity::Warning, "crossing-touch",
+        fmt("%d curve vertices (the first near %s) lay on the line where their plane meets "
+            "another without crossing it; they were lifted off the line by up to %.3g",
+          lifted, point_text(where).c_str(), longest));
     }
   }
   return ok;

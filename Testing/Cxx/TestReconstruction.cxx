@@ -2,10 +2,12 @@
 // and oblique planes: every output must be closed, manifold, one component, of the requested
 // genus, free of self-intersections and through every input curve vertex.
 #include "reconstruction.h"
+#include "cross_section_io.h"
 #include "slice_shape.h"
 #include "synthetic_shapes.h"
 
 #include "pipeline_test_inputs.h"
+#include "test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -118,4 +120,36 @@ TEST(Reconstruction, RawTilesWithoutSmoothingAlsoPass)
   tcr::ReconstructionResult r;
   tcr::reconstruct(tcr_test::generated_sections("torus", "orthogonal"), options, tcr::IntensitySampler(), r);
   expect_valid(r, 1);
+}
+
+TEST(Reconstruction, TheSoakRunsFailuresNowReconstruct)
+{
+  // Two generated cases of the soak run (seed 2026, Docs/Robustness.md), through a .contour
+  // file as the soak runs them: a genus-3 shape on 7 oblique planes where a curve touched a
+  // crossing line at a vertex ("exploration: cell 7: no tiling set of contour topologies"),
+  // and a cup on 9 oblique planes where one cell's tile folded over a curve edge ("gluing the
+  // tiles: ... 1 edges in three or more triangles").
+  struct Soak
+  {
+    const char* shape;
+    const char* planes;
+    double resolution;
+    int genus;
+  };
+  for (const Soak& c : { Soak{ "genus3", "oblique:7:62865", 0.0104455, 3 },
+         Soak{ "cup", "oblique:9:40472", 0.00858238, 1 } })
+  {
+    const std::string path = tcr_test::temporary_folder() + "/case.contour";
+    std::string error;
+    ASSERT_TRUE(tcr::write_cross_sections(
+      tcr_test::generated_sections(c.shape, c.planes, c.resolution), path, &error)) << error;
+    tcr::CrossSectionSet set;
+    ASSERT_TRUE(tcr::read_cross_sections({ path }, set, &error)) << error;
+    tcr::ReconstructionOptions options;
+    options.genus = c.genus;
+    tcr::ReconstructionResult r;
+    tcr::reconstruct(set, options, tcr::IntensitySampler(), r);
+    SCOPED_TRACE(std::string(c.shape) + " " + c.planes);
+    expect_valid(r, c.genus);
+  }
 }

@@ -1,7 +1,8 @@
 // Gluing tiles (tile_gluing.h): two cells sharing a face with a disc curve glue their caps into
 // a sphere; three stacked cells (cap, tube, cap) glue into a sphere; a missing tile leaves the
 // surface open and is an error with the reason; degenerate triangles, folded pairs and
-// zero-length edges of a hand-made soup are removed with the surface kept closed.
+// zero-length edges of a hand-made soup are removed with the surface kept closed; a pinch and a
+// fold over a curve edge are snapped away.
 #include "cell_mesh.h"
 #include "surface_checks.h"
 #include "tile_candidates.h"
@@ -175,6 +176,48 @@ TEST(TileGluing, DegenerateTrianglesFoldedPairsAndZeroEdgesAreRemoved)
   EXPECT_EQ(glued.surface.points.size(), 4u);
   EXPECT_EQ(glued.surface.triangles.size(), 4u);
   EXPECT_EQ(tcr::check_surface(glued.surface).problem(0), "");
+}
+
+TEST(TileGluing, AFoldOverACurveEdgeIsSnappedOntoTheCurve)
+{
+  // A tetrahedron (0 1 2 3) whose edge 0-1 is a curve edge, and a second tile that folds over
+  // that edge: a closed tetrahedron (0 1 4 5) with 4 and 5 interpolated on mesh edges ending
+  // at curve vertex 1, as the soak run's cup (9 oblique planes) had it. Edge 0-1 is in four
+  // triangles and no edge (curve vertex, interpolated vertex) is over-used, so the pinch
+  // repair does not apply and the bubble collapse rejects the group (two curve vertices).
+  // Snapping 4 and 5 onto 1 makes every triangle of the fold degenerate.
+  tcr::Tile main;
+  main.cell = 0;
+  main.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  main.vertexEdge = { -1, -1, 2, 3 };
+  main.vertexBoundaryVertex = { 10, 11, -1, -1 };
+  main.vertexCurveEnd = { -1, -1, -1, -1 };
+  main.vertexContour = { 0, 0, 0, 0 };
+  main.triangles = { { 0, 2, 1 }, { 0, 1, 3 }, { 1, 2, 3 }, { 2, 0, 3 } };
+  main.triangleContour.assign(main.triangles.size(), 0);
+  main.triangleTet.assign(main.triangles.size(), 0);
+  tcr::Tile fold;
+  fold.cell = 1;
+  fold.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0.9, -0.05, -0.02 }, { 0.9, -0.02, -0.05 } };
+  fold.vertexEdge = { -1, -1, 7, 8 };
+  fold.vertexBoundaryVertex = { 10, 11, -1, -1 };
+  fold.vertexCurveEnd = { -1, -1, 11, 11 };
+  fold.vertexContour = { 0, 0, 0, 0 };
+  fold.triangles = { { 0, 1, 2 }, { 0, 3, 1 }, { 0, 2, 3 }, { 1, 3, 2 } };
+  fold.triangleContour.assign(fold.triangles.size(), 0);
+  fold.triangleTet.assign(fold.triangles.size(), 0);
+
+  tcr::GluedSurface glued;
+  tcr::GlueReport report;
+  std::string error;
+  ASSERT_TRUE(tcr::glue_tiles({ main, fold }, glued, report, error)) << error;
+  EXPECT_EQ(report.foldsSnapped, 2);
+  EXPECT_EQ(report.pinchesSnapped, 0);
+  EXPECT_EQ(report.bubblesCollapsed, 0);
+  EXPECT_EQ(glued.surface.points.size(), 4u);
+  EXPECT_EQ(glued.surface.triangles.size(), 4u);
+  EXPECT_EQ(tcr::check_surface(glued.surface).problem(0), "");
+  EXPECT_EQ(std::count(glued.curveVertex.begin(), glued.curveVertex.end(), 1), 2);
 }
 
 TEST(TileGluing, APinchThatCutsOffABubbleAtACurveVertexIsCollapsed)

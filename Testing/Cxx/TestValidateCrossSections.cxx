@@ -3,6 +3,7 @@
 
 #include "cross_section_io.h"
 #include "cross_section_arrangement.h"
+#include "face_triangulation.h"
 #include "slice_shape.h"
 #include "synthetic_shapes.h"
 #include "test_support.h"
@@ -639,4 +640,55 @@ TEST(ValidateCrossSections, ASliverPokeAcrossACrossingLineIsMovedBack)
   tcr::Arrangement arrangement;
   std::string error;
   EXPECT_TRUE(tcr::build_arrangement(s, tcr::ArrangementOptions(), arrangement, error)) << error;
+}
+
+TEST(ValidateCrossSections, AVertexTouchingACrossingLineIsLiftedOffIt)
+{
+  // Plane z = 0 holds a curve on the positive side of plane x = 0 that touches their common
+  // line (the y axis) at its vertex (0, 0, 0) without crossing it; plane x = 0's curve stays
+  // away from the line. The face triangulation made that vertex a point of the line shared by
+  // the four faces around it: a curve point on the faces it lies on, an outside point on the
+  // other two, so the cells on the negative side saw an inside region bounded by none of their
+  // loops (the soak run's genus-3 shape on 7 oblique planes: "no tiling set"). The repair lifts
+  // it into the positive side, where the side rule already put it.
+  const auto make = []() {
+    CrossSectionSet s;
+    add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
+    add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX());
+    add_curve(s, 0, { { 1, -1, 0 }, { 2, -1, 0 }, { 2, 1, 0 }, { 1, 1, 0 }, { 0, 0, 0 } });
+    add_curve(s, 1, circle(Eigen::Vector3d(0, 5, 3), Eigen::Vector3d::UnitY(),
+      Eigen::Vector3d::UnitZ(), 1.0, 32));
+    s.labelsExplicit = true;
+    return s;
+  };
+  const auto seed_conflicts = [](const CrossSectionSet& s) {
+    tcr::Arrangement arrangement;
+    tcr::ArrangementTriangulation triangulation;
+    std::string error;
+    EXPECT_TRUE(tcr::build_arrangement(s, tcr::ArrangementOptions(), arrangement, error)) << error;
+    EXPECT_TRUE(tcr::triangulate_arrangement(arrangement, tcr::TriangulationOptions(),
+      triangulation, error)) << error;
+    return triangulation.seedConflicts;
+  };
+  {
+    CrossSectionSet raw = make();
+    tcr::ValidationOptions check;
+    check.repair = false;
+    ASSERT_TRUE(tcr::validate_cross_sections(raw, check).ok());
+    EXPECT_EQ(seed_conflicts(raw), 1) << "the touching vertex: seed 1 on one face, 0 on others";
+  }
+  CrossSectionSet s = make();
+  const tcr::ValidationReport r = tcr::validate_cross_sections(s);
+  ASSERT_TRUE(r.ok()) << r.first_error();
+  const tcr::Finding* f = find(r, "crossing-touch");
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(f->severity, Severity::Warning);
+  EXPECT_NE(f->message.find("1 curve vertices"), std::string::npos) << f->message;
+  const Eigen::Vector3d& lifted = s.curves[0].points[4];
+  EXPECT_GT(lifted.x(), 1e-4) << "off the line, on the positive side";
+  EXPECT_LT(lifted.x(), 0.01) << "by a small move";
+  EXPECT_EQ(lifted.y(), 0.0);
+  EXPECT_EQ(lifted.z(), 0.0);
+  EXPECT_EQ(r.verticesMoved, 1);
+  EXPECT_EQ(seed_conflicts(s), 0);
 }

@@ -5,7 +5,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <sstream>
+#include <string>
+#include <vector>
 #include <unistd.h>
 #include <sys/wait.h>
 
@@ -21,6 +24,36 @@ std::string paper_example(const std::string& name)
   return fs::exists(p) ? p.string() : std::string();
 }
 
+namespace
+{
+// The folders a test program made, removed when it exits (hundreds of runs of the suite
+// otherwise leave gigabytes under /tmp); TOPORECON_KEEP_TEST_FILES=1 keeps them for a look.
+struct TemporaryFolders
+{
+  std::mutex mutex;
+  std::vector<fs::path> paths;
+  ~TemporaryFolders()
+  {
+    const char* keep = std::getenv("TOPORECON_KEEP_TEST_FILES");
+    if (keep && *keep && std::string(keep) != "0")
+    {
+      return;
+    }
+    for (const fs::path& p : paths)
+    {
+      std::error_code ignored;
+      fs::remove_all(p, ignored);
+    }
+  }
+};
+
+TemporaryFolders& temporary_folders()
+{
+  static TemporaryFolders folders;
+  return folders;
+}
+}
+
 std::string temporary_folder()
 {
   static std::atomic<int> counter{ 0 };
@@ -28,6 +61,9 @@ std::string temporary_folder()
     ("toporecon-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   fs::remove_all(p);
   fs::create_directories(p);
+  TemporaryFolders& folders = temporary_folders();
+  std::lock_guard<std::mutex> lock(folders.mutex);
+  folders.paths.push_back(p);
   return p.string();
 }
 

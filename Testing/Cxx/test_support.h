@@ -10,7 +10,8 @@ namespace tcr_test
 /// (TOPORECON_DATA_DIR in the environment overrides the configured folder).
 std::string paper_example(const std::string& name);
 
-/// A fresh empty folder under the system temporary folder, unique per call.
+/// A fresh empty folder under the system temporary folder, unique per call; removed when the
+/// test program exits unless TOPORECON_KEEP_TEST_FILES=1.
 std::string temporary_folder();
 
 /// Writes `text` to `path` (overwriting); returns the path.

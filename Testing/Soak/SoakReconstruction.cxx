@@ -61,6 +61,8 @@ struct Settings
   std::string toporecon;
   std::string out;
   int cases = 20;
+  int first = 0;     // the index of the first case (to re-run one case of a long run)
+  bool list = false; // write and print the cases, run nothing
   unsigned long long seed = 1;
   double minResolution = 0.002; // relative slicing grid: ~200 vertices per curve on the trefoil
   double maxResolution = 0.012;
@@ -321,6 +323,10 @@ bool parse(int argc, char** argv, Settings& s)
       s.out = value();
     else if (a == "--cases")
       s.cases = std::stoi(value());
+    else if (a == "--first")
+      s.first = std::stoi(value());
+    else if (a == "--list")
+      s.list = true;
     else if (a == "--seed")
       s.seed = std::stoull(value());
     else if (a == "--min-resolution")
@@ -355,7 +361,7 @@ int main(int argc, char** argv)
   {
     if (!parse(argc, argv, settings))
     {
-      std::cerr << "usage: SoakReconstruction --toporecon PATH --out DIR [--cases N] [--seed S] "
+      std::cerr << "usage: SoakReconstruction --toporecon PATH --out DIR [--cases N] [--first I] [--list] [--seed S] "
                    "[--min-resolution R] [--max-resolution R] [--threads-check K] [--timeout S]\n";
       return 2;
     }
@@ -371,7 +377,7 @@ int main(int argc, char** argv)
   double maxMegabytes = 0.0;
   std::vector<std::string> problems;
   int generatorSkips = 0;
-  for (int i = 0; i < settings.cases; ++i)
+  for (int i = settings.first; i < settings.first + settings.cases; ++i)
   {
     Case c;
     std::string why;
@@ -379,6 +385,13 @@ int main(int argc, char** argv)
     {
       ++generatorSkips;
       std::cout << "case " << i << ": generator refused every draw (" << why << ")\n";
+      continue;
+    }
+    if (settings.list)
+    {
+      std::cout << "case " << i << ": " << c.shape << " genus " << c.genus << " (shape "
+                << c.shapeGenus << ") " << c.planes << " res " << c.resolution << ": " << c.file
+                << "\n";
       continue;
     }
     const std::string output = settings.out + "/case" + std::to_string(i) + ".vtp";
