@@ -1,11 +1,14 @@
 // The semi-implicit surface-diffusion step (see surface_diffusion_flow.h). Assembly is serial
-// and in triangle order, and Eigen's conjugate gradients run serially (no OpenMP), so the same
-// surface gives the same matrix and the same solution bit for bit.
+// and in triangle order, and each coordinate's conjugate gradients run serially (no OpenMP;
+// the three coordinates side by side), so the same surface gives the same matrix and the same
+// solution bit for bit, whatever the thread count.
 #include "surface_diffusion_flow.h"
 
 #include <Eigen/Sparse>
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
+
+#include <vtkSMPTools.h>
 
 #include <algorithm>
 #include <cmath>
@@ -156,18 +159,30 @@ bool surface_diffusion_step(const TriangleSurface& surface,
       solved = solver.info() == Eigen::Success;
     }
   }
-  else
+  else if (residual.norm() > 0.0)
   {
-    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
-    solver.setTolerance(options.tolerance);
-    solver.setMaxIterations(options.maxIterations);
-    solver.compute(A);
-    if (residual.norm() > 0.0)
-    {
-      x += solver.solve(residual);
-    }
-    report.solverIterations = static_cast<int>(solver.iterations());
-    solved = solver.info() != Eigen::NumericalIssue;
+    // The three coordinates are three independent systems: solved side by side, each exactly
+    // as Eigen solves the columns of one right-hand side in turn, so the result does not depend
+    // on the number of threads.
+    int iterations[3] = { 0, 0, 0 };
+    bool ok[3] = { true, true, true };
+    vtkSMPTools::For(0, 3, 1,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType c = begin; c < end; ++c)
+        {
+          Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
+          solver.setTolerance(options.tolerance);
+          solver.setMaxIterations(options.maxIterations);
+          solver.compute(A);
+          const Eigen::VectorXd d = solver.solve(residual.col(c));
+          x.col(c) += d;
+          iterations[c] = static_cast<int>(solver.iterations());
+          ok[c] = solver.info() != Eigen::NumericalIssue;
+        }
+      });
+    report.solverIterations = std::max({ iterations[0], iterations[1], iterations[2] });
+    solved = ok[0] && ok[1] && ok[2];
   }
   if (!x.allFinite() || !solved)
   {
