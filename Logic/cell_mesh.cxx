@@ -9,12 +9,12 @@
 //
 // Guard: Debian's libtet is built with TETLIBRARY, so TetGen throws an int on the errors it
 // detects, but it can also segfault or loop forever (ARCHITECTURE.md). With `isolate`, TetGen
-// runs in a fork()ed child that sends the mesh back through a pipe; the parent waits with a
-// time limit and kills the child on timeout. A crash or a hang then costs one cell, not the
-// program. The child only computes, writes the pipe and _exit()s.
+// runs in a child process (tetgen_process.h: the toporecon-tetgen helper, or a fork()ed copy
+// where there is none) with a CPU-time limit. A crash or a hang then costs one cell, not the
+// program.
 #include "cell_mesh.h"
 
-#include <tetgen.h>
+#include "tetgen_process.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -28,11 +28,6 @@
 #include <mutex>
 #include <set>
 
-#include <poll.h>
-#include <signal.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace tcr
 {
@@ -112,235 +107,6 @@ double boundary_volume(const std::vector<Point>& points, const std::vector<std::
     volume += dot(points[tri[0]], cross(points[tri[1]], points[tri[2]])) / 6.0;
   }
   return volume;
-}
-
-// The raw TetGen result, as sent back through the pipe.
-struct TetGenOutput
-{
-  std::vector<double> points; // 3 per point
-  std::vector<int> tets;      // 4 per tet
-};
-
-// Runs TetGen in this process; returns an empty string or the failure.
-std::string run_tetgen(const CellBoundary& b, const std::string& switches, TetGenOutput& out)
-{
-  tetgenio in, result;
-  in.firstnumber = 0;
-  in.numberofpoints = static_cast<int>(b.points.size());
-  in.pointlist = new REAL[3 * b.points.size()];
-  for (std::size_t i = 0; i < b.points.size(); ++i)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      in.pointlist[3 * i + k] = b.points[i][k];
-    }
-  }
-  in.numberoffacets = static_cast<int>(b.triangles.size());
-  in.facetlist = new tetgenio::facet[b.triangles.size()];
-  for (std::size_t f = 0; f < b.triangles.size(); ++f)
-  {
-    tetgenio::facet& facet = in.facetlist[f];
-    tetgenio::init(&facet);
-    facet.numberofpolygons = 1;
-    facet.polygonlist = new tetgenio::polygon[1];
-    tetgenio::init(&facet.polygonlist[0]);
-    facet.polygonlist[0].numberofvertices = 3;
-    facet.polygonlist[0].vertexlist = new int[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      facet.polygonlist[0].vertexlist[k] = b.triangles[f][k];
-    }
-  }
-  std::vector<char> command(switches.begin(), switches.end());
-  command.push_back('\0');
-  try
-  {
-    tetrahedralize(command.data(), &in, &result);
-  }
-  catch (int code)
-  {
-    static const char* const reasons[] = { "", "out of memory",
-      "internal error (please report)", "self-intersecting input facets",
-      "a very small input feature size", "", "", "", "", "", "a point set too degenerate" };
-    const char* reason = (code >= 0 && code <= 10 && reasons[code][0]) ? reasons[code] : "";
-    return "TetGen failed with code " + std::to_string(code) +
-      (reason[0] ? std::string(" (") + reason + ")" : std::string());
-  }
-  catch (...)
-  {
-    return "TetGen threw an unknown exception";
-  }
-  if (result.numberofcorners != 4)
-  {
-    return "TetGen returned elements with " + std::to_string(result.numberofcorners) + " corners";
-  }
-  out.points.assign(result.pointlist, result.pointlist + 3 * result.numberofpoints);
-  out.tets.assign(result.tetrahedronlist, result.tetrahedronlist + 4 * result.numberoftetrahedra);
-  return std::string();
-}
-
-bool write_all(int fd, const void* data, std::size_t size)
-{
-  const char* p = static_cast<const char*>(data);
-  while (size > 0)
-  {
-    const ssize_t w = ::write(fd, p, size);
-    if (w <= 0)
-    {
-      return false;
-    }
-    p += w;
-    size -= static_cast<std::size_t>(w);
-  }
-  return true;
-}
-
-std::string format_seconds(double seconds)
-{
-  char text[32];
-  std::snprintf(text, sizeof(text), "%g", seconds);
-  return text;
-}
-
-// Reads exactly `size` bytes before `deadline`; false on timeout or end of stream.
-bool read_all(int fd, void* data, std::size_t size, std::chrono::steady_clock::time_point deadline,
-  bool& expired)
-{
-  char* p = static_cast<char*>(data);
-  while (size > 0)
-  {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-      deadline - std::chrono::steady_clock::now()).count();
-    if (left <= 0)
-    {
-      expired = true;
-      return false;
-    }
-    pollfd pfd = { fd, POLLIN, 0 };
-    const int ready = ::poll(&pfd, 1, static_cast<int>(std::min<long long>(left, 1000000)));
-    if (ready < 0 && errno == EINTR)
-    {
-      continue;
-    }
-    if (ready <= 0)
-    {
-      continue; // re-check the deadline
-    }
-    const ssize_t r = ::read(fd, p, size);
-    if (r <= 0)
-    {
-      return false;
-    }
-    p += r;
-    size -= static_cast<std::size_t>(r);
-  }
-  return true;
-}
-
-// TetGen in a child with a CPU-time limit (RLIMIT_CPU: the kernel stops the child with SIGXCPU).
-// CPU time, unlike wall time, hardly depends on the machine's load, so whether a run counts as
-// hung (and is retried in another point order) does not change with the load; the wall-time
-// limit is only a safety net, far above the CPU limit, and its expiry is an error, not a retry.
-std::string run_tetgen_isolated(const CellBoundary& b, const std::string& switches,
-  double cpuSeconds, double wallSeconds, TetGenOutput& out)
-{
-  int fds[2];
-  pid_t pid = -1;
-  {
-    // pipe() + fork() under one lock, so that no other worker's pipe is half made when a child
-    // is forked; the child then closes every descriptor it inherited but its own write end,
-    // so that a crashed sibling's pipe reports end-of-file at once.
-    static std::mutex forkMutex;
-    std::lock_guard<std::mutex> lock(forkMutex);
-    if (::pipe(fds) != 0)
-    {
-      return "could not create a pipe for the TetGen child process";
-    }
-    pid = ::fork();
-  }
-  if (pid < 0)
-  {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    return "could not fork the TetGen child process";
-  }
-  if (pid == 0)
-  {
-    const long maxFd = ::sysconf(_SC_OPEN_MAX);
-    for (int fd = 3; fd < (maxFd > 0 ? maxFd : 1024); ++fd)
-    {
-      if (fd != fds[1])
-      {
-        ::close(fd);
-      }
-    }
-    // TetGen has been seen to take 8-16 GB on bad input: a child over 8 GB fails alone. Not
-    // under AddressSanitizer, which reserves terabytes of address space for its shadow memory:
-    // there every allocation would fail, and the CPU limit alone bounds the child.
-    struct rlimit limit;
-#ifndef __SANITIZE_ADDRESS__
-    limit.rlim_cur = limit.rlim_max = static_cast<rlim_t>(8) << 30;
-    ::setrlimit(RLIMIT_AS, &limit);
-#endif
-    const rlim_t cpu = static_cast<rlim_t>(std::ceil(std::max(1.0, cpuSeconds)));
-    limit.rlim_cur = cpu;
-    limit.rlim_max = cpu + 5; // SIGKILL after the SIGXCPU grace period
-    ::setrlimit(RLIMIT_CPU, &limit);
-    TetGenOutput result;
-    const std::string failure = run_tetgen(b, switches, result);
-    const std::uint64_t sizes[3] = { failure.size(), result.points.size(), result.tets.size() };
-    bool ok = write_all(fds[1], sizes, sizeof(sizes)) &&
-      write_all(fds[1], failure.data(), failure.size()) &&
-      write_all(fds[1], result.points.data(), result.points.size() * sizeof(double)) &&
-      write_all(fds[1], result.tets.data(), result.tets.size() * sizeof(int));
-    ::close(fds[1]);
-    ::_exit(ok ? 0 : 3);
-  }
-  ::close(fds[1]);
-  const auto deadline = std::chrono::steady_clock::now() +
-    std::chrono::milliseconds(static_cast<long long>(wallSeconds * 1000.0));
-  std::uint64_t sizes[3] = { 0, 0, 0 };
-  std::string failure;
-  bool timedOut = false;
-  bool ok = read_all(fds[0], sizes, sizeof(sizes), deadline, timedOut);
-  if (ok)
-  {
-    failure.resize(sizes[0]);
-    out.points.resize(sizes[1]);
-    out.tets.resize(sizes[2]);
-    ok = read_all(fds[0], failure.data(), failure.size(), deadline, timedOut) &&
-      read_all(fds[0], out.points.data(), out.points.size() * sizeof(double), deadline,
-        timedOut) &&
-      read_all(fds[0], out.tets.data(), out.tets.size() * sizeof(int), deadline, timedOut);
-  }
-  ::close(fds[0]);
-  if (!ok)
-  {
-    ::kill(pid, SIGKILL);
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR)
-  {
-  }
-  if (!ok)
-  {
-    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU)
-    {
-      return "TetGen did not finish within " + format_seconds(cpuSeconds) + " s of CPU time";
-    }
-    if (WIFSIGNALED(status) && !(timedOut && WTERMSIG(status) == SIGKILL))
-    {
-      return "TetGen crashed (signal " + std::to_string(WTERMSIG(status)) + ")";
-    }
-    if (timedOut)
-    {
-      return "TetGen did not finish within " + format_seconds(wallSeconds) +
-        " s of wall time (the machine is overloaded; the run was not retried, so that the "
-        "result cannot depend on the load)";
-    }
-    return "TetGen child process ended without a result";
-  }
-  return failure;
 }
 
 std::mutex& tetgen_mutex()
@@ -827,12 +593,13 @@ bool tetrahedralize_cell(const CellBoundary& input, const CellMeshOptions& optio
     out = TetGenOutput();
     if (options.isolate)
     {
-      failure = run_tetgen_isolated(permuted, report.switches, cpuSeconds, wallSeconds, out);
+      failure = run_tetgen_isolated(
+        permuted.points, permuted.triangles, report.switches, cpuSeconds, wallSeconds, out);
     }
     else
     {
       std::lock_guard<std::mutex> lock(tetgen_mutex());
-      failure = run_tetgen(permuted, report.switches, out);
+      failure = run_tetgen(permuted.points, permuted.triangles, report.switches, out);
     }
     report.attempts = attempt + 1;
     if (failure.empty())

@@ -7,6 +7,7 @@
 #
 # The install step is idempotent and fast when everything is present: it only calls apt when a
 # package is missing. BUILD_DIR overrides the build folder (default: build/ in the checkout).
+# SANITIZE=1 builds with AddressSanitizer and UndefinedBehaviorSanitizer into build-asan/.
 #
 # Slicer side: when the Slicer build kit is present (../shared/slicer beside the checkout, or
 # TOPORECON_SLICER_KIT), its real Slicer 5.2 MRML and SlicerExecutionModel libraries are built
@@ -19,6 +20,18 @@ set -euo pipefail
 job="${1:-demo}"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$root/build}"
+# SANITIZE=1: AddressSanitizer + UndefinedBehaviorSanitizer build (Docs/Reliability.md) in its
+# own folder (default build-asan/), every report fatal, the TetGen children included.
+sanitize_flags=()
+if [ "${SANITIZE:-0}" = 1 ]; then
+  build="${BUILD_DIR:-$root/build-asan}"
+  san="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+  sanitize_flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g $san"
+    "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g $san" "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
+    "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined")
+  export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
+  export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+fi
 
 packages=(
   build-essential cmake pkg-config
@@ -68,7 +81,7 @@ else
   echo "setup: no Slicer build kit (../shared/slicer or TOPORECON_SLICER_KIT): the Slicer CLI"
   echo "       module and the Slicer-side tests are skipped; -DSlicer_DIR builds them against a Slicer"
 fi
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "${slicer_flags[@]}"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "${slicer_flags[@]}" "${sanitize_flags[@]}"
 cmake --build "$build" -j"$jobs"
 
 case "$job" in
