@@ -79,7 +79,7 @@ if(TOPORECON_WRAP_PYTHON)
     "from toporecon.vtkTopoReconLogic import *  # noqa: F401,F403\n")
 endif()
 
-add_subdirectory(Apps/toporecon-tetgen)
+add_subdirectory(Apps/toporecon-helper)
 add_subdirectory(Apps/toporecon)
 
 # The Qt parameters panel (plain Qt5; Debian's qtbase5-dev).

@@ -9,7 +9,7 @@
 //
 // Guard: Debian's libtet is built with TETLIBRARY, so TetGen throws an int on the errors it
 // detects, but it can also segfault or loop forever (ARCHITECTURE.md). With `isolate`, TetGen
-// runs in a child process (tetgen_process.h: the toporecon-tetgen helper, or a fork()ed copy
+// runs in a child process (tetgen_process.h: the toporecon-helper helper, or a fork()ed copy
 // where there is none) with a CPU-time limit. A crash or a hang then costs one cell, not the
 // program.
 #include "cell_mesh.h"

@@ -7,6 +7,7 @@
 #include "cross_section_polydata.h"
 
 #include "file_utilities.h"
+#include "tetgen_process.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
@@ -23,12 +24,18 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
 #include <vtkPolyDataWriter.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdint>
 #include <filesystem>
 #include <sstream>
+
+#include <sys/resource.h>
 
 namespace tcr
 {
@@ -71,6 +78,243 @@ private:
   }
   vtkNew<vtkCallbackCommand> Command;
 };
+
+// The raw appended data's block headers, which VTK 9.1 trusts when it reads them (a corrupt
+// compressed-block header crashed it in vtkXMLDataParser::ReadBlock, found by the fuzz
+// replay): every appended array's header and blocks must lie inside the file and add up to
+// the array's size.
+std::string appended_data_fault(const std::string& path, vtkXMLDataElement* root)
+{
+  vtkXMLDataElement* appended = root->FindNestedElementWithName("AppendedData");
+  if (!appended)
+  {
+    return std::string();
+  }
+  const char* encoding = appended->GetAttribute("encoding");
+  const bool base64 = encoding && std::string(encoding) == "base64";
+  if (encoding && !base64 && std::string(encoding) != "raw")
+  {
+    return "appended data of unknown encoding";
+  }
+  std::string file;
+  if (!read_file_to_string(path, file, nullptr))
+  {
+    return "cannot read the file";
+  }
+  // Base64 appended data: each array's header is one base64 unit at its offset, its blocks the
+  // next. Decoding from the offset to the end gives the header's words first.
+  const auto decoded_from = [&](std::size_t at) {
+    static const std::string alphabet =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    unsigned value = 0;
+    int bits = 0;
+    for (std::size_t i = at; i < file.size() && out.size() < 8 * 4096; ++i)
+    {
+      const std::size_t digit = alphabet.find(file[i]);
+      if (digit == std::string::npos)
+      {
+        break; // '=' padding ends the header's unit
+      }
+      value = (value << 6) | static_cast<unsigned>(digit);
+      bits += 6;
+      if (bits >= 8)
+      {
+        bits -= 8;
+        out.push_back(static_cast<char>((value >> bits) & 0xff));
+      }
+    }
+    return out;
+  };
+  std::string bytes = file;
+  const std::size_t tag = file.find("<AppendedData");
+  const std::size_t underscore = tag == std::string::npos ? tag : file.find('_', tag);
+  if (underscore == std::string::npos)
+  {
+    return "appended data without its '_' marker";
+  }
+  const std::size_t start = underscore + 1;
+  const char* headerType = root->GetAttribute("header_type");
+  const std::size_t word = headerType && std::string(headerType) == "UInt64" ? 8 : 4;
+  const char* order = root->GetAttribute("byte_order");
+  const bool swap = order && std::string(order) == "BigEndian";
+  const char* compressor = root->GetAttribute("compressor");
+  const bool compressed = compressor && *compressor;
+  const auto read_word = [&](std::size_t at, std::uint64_t& value) {
+    if (at > bytes.size() || bytes.size() - at < word)
+    {
+      return false;
+    }
+    value = 0;
+    for (std::size_t k = 0; k < word; ++k)
+    {
+      const std::size_t byte = swap ? word - 1 - k : k;
+      value |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[at + byte])) << (8 * k);
+    }
+    return true;
+  };
+  std::vector<vtkXMLDataElement*> stack = { root };
+  while (!stack.empty())
+  {
+    vtkXMLDataElement* e = stack.back();
+    stack.pop_back();
+    for (int i = 0; i < e->GetNumberOfNestedElements(); ++i)
+    {
+      stack.push_back(e->GetNestedElement(i));
+    }
+    const char* format = e->GetAttribute("format");
+    if (!format || std::string(format) != "appended")
+    {
+      continue;
+    }
+    vtkIdType offset = -1;
+    if (!e->GetScalarAttribute("offset", offset) || offset < 0 ||
+      static_cast<std::size_t>(offset) > file.size() - start)
+    {
+      return "an appended array's offset is outside the file";
+    }
+    std::size_t at = start + static_cast<std::size_t>(offset);
+    if (base64)
+    {
+      // The header alone is checked (sizes against the text that is left, 3 bytes per 4
+      // characters); VTK decodes the blocks within what it has.
+      bytes = decoded_from(at);
+      const std::size_t left = (file.size() - at) / 4 * 3;
+      at = 0;
+      std::uint64_t count = 0;
+      if (!read_word(0, count))
+      {
+        return "an appended array's header is corrupt";
+      }
+      if (!compressed)
+      {
+        if (count > left)
+        {
+          return "an appended array runs past the end of the file";
+        }
+        continue;
+      }
+      std::uint64_t blockSize = 0, lastSize = 0;
+      if (!read_word(word, blockSize) || !read_word(2 * word, lastSize) ||
+        count > left / word || (count > 0 && (blockSize == 0 || lastSize > blockSize)))
+      {
+        return "an appended array's compression header is corrupt";
+      }
+      std::uint64_t compressedTotal = 0;
+      for (std::uint64_t b = 0; b < count; ++b)
+      {
+        std::uint64_t size = 0;
+        if (!read_word((3 + b) * word, size) || size > left)
+        {
+          return "an appended array's compression header is corrupt";
+        }
+        compressedTotal += size;
+      }
+      if (compressedTotal > left)
+      {
+        return "an appended array's compressed blocks run past the end of the file";
+      }
+      continue;
+    }
+    bytes = file;
+    std::uint64_t total = 0, blocks = 0;
+    if (!compressed)
+    {
+      if (!read_word(at, total) || total > bytes.size() - at - word)
+      {
+        return "an appended array runs past the end of the file";
+      }
+      continue;
+    }
+    std::uint64_t blockSize = 0, lastSize = 0;
+    if (!read_word(at, blocks) || !read_word(at + word, blockSize) ||
+      !read_word(at + 2 * word, lastSize) || blocks > (bytes.size() - at) / word ||
+      (blocks > 0 && (blockSize == 0 || lastSize > blockSize)))
+    {
+      return "an appended array's compression header is corrupt";
+    }
+    std::uint64_t compressedTotal = 0;
+    for (std::uint64_t b = 0; b < blocks; ++b)
+    {
+      std::uint64_t size = 0;
+      if (!read_word(at + (3 + b) * word, size) || size > bytes.size())
+      {
+        return "an appended array's compression header is corrupt";
+      }
+      compressedTotal += size;
+    }
+    const std::uint64_t header = (3 + blocks) * word;
+    if (header > bytes.size() - at || compressedTotal > bytes.size() - at - header)
+    {
+      return "an appended array's compressed blocks run past the end of the file";
+    }
+  }
+  return std::string();
+}
+
+// VTK 9.1's XML reader dereferences a null array when a DataArray names a type it does not
+// know (found by the fuzz replay: "Float44" in FieldData crashed the process), and trusts the
+// element structure. The file is parsed once more here, and what the reader would trip over is
+// an error instead: the root must be a PolyData VTKFile, every data array a known type with a
+// positive component count and a non-negative tuple count.
+std::string vtp_structure_fault(const std::string& path, MessageCatcher& catcher)
+{
+  vtkNew<vtkXMLDataParser> parser;
+  catcher.observe(parser);
+  parser->SetFileName(path.c_str());
+  if (!parser->Parse() || !parser->GetRootElement())
+  {
+    return "not well-formed XML" + (catcher.Errors.empty() ? std::string() : " (" + catcher.Errors + ")");
+  }
+  vtkXMLDataElement* root = parser->GetRootElement();
+  const char* name = root->GetName();
+  const char* type = root->GetAttribute("type");
+  if (!name || std::string(name) != "VTKFile" || !type || std::string(type) != "PolyData")
+  {
+    return "not a VTK XML PolyData file (the root element is not <VTKFile type=\"PolyData\">)";
+  }
+  static const char* const known[] = { "Int8", "Int16", "Int32", "Int64", "UInt8", "UInt16",
+    "UInt32", "UInt64", "Float32", "Float64", "String", "Bit", "Char", "UChar", "Short",
+    "UShort", "Int", "UInt", "Long", "ULong", "Float", "Double", "IdType" };
+  std::vector<vtkXMLDataElement*> stack = { root };
+  while (!stack.empty())
+  {
+    vtkXMLDataElement* e = stack.back();
+    stack.pop_back();
+    const std::string element = e->GetName() ? e->GetName() : "";
+    if (element == "DataArray" || element == "Array")
+    {
+      const char* arrayType = e->GetAttribute("type");
+      bool ok = arrayType != nullptr;
+      for (std::size_t k = 0; ok && k < sizeof(known) / sizeof(known[0]); ++k)
+      {
+        if (std::string(arrayType) == known[k])
+        {
+          break;
+        }
+        ok = k + 1 < sizeof(known) / sizeof(known[0]);
+      }
+      if (!ok)
+      {
+        return std::string("a data array of unknown type '") + (arrayType ? arrayType : "") + "'";
+      }
+      int components = 1;
+      vtkIdType tuples = 0;
+      if ((e->GetAttribute("NumberOfComponents") &&
+            (!e->GetScalarAttribute("NumberOfComponents", components) || components < 1)) ||
+        (e->GetAttribute("NumberOfTuples") &&
+          (!e->GetScalarAttribute("NumberOfTuples", tuples) || tuples < 0)))
+      {
+        return "a data array with a bad component or tuple count";
+      }
+    }
+    for (int i = 0; i < e->GetNumberOfNestedElements(); ++i)
+    {
+      stack.push_back(e->GetNestedElement(i));
+    }
+  }
+  return appended_data_fault(path, root);
+}
 
 void set_error(std::string* error, const std::string& message)
 {
@@ -135,6 +379,14 @@ bool collect_curves(vtkPolyData* polydata, const std::string& source,
     if (!cells)
     {
       continue;
+    }
+    // A corrupt file can hold offsets that run past the connectivity, which VTK's readers pass
+    // on unchecked (found by the fuzz replay).
+    if (!cells->IsValid())
+    {
+      set_error(error, source + ": its " + (pass == 0 ? "lines" : "polygons") +
+          " are corrupt (cell offsets that do not match the connectivity)");
+      return false;
     }
     for (vtkIdType k = 0; k < cells->GetNumberOfCells(); ++k)
     {
@@ -400,6 +652,65 @@ bool from_polydata(vtkPolyData* polydata, CrossSectionSet& set, std::string* err
   return true;
 }
 
+namespace
+{
+// VTK's legacy reader in this process.
+bool read_legacy_polydata(const std::string& path, MessageCatcher& catcher,
+  vtkSmartPointer<vtkPolyData>& output, std::string* error)
+{
+  vtkNew<vtkPolyDataReader> reader;
+  catcher.observe(reader);
+  catcher.observe(reader->GetExecutive());
+  reader->SetFileName(path.c_str());
+  if (!reader->IsFilePolyData())
+  {
+    set_error(error, path + ": not a legacy VTK polydata file" +
+        (catcher.Errors.empty() ? std::string() : " (" + catcher.Errors + ")"));
+    return false;
+  }
+  reader->Update();
+  output = reader->GetOutput();
+  return true;
+}
+} // namespace
+
+int polydata_reader_main(const std::string& path)
+{
+  // A file that declares a billion points makes VTK allocate for them: the helper stops at
+  // 1 GB plus 64 bytes per byte of the file (a bounded failure, reported by the parent), and
+  // at a minute of CPU time.
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  struct rlimit limit;
+  limit.rlim_cur = limit.rlim_max = (static_cast<rlim_t>(1) << 30) + 64 * static_cast<rlim_t>(ec ? 0 : size);
+#ifndef __SANITIZE_ADDRESS__
+  ::setrlimit(RLIMIT_AS, &limit);
+#endif
+  limit.rlim_cur = 60;
+  limit.rlim_max = 65;
+  ::setrlimit(RLIMIT_CPU, &limit);
+  MessageCatcher catcher;
+  vtkSmartPointer<vtkPolyData> output;
+  std::string error;
+  std::string reply;
+  if (read_legacy_polydata(path, catcher, output, &error) && catcher.Errors.empty() && output)
+  {
+    vtkNew<vtkPolyDataWriter> writer;
+    writer->SetInputData(output);
+    writer->SetFileTypeToBinary();
+    writer->WriteToOutputStringOn();
+    writer->Write();
+    reply = "ok\n" + writer->GetOutputStdString();
+  }
+  else
+  {
+    reply = "error\n" + (error.empty() ? catcher.Errors : error.substr(path.size() + 2));
+  }
+  std::fwrite(reply.data(), 1, reply.size(), stdout);
+  std::fflush(stdout);
+  return 0;
+}
+
 vtkSmartPointer<vtkPolyData> read_polydata_file(const std::string& path, std::string* error)
 {
   std::error_code ec;
@@ -414,6 +725,14 @@ vtkSmartPointer<vtkPolyData> read_polydata_file(const std::string& path, std::st
   vtkSmartPointer<vtkPolyData> output;
   if (extension == ".vtp")
   {
+    const std::string fault = vtp_structure_fault(path, catcher);
+    if (!fault.empty())
+    {
+      set_error(error, path + ": " + fault);
+      return nullptr;
+    }
+    catcher.Errors.clear();
+    catcher.Warnings.clear();
     vtkNew<vtkXMLPolyDataReader> reader;
     catcher.observe(reader);
     catcher.observe(reader->GetExecutive()); // "returned failure for request"
@@ -428,18 +747,37 @@ vtkSmartPointer<vtkPolyData> read_polydata_file(const std::string& path, std::st
   }
   else if (extension == ".vtk")
   {
-    vtkNew<vtkPolyDataReader> reader;
-    catcher.observe(reader);
-    catcher.observe(reader->GetExecutive());
-    reader->SetFileName(path.c_str());
-    if (!reader->IsFilePolyData())
+    // VTK 9.1's legacy reader crashes on some corrupt binary files (found by the fuzz replay,
+    // in vtkPolyDataReader::ReadMeshSimple): it reads them in the helper process, and what
+    // comes back is VTK's own binary output of what it read, which reads safely here.
+    if (!tetgen_helper_path().empty())
     {
-      set_error(error, path + ": not a legacy VTK polydata file" +
-          (catcher.Errors.empty() ? std::string() : " (" + catcher.Errors + ")"));
+      std::string bytes;
+      const std::string failure = run_helper_command({ "--read-polydata", path }, 120.0, bytes);
+      if (!failure.empty())
+      {
+        set_error(error, path + ": VTK's legacy reader " + failure +
+            " on this file: it is corrupt, or declares more data than it holds");
+        return nullptr;
+      }
+      if (bytes.rfind("ok\n", 0) != 0)
+      {
+        set_error(error, path + ": " +
+            (bytes.rfind("error\n", 0) == 0 ? bytes.substr(6) : std::string("cannot read the file")));
+        return nullptr;
+      }
+      vtkNew<vtkPolyDataReader> reader;
+      catcher.observe(reader);
+      catcher.observe(reader->GetExecutive());
+      reader->ReadFromInputStringOn();
+      reader->SetInputString(bytes.data() + 3, static_cast<int>(bytes.size() - 3));
+      reader->Update();
+      output = reader->GetOutput();
+    }
+    else if (!read_legacy_polydata(path, catcher, output, error))
+    {
       return nullptr;
     }
-    reader->Update();
-    output = reader->GetOutput();
   }
   else
   {

@@ -64,6 +64,12 @@ VTKTOPORECONLOGIC_EXPORT bool from_polydata(vtkPolyData* polydata, CrossSectionS
 VTKTOPORECONLOGIC_EXPORT vtkSmartPointer<vtkPolyData> read_polydata_file(
   const std::string& path, std::string* error = nullptr);
 
+/// The helper process's polydata mode (Apps/toporecon-helper): reads the legacy .vtk file at
+/// `path` and writes "ok\n" and VTK's binary legacy output of it, or "error\n" and the reason,
+/// to standard output. read_polydata_file runs it, so that a crash of VTK's reader on a corrupt
+/// file stays in that process.
+VTKTOPORECONLOGIC_EXPORT int polydata_reader_main(const std::string& path);
+
 /// Writes a .vtp (XML, binary appended, compressed) or .vtk (legacy binary) file, atomically.
 VTKTOPORECONLOGIC_EXPORT bool write_polydata_file(
   vtkPolyData* polydata, const std::string& path, std::string* error = nullptr);

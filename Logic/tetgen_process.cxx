@@ -141,7 +141,7 @@ bool answer(const std::vector<std::array<double, 3>>& points,
 
 std::string find_helper()
 {
-  const char* env = std::getenv("TOPORECON_TETGEN_HELPER");
+  const char* env = std::getenv("TOPORECON_HELPER");
   if (env)
   {
     return (*env && ::access(env, X_OK) == 0) ? std::string(env) : std::string();
@@ -165,7 +165,7 @@ std::string find_helper()
   }
   for (const std::string& folder : folders)
   {
-    const std::string candidate = folder + "/toporecon-tetgen";
+    const std::string candidate = folder + "/toporecon-helper";
     if (::access(candidate.c_str(), X_OK) == 0)
     {
       return candidate;
@@ -176,7 +176,8 @@ std::string find_helper()
 
 // Starts the helper with its standard input on one end of a socket pair (the request) and its
 // standard output on a pipe (the response). Returns the pid, or -1.
-pid_t spawn_helper(const std::string& helper, int& requestFd, int& responseFd)
+pid_t spawn_helper(const std::string& helper, const std::vector<std::string>& args,
+  int& requestFd, int& responseFd)
 {
   int request[2], response[2];
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, request) != 0)
@@ -196,9 +197,14 @@ pid_t spawn_helper(const std::string& helper, int& requestFd, int& responseFd)
   // Nothing else of this process reaches the helper (descriptors opened without O_CLOEXEC by
   // other libraries included), so a sibling's pipe reports end-of-file as soon as it ends.
   posix_spawn_file_actions_addclosefrom_np(&actions, 3);
-  char* argv[] = { const_cast<char*>(helper.c_str()), nullptr };
+  std::vector<char*> argv = { const_cast<char*>(helper.c_str()) };
+  for (const std::string& a : args)
+  {
+    argv.push_back(const_cast<char*>(a.c_str()));
+  }
+  argv.push_back(nullptr);
   pid_t pid = -1;
-  const int failed = ::posix_spawn(&pid, helper.c_str(), &actions, nullptr, argv, environ);
+  const int failed = ::posix_spawn(&pid, helper.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   ::close(request[1]);
   ::close(response[1]);
@@ -333,7 +339,7 @@ std::string run_tetgen_isolated(const std::vector<std::array<double, 3>>& points
   bool sent = true;
   if (!helper.empty())
   {
-    pid = spawn_helper(helper, requestFd, responseFd);
+    pid = spawn_helper(helper, {}, requestFd, responseFd);
     if (pid < 0)
     {
       return "could not start the TetGen helper " + helper;
@@ -406,6 +412,67 @@ std::string run_tetgen_isolated(const std::vector<std::array<double, 3>>& points
     return "TetGen child process ended without a result";
   }
   return failure;
+}
+
+std::string run_helper_command(
+  const std::vector<std::string>& args, double wallSeconds, std::string& output)
+{
+  output.clear();
+  const std::string& helper = tetgen_helper_path();
+  int requestFd = -1, responseFd = -1;
+  const pid_t pid = helper.empty() ? -1 : spawn_helper(helper, args, requestFd, responseFd);
+  if (pid < 0)
+  {
+    return "could not start the helper " + helper;
+  }
+  ::close(requestFd);
+  const auto deadline = std::chrono::steady_clock::now() +
+    std::chrono::milliseconds(static_cast<long long>(wallSeconds * 1000.0));
+  bool timedOut = false;
+  char buffer[65536];
+  for (;;)
+  {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+      deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0)
+    {
+      timedOut = true;
+      break;
+    }
+    pollfd pfd = { responseFd, POLLIN, 0 };
+    if (::poll(&pfd, 1, static_cast<int>(std::min<long long>(left, 1000000))) <= 0)
+    {
+      continue;
+    }
+    const ssize_t n = ::read(responseFd, buffer, sizeof(buffer));
+    if (n < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (n <= 0)
+    {
+      break;
+    }
+    output.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(responseFd);
+  if (timedOut)
+  {
+    ::kill(pid, SIGKILL);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR)
+  {
+  }
+  if (timedOut)
+  {
+    return "did not finish within " + format_seconds(wallSeconds) + " s";
+  }
+  if (WIFSIGNALED(status))
+  {
+    return "crashed (signal " + std::to_string(WTERMSIG(status)) + ")";
+  }
+  return std::string();
 }
 
 int tetgen_helper_main()

@@ -5,7 +5,7 @@
 // an error for one cell; the CPU-time limit (RLIMIT_CPU) turns a loop into a timeout that does
 // not depend on the machine's load.
 //
-// The child is the small helper executable `toporecon-tetgen` (tetgen_helper_main), started
+// The child is the small helper executable `toporecon-helper` (tetgen_helper_main), started
 // with posix_spawn and fed through pipes. fork() alone would copy the calling process with
 // every other thread's locks as they were at that moment (a VTK or Qt worker, Python, an
 // allocator under AddressSanitizer): the child could wait forever on a lock nobody will
@@ -13,7 +13,7 @@
 // found (a program that links the library but does not ship the helper), the child is a
 // fork()ed copy that only computes, writes the pipe and _exit()s, as before.
 //
-// The helper is looked for, in order: $TOPORECON_TETGEN_HELPER (an empty value forces the
+// The helper is looked for, in order: $TOPORECON_HELPER (an empty value forces the
 // fork), next to the library, in ../bin from the library's folder (the build tree and an
 // install), next to the running executable.
 // Kernel header: no VTK, no CGAL.
@@ -54,6 +54,12 @@ VTKTOPORECONLOGIC_EXPORT std::string run_tetgen_isolated(
 
 /// The helper executable's path, or "" when the fork is used (see the header comment).
 VTKTOPORECONLOGIC_EXPORT const std::string& tetgen_helper_path();
+
+/// Runs the helper with `args` (no standard input), collecting its standard output for at most
+/// `wallSeconds`; returns "" when it ended by itself (whatever its exit code), else what went
+/// wrong ("crashed (signal N)", "did not finish ...", "could not start ..."). Needs the helper.
+VTKTOPORECONLOGIC_EXPORT std::string run_helper_command(
+  const std::vector<std::string>& args, double wallSeconds, std::string& output);
 
 /// The helper's main(): reads one request from standard input, runs TetGen under the limits
 /// given in the request and writes the result to standard output. Returns the exit code.

@@ -22,6 +22,11 @@ foreach(source IN LISTS toporecon_test_sources)
     TOPORECON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Data"
     TOPORECON_CLI="$<TARGET_FILE:toporecon>")
   add_dependencies(${name} toporecon)
+  if(name STREQUAL "TestFuzzReplay")
+    # The fuzz targets themselves, replayed (Testing/Fuzz/).
+    target_sources(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/fuzz_targets.cxx")
+    target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Fuzz")
+  endif()
   gtest_discover_tests(${name}
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
     DISCOVERY_TIMEOUT 60
@@ -38,6 +43,13 @@ if(TOPORECON_WRAP_PYTHON)
 endif()
 
 add_subdirectory(Soak)
+option(TOPORECON_FUZZ "libFuzzer programs of the fuzz targets (clang only)" OFF)
+if(TOPORECON_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TOPORECON_FUZZ needs clang (CXX=clang++)")
+  endif()
+  add_subdirectory(Fuzz)
+endif()
 add_subdirectory(Slicer)
 add_subdirectory(Widgets)
 

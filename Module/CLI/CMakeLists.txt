@@ -21,4 +21,4 @@ SEMMacroBuildCLI(
   TARGET_LIBRARIES TopoRecon::Logic
   ${_toporecon_cli_dirs})
 # Its cells' TetGen runs in the helper (Logic/tetgen_process.h).
-add_dependencies(TopoReconCLI toporecon-tetgen)
+add_dependencies(TopoReconCLI toporecon-helper)

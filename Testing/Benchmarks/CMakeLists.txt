@@ -9,7 +9,7 @@ file(GLOB toporecon_benchmark_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_
 foreach(source IN LISTS toporecon_benchmark_sources)
   get_filename_component(name "${source}" NAME_WE)
   add_executable(${name} "${source}")
-  add_dependencies(${name} toporecon-tetgen)
+  add_dependencies(${name} toporecon-helper)
   target_link_libraries(${name} PRIVATE TopoRecon::Logic benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE
     TOPORECON_PAPER_DATA_DIR="${TOPORECON_PAPER_DATA_DIR}")

@@ -26,13 +26,13 @@ const char* const Switches = "pzQqa0.01";
 
 TEST(TetGenProcess, TheHelperIsFoundInTheBuildTree)
 {
-  if (std::getenv("TOPORECON_TETGEN_HELPER"))
+  if (std::getenv("TOPORECON_HELPER"))
   {
-    GTEST_SKIP() << "TOPORECON_TETGEN_HELPER is set";
+    GTEST_SKIP() << "TOPORECON_HELPER is set";
   }
   const std::string& helper = tcr::tetgen_helper_path();
   ASSERT_FALSE(helper.empty());
-  EXPECT_NE(helper.find("toporecon-tetgen"), std::string::npos) << helper;
+  EXPECT_NE(helper.find("toporecon-helper"), std::string::npos) << helper;
 }
 
 TEST(TetGenProcess, HelperForkAndThisProcessGiveTheSameMesh)
@@ -88,7 +88,7 @@ TEST(TetGenProcess, AHelperThatDiesIsAClearFailure)
               nullptr, nullptr),
     0);
   std::string out, err;
-  EXPECT_EQ(tcr_test::run_command("TOPORECON_TETGEN_HELPER=/bin/false " + cli + " reconstruct '" +
+  EXPECT_EQ(tcr_test::run_command("TOPORECON_HELPER=/bin/false " + cli + " reconstruct '" +
                 input + "' --genus 0 -o '" + dir + "/out.vtp' --quiet",
               &out, &err),
     1);

@@ -38,7 +38,7 @@ target_link_libraries(TestTopoReconParametersNode PRIVATE vtkSlicerTopoReconModu
 gtest_discover_tests(TestTopoReconParametersNode DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
 
 add_executable(TestTopoReconReconstructionLogic TestTopoReconReconstructionLogic.cxx)
-add_dependencies(TestTopoReconReconstructionLogic toporecon-tetgen)
+add_dependencies(TestTopoReconReconstructionLogic toporecon-helper)
 target_link_libraries(TestTopoReconReconstructionLogic PRIVATE vtkSlicerTopoReconModuleLogic
   TopoRecon::Logic vtkSlicerMarkupsModuleMRML MRMLLogic GTest::gtest GTest::gtest_main VTK::IOLegacy
   VTK::FiltersCore)

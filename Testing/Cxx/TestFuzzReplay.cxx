@@ -1,0 +1,64 @@
+// The fuzz targets (Testing/Fuzz/fuzz_targets.h) replayed deterministically in the ordinary
+// suite: every target over its seeds (small valid files from our writers, hostile ones with
+// billions of declared points, deep nesting, non-numbers) and a fixed number of mutations of
+// each. Passing means no crash, no uncaught exception and (under SANITIZE=1) no sanitizer
+// report; the valid seeds must still be read, so the replay reaches past the parsers.
+#include "fuzz_targets.h"
+
+#include "cross_section_io.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+namespace
+{
+class FuzzReplay : public ::testing::TestWithParam<tcr_fuzz::Target>
+{
+};
+} // namespace
+
+TEST_P(FuzzReplay, EveryInputReturnsAndTheValidSeedsAreRead)
+{
+  const tcr_fuzz::Target target = GetParam();
+  const std::string folder = tcr_test::temporary_folder();
+  const std::vector<std::string> seeds = tcr_fuzz::seeds(target, folder);
+  ASSERT_GE(seeds.size(), 4u);
+  // The first three seeds are valid files written by our writers.
+  for (std::size_t s = 0; s < 3; ++s)
+  {
+    const std::string path =
+      tcr_test::write_text(folder + "/check" + tcr_fuzz::extension(target), seeds[s]);
+    tcr::CrossSectionSet set;
+    std::string error;
+    EXPECT_TRUE(tcr::read_cross_sections({ path }, set, &error)) << "seed " << s << ": " << error;
+  }
+  // Each legacy .vtk input is read in the helper process (tens of milliseconds to start).
+  const int mutations = target == tcr_fuzz::Target::Vtk ? 60
+    : target == tcr_fuzz::Target::Arrangement              ? 60
+                                                           : 250;
+  int runs = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t s = 0; s < seeds.size(); ++s)
+  {
+    const std::string& seed = seeds[s];
+    tcr_fuzz::run(target, reinterpret_cast<const std::uint8_t*>(seed.data()), seed.size(), folder);
+    std::string input = seed;
+    for (int m = 0; m < mutations; ++m)
+    {
+      // Half the mutations start again from the seed, half build on the last one.
+      input = tcr_fuzz::mutate(m % 2 == 0 ? seed : input, 1000003ull * s + static_cast<std::uint64_t>(m));
+      SCOPED_TRACE("seed " + std::to_string(s) + ", mutation " + std::to_string(m));
+      tcr_fuzz::run(target, reinterpret_cast<const std::uint8_t*>(input.data()), input.size(), folder);
+      ++runs;
+    }
+  }
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  RecordProperty("runs", runs);
+  std::printf("%s: %d mutated inputs in %.2f s\n", tcr_fuzz::name(target), runs, seconds);
+}
+
+INSTANTIATE_TEST_SUITE_P(Targets, FuzzReplay, ::testing::ValuesIn(tcr_fuzz::all_targets()),
+  [](const auto& info) { return std::string(tcr_fuzz::name(info.param)); });

@@ -1,0 +1,14 @@
+# libFuzzer programs, one per fuzz target (Docs/Reliability.md). Only with clang and
+# -DTOPORECON_FUZZ=ON, in a build whose C++ flags instrument the library too, e.g.
+#   CC=clang CXX=clang++ cmake -S . -B ../build-fuzz -DTOPORECON_FUZZ=ON \
+#     -DCMAKE_CXX_FLAGS="-O1 -g -fsanitize=address,undefined,fuzzer-no-link"
+# The ordinary suite replays the same targets (Testing/Cxx/TestFuzzReplay.cxx).
+foreach(target Contour Csl Markups Vtp Vtk Arrangement)
+  set(name "Fuzz${target}")
+  add_executable(${name} FuzzTarget.cxx fuzz_targets.cxx)
+  target_compile_definitions(${name} PRIVATE TOPORECON_FUZZ_TARGET=${target})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(${name} PRIVATE TopoRecon::Logic)
+  add_dependencies(${name} toporecon-helper)
+endforeach()
