@@ -153,6 +153,17 @@ std::string appended_data_fault(const std::string& path, vtkXMLDataElement* root
     }
     return true;
   };
+  // VTK allocates the uncompressed size the header states before it inflates (a fuzzed header
+  // made it take 2.3 GB): no compressor inflates beyond its ratio limit (zlib: 1032 to 1).
+  const double ratio = std::string(compressed ? compressor : "").find("ZLib") != std::string::npos
+    ? 1100.0
+    : 20000.0;
+  const auto inflation_plausible = [ratio](std::uint64_t blocks, std::uint64_t blockSize,
+                                     std::uint64_t lastSize, std::uint64_t compressedTotal) {
+    const double uncompressed = static_cast<double>(blocks - 1) * static_cast<double>(blockSize) +
+      static_cast<double>(lastSize > 0 ? lastSize : blockSize);
+    return uncompressed <= ratio * static_cast<double>(compressedTotal) + 4096.0;
+  };
   std::vector<vtkXMLDataElement*> stack = { root };
   while (!stack.empty())
   {
@@ -214,6 +225,10 @@ std::string appended_data_fault(const std::string& path, vtkXMLDataElement* root
       {
         return "an appended array's compressed blocks run past the end of the file";
       }
+      if (count > 0 && !inflation_plausible(count, blockSize, lastSize, compressedTotal))
+      {
+        return "an appended array claims more data than its compressed blocks can hold";
+      }
       continue;
     }
     bytes = file;
@@ -247,6 +262,10 @@ std::string appended_data_fault(const std::string& path, vtkXMLDataElement* root
     if (header > bytes.size() - at || compressedTotal > bytes.size() - at - header)
     {
       return "an appended array's compressed blocks run past the end of the file";
+    }
+    if (blocks > 0 && !inflation_plausible(blocks, blockSize, lastSize, compressedTotal))
+    {
+      return "an appended array claims more data than its compressed blocks can hold";
     }
   }
   return std::string();
@@ -282,6 +301,14 @@ std::string vtp_structure_fault(const std::string& path, MessageCatcher& catcher
     vtkXMLDataElement* e = stack.back();
     stack.pop_back();
     const std::string element = e->GetName() ? e->GetName() : "";
+    vtkXMLDataElement* parent = e->GetParent();
+    // A field-data array without NumberOfTuples made VTK 9.1 allocate gigabytes (found by
+    // libFuzzer: 2.3 GB for a 5 kB file).
+    if ((element == "DataArray" || element == "Array") && parent && parent->GetName() &&
+      std::string(parent->GetName()) == "FieldData" && !e->GetAttribute("NumberOfTuples"))
+    {
+      return "a field-data array without NumberOfTuples";
+    }
     if (element == "DataArray" || element == "Array")
     {
       const char* arrayType = e->GetAttribute("type");

@@ -26,6 +26,8 @@ foreach(source IN LISTS toporecon_test_sources)
     # The fuzz targets themselves, replayed (Testing/Fuzz/).
     target_sources(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/fuzz_targets.cxx")
     target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Fuzz")
+    target_compile_definitions(${name} PRIVATE
+      TOPORECON_TEST_FUZZ_FINDINGS="${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/findings")
   endif()
   gtest_discover_tests(${name}
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"

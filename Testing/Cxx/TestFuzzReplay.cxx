@@ -62,3 +62,16 @@ TEST_P(FuzzReplay, EveryInputReturnsAndTheValidSeedsAreRead)
 
 INSTANTIATE_TEST_SUITE_P(Targets, FuzzReplay, ::testing::ValuesIn(tcr_fuzz::all_targets()),
   [](const auto& info) { return std::string(tcr_fuzz::name(info.param)); });
+
+TEST(FuzzFindings, AFieldArrayWithoutTuplesIsRefusedWithoutGigabytes)
+{
+  // libFuzzer's out-of-memory input (Testing/Fuzz/findings): VTK 9.1 allocated 2.3 GB for this
+  // 5 kB .vtp, whose PlaneNormal field array lacks NumberOfTuples. Now refused before VTK reads.
+  const std::string path =
+    std::string(TOPORECON_TEST_FUZZ_FINDINGS) + "/vtp-field-array-without-tuples.vtp";
+  tcr::CrossSectionSet set;
+  std::string error;
+  EXPECT_FALSE(tcr::read_cross_sections({ path }, set, &error));
+  EXPECT_NE(error.find("a field-data array without NumberOfTuples"), std::string::npos) << error;
+}
+
