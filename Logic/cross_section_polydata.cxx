@@ -777,7 +777,7 @@ vtkSmartPointer<vtkPolyData> read_polydata_file(const std::string& path, std::st
     // VTK 9.1's legacy reader crashes on some corrupt binary files (found by the fuzz replay,
     // in vtkPolyDataReader::ReadMeshSimple): it reads them in the helper process, and what
     // comes back is VTK's own binary output of what it read, which reads safely here.
-    if (!tetgen_helper_path().empty())
+    if (!helper_path().empty())
     {
       std::string bytes;
       const std::string failure = run_helper_command({ "--read-polydata", path }, 120.0, bytes);

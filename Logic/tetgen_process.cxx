@@ -77,30 +77,50 @@ bool read_blocking(int fd, void* data, std::size_t size)
     [fd](char* p, std::size_t n) { return ::read(fd, p, n); });
 }
 
+using Deadline = std::chrono::steady_clock::time_point;
+
+Deadline deadline_after(double seconds)
+{
+  return std::chrono::steady_clock::now() +
+    std::chrono::milliseconds(static_cast<long long>(seconds * 1000.0));
+}
+
+// One read() of up to n bytes once `fd` has data, or -1 with `expired` set at the deadline.
+ssize_t read_some(int fd, char* p, std::size_t n, Deadline deadline, bool& expired)
+{
+  for (;;)
+  {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+      deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0)
+    {
+      expired = true;
+      errno = ETIMEDOUT; // not EINTR: transfer_all stops
+      return -1;
+    }
+    pollfd pfd = { fd, POLLIN, 0 };
+    if (::poll(&pfd, 1, static_cast<int>(std::min<long long>(left, 1000000))) > 0)
+    {
+      return ::read(fd, p, n);
+    }
+  }
+}
+
 // Reads exactly `size` bytes before `deadline`; false on timeout or end of stream.
-bool read_all(int fd, void* data, std::size_t size, std::chrono::steady_clock::time_point deadline,
-  bool& expired)
+bool read_all(int fd, void* data, std::size_t size, Deadline deadline, bool& expired)
 {
   return transfer_all(static_cast<char*>(data), size,
-    [&](char* p, std::size_t n) -> ssize_t
-    {
-      for (;;)
-      {
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-          deadline - std::chrono::steady_clock::now()).count();
-        if (left <= 0)
-        {
-          expired = true;
-          errno = ETIMEDOUT; // not EINTR: transfer_all stops
-          return -1;
-        }
-        pollfd pfd = { fd, POLLIN, 0 };
-        if (::poll(&pfd, 1, static_cast<int>(std::min<long long>(left, 1000000))) > 0)
-        {
-          return ::read(fd, p, n);
-        }
-      }
-    });
+    [&](char* p, std::size_t n) { return read_some(fd, p, n, deadline, expired); });
+}
+
+// The child's exit status, once it has ended.
+int wait_for(pid_t pid)
+{
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR)
+  {
+  }
+  return status;
 }
 
 std::string format_seconds(double seconds)
@@ -323,7 +343,7 @@ std::string run_tetgen(const std::vector<std::array<double, 3>>& points,
   return std::string();
 }
 
-const std::string& tetgen_helper_path()
+const std::string& helper_path()
 {
   static const std::string path = find_helper();
   return path;
@@ -333,7 +353,7 @@ std::string run_tetgen_isolated(const std::vector<std::array<double, 3>>& points
   const std::vector<std::array<int, 3>>& triangles, const std::string& switches,
   double cpuSeconds, double wallSeconds, TetGenOutput& out, bool useHelper)
 {
-  const std::string helper = useHelper ? tetgen_helper_path() : std::string();
+  const std::string helper = useHelper ? helper_path() : std::string();
   int requestFd = -1, responseFd = -1;
   pid_t pid = -1;
   bool sent = true;
@@ -360,8 +380,7 @@ std::string run_tetgen_isolated(const std::vector<std::array<double, 3>>& points
       return "could not fork the TetGen child process";
     }
   }
-  const auto deadline = std::chrono::steady_clock::now() +
-    std::chrono::milliseconds(static_cast<long long>(wallSeconds * 1000.0));
+  const Deadline deadline = deadline_after(wallSeconds);
   std::uint64_t sizes[3] = { 0, 0, 0 };
   std::string failure;
   bool timedOut = false;
@@ -384,10 +403,7 @@ std::string run_tetgen_isolated(const std::vector<std::array<double, 3>>& points
   {
     ::kill(pid, SIGKILL);
   }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR)
-  {
-  }
+  const int status = wait_for(pid);
   if (!ok)
   {
     out = TetGenOutput();
@@ -418,7 +434,7 @@ std::string run_helper_command(
   const std::vector<std::string>& args, double wallSeconds, std::string& output)
 {
   output.clear();
-  const std::string& helper = tetgen_helper_path();
+  const std::string& helper = helper_path();
   int requestFd = -1, responseFd = -1;
   const pid_t pid = helper.empty() ? -1 : spawn_helper(helper, args, requestFd, responseFd);
   if (pid < 0)
@@ -426,44 +442,21 @@ std::string run_helper_command(
     return "could not start the helper " + helper;
   }
   ::close(requestFd);
-  const auto deadline = std::chrono::steady_clock::now() +
-    std::chrono::milliseconds(static_cast<long long>(wallSeconds * 1000.0));
+  const Deadline deadline = deadline_after(wallSeconds);
   bool timedOut = false;
   char buffer[65536];
-  for (;;)
+  ssize_t n = 0;
+  while ((n = read_some(responseFd, buffer, sizeof(buffer), deadline, timedOut)) > 0 ||
+    (n < 0 && errno == EINTR))
   {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-      deadline - std::chrono::steady_clock::now()).count();
-    if (left <= 0)
-    {
-      timedOut = true;
-      break;
-    }
-    pollfd pfd = { responseFd, POLLIN, 0 };
-    if (::poll(&pfd, 1, static_cast<int>(std::min<long long>(left, 1000000))) <= 0)
-    {
-      continue;
-    }
-    const ssize_t n = ::read(responseFd, buffer, sizeof(buffer));
-    if (n < 0 && errno == EINTR)
-    {
-      continue;
-    }
-    if (n <= 0)
-    {
-      break;
-    }
-    output.append(buffer, static_cast<std::size_t>(n));
+    output.append(buffer, static_cast<std::size_t>(std::max<ssize_t>(n, 0)));
   }
   ::close(responseFd);
   if (timedOut)
   {
     ::kill(pid, SIGKILL);
   }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR)
-  {
-  }
+  const int status = wait_for(pid);
   if (timedOut)
   {
     return "did not finish within " + format_seconds(wallSeconds) + " s";

@@ -53,7 +53,7 @@ VTKTOPORECONLOGIC_EXPORT std::string run_tetgen_isolated(
   double cpuSeconds, double wallSeconds, TetGenOutput& out, bool useHelper = true);
 
 /// The helper executable's path, or "" when the fork is used (see the header comment).
-VTKTOPORECONLOGIC_EXPORT const std::string& tetgen_helper_path();
+VTKTOPORECONLOGIC_EXPORT const std::string& helper_path();
 
 /// Runs the helper with `args` (no standard input), collecting its standard output for at most
 /// `wallSeconds`; returns "" when it ended by itself (whatever its exit code), else what went

@@ -10,6 +10,7 @@
 #include <map>
 #include <numeric>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace tcr
 {
@@ -39,6 +40,12 @@ int find_root(std::vector<int>& parent, int i)
     i = parent[i];
   }
   return i;
+}
+
+// One key per undirected edge.
+std::uint64_t edge_key(std::uint32_t a, std::uint32_t b)
+{
+  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
 }
 
 // +1 when (a, b, c) is an even permutation of its sorted order, -1 when odd.
@@ -213,8 +220,7 @@ void merge_tiles(const std::vector<Tile>& tiles, GluedSurface& glued, GlueReport
       for (int k = 0; removed[t] == 0 && k < 3; ++k)
       {
         const std::uint32_t a = kept[t][k], b = kept[t][(k + 1) % 3];
-        trianglesOfEdge[(static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b)]
-          .push_back(t);
+        trianglesOfEdge[edge_key(a, b)].push_back(t);
       }
     }
     for (const auto& [key, list] : trianglesOfEdge)
@@ -330,11 +336,11 @@ void merge_tiles(const std::vector<Tile>& tiles, GluedSurface& glued, GlueReport
       for (int k = 0; removed[t] == 0 && k < 3; ++k)
       {
         const std::uint32_t a = kept[t][k], b = kept[t][(k + 1) % 3];
-        ++uses[(static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b)];
+        ++uses[edge_key(a, b)];
       }
     }
     int merged = 0, folds = 0;
-    std::unordered_map<std::uint64_t, int> overusedCurveEdges;
+    std::unordered_set<std::uint64_t> overusedCurveEdges; // both ends on curves
     for (const auto& [key, count] : uses)
     {
       if (count < 3)
@@ -344,7 +350,7 @@ void merge_tiles(const std::vector<Tile>& tiles, GluedSurface& glued, GlueReport
       const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
       if (curve[a] && curve[b])
       {
-        overusedCurveEdges.emplace(key, count);
+        overusedCurveEdges.insert(key);
       }
       for (const auto& [c, v] : { std::make_pair(a, b), std::make_pair(b, a) })
       {
@@ -376,9 +382,7 @@ void merge_tiles(const std::vector<Tile>& tiles, GluedSurface& glued, GlueReport
       {
         const std::uint32_t a = kept[t][k], b = kept[t][(k + 1) % 3];
         const int v = kept[t][(k + 2) % 3];
-        if (!overusedCurveEdges.count((static_cast<std::uint64_t>(std::min(a, b)) << 32) |
-              std::max(a, b)) ||
-          curve[v] || curveEnd[v] < 0)
+        if (!overusedCurveEdges.count(edge_key(a, b)) || curve[v] || curveEnd[v] < 0)
         {
           continue;
         }

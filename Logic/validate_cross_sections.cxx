@@ -915,6 +915,20 @@ const Eigen::Vector3d* pinned_vertex_near(const CrossSectionSet& set,
   return nullptr;
 }
 
+// Moves a curve vertex by `step` and keeps the tally a repair reports: how many vertices moved,
+// the longest move, and where the first one was.
+void move_vertex(Eigen::Vector3d& p, const Eigen::Vector3d& step, int& moved, double& longest,
+  Eigen::Vector3d& where)
+{
+  if (moved == 0)
+  {
+    where = p;
+  }
+  longest = std::max(longest, step.norm());
+  p += step;
+  ++moved;
+}
+
 // A curve that crosses the line where its plane meets `other` twice within the snap radius
 // only grazes the line: a sliver of inside (or outside) that noise or rounding put on one side,
 // and that the other plane's curves (`theirs`) do not have. When dropping every such pair of
@@ -992,14 +1006,7 @@ int remove_slivers(CrossSectionSet& set, const std::vector<std::vector<char>>& p
     {
       const int v = (poke.from + s) % n;
       const double target = positiveSide ? 0.0 : -0.5 * snapRadius;
-      const Eigen::Vector3d step = ((target - distance(pts[v])) / rate) * m;
-      if (moved == 0)
-      {
-        where = pts[v];
-      }
-      longest = std::max(longest, step.norm());
-      pts[v] += step;
-      ++moved;
+      move_vertex(pts[v], ((target - distance(pts[v])) / rate) * m, moved, longest, where);
     }
   }
   return moved;
@@ -1084,17 +1091,10 @@ int lift_touching_vertices(CrossSectionSet& set, const std::vector<std::vector<c
           continue; // nowhere to go: the arrangement reports what remains
         }
         const Eigen::Vector3d step = ((target - height(pts[v])) / rate) * m;
-        if (!sides_kept(A, B, pts[v], pts[v] + step))
+        if (sides_kept(A, B, pts[v], pts[v] + step))
         {
-          continue;
+          move_vertex(pts[v], step, moved, longest, where);
         }
-        if (moved == 0)
-        {
-          where = pts[v];
-        }
-        longest = std::max(longest, step.norm());
-        pts[v] += step;
-        ++moved;
       }
     }
   }

@@ -30,7 +30,7 @@ TEST(TetGenProcess, TheHelperIsFoundInTheBuildTree)
   {
     GTEST_SKIP() << "TOPORECON_HELPER is set";
   }
-  const std::string& helper = tcr::tetgen_helper_path();
+  const std::string& helper = tcr::helper_path();
   ASSERT_FALSE(helper.empty());
   EXPECT_NE(helper.find("toporecon-helper"), std::string::npos) << helper;
 }
@@ -66,7 +66,7 @@ TEST(TetGenProcess, WhatTetGenDoesWithBadInputStaysInTheChild)
 
 TEST(TetGenProcess, TheHelperRefusesAGarbledRequest)
 {
-  const std::string& helper = tcr::tetgen_helper_path();
+  const std::string& helper = tcr::helper_path();
   if (helper.empty())
   {
     GTEST_SKIP() << "no helper";

@@ -55,6 +55,24 @@ std::set<std::array<double, 3>> curve_points(const tcr::TetMesh& mesh)
   return s;
 }
 
+// A hand-made tile: every vertex and triangle of contour 0, tetrahedron 0.
+tcr::Tile soup_tile(int cell, std::vector<std::array<double, 3>> points, std::vector<int> vertexEdge,
+  std::vector<int> boundaryVertex, std::vector<int> curveEnd,
+  std::vector<std::array<int, 3>> triangles)
+{
+  tcr::Tile tile;
+  tile.cell = cell;
+  tile.vertexContour.assign(points.size(), 0);
+  tile.points = std::move(points);
+  tile.vertexEdge = std::move(vertexEdge);
+  tile.vertexBoundaryVertex = std::move(boundaryVertex);
+  tile.vertexCurveEnd = std::move(curveEnd);
+  tile.triangleContour.assign(triangles.size(), 0);
+  tile.triangleTet.assign(triangles.size(), 0);
+  tile.triangles = std::move(triangles);
+  return tile;
+}
+
 void expect_curve_flags(const tcr::GluedSurface& g, const std::set<std::array<double, 3>>& curve)
 {
   std::size_t flagged = 0;
@@ -150,22 +168,17 @@ TEST(TileGluing, DegenerateTrianglesFoldedPairsAndZeroEdgesAreRemoved)
   // A tetrahedron's surface (0 1 2 3) as one tile, plus what snapping leaves behind: a
   // triangle with a repeated vertex, a folded pair on (0 1 2), and vertex 4, a copy of vertex 3
   // joined to it by a zero-length edge and used by a sliver fan.
-  tcr::Tile tile;
-  tile.cell = 0;
-  tile.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 0, 0, 1 } };
-  tile.vertexEdge = { 0, 1, 2, 3, 4 };
-  tile.vertexBoundaryVertex = { -1, -1, -1, -1, -1 };
-  tile.vertexContour = { 0, 0, 0, 0, 0 };
-  tile.triangles = { { 0, 2, 1 },
-    { 0, 1, 3 },
-    { 1, 2, 4 },
-    { 2, 0, 3 }, // outward, 4 == 3
-    { 3, 4, 1 }, // zero-length edge 3-4
-    { 0, 0, 2 }, // repeated vertex
-    { 0, 1, 2 },
-    { 0, 2, 1 } }; // folded pair
-  tile.triangleContour.assign(tile.triangles.size(), 0);
-  tile.triangleTet.assign(tile.triangles.size(), 0);
+  const tcr::Tile tile = soup_tile(0,
+    { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 0, 0, 1 } }, { 0, 1, 2, 3, 4 },
+    { -1, -1, -1, -1, -1 }, {},
+    { { 0, 2, 1 },
+      { 0, 1, 3 },
+      { 1, 2, 4 },
+      { 2, 0, 3 }, // outward, 4 == 3
+      { 3, 4, 1 }, // zero-length edge 3-4
+      { 0, 0, 2 }, // repeated vertex
+      { 0, 1, 2 },
+      { 0, 2, 1 } }); // folded pair
   tcr::GluedSurface glued;
   tcr::GlueReport report;
   std::string error;
@@ -186,26 +199,12 @@ TEST(TileGluing, AFoldOverACurveEdgeIsSnappedOntoTheCurve)
   // triangles and no edge (curve vertex, interpolated vertex) is over-used, so the pinch
   // repair does not apply and the bubble collapse rejects the group (two curve vertices).
   // Snapping 4 and 5 onto 1 makes every triangle of the fold degenerate.
-  tcr::Tile main;
-  main.cell = 0;
-  main.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
-  main.vertexEdge = { -1, -1, 2, 3 };
-  main.vertexBoundaryVertex = { 10, 11, -1, -1 };
-  main.vertexCurveEnd = { -1, -1, -1, -1 };
-  main.vertexContour = { 0, 0, 0, 0 };
-  main.triangles = { { 0, 2, 1 }, { 0, 1, 3 }, { 1, 2, 3 }, { 2, 0, 3 } };
-  main.triangleContour.assign(main.triangles.size(), 0);
-  main.triangleTet.assign(main.triangles.size(), 0);
-  tcr::Tile fold;
-  fold.cell = 1;
-  fold.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0.9, -0.05, -0.02 }, { 0.9, -0.02, -0.05 } };
-  fold.vertexEdge = { -1, -1, 7, 8 };
-  fold.vertexBoundaryVertex = { 10, 11, -1, -1 };
-  fold.vertexCurveEnd = { -1, -1, 11, 11 };
-  fold.vertexContour = { 0, 0, 0, 0 };
-  fold.triangles = { { 0, 1, 2 }, { 0, 3, 1 }, { 0, 2, 3 }, { 1, 3, 2 } };
-  fold.triangleContour.assign(fold.triangles.size(), 0);
-  fold.triangleTet.assign(fold.triangles.size(), 0);
+  const tcr::Tile main = soup_tile(0, { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } },
+    { -1, -1, 2, 3 }, { 10, 11, -1, -1 }, { -1, -1, -1, -1 },
+    { { 0, 2, 1 }, { 0, 1, 3 }, { 1, 2, 3 }, { 2, 0, 3 } });
+  const tcr::Tile fold = soup_tile(1,
+    { { 0, 0, 0 }, { 1, 0, 0 }, { 0.9, -0.05, -0.02 }, { 0.9, -0.02, -0.05 } }, { -1, -1, 7, 8 },
+    { 10, 11, -1, -1 }, { -1, -1, 11, 11 }, { { 0, 1, 2 }, { 0, 3, 1 }, { 0, 2, 3 }, { 1, 3, 2 } });
 
   tcr::GluedSurface glued;
   tcr::GlueReport report;
