@@ -1,6 +1,9 @@
-# The core library, TopoRecon::Logic. Every source in this folder belongs to it: VTK filters
-# (vtk*.h/.cxx, one class a file) and the plain C++ kernels in namespace tcr (snake_case files).
-# The lists are globbed so that a new kernel is one new file pair; CONFIGURE_DEPENDS re-globs.
+# The core library, TopoRecon::Logic: the VTK filters (vtk*.h/.cxx, one class a file) at the top,
+# where a Slicer developer looks for them, and the plain C++ kernels in namespace tcr, one folder
+# per stage of the paper, in the order the pipeline runs them. A file includes only its own
+# stage and earlier ones (Testing/Layout checks it); Docs/Design.md maps the folders.
+set(toporecon_stages core io validation arrangement exploration selection surfacing pipeline
+  fixtures)
 file(GLOB toporecon_vtk_headers CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/vtk*.h")
 set(toporecon_classes)
 foreach(header IN LISTS toporecon_vtk_headers)
@@ -9,12 +12,19 @@ foreach(header IN LISTS toporecon_vtk_headers)
     list(APPEND toporecon_classes "${class}")
   endif()
 endforeach()
-file(GLOB toporecon_kernel_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/[a-z]*.cxx")
-list(FILTER toporecon_kernel_sources EXCLUDE REGEX "/vtk[^/]*\\.cxx$")
-file(GLOB toporecon_kernel_headers CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/[a-z]*.h")
-list(FILTER toporecon_kernel_headers EXCLUDE REGEX "/vtk[^/]*\\.h$")
+# Globbed so that a new kernel is one new file pair; CONFIGURE_DEPENDS re-globs.
+set(toporecon_kernel_sources)
+set(toporecon_kernel_headers)
+foreach(stage IN LISTS toporecon_stages)
+  file(GLOB stage_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cxx")
+  file(GLOB stage_headers CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.h")
+  list(APPEND toporecon_kernel_sources ${stage_sources})
+  list(APPEND toporecon_kernel_headers ${stage_headers})
+endforeach()
 
 vtk_module_add_module(TopoRecon::Logic
+  # Kernel headers keep their stage folder when installed ("exploration/cell_mesh.h").
+  HEADER_DIRECTORIES
   CLASSES ${toporecon_classes}
   SOURCES ${toporecon_kernel_sources}
   # Kernel headers are plain C++ (Eigen, std::vector): installed, but not for the wrappers.

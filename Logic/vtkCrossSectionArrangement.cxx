@@ -6,9 +6,9 @@
 // algorithmic lives in the kernels so that the CLI and the tests call them without VTK.
 #include "vtkCrossSectionArrangement.h"
 
-#include "cross_section_arrangement.h"
-#include "cross_section_polydata.h"
-#include "validate_cross_sections.h"
+#include "arrangement/cross_section_arrangement.h"
+#include "io/cross_section_polydata.h"
+#include "validation/validate_cross_sections.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

@@ -6,8 +6,8 @@
  */
 #include "vtkCrossSectionReader.h"
 
-#include "cross_section_io.h"
-#include "cross_section_polydata.h"
+#include "io/cross_section_io.h"
+#include "io/cross_section_polydata.h"
 
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>

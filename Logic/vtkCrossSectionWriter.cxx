@@ -5,8 +5,8 @@
  */
 #include "vtkCrossSectionWriter.h"
 
-#include "cross_section_io.h"
-#include "cross_section_polydata.h"
+#include "io/cross_section_io.h"
+#include "io/cross_section_polydata.h"
 
 #include <vtkErrorCode.h>
 #include <vtkInformation.h>

@@ -2,9 +2,9 @@
 // random_walk), samples the optional volume through image_sampling, and attaches the result.
 #include "vtkRandomWalkIndicator.h"
 
-#include "image_sampling.h"
-#include "random_walk.h"
-#include "tet_mesh.h"
+#include "core/image_sampling.h"
+#include "exploration/random_walk.h"
+#include "exploration/tet_mesh.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellType.h>

@@ -2,11 +2,11 @@
 // runs tcr::reconstruct with progress and abort wired to VTK, and converts the surface back.
 #include "vtkTopologyConstrainedReconstruction.h"
 
-#include "cross_section_polydata.h"
-#include "image_sampling.h"
-#include "label_sets.h"
-#include "reconstruction.h"
-#include "surface_polydata.h"
+#include "io/cross_section_polydata.h"
+#include "core/image_sampling.h"
+#include "pipeline/label_sets.h"
+#include "pipeline/reconstruction.h"
+#include "surfacing/surface_polydata.h"
 
 #include <vtkImageData.h>
 #include <vtkInformation.h>

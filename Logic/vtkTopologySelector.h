@@ -51,8 +51,8 @@
 #include "vtkTableAlgorithm.h"
 #include "vtkTopoReconLogicModule.h"
 
-#include "selection_problem.h"
-#include "topology_selection.h"
+#include "core/selection_problem.h"
+#include "selection/topology_selection.h"
 
 #include <memory>
 #include <string>

@@ -2,10 +2,10 @@
 
 #include "qTopoReconParametersWidget.h"
 
-#include "cross_section_io.h"
-#include "cross_section_polydata.h"
-#include "surface_polydata.h"
-#include "volume_io.h"
+#include "io/cross_section_io.h"
+#include "io/cross_section_polydata.h"
+#include "surfacing/surface_polydata.h"
+#include "io/volume_io.h"
 
 #include <QAction>
 #include <QFileDialog>

@@ -5,8 +5,8 @@
 #ifndef TopoReconViewerWindow_h
 #define TopoReconViewerWindow_h
 
-#include "cross_section_set.h"
-#include "reconstruction.h"
+#include "core/cross_section_set.h"
+#include "pipeline/reconstruction.h"
 
 #include <QMainWindow>
 

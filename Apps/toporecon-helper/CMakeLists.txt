@@ -1,4 +1,4 @@
-# The TetGen child process (Logic/tetgen_process.h). It sits beside the command line tools, in
+# The TetGen child process (Logic/core/tetgen_process.h). It sits beside the command line tools, in
 # the build tree's and the install's bin/, where the library looks for it (also ../bin from
 # the library's folder); a Slicer package puts it beside the CLI module.
 add_executable(toporecon-helper main.cxx)

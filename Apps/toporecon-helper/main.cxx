@@ -1,8 +1,8 @@
-// toporecon-helper: the child process the library runs what may crash in (Logic/tetgen_process.h):
+// toporecon-helper: the child process the library runs what may crash in (Logic/core/tetgen_process.h):
 // every cell's TetGen (one request on standard input, the mesh on standard output) and VTK's
 // legacy reader on a user's .vtk file (--read-polydata FILE). Not meant to be run by hand.
-#include "cross_section_polydata.h"
-#include "tetgen_process.h"
+#include "io/cross_section_polydata.h"
+#include "core/tetgen_process.h"
 
 #include <string>
 

@@ -7,6 +7,6 @@ target_link_libraries(toporecon PRIVATE TopoRecon::Logic nlohmann_json::nlohmann
   VTK::IOGeometry VTK::IOPLY VTK::FiltersGeometry)
 # Registers the OpenGL2 render window factory so vtkRenderWindow::New() is not abstract.
 vtk_module_autoinit(TARGETS toporecon MODULES VTK::RenderingOpenGL2)
-# Every cell's TetGen runs in the helper (Logic/tetgen_process.h): built with the tool.
+# Every cell's TetGen runs in the helper (Logic/core/tetgen_process.h): built with the tool.
 add_dependencies(toporecon toporecon-helper)
 install(TARGETS toporecon RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

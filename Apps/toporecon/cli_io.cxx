@@ -1,8 +1,8 @@
 #include "cli_io.h"
 
-#include "cross_section_io.h"
-#include "cross_section_polydata.h"
-#include "file_utilities.h"
+#include "io/cross_section_io.h"
+#include "io/cross_section_polydata.h"
+#include "core/file_utilities.h"
 
 #include <vtkOBJReader.h>
 #include <vtkPLYReader.h>

@@ -4,8 +4,8 @@
 
 #include "cli_args.h"
 
-#include "cross_section_set.h"
-#include "validate_cross_sections.h"
+#include "core/cross_section_set.h"
+#include "validation/validate_cross_sections.h"
 
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>

@@ -4,9 +4,9 @@
 #include "cli_io.h"
 #include "commands.h"
 
-#include "slice_shape.h"
-#include "synthetic_volume.h"
-#include "volume_io.h"
+#include "fixtures/slice_shape.h"
+#include "fixtures/synthetic_volume.h"
+#include "io/volume_io.h"
 
 #include <vtkImageData.h>
 

@@ -3,10 +3,10 @@
 #include "cli_io.h"
 #include "commands.h"
 
-#include "arrangement_exploration.h"
-#include "cross_section_arrangement.h"
-#include "label_sets.h"
-#include "validate_cross_sections.h"
+#include "exploration/arrangement_exploration.h"
+#include "arrangement/cross_section_arrangement.h"
+#include "pipeline/label_sets.h"
+#include "validation/validate_cross_sections.h"
 
 #include <nlohmann/json.hpp>
 

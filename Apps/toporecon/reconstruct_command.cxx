@@ -5,12 +5,12 @@
 #include "cli_io.h"
 #include "commands.h"
 
-#include "file_utilities.h"
-#include "label_sets.h"
-#include "multi_label_reconstruction.h"
-#include "reconstruction.h"
-#include "surface_polydata.h"
-#include "volume_io.h"
+#include "core/file_utilities.h"
+#include "pipeline/label_sets.h"
+#include "pipeline/multi_label_reconstruction.h"
+#include "pipeline/reconstruction.h"
+#include "surfacing/surface_polydata.h"
+#include "io/volume_io.h"
 
 #include <cstdio>
 #include <filesystem>

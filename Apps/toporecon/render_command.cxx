@@ -4,7 +4,7 @@
 #include "cli_io.h"
 #include "commands.h"
 
-#include "cross_section_polydata.h"
+#include "io/cross_section_polydata.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>

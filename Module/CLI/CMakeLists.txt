@@ -20,5 +20,5 @@ SEMMacroBuildCLI(
   NAME TopoReconCLI
   TARGET_LIBRARIES TopoRecon::Logic
   ${_toporecon_cli_dirs})
-# Its cells' TetGen runs in the helper (Logic/tetgen_process.h).
+# Its cells' TetGen runs in the helper (Logic/core/tetgen_process.h).
 add_dependencies(TopoReconCLI toporecon-helper)

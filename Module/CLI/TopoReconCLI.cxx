@@ -11,11 +11,11 @@
 // GenerateCLP does not enforce the XML's constraints, so the values are checked here.
 #include "TopoReconCLICLP.h"
 
-#include "cross_section_io.h"
-#include "file_utilities.h"
-#include "reconstruction.h"
-#include "surface_polydata.h"
-#include "volume_io.h"
+#include "io/cross_section_io.h"
+#include "core/file_utilities.h"
+#include "pipeline/reconstruction.h"
+#include "surfacing/surface_polydata.h"
+#include "io/volume_io.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,9 +1,9 @@
 // Speed of the arrangement (cells, arcs, loops, face regions) on the paper's examples and on 20
 // oblique planes cutting a sphere. Reading and validation happen once, outside the timing.
 //   bin/BenchmarkArrangement --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-#include "contour_format.h"
-#include "cross_section_arrangement.h"
-#include "validate_cross_sections.h"
+#include "io/contour_format.h"
+#include "arrangement/cross_section_arrangement.h"
+#include "validation/validate_cross_sections.h"
 
 #include <benchmark/benchmark.h>
 

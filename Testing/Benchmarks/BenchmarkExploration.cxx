@@ -1,7 +1,7 @@
 // The topology exploration of one box cell (mesh + random walk + contour tree + candidates) at
 // the default density and a denser one, and of eight cells in parallel. Per-stage seconds are
 // reported as counters. Run: bin/BenchmarkExploration
-#include "tile_candidates.h"
+#include "exploration/tile_candidates.h"
 
 #include <benchmark/benchmark.h>
 

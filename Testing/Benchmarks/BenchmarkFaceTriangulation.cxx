@@ -2,11 +2,11 @@
 // per face) and of assembling every cell boundary, on chick_dense and vertebrae, serial and with
 // vtkSMPTools. Reading, validation and the arrangement happen once, outside the timing.
 //   bin/BenchmarkFaceTriangulation --benchmark_repetitions=3 --benchmark_report_aggregates_only
-#include "cell_boundary.h"
-#include "contour_format.h"
-#include "cross_section_arrangement.h"
-#include "face_triangulation.h"
-#include "validate_cross_sections.h"
+#include "exploration/cell_boundary.h"
+#include "io/contour_format.h"
+#include "arrangement/cross_section_arrangement.h"
+#include "exploration/face_triangulation.h"
+#include "validation/validate_cross_sections.h"
 
 #include <benchmark/benchmark.h>
 

@@ -2,8 +2,8 @@
 // (validate, arrange, explore, select, surface, fair, check) as counters, and in total.
 //   bin/BenchmarkReconstruction --benchmark_counters_tabular=true
 // A run that does not succeed is reported with SkipWithError and its message.
-#include "contour_format.h"
-#include "reconstruction.h"
+#include "io/contour_format.h"
+#include "pipeline/reconstruction.h"
 
 #include <benchmark/benchmark.h>
 

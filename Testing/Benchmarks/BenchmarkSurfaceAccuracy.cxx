@@ -7,11 +7,11 @@
 //     (arguments: shape, plane set, fairing mode; mode 0 diffusion, 1 Taubin, 2 none)
 // Docs/Accuracy.md has the table. A case that does not reconstruct is reported with
 // SkipWithError and its message.
-#include "reconstruction.h"
-#include "shape_accuracy.h"
-#include "slice_shape.h"
-#include "surface_quality.h"
-#include "synthetic_shapes.h"
+#include "pipeline/reconstruction.h"
+#include "fixtures/shape_accuracy.h"
+#include "fixtures/slice_shape.h"
+#include "surfacing/surface_quality.h"
+#include "fixtures/synthetic_shapes.h"
 
 #include <benchmark/benchmark.h>
 

@@ -7,7 +7,7 @@
 //
 // Counters: planes, genus, states (peak per step), unions (evaluated), candidates (total).
 #include "../Cxx/selection_test_problems.h"
-#include "topology_selection.h"
+#include "selection/topology_selection.h"
 
 #include <benchmark/benchmark.h>
 

@@ -1,12 +1,12 @@
 // Exploration of whole arrangements, then selection: the combinatorial half of the pipeline
 // end to end on shapes of known genus and on the paper's examples.
-#include "arrangement_exploration.h"
-#include "contour_format.h"
-#include "slice_shape.h"
-#include "synthetic_shapes.h"
+#include "exploration/arrangement_exploration.h"
+#include "io/contour_format.h"
+#include "fixtures/slice_shape.h"
+#include "fixtures/synthetic_shapes.h"
 #include "test_support.h"
-#include "topology_selection.h"
-#include "validate_cross_sections.h"
+#include "selection/topology_selection.h"
+#include "validation/validate_cross_sections.h"
 
 #include "pipeline_test_inputs.h"
 

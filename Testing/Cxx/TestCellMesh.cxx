@@ -2,8 +2,8 @@
 // faces. The boundary must come back unchanged, the volume must be the box's, inconsistent edges
 // must be gone, and bad input must be refused with a message naming the cell before TetGen sees
 // it; a runaway TetGen must be stopped by the time limit.
-#include "cell_mesh.h"
-#include "tet_mesh.h"
+#include "exploration/cell_mesh.h"
+#include "exploration/tet_mesh.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Tests of the .contour reader and writer: the paper's eight examples, the orientation rule,
 // round trips, and one test per kind of malformed input.
-#include "contour_format.h"
-#include "cross_section_io.h"
+#include "io/contour_format.h"
+#include "io/cross_section_io.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>

@@ -1,10 +1,10 @@
 // Join, split and contour trees on hand-made graphs with known critical points, tie-breaking by
 // index, and a property check on random fields: the number of contours at any level equals the
 // number of tree arcs spanning it (level sets extracted by marching tetrahedra).
-#include "contour_topology.h"
-#include "contour_tree.h"
+#include "exploration/contour_topology.h"
+#include "exploration/contour_tree.h"
 #include "exploration_test_meshes.h"
-#include "random_walk.h"
+#include "exploration/random_walk.h"
 
 #include <gtest/gtest.h>
 

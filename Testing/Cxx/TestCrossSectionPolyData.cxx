@@ -1,8 +1,8 @@
 // Tests of the vtkPolyData conversion, .vtp/.vtk files, the format-dispatching entry points
 // and the VTK reader/writer classes.
-#include "contour_format.h"
-#include "cross_section_io.h"
-#include "cross_section_polydata.h"
+#include "io/contour_format.h"
+#include "io/cross_section_io.h"
+#include "io/cross_section_polydata.h"
 #include "test_support.h"
 #include "vtkCrossSectionReader.h"
 #include "vtkCrossSectionWriter.h"

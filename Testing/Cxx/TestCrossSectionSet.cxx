@@ -1,5 +1,5 @@
 // The data model's geometry helpers on inputs whose answers are known by hand.
-#include "cross_section_set.h"
+#include "core/cross_section_set.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // Tests of the .csl reader and writer on hand-written files (no .csl file ships with the data):
 // a ring and a disc, orientation by nesting, blank lines, empty planes, errors.
-#include "cross_section_io.h"
-#include "csl_format.h"
-#include "file_utilities.h"
+#include "io/cross_section_io.h"
+#include "io/csl_format.h"
+#include "core/file_utilities.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>

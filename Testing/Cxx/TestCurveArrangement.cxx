@@ -1,9 +1,9 @@
 // Arcs, loops and face regions of section curves, on hand-made spheres and the paper's examples.
-#include "contour_format.h"
-#include "cross_section_arrangement.h"
-#include "selection_problem.h"
+#include "io/contour_format.h"
+#include "arrangement/cross_section_arrangement.h"
+#include "core/selection_problem.h"
 #include "test_support.h"
-#include "validate_cross_sections.h"
+#include "validation/validate_cross_sections.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // and however often it runs: on a paper example and on a dense generated case (curves of a few
 // hundred vertices, parallel and oblique planes). The command line runs as a child process with
 // VTK_SMP_MAX_THREADS set, as a user would run it.
-#include "file_utilities.h"
+#include "core/file_utilities.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>

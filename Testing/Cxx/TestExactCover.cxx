@@ -1,6 +1,6 @@
 // Knuth's Algorithm X with dancing links on covers whose answers are known by hand or by
 // counting (Bell numbers), plus the cap, secondary items and refused input.
-#include "exact_cover.h"
+#include "exploration/exact_cover.h"
 
 #include <gtest/gtest.h>
 

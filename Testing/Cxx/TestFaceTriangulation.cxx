@@ -1,13 +1,13 @@
 // Face triangulations and cell boundaries: areas, arcs as edges, labels against the face regions,
 // sharing between the two cells of a face, closed oriented cell boundaries of the cells' volume,
 // loop ids; on a box, spheres cut by planes, rings on parallel planes and the paper's examples.
-#include "cell_boundary.h"
-#include "cell_mesh.h"
-#include "contour_format.h"
-#include "cross_section_arrangement.h"
-#include "face_triangulation.h"
+#include "exploration/cell_boundary.h"
+#include "exploration/cell_mesh.h"
+#include "io/contour_format.h"
+#include "arrangement/cross_section_arrangement.h"
+#include "exploration/face_triangulation.h"
 #include "test_support.h"
-#include "validate_cross_sections.h"
+#include "validation/validate_cross_sections.h"
 
 #include <gtest/gtest.h>
 

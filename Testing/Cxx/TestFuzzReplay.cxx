@@ -5,7 +5,7 @@
 // report; the valid seeds must still be read, so the replay reaches past the parsers.
 #include "fuzz_targets.h"
 
-#include "cross_section_io.h"
+#include "io/cross_section_io.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // The normalised volume the random walk samples: world positions, extents, normalisation.
-#include "image_sampling.h"
+#include "core/image_sampling.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Local repair of a step (intersection_repair.h): a step that pushes one vertex of a sheet
 // through another sheet is undone near that vertex only; a harmless move elsewhere is kept; a
 // step without defects is untouched; intersections the surface already had are allowed.
-#include "intersection_repair.h"
+#include "surfacing/intersection_repair.h"
 #include "surface_test_meshes.h"
 
 #include <gtest/gtest.h>

@@ -1,9 +1,9 @@
 // Tests of the Slicer markups reader: coordinate systems, several markups and files, undefined
 // control points, open curves, grouping of coplanar curves, oblique planes, and the writer.
-#include "cross_section_io.h"
-#include "markups_format.h"
+#include "io/cross_section_io.h"
+#include "io/markups_format.h"
 #include "pipeline_test_inputs.h"
-#include "validate_cross_sections.h"
+#include "validation/validate_cross_sections.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>

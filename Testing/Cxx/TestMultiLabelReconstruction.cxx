@@ -1,9 +1,9 @@
 // Several labels: splitting a set by label, the genus per label, the contact check between the
 // surfaces, and a generated two-organ case end to end against the binary runs of its labels.
-#include "label_sets.h"
-#include "multi_label_reconstruction.h"
-#include "slice_shape.h"
-#include "synthetic_shapes.h"
+#include "pipeline/label_sets.h"
+#include "pipeline/multi_label_reconstruction.h"
+#include "fixtures/slice_shape.h"
+#include "fixtures/synthetic_shapes.h"
 
 #include <gtest/gtest.h>
 

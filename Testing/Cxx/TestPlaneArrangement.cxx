@@ -1,5 +1,5 @@
 // Cells of a box cut by planes: counts, volumes, shared faces, degenerate positions.
-#include "plane_arrangement.h"
+#include "arrangement/plane_arrangement.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // The random-walk indicator (Eq. 1-2) by its properties: exact on a path, values strictly inside
 // (0, 1), no interior extrema, symmetric on a symmetric mesh, and biased by intensities.
 #include "exploration_test_meshes.h"
-#include "random_walk.h"
-#include "tet_mesh.h"
+#include "exploration/random_walk.h"
+#include "exploration/tet_mesh.h"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
 // The whole pipeline end to end on synthetic shapes of known genus, with parallel, orthogonal
 // and oblique planes: every output must be closed, manifold, one component, of the requested
 // genus, free of self-intersections and through every input curve vertex.
-#include "reconstruction.h"
-#include "cross_section_io.h"
-#include "slice_shape.h"
-#include "synthetic_shapes.h"
+#include "pipeline/reconstruction.h"
+#include "io/cross_section_io.h"
+#include "fixtures/slice_shape.h"
+#include "fixtures/synthetic_shapes.h"
 
 #include "pipeline_test_inputs.h"
 #include "test_support.h"

@@ -5,8 +5,8 @@
 // its iteration count, the surface is smooth (no facets: mean dihedral angle small, and far
 // below the raw glued tiles'), no crease along the curves, close to the truth.
 #include "pipeline_test_inputs.h"
-#include "reconstruction.h"
-#include "shape_accuracy.h"
+#include "pipeline/reconstruction.h"
+#include "fixtures/shape_accuracy.h"
 
 #include <gtest/gtest.h>
 

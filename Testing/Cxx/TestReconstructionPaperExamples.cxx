@@ -1,8 +1,8 @@
 // The paper's eight examples (../shared/data/cyclegrouping) with the genus their authors asked
 // for: a valid output of exactly that genus, passing every check. Skipped when the data folder
 // is absent.
-#include "contour_format.h"
-#include "reconstruction.h"
+#include "io/contour_format.h"
+#include "pipeline/reconstruction.h"
 #include "test_support.h"
 
 #include "pipeline_test_inputs.h"

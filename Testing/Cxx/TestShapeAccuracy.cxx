@@ -1,6 +1,6 @@
 // Accuracy against an implicit shape (shape_accuracy.h): a fine mesh of the shape itself is
 // close in every figure; the same mesh scaled by 1.2 is 0.2 R away with an overlap of 1/1.2^3.
-#include "shape_accuracy.h"
+#include "fixtures/shape_accuracy.h"
 #include "surface_test_meshes.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // The output checks on surfaces whose answers are known by hand.
-#include "surface_checks.h"
+#include "surfacing/surface_checks.h"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // noise on a plane is damped, fixed vertices stay bit for bit, a crease at a fixed curve is
 // smoothed, a sphere stays round and keeps its volume within a few per cent, a long step along
 // the normals moves no vertex sideways, and the factorised solve is the conjugate gradients'.
-#include "surface_diffusion_flow.h"
-#include "surface_quality.h"
+#include "surfacing/surface_diffusion_flow.h"
+#include "surfacing/surface_quality.h"
 #include "surface_test_meshes.h"
 
 #include <gtest/gtest.h>

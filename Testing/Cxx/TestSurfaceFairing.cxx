@@ -3,13 +3,13 @@
 // and do not self-intersect; a vertex pushed through the surface is repaired locally while the
 // rest keeps its progress; degenerate input is refused or kept away from CGAL's remesher; the
 // time per 10k triangles and the volume each smoothing keeps are printed for the docs.
-#include "cell_mesh.h"
-#include "surface_checks.h"
-#include "surface_fairing.h"
+#include "exploration/cell_mesh.h"
+#include "surfacing/surface_checks.h"
+#include "surfacing/surface_fairing.h"
 #include "surface_test_meshes.h"
-#include "tile_candidates.h"
-#include "tile_extraction.h"
-#include "tile_gluing.h"
+#include "exploration/tile_candidates.h"
+#include "surfacing/tile_extraction.h"
+#include "surfacing/tile_gluing.h"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // format, and carries the "SPACE=RAS" mark 3D Slicer reads (without it Slicer takes a model file
 // for LPS and mirrors it; the Slicer-side test reads these files with Slicer's own storage node).
 #include "surface_file_test_support.h"
-#include "surface_polydata.h"
+#include "surfacing/surface_polydata.h"
 
 #include <vtkFieldData.h>
 #include <vtkNew.h>

@@ -1,5 +1,5 @@
 // The crease measure (surface_quality.h) on surfaces whose dihedral angles are known by hand.
-#include "surface_quality.h"
+#include "surfacing/surface_quality.h"
 #include "surface_test_meshes.h"
 
 #include <gtest/gtest.h>

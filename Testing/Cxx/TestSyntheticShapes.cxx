@@ -1,10 +1,10 @@
 // Synthetic shapes, plane sets and slicing: the project's own fixtures, checked against answers
 // known by hand (signs at chosen points, curve counts and orientations of simple sections),
 // against a voxel count of each shape's genus, and against validation.
-#include "plane_sets.h"
-#include "slice_shape.h"
-#include "synthetic_shapes.h"
-#include "validate_cross_sections.h"
+#include "fixtures/plane_sets.h"
+#include "fixtures/slice_shape.h"
+#include "fixtures/synthetic_shapes.h"
+#include "validation/validate_cross_sections.h"
 
 #include <gtest/gtest.h>
 

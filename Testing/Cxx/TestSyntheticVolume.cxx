@@ -1,9 +1,9 @@
 // The CT-like volume of a synthetic shape: bright inside, dark outside, 1/2 on the surface;
 // deterministic per seed; noise of the asked amplitude; and seen by the random walk's sampler
 // (image_sampling.h) as ~1 deep inside and ~0 far outside.
-#include "image_sampling.h"
-#include "synthetic_shapes.h"
-#include "synthetic_volume.h"
+#include "core/image_sampling.h"
+#include "fixtures/synthetic_shapes.h"
+#include "fixtures/synthetic_volume.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Tangential relaxation (tangential_relaxation.h): a displaced vertex of a flat grid goes back
 // towards its ring's centroid and stays in the plane; on a sphere every move is tangential;
 // fixed vertices do not move.
-#include "tangential_relaxation.h"
+#include "surfacing/tangential_relaxation.h"
 #include "surface_test_meshes.h"
 
 #include <gtest/gtest.h>

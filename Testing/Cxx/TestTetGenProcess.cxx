@@ -1,7 +1,7 @@
 // TetGen behind a process boundary (tetgen_process.h): the helper executable is found in the
 // build tree, gives the same mesh as TetGen in this process and as a fork()ed child, refuses a
 // garbled request, and a helper that dies is a clear error, not a hang or a crash.
-#include "tetgen_process.h"
+#include "core/tetgen_process.h"
 
 #include "test_support.h"
 

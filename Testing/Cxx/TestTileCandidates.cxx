@@ -3,9 +3,9 @@
 // raises the tube's score with beta; every score is checked against a brute-force labelling (a
 // flood fill of the mesh that stops at the extracted contours); results do not depend on the
 // thread count.
-#include "cell_mesh.h"
-#include "contour_topology.h"
-#include "tile_candidates.h"
+#include "exploration/cell_mesh.h"
+#include "exploration/contour_topology.h"
+#include "exploration/tile_candidates.h"
 
 #include <gtest/gtest.h>
 

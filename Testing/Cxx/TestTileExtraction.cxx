@@ -4,10 +4,10 @@
 // is an open cylinder bounded exactly by the disc curves and the two caps are two discs, every
 // snapped vertex being a curve vertex bit for bit.
 #include "exploration_test_meshes.h"
-#include "surface_checks.h"
-#include "tile_candidates.h"
-#include "tile_extraction.h"
-#include "tile_gluing.h"
+#include "surfacing/surface_checks.h"
+#include "exploration/tile_candidates.h"
+#include "surfacing/tile_extraction.h"
+#include "surfacing/tile_gluing.h"
 
 #include <gtest/gtest.h>
 

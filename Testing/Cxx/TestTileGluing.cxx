@@ -3,11 +3,11 @@
 // surface open and is an error with the reason; degenerate triangles, folded pairs and
 // zero-length edges of a hand-made soup are removed with the surface kept closed; a pinch and a
 // fold over a curve edge are snapped away.
-#include "cell_mesh.h"
-#include "surface_checks.h"
-#include "tile_candidates.h"
-#include "tile_extraction.h"
-#include "tile_gluing.h"
+#include "exploration/cell_mesh.h"
+#include "surfacing/surface_checks.h"
+#include "exploration/tile_candidates.h"
+#include "surfacing/tile_extraction.h"
+#include "surfacing/tile_gluing.h"
 
 #include <gtest/gtest.h>
 

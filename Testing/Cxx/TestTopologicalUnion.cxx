@@ -1,9 +1,9 @@
 // The topological union (Eq. 7-10) and the tracing of a known volume's boundary, on tiny
 // hand-made arrangements whose answers are known, and against the direct evaluation of the
 // glued surface on random arrangements of crossing planes folded in random orders.
-#include "selection_problem.h"
+#include "core/selection_problem.h"
 #include "selection_test_problems.h"
-#include "topological_union.h"
+#include "selection/topological_union.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 // The dynamic programme of topology selection (paper Sec. 5) on hand-built inputs whose answers
 // are known, and against a brute-force enumeration of every tile choice, genus by genus.
-#include "cross_section_arrangement.h"
-#include "selection_problem.h"
+#include "arrangement/cross_section_arrangement.h"
+#include "core/selection_problem.h"
 #include "selection_test_problems.h"
-#include "slice_shape.h"
-#include "synthetic_shapes.h"
-#include "topology_selection.h"
+#include "fixtures/slice_shape.h"
+#include "fixtures/synthetic_shapes.h"
+#include "selection/topology_selection.h"
 
 #include <gtest/gtest.h>
 

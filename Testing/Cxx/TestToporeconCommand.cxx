@@ -1,7 +1,7 @@
 // The command line end to end: exit codes, JSON on stdout, messages on stderr, and no output
 // file when anything fails.
-#include "surface_checks.h"
-#include "surface_polydata.h"
+#include "surfacing/surface_checks.h"
+#include "surfacing/surface_polydata.h"
 #include "test_support.h"
 
 #include <vtkCompositeDataSet.h>

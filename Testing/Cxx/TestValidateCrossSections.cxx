@@ -1,11 +1,11 @@
 // Validation and repair: each defect the foundation issue lists, on hand-made sets.
-#include "validate_cross_sections.h"
+#include "validation/validate_cross_sections.h"
 
-#include "cross_section_io.h"
-#include "cross_section_arrangement.h"
-#include "face_triangulation.h"
-#include "slice_shape.h"
-#include "synthetic_shapes.h"
+#include "io/cross_section_io.h"
+#include "arrangement/cross_section_arrangement.h"
+#include "exploration/face_triangulation.h"
+#include "fixtures/slice_shape.h"
+#include "fixtures/synthetic_shapes.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>

@@ -2,8 +2,8 @@
 // world RAS space; a hand-written LPS (and RAS) NRRD lands its voxels at positions computed by
 // hand; damaged, 2D, 4D, vector, NaN and missing files are refused with the file's name; a
 // failed write leaves nothing behind.
-#include "image_sampling.h"
-#include "volume_io.h"
+#include "core/image_sampling.h"
+#include "io/volume_io.h"
 
 #include "test_support.h"
 

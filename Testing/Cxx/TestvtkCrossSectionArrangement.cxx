@@ -1,7 +1,7 @@
 // The VTK filter: circles of a sphere on crossing planes in, faces and arcs with named arrays out.
-#include "cross_section_arrangement.h"
-#include "cross_section_polydata.h"
-#include "validate_cross_sections.h"
+#include "arrangement/cross_section_arrangement.h"
+#include "io/cross_section_polydata.h"
+#include "validation/validate_cross_sections.h"
 #include "vtkCrossSectionArrangement.h"
 
 #include <vtkCallbackCommand.h>

@@ -3,11 +3,11 @@
 #include "vtkCrossSectionReader.h"
 #include "vtkTopologyConstrainedReconstruction.h"
 
-#include "cross_section_polydata.h"
-#include "slice_shape.h"
-#include "surface_polydata.h"
-#include "synthetic_shapes.h"
-#include "synthetic_volume.h"
+#include "io/cross_section_polydata.h"
+#include "fixtures/slice_shape.h"
+#include "surfacing/surface_polydata.h"
+#include "fixtures/synthetic_shapes.h"
+#include "fixtures/synthetic_volume.h"
 
 #include "pipeline_test_inputs.h"
 

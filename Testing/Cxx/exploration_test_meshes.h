@@ -2,7 +2,7 @@
 #ifndef toporecon_exploration_test_meshes_h
 #define toporecon_exploration_test_meshes_h
 
-#include "tet_mesh.h"
+#include "exploration/tet_mesh.h"
 
 #include <algorithm>
 #include <array>

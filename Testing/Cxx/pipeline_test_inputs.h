@@ -3,8 +3,8 @@
 #ifndef toporecon_pipeline_test_inputs_h
 #define toporecon_pipeline_test_inputs_h
 
-#include "slice_shape.h"
-#include "synthetic_shapes.h"
+#include "fixtures/slice_shape.h"
+#include "fixtures/synthetic_shapes.h"
 
 #include <gtest/gtest.h>
 

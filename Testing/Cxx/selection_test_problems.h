@@ -14,7 +14,7 @@
 #ifndef toporecon_selection_test_problems_h
 #define toporecon_selection_test_problems_h
 
-#include "selection_problem.h"
+#include "core/selection_problem.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 #ifndef toporecon_surface_file_test_support_h
 #define toporecon_surface_file_test_support_h
 
-#include "tile_gluing.h"
+#include "surfacing/tile_gluing.h"
 
 #include <vtkPolyData.h>
 

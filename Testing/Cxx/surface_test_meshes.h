@@ -4,7 +4,7 @@
 #ifndef toporecon_surface_test_meshes_h
 #define toporecon_surface_test_meshes_h
 
-#include "surface_checks.h"
+#include "surfacing/surface_checks.h"
 
 #include <cmath>
 #include <vector>

@@ -1,12 +1,12 @@
 // The fuzz targets, see fuzz_targets.h.
 #include "fuzz_targets.h"
 
-#include "cross_section_arrangement.h"
-#include "cross_section_io.h"
-#include "file_utilities.h"
-#include "slice_shape.h"
-#include "synthetic_shapes.h"
-#include "validate_cross_sections.h"
+#include "arrangement/cross_section_arrangement.h"
+#include "io/cross_section_io.h"
+#include "core/file_utilities.h"
+#include "fixtures/slice_shape.h"
+#include "fixtures/synthetic_shapes.h"
+#include "validation/validate_cross_sections.h"
 
 #include <fstream>
 #include <random>

@@ -4,15 +4,15 @@
 // vtkMRMLVolumeArchetypeStorageNode (NRRD, LPS), and the output model read back by
 // vtkMRMLModelStorageNode as Slicer loads a CLI's output. The surface must be the command
 // line's, byte for byte, and sit on the curves in the scene (no LPS/RAS mirror).
-#include "cross_section_io.h"
-#include "cross_section_set.h"
-#include "file_utilities.h"
-#include "slice_shape.h"
+#include "io/cross_section_io.h"
+#include "core/cross_section_set.h"
+#include "core/file_utilities.h"
+#include "fixtures/slice_shape.h"
 #include "surface_file_test_support.h"
-#include "surface_polydata.h"
-#include "synthetic_shapes.h"
-#include "synthetic_volume.h"
-#include "volume_io.h"
+#include "surfacing/surface_polydata.h"
+#include "fixtures/synthetic_shapes.h"
+#include "fixtures/synthetic_volume.h"
+#include "io/volume_io.h"
 
 #include <itkFactoryRegistration.h>
 #include <vtkMRMLApplicationLogic.h>

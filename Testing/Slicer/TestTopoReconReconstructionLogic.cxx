@@ -5,12 +5,12 @@
 #include "vtkMRMLTopoReconParametersNode.h"
 #include "vtkSlicerTopoReconReconstructionLogic.h"
 
-#include "cross_section_io.h"
-#include "file_utilities.h"
-#include "image_sampling.h"
-#include "slice_shape.h"
-#include "synthetic_shapes.h"
-#include "synthetic_volume.h"
+#include "io/cross_section_io.h"
+#include "core/file_utilities.h"
+#include "core/image_sampling.h"
+#include "fixtures/slice_shape.h"
+#include "fixtures/synthetic_shapes.h"
+#include "fixtures/synthetic_volume.h"
 
 #include <vtkMRMLApplicationLogic.h>
 #include <vtkMRMLMarkupsClosedCurveNode.h>

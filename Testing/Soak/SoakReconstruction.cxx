@@ -18,12 +18,12 @@
 // are drawn again from the next sub-seed and do not count. The program exits 1 if any case
 // failed. Usage: SoakReconstruction --toporecon PATH --out DIR [--cases N] [--seed S]
 // [--max-resolution R] [--threads-check K] [--timeout SECONDS]
-#include "cross_section_io.h"
-#include "file_utilities.h"
-#include "slice_shape.h"
-#include "surface_checks.h"
-#include "surface_polydata.h"
-#include "synthetic_shapes.h"
+#include "io/cross_section_io.h"
+#include "core/file_utilities.h"
+#include "fixtures/slice_shape.h"
+#include "surfacing/surface_checks.h"
+#include "surfacing/surface_polydata.h"
+#include "fixtures/synthetic_shapes.h"
 
 #include <vtkNew.h>
 #include <vtkPolyData.h>

@@ -1,0 +1,156 @@
+// Tokenizer for the text formats; see text_tokens.h.
+#include "core/text_tokens.h"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+
+namespace tcr
+{
+
+namespace
+{
+bool is_space(char c)
+{
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
+
+// Tokens are echoed in messages; keep a runaway token (binary data) from flooding them.
+std::string quoted(std::string_view token)
+{
+  std::string s(token.substr(0, 40));
+  if (token.size() > 40)
+  {
+    s += "...";
+  }
+  return "'" + s + "'";
+}
+}
+
+TextTokens::TextTokens(std::string text, std::string source)
+  : Text(std::move(text))
+  , Source(std::move(source))
+{
+}
+
+bool TextTokens::at_end()
+{
+  while (this->Pos < this->Text.size() && is_space(this->Text[this->Pos]))
+  {
+    if (this->Text[this->Pos] == '\n')
+    {
+      ++this->Line;
+    }
+    ++this->Pos;
+  }
+  return this->Pos >= this->Text.size();
+}
+
+bool TextTokens::next(std::string_view& token)
+{
+  if (this->at_end())
+  {
+    this->TokenLine = this->Line;
+    return false;
+  }
+  const std::size_t begin = this->Pos;
+  while (this->Pos < this->Text.size() && !is_space(this->Text[this->Pos]))
+  {
+    ++this->Pos;
+  }
+  this->TokenLine = this->Line;
+  token = std::string_view(this->Text).substr(begin, this->Pos - begin);
+  return true;
+}
+
+void TextTokens::require_tokens(std::uint64_t tokens, const std::string& what)
+{
+  this->at_end();
+  const std::uint64_t remaining = this->remaining_bytes();
+  // n tokens need at least 2n - 1 bytes; compare without overflow.
+  if (tokens > 0 && tokens > (remaining + 1) / 2)
+  {
+    this->fail(what + " needs at least " + std::to_string(tokens) + " more numbers, but only " +
+      std::to_string(remaining) + " bytes are left in the file (wrong count or truncated file)");
+  }
+}
+
+std::string_view TextTokens::next_or_fail(const std::string& what)
+{
+  std::string_view token;
+  if (!this->next(token))
+  {
+    this->fail("unexpected end of file while reading " + what +
+      " (the file is truncated or a count is wrong)");
+  }
+  return token;
+}
+
+double TextTokens::read_double(const std::string& what)
+{
+  std::string_view token = this->next_or_fail(what);
+  std::string_view digits = token;
+  if (!digits.empty() && digits[0] == '+')
+  {
+    digits.remove_prefix(1); // from_chars refuses a leading '+', other tools write it
+  }
+  double value = 0.0;
+  const char* end = digits.data() + digits.size();
+  const auto result = std::from_chars(digits.data(), end, value);
+  if (result.ec == std::errc::result_out_of_range)
+  {
+    this->fail(what + " is out of the range of double: " + quoted(token));
+  }
+  if (result.ec != std::errc() || result.ptr != end)
+  {
+    this->fail("expected a number for " + what + ", found " + quoted(token));
+  }
+  if (!std::isfinite(value))
+  {
+    this->fail(what + " is not a finite number: " + quoted(token));
+  }
+  return value;
+}
+
+long long TextTokens::read_integer(const std::string& what, long long minimum, long long maximum)
+{
+  std::string_view token = this->next_or_fail(what);
+  long long value = 0;
+  const char* end = token.data() + token.size();
+  const auto result = std::from_chars(token.data(), end, value);
+  if (result.ec == std::errc::result_out_of_range)
+  {
+    this->fail(what + " is too large: " + quoted(token));
+  }
+  if (result.ec != std::errc() || result.ptr != end)
+  {
+    this->fail("expected an integer for " + what + ", found " + quoted(token));
+  }
+  if (value < minimum || value > maximum)
+  {
+    this->fail(what + " is " + std::to_string(value) + ", outside [" + std::to_string(minimum) +
+      ", " + std::to_string(maximum) + "]");
+  }
+  return value;
+}
+
+void TextTokens::expect_word(const std::string& word)
+{
+  std::string_view token = this->next_or_fail("'" + word + "'");
+  if (token != word)
+  {
+    this->fail("expected '" + word + "', found " + quoted(token));
+  }
+}
+
+void TextTokens::fail(const std::string& message) const
+{
+  throw ParseError(this->where(message));
+}
+
+std::string TextTokens::where(const std::string& message) const
+{
+  return this->Source + ":" + std::to_string(this->TokenLine) + ": " + message;
+}
+
+} // namespace tcr

@@ -1,0 +1,636 @@
+// Contour topologies of one cell, in four passes:
+// 1. contract the boundary regions (union-find over boundary edges joining equal seeds);
+// 2. contour tree of the contracted graph (contour_tree.h);
+// 3. loops per arc: for each loop, the tree path from its outside region to its inside region;
+// 4. cut arcs into stretches of constant genus (Euler change at a vertex from its link);
+// 5. genus per stretch: marching tetrahedra at its representative level, counted
+//    combinatorially (no geometry, so no round-off), the component bounded by exactly the arc's
+//    loops gives chi and b, and g = (2 - b - chi) / 2. Arcs sharing a level share one
+//    extraction (most arcs that span 0.5 do).
+#include "exploration/contour_topology.h"
+#include "core/union_find.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <queue>
+
+namespace tcr
+{
+namespace
+{
+
+
+void unite(std::vector<int>& parent, int a, int b)
+{
+  a = find_root(parent, a);
+  b = find_root(parent, b);
+  if (a != b)
+  {
+    // The smaller index stays root: components are then numbered deterministically.
+    if (a < b)
+    {
+      parent[b] = a;
+    }
+    else
+    {
+      parent[a] = b;
+    }
+  }
+}
+
+bool above(const std::vector<int>& nodeOfVertex, const std::vector<double>& nodeValue, int v,
+  const SymbolicLevel& level)
+{
+  const int n = nodeOfVertex[v];
+  const double x = nodeValue[n];
+  return x > level.value || (x == level.value && n > level.tieBreak);
+}
+
+// The representative level of an arc from critical node l to critical node h (Sec. 4.3): 0.5
+// when the arc spans it, else just inside the end closest to 0.5.
+SymbolicLevel representative_level(const std::vector<double>& value, int l, int h)
+{
+  const SymbolicLevel half;
+  const bool lowBelow = value[l] < half.value;          // key(l) < (0.5, -0.5)
+  const bool highAbove = value[h] >= half.value;        // key(h) > (0.5, -0.5)
+  if (lowBelow && highAbove)
+  {
+    return half;
+  }
+  SymbolicLevel level;
+  if (!highAbove)
+  {
+    level.value = value[h]; // just below h
+    level.tieBreak = h - 0.5;
+  }
+  else
+  {
+    level.value = value[l]; // just above l
+    level.tieBreak = l + 0.5;
+  }
+  return level;
+}
+
+} // namespace
+
+void tet_topology(const std::vector<std::array<int, 4>>& tets, TetTopology& topology)
+{
+  topology = TetTopology();
+  tet_mesh_edges(tets, topology.edges);
+  auto edge_id = [&topology](int a, int b)
+  {
+    const std::array<int, 2> key = { std::min(a, b), std::max(a, b) };
+    return static_cast<int>(
+      std::lower_bound(topology.edges.begin(), topology.edges.end(), key) -
+      topology.edges.begin());
+  };
+  static const int pairs[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
+  static const int opposite[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
+  const std::size_t T = tets.size();
+  topology.tetEdges.resize(T);
+  std::vector<std::array<int, 3>> allFaces;
+  allFaces.reserve(4 * T);
+  for (std::size_t t = 0; t < T; ++t)
+  {
+    for (int k = 0; k < 6; ++k)
+    {
+      topology.tetEdges[t][k] = edge_id(tets[t][pairs[k][0]], tets[t][pairs[k][1]]);
+    }
+    for (const auto& o : opposite)
+    {
+      std::array<int, 3> f = { tets[t][o[0]], tets[t][o[1]], tets[t][o[2]] };
+      std::sort(f.begin(), f.end());
+      allFaces.push_back(f);
+    }
+  }
+  std::vector<std::array<int, 3>> sorted = allFaces;
+  std::sort(sorted.begin(), sorted.end());
+  topology.faces.clear();
+  std::vector<int> multiplicity;
+  for (const auto& f : sorted)
+  {
+    if (topology.faces.empty() || topology.faces.back() != f)
+    {
+      topology.faces.push_back(f);
+      multiplicity.push_back(0);
+    }
+    ++multiplicity.back();
+  }
+  topology.tetFaces.resize(T);
+  for (std::size_t t = 0; t < T; ++t)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      topology.tetFaces[t][k] = static_cast<int>(
+        std::lower_bound(topology.faces.begin(), topology.faces.end(), allFaces[4 * t + k]) -
+        topology.faces.begin());
+    }
+  }
+  topology.faceEdges.resize(topology.faces.size());
+  topology.boundaryFace.assign(topology.faces.size(), 0);
+  topology.boundaryEdge.assign(topology.edges.size(), 0);
+  for (std::size_t f = 0; f < topology.faces.size(); ++f)
+  {
+    const auto& v = topology.faces[f];
+    topology.faceEdges[f] = { edge_id(v[0], v[1]), edge_id(v[0], v[2]), edge_id(v[1], v[2]) };
+    if (multiplicity[f] == 1)
+    {
+      topology.boundaryFace[f] = 1;
+      for (int e : topology.faceEdges[f])
+      {
+        topology.boundaryEdge[e] = 1;
+      }
+    }
+  }
+}
+
+void extract_level_set(const TetMesh& mesh, const TetTopology& topology,
+  const std::vector<int>& nodeOfVertex, const std::vector<double>& nodeValue,
+  const SymbolicLevel& level, LevelSet& levelSet)
+{
+  const std::size_t E = topology.edges.size();
+  std::vector<char> side(mesh.points.size());
+  for (std::size_t v = 0; v < side.size(); ++v)
+  {
+    side[v] = above(nodeOfVertex, nodeValue, static_cast<int>(v), level) ? 1 : 0;
+  }
+  std::vector<char> crossed(E);
+  for (std::size_t e = 0; e < E; ++e)
+  {
+    crossed[e] = side[topology.edges[e][0]] != side[topology.edges[e][1]];
+  }
+  std::vector<int> parent(E);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const auto& te : topology.tetEdges)
+  {
+    int first = -1;
+    for (int e : te)
+    {
+      if (crossed[e])
+      {
+        if (first < 0)
+        {
+          first = e;
+        }
+        else
+        {
+          unite(parent, first, e);
+        }
+      }
+    }
+  }
+  levelSet = LevelSet();
+  levelSet.componentOfEdge.assign(E, -1);
+  std::vector<int> idOfRoot(E, -1);
+  for (std::size_t e = 0; e < E; ++e)
+  {
+    if (!crossed[e])
+    {
+      continue;
+    }
+    const int r = find_root(parent, static_cast<int>(e));
+    if (idOfRoot[r] < 0)
+    {
+      idOfRoot[r] = static_cast<int>(levelSet.components.size());
+      levelSet.components.emplace_back();
+    }
+    const int c = idOfRoot[r];
+    levelSet.componentOfEdge[e] = c;
+    ++levelSet.components[c].vertices;
+  }
+  for (std::size_t t = 0; t < topology.tetEdges.size(); ++t)
+  {
+    for (int e : topology.tetEdges[t])
+    {
+      if (crossed[e])
+      {
+        ++levelSet.components[levelSet.componentOfEdge[e]].faces;
+        break;
+      }
+    }
+  }
+  // Boundary cycles: crossed boundary edges joined through crossed boundary faces.
+  std::vector<int> boundaryParent(E);
+  std::iota(boundaryParent.begin(), boundaryParent.end(), 0);
+  for (std::size_t f = 0; f < topology.faces.size(); ++f)
+  {
+    int a = -1, b = -1;
+    for (int e : topology.faceEdges[f])
+    {
+      if (crossed[e])
+      {
+        (a < 0 ? a : b) = e;
+      }
+    }
+    if (a < 0)
+    {
+      continue;
+    }
+    ++levelSet.components[levelSet.componentOfEdge[a]].edges;
+    if (topology.boundaryFace[f] && b >= 0)
+    {
+      unite(boundaryParent, a, b);
+    }
+  }
+  std::vector<std::vector<int>> loops(levelSet.components.size());
+  for (std::size_t e = 0; e < E; ++e)
+  {
+    if (!crossed[e] || !topology.boundaryEdge[e])
+    {
+      continue;
+    }
+    const int c = levelSet.componentOfEdge[e];
+    if (find_root(boundaryParent, static_cast<int>(e)) == static_cast<int>(e))
+    {
+      ++levelSet.components[c].boundaryCurves;
+    }
+    for (int v : topology.edges[e])
+    {
+      if (mesh.seed[v] == 1 && mesh.curveLoop[v] >= 0)
+      {
+        loops[c].push_back(mesh.curveLoop[v]);
+      }
+    }
+  }
+  for (std::size_t c = 0; c < loops.size(); ++c)
+  {
+    std::sort(loops[c].begin(), loops[c].end());
+    loops[c].erase(std::unique(loops[c].begin(), loops[c].end()), loops[c].end());
+    levelSet.components[c].loops = loops[c];
+  }
+}
+
+bool cell_contour_tree(const TetMesh& mesh, const std::vector<double>& f,
+  CellContourTree& result, std::string& message)
+{
+  TetTopology topology;
+  tet_topology(mesh.tets, topology);
+  return cell_contour_tree(mesh, topology, f, result, message);
+}
+
+bool cell_contour_tree(const TetMesh& mesh, const TetTopology& topology,
+  const std::vector<double>& f, CellContourTree& result, std::string& message)
+{
+  result = CellContourTree();
+  message.clear();
+  const int V = static_cast<int>(mesh.points.size());
+  if (static_cast<int>(f.size()) != V || static_cast<int>(mesh.seed.size()) != V ||
+    static_cast<int>(mesh.curveLoop.size()) != V)
+  {
+    message = "indicator, seed and curve-loop arrays need one value per mesh vertex";
+    return false;
+  }
+
+  // 1. Contract boundary regions.
+  std::vector<int> parent(V);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (std::size_t e = 0; e < topology.edges.size(); ++e)
+  {
+    const int a = topology.edges[e][0];
+    const int b = topology.edges[e][1];
+    if (mesh.seed[a] >= 0 && mesh.seed[a] == mesh.seed[b])
+    {
+      if (!topology.boundaryEdge[e])
+      {
+        message = "inconsistent edge (" + std::to_string(a) + ", " + std::to_string(b) +
+          ") between two seeds labelled " + std::to_string(mesh.seed[a]) +
+          " runs through the cell interior: split it first (split_inconsistent_edges)";
+        return false;
+      }
+      unite(parent, a, b);
+    }
+  }
+  result.nodeOfVertex.assign(V, -1);
+  std::vector<int> nodeOfRoot(V, -1);
+  int nodes = 0;
+  for (int v = 0; v < V; ++v)
+  {
+    if (mesh.seed[v] >= 0)
+    {
+      const int r = find_root(parent, v);
+      if (nodeOfRoot[r] < 0)
+      {
+        nodeOfRoot[r] = nodes++;
+        result.nodeValue.push_back(mesh.seed[v] == 1 ? 1.0 : 0.0);
+      }
+      result.nodeOfVertex[v] = nodeOfRoot[r];
+    }
+  }
+  result.regionCount = nodes;
+  for (int v = 0; v < V; ++v)
+  {
+    if (mesh.seed[v] < 0)
+    {
+      if (!std::isfinite(f[v]))
+      {
+        message = "the indicator is not finite at vertex " + std::to_string(v);
+        return false;
+      }
+      // An interior value lies strictly between the seeds' 0 and 1 (strong maximum principle),
+      // but rounding can make it exactly 0 or 1 where all neighbours are seeds of one label.
+      // Held strictly inside, it cannot tie with a region, so every region stays an extremum
+      // of the order (a region in the middle of an arc has no link to measure below).
+      const double inside = std::min(std::max(f[v], std::nextafter(0.0, 1.0)), std::nextafter(1.0, 0.0));
+      result.nodeOfVertex[v] = nodes++;
+      result.nodeValue.push_back(inside);
+    }
+  }
+  std::vector<std::array<int, 2>> edges;
+  edges.reserve(topology.edges.size());
+  for (const auto& e : topology.edges)
+  {
+    const int a = result.nodeOfVertex[e[0]];
+    const int b = result.nodeOfVertex[e[1]];
+    if (a != b)
+    {
+      edges.push_back({ std::min(a, b), std::max(a, b) });
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+
+  // 2. The contour tree.
+  if (!contour_tree(nodes, edges, result.nodeValue, result.tree, message))
+  {
+    message = "contour tree: " + message;
+    return false;
+  }
+  const ContourTree& tree = result.tree;
+  {
+    std::vector<int> upCount(nodes, 0), downCount(nodes, 0);
+    for (const auto& a : tree.augmentedArcs)
+    {
+      ++upCount[a[0]];
+      ++downCount[a[1]];
+    }
+    for (int n : tree.nodes)
+    {
+      if ((upCount[n] == 0 || downCount[n] == 0) && n >= result.regionCount)
+      {
+        ++result.interiorExtrema;
+      }
+    }
+    if (result.interiorExtrema > 0)
+    {
+      result.warnings.push_back(std::to_string(result.interiorExtrema) +
+        " interior extrema of the indicator (the maximum principle is broken)");
+    }
+  }
+
+  // 3. Regions next to each loop, and the arcs on the path between them.
+  const int loopCount = mesh.loopCount;
+  result.loopInside.assign(loopCount, -1);
+  result.loopOutside.assign(loopCount, -1);
+  for (int v = 0; v < V; ++v)
+  {
+    const int L = mesh.curveLoop[v];
+    if (L < 0)
+    {
+      continue;
+    }
+    if (L >= loopCount || mesh.seed[v] != 1)
+    {
+      message = "vertex " + std::to_string(v) + " on loop " + std::to_string(L) +
+        " must be a seed labelled 1 with a loop below loopCount";
+      return false;
+    }
+    int& inside = result.loopInside[L];
+    if (inside >= 0 && inside != result.nodeOfVertex[v])
+    {
+      message = "loop " + std::to_string(L) + " touches two inside regions";
+      return false;
+    }
+    inside = result.nodeOfVertex[v];
+  }
+  for (std::size_t e = 0; e < topology.edges.size(); ++e)
+  {
+    if (!topology.boundaryEdge[e])
+    {
+      continue;
+    }
+    for (int k = 0; k < 2; ++k)
+    {
+      const int v = topology.edges[e][k];
+      const int w = topology.edges[e][1 - k];
+      const int L = mesh.curveLoop[v];
+      if (L >= 0 && mesh.seed[w] == 0)
+      {
+        int& outside = result.loopOutside[L];
+        if (outside >= 0 && outside != result.nodeOfVertex[w])
+        {
+          message = "loop " + std::to_string(L) + " touches two outside regions";
+          return false;
+        }
+        outside = result.nodeOfVertex[w];
+      }
+    }
+  }
+  for (int L = 0; L < loopCount; ++L)
+  {
+    if (result.loopInside[L] < 0 || result.loopOutside[L] < 0)
+    {
+      message = "loop " + std::to_string(L) + " has no " +
+        (result.loopInside[L] < 0 ? "vertex" : "outside vertex next to it") +
+        " on the cell boundary";
+      return false;
+    }
+  }
+  const int A = static_cast<int>(tree.arcs.size());
+  const int N = static_cast<int>(tree.nodes.size());
+  std::vector<std::vector<std::pair<int, int>>> incident(N); // (arc, other node index)
+  for (int a = 0; a < A; ++a)
+  {
+    const int l = tree.nodeOfVertex[tree.arcs[a].lower];
+    const int h = tree.nodeOfVertex[tree.arcs[a].upper];
+    incident[l].push_back({ a, h });
+    incident[h].push_back({ a, l });
+  }
+  std::vector<std::vector<int>> arcLoops(A);
+  for (int L = 0; L < loopCount; ++L)
+  {
+    const int from = tree.nodeOfVertex[result.loopOutside[L]];
+    const int to = tree.nodeOfVertex[result.loopInside[L]];
+    std::vector<int> viaArc(N, -2);
+    std::queue<int> queue;
+    queue.push(from);
+    viaArc[from] = -1;
+    while (!queue.empty() && viaArc[to] == -2)
+    {
+      const int x = queue.front();
+      queue.pop();
+      for (const auto& [a, y] : incident[x])
+      {
+        if (viaArc[y] == -2)
+        {
+          viaArc[y] = a;
+          queue.push(y);
+        }
+      }
+    }
+    if (viaArc[to] == -2)
+    {
+      message = "loop " + std::to_string(L) + ": its inside and outside regions are not joined "
+        "in the contour tree";
+      return false;
+    }
+    for (int x = to; x != from;)
+    {
+      const int a = viaArc[x];
+      arcLoops[a].push_back(L);
+      const int l = tree.nodeOfVertex[tree.arcs[a].lower];
+      x = (l == x) ? tree.nodeOfVertex[tree.arcs[a].upper] : l;
+    }
+  }
+
+  // 4. Cut arcs where the contour's Euler characteristic changes: passing vertex v changes it
+  // by chi(upper link of v) - chi(lower link of v) (the rest of the contour is unchanged and
+  // the two link parts are glued along the same circles).
+  std::vector<int> vertexOfNode(nodes, -1);
+  for (int v = 0; v < V; ++v)
+  {
+    if (result.nodeOfVertex[v] >= result.regionCount)
+    {
+      vertexOfNode[result.nodeOfVertex[v]] = v;
+    }
+  }
+  std::vector<std::vector<int>> tetsOfVertex(V);
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+  {
+    for (int v : mesh.tets[t])
+    {
+      tetsOfVertex[v].push_back(static_cast<int>(t));
+    }
+  }
+  const std::vector<double>& value = result.nodeValue;
+  auto key_above = [&](int w, int n)
+  {
+    const int m = result.nodeOfVertex[w];
+    return value[m] > value[n] || (value[m] == value[n] && m > n);
+  };
+  auto euler_change = [&](int n)
+  {
+    const int v = vertexOfNode[n];
+    if (v < 0)
+    {
+      return 1; // a region inside an arc (cannot happen after the clamp above): cut there
+    }
+    std::vector<int> linkVertices;
+    std::vector<std::array<int, 2>> linkEdges;
+    int chi[2] = { 0, 0 }; // [0]: lower link, [1]: upper link
+    for (int t : tetsOfVertex[v])
+    {
+      std::array<int, 3> tri;
+      int k = 0;
+      for (int w : mesh.tets[t])
+      {
+        if (w != v)
+        {
+          tri[k++] = w;
+        }
+      }
+      std::sort(tri.begin(), tri.end());
+      const bool up0 = key_above(tri[0], n), up1 = key_above(tri[1], n), up2 = key_above(tri[2], n);
+      if (up0 == up1 && up1 == up2)
+      {
+        ++chi[up0 ? 1 : 0];
+      }
+      linkEdges.push_back({ tri[0], tri[1] });
+      linkEdges.push_back({ tri[0], tri[2] });
+      linkEdges.push_back({ tri[1], tri[2] });
+      linkVertices.insert(linkVertices.end(), tri.begin(), tri.end());
+    }
+    std::sort(linkVertices.begin(), linkVertices.end());
+    linkVertices.erase(std::unique(linkVertices.begin(), linkVertices.end()), linkVertices.end());
+    std::sort(linkEdges.begin(), linkEdges.end());
+    linkEdges.erase(std::unique(linkEdges.begin(), linkEdges.end()), linkEdges.end());
+    for (int w : linkVertices)
+    {
+      ++chi[key_above(w, n) ? 1 : 0];
+    }
+    for (const auto& e : linkEdges)
+    {
+      const bool u0 = key_above(e[0], n), u1 = key_above(e[1], n);
+      if (u0 == u1)
+      {
+        --chi[u0 ? 1 : 0];
+      }
+    }
+    return chi[1] - chi[0];
+  };
+  for (int a = 0; a < A; ++a)
+  {
+    int start = tree.arcs[a].lower;
+    std::vector<int> cuts;
+    for (int n : tree.arcs[a].vertices)
+    {
+      if (euler_change(n) != 0)
+      {
+        cuts.push_back(n);
+      }
+    }
+    cuts.push_back(tree.arcs[a].upper);
+    std::vector<int> loops = arcLoops[a];
+    std::sort(loops.begin(), loops.end());
+    for (int end : cuts)
+    {
+      ContourTopology t;
+      t.arc = a;
+      t.segmentLower = start;
+      t.segmentUpper = end;
+      t.loops = loops;
+      t.low = value[start];
+      t.high = value[end];
+      t.level = representative_level(value, start, end);
+      result.topologies.push_back(t);
+      start = end;
+    }
+  }
+
+  // 5. Genus of each stretch at its representative level, one extraction per distinct level.
+  std::map<std::pair<double, double>, std::vector<int>> topologiesOfLevel;
+  for (std::size_t i = 0; i < result.topologies.size(); ++i)
+  {
+    const SymbolicLevel& l = result.topologies[i].level;
+    topologiesOfLevel[{ l.value, l.tieBreak }].push_back(static_cast<int>(i));
+  }
+  LevelSet levelSet;
+  for (const auto& [key, indices] : topologiesOfLevel)
+  {
+    extract_level_set(mesh, topology, result.nodeOfVertex, result.nodeValue,
+      result.topologies[indices.front()].level, levelSet);
+    for (int i : indices)
+    {
+      ContourTopology& t = result.topologies[i];
+      const LevelSetComponent* match = nullptr;
+      for (const auto& c : levelSet.components)
+      {
+        if (c.loops == t.loops)
+        {
+          match = &c;
+          break;
+        }
+      }
+      if (!match || t.loops.empty())
+      {
+        result.warnings.push_back("arc " + std::to_string(t.arc) +
+          ": no contour at its representative level is bounded by exactly its loops");
+        continue;
+      }
+      t.euler = match->euler();
+      t.boundaryCurves = match->boundaryCurves;
+      t.genus = match->genus();
+      if (t.boundaryCurves != static_cast<int>(t.loops.size()) || t.genus < 0)
+      {
+        result.warnings.push_back("arc " + std::to_string(t.arc) + ": contour with " +
+          std::to_string(t.boundaryCurves) + " boundary curves for " +
+          std::to_string(t.loops.size()) + " loops, chi " + std::to_string(t.euler));
+        t.genus = -1;
+      }
+    }
+  }
+  return true;
+}
+
+} // namespace tcr

@@ -1,0 +1,860 @@
+// Face triangulations of the arrangement: shared edge subdivisions, one constrained Delaunay
+// triangulation per face, inside/outside labels and seeds.
+//
+// Why it is built this way:
+// - Sharing must be exact, so nothing that two faces see is decided twice. Edge points are
+//   computed once per arrangement edge (keyed by its two global vertex ids), crossing vertices
+//   get one global point, and the CGAL mesher used (Delaunay_mesher_no_edge_refinement_2) never
+//   puts a point on a constrained edge: a circumcentre that would encroach one is dropped. The
+//   polygon and the arcs therefore come out exactly as given, and a face is never re-meshed by
+//   a neighbour.
+// - Terminology: a *curve point* on an edge is a crossing vertex (CurveArrangement::vertices) or
+//   an arc point within tol of the edge (a curve touching the line from the positive side, or
+//   the zero-length runs the validation leaves at triple points). tol = 2 eps of the plane
+//   arrangement, the arrangement's own ON test. A curve point within tol of a polygon corner is
+//   that corner (a triple point).
+// - Between two curve points on an edge at least one point is inserted, and outside edges or
+//   triangles joining only curve vertices are split inside the face, so that vertices of seed 1
+//   are joined only through inside regions or along the curves (cell_mesh.h's
+//   refine_cell_boundary then has nothing to do, and both cells agree by construction).
+// - Labels come from the arcs' orientation (inside on the left seen from the plane normal's tip,
+//   curve_arrangement.h): every triangle on a constrained arc segment votes, the vote floods
+//   across unconstrained edges; two different votes in one component are an error. A face
+//   without arcs takes its single region's label (box sides: outside).
+// - CGAL's kernel: Exact_predicates_inexact_constructions_kernel (exact orientation and
+//   in-circle tests, so near-collinear curve points cannot break the triangulation), and
+//   No_constraint_intersection_requiring_constructions_tag: crossing constraints throw, which
+//   is reported (validated input has none), instead of silently inventing a point on an arc.
+// - CGAL is GPL-3.0-or-later, compatible with the project's AGPL-3.0 (Docs/FaceTriangulation.md).
+#include "exploration/face_triangulation.h"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_mesh_face_base_2.h>
+#include <CGAL/Delaunay_mesh_size_criteria_2.h>
+#include <CGAL/Delaunay_mesher_no_edge_refinement_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <vtkSMPTools.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <queue>
+#include <unordered_map>
+
+namespace tcr
+{
+namespace
+{
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+struct VertexInfo
+{
+  int id = -1; // local point id; -1 for a point the mesher added
+};
+struct FaceInfo
+{
+  int component = -1;
+  bool domain = false;
+  bool inside = false;
+};
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, K>;
+using Fb =
+  CGAL::Triangulation_face_base_with_info_2<FaceInfo, K, CGAL::Delaunay_mesh_face_base_2<K>>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using Itag = CGAL::No_constraint_intersection_requiring_constructions_tag;
+using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, Itag>;
+using Criteria = CGAL::Delaunay_mesh_size_criteria_2<CDT>;
+using Mesher = CGAL::Delaunay_mesher_no_edge_refinement_2<CDT, Criteria>;
+
+std::string num(double x)
+{
+  return std::to_string(x);
+}
+std::string num(int x)
+{
+  return std::to_string(x);
+}
+
+double segment_distance(const Eigen::Vector3d& p,
+  const Eigen::Vector3d& a,
+  const Eigen::Vector3d& b,
+  double& t)
+{
+  const Eigen::Vector3d e = b - a;
+  t = std::clamp((p - a).dot(e) / std::max(e.squaredNorm(), 1e-300), 0.0, 1.0);
+  return (a + t * e - p).norm();
+}
+
+std::int64_t key(int a, int b)
+{
+  return (static_cast<std::int64_t>(a) << 32) | static_cast<std::uint32_t>(b);
+}
+
+// A point of an edge's subdivision before ids are final.
+struct EdgeHit
+{
+  double t = 0.0;    // from v0 to v1
+  int crossing = -1; // CurveArrangement vertex, or -1 for a touching arc point
+  int arc = -1;
+  int index = -1; // arc point index
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+};
+
+// Everything one face's triangulation reads; filled serially, so the parallel pass only reads.
+struct Shared
+{
+  const PlaneArrangement* pa = nullptr;
+  const CurveArrangement* ca = nullptr;
+  const TriangulationOptions* options = nullptr;
+  double h = 0.0, tol = 0.0;
+  const ArrangementTriangulation* out = nullptr;
+  std::vector<std::vector<int>> arcPointIds; // #arcs: global id of each point, -1 interior
+};
+
+// Constrained triangulation of one face; writes ft (local ids; Steiner and arc-interior points
+// get pointIds -1, numbered globally afterwards).
+bool triangulate_face(const Shared& s, int f, FaceTriangulation& ft, std::string& error)
+{
+  const PlaneArrangement& pa = *s.pa;
+  const CurveArrangement& ca = *s.ca;
+  const ArrangementTriangulation& out = *s.out;
+  const ArrangementFace& face = pa.faces[f];
+  const int m = static_cast<int>(face.vertices.size());
+  const std::string where = "face " + num(f) + " (plane " + num(face.plane) + ")";
+  ft = FaceTriangulation();
+  ft.face = f;
+
+  Eigen::Vector3d n;
+  double offset = 0.0;
+  pa.plane_equation(face.plane, n, offset);
+  Eigen::Vector3d u, v;
+  plane_basis(n, u, v);
+  const Eigen::Vector3d o = pa.vertices[face.vertices[0]];
+  auto to2d = [&](const Eigen::Vector3d& p) { return K::Point_2((p - o).dot(u), (p - o).dot(v)); };
+
+  // Polygon with its edge subdivisions; sideStart[j] = loop index of corner j.
+  std::unordered_map<int, int> local; // global id -> local id
+  std::vector<int> sideStart(m + 1);
+  for (int j = 0; j < m; ++j)
+  {
+    sideStart[j] = static_cast<int>(ft.pointIds.size());
+    const EdgeSubdivision& e = out.edges[out.faceEdges[f][j]];
+    const bool forward = e.v0 == face.vertices[j];
+    const int k = static_cast<int>(e.points.size());
+    for (int i = 0; i + 1 < k; ++i)
+    {
+      const int g = forward ? e.points[i] : e.points[k - 1 - i];
+      local[g] = static_cast<int>(ft.pointIds.size());
+      ft.pointIds.push_back(g);
+      ft.points.push_back(out.points[g]);
+    }
+  }
+  const int B = static_cast<int>(ft.pointIds.size());
+  sideStart[m] = B;
+  ft.boundaryCount = B;
+  auto add_point = [&](const Eigen::Vector3d& p)
+  {
+    ft.pointIds.push_back(-1);
+    ft.points.push_back(p);
+    return static_cast<int>(ft.points.size()) - 1;
+  };
+
+  // Arcs as chains of local ids, segments along a polygon side replaced by its boundary points.
+  std::unordered_map<std::int64_t, int> arcEdge; // directed (a, b) -> arc
+  std::vector<char> onArc;
+  std::vector<std::array<int, 2>> constraints; // arc constraints, local ids
+  auto on_side = [&](int a, int j, int& off)
+  {
+    const int len = sideStart[j + 1] - sideStart[j];
+    off = (a - sideStart[j] + B) % B;
+    if (j == m - 1 && a == 0)
+    {
+      off = len; // the first corner ends the last side
+    }
+    return a < B && off <= len;
+  };
+  auto add_segment = [&](int arc, int a, int b)
+  {
+    ft.constrainedEdges.push_back({ { a, b } });
+    ft.constrainedEdgeArc.push_back(arc);
+    arcEdge[key(a, b)] = arc;
+  };
+  for (int arc : ca.faces[f].arcs)
+  {
+    const Arc& A = ca.arcs[arc];
+    const std::vector<int>& gid = s.arcPointIds[arc];
+    std::vector<int> chain;
+    for (std::size_t i = 0; i < A.points.size(); ++i)
+    {
+      int id = -1;
+      if (gid[i] >= 0)
+      {
+        auto it = local.find(gid[i]);
+        if (it == local.end())
+        {
+          error = where + ": arc " + num(arc) + " point " + num(static_cast<int>(i)) +
+                  " lies on an edge that is not the face's";
+          return false;
+        }
+        id = it->second;
+        if (!chain.empty() && chain.back() >= B &&
+            (ft.points[chain.back()] - ft.points[id]).norm() <= s.tol)
+        {
+          // A repeated point just before a boundary point: keep the latter, and drop the
+          // former altogether (it was the last point added) so that no stray vertex remains.
+          if (chain.back() == static_cast<int>(ft.points.size()) - 1)
+          {
+            ft.points.pop_back();
+            ft.pointIds.pop_back();
+          }
+          chain.pop_back();
+        }
+      }
+      else if (!chain.empty() && (ft.points[chain.back()] - A.points[i]).norm() <= s.tol)
+      {
+        continue; // zero-length segment (validation's repeated crossing points)
+      }
+      else
+      {
+        id = add_point(A.points[i]);
+      }
+      if (chain.empty() || chain.back() != id)
+      {
+        chain.push_back(id);
+      }
+    }
+    if (A.closed())
+    {
+      while (
+        chain.size() > 1 && (ft.points[chain.back()] - ft.points[chain.front()]).norm() <= s.tol)
+      {
+        chain.pop_back();
+      }
+      if (chain.size() < 3)
+      {
+        error = where + ": closed arc " + num(arc) + " has fewer than 3 distinct points";
+        return false;
+      }
+      chain.push_back(chain.front());
+    }
+    for (std::size_t i = 0; i + 1 < chain.size(); ++i)
+    {
+      const int a = chain[i], b = chain[i + 1];
+      bool alongSide = false;
+      for (int j = 0; j < m && !alongSide; ++j)
+      {
+        int oa = 0, ob = 0;
+        if (on_side(a, j, oa) && on_side(b, j, ob))
+        {
+          alongSide = true;
+          const int step = ob > oa ? 1 : -1;
+          for (int k = oa; k != ob; k += step)
+          {
+            add_segment(arc, (sideStart[j] + k) % B, (sideStart[j] + k + step) % B);
+          }
+        }
+      }
+      if (alongSide)
+      {
+        continue;
+      }
+      const Eigen::Vector3d pa3 = ft.points[a], pb3 = ft.points[b];
+      const int pieces =
+        s.options->subdivideArcs
+          ? std::max(1, static_cast<int>(std::ceil((pb3 - pa3).norm() / s.h - 1e-9)))
+          : 1;
+      int prev = a;
+      for (int k = 1; k < pieces; ++k)
+      {
+        const int q = add_point(pa3 + (pb3 - pa3) * (static_cast<double>(k) / pieces));
+        add_segment(arc, prev, q);
+        constraints.push_back({ { prev, q } });
+        prev = q;
+      }
+      add_segment(arc, prev, b);
+      constraints.push_back({ { prev, b } });
+    }
+  }
+
+  // The polygon must be counter-clockwise about its plane's normal (plane_arrangement.h).
+  double area2 = 0.0;
+  for (int i = 0; i < B; ++i)
+  {
+    const K::Point_2 p = to2d(ft.points[i]), q = to2d(ft.points[(i + 1) % B]);
+    area2 += p.x() * q.y() - p.y() * q.x();
+  }
+  if (!(area2 > 0.0))
+  {
+    error = where + ": the polygon is not counter-clockwise about its plane's normal";
+    return false;
+  }
+
+  CDT cdt;
+  std::vector<CDT::Vertex_handle> handle(ft.points.size());
+  for (std::size_t i = 0; i < ft.points.size(); ++i)
+  {
+    handle[i] = cdt.insert(to2d(ft.points[i]));
+    if (handle[i]->info().id >= 0)
+    {
+      error = where + ": points " + num(handle[i]->info().id) + " and " + num(static_cast<int>(i)) +
+              " coincide";
+      return false;
+    }
+    handle[i]->info().id = static_cast<int>(i);
+  }
+  try
+  {
+    for (int i = 0; i < B; ++i)
+    {
+      cdt.insert_constraint(handle[i], handle[(i + 1) % B]);
+    }
+    for (const auto& c : constraints)
+    {
+      cdt.insert_constraint(handle[c[0]], handle[c[1]]);
+    }
+    if (cdt.number_of_vertices() != ft.points.size())
+    {
+      error = where + ": constraints cross (the curves intersect each other or the boundary)";
+      return false;
+    }
+    Mesher mesher(cdt, Criteria(s.options->shapeBound, s.h));
+    // CGAL's constructor leaves its seed mark uninitialised and refine_mesh() reads it (found by
+    // UndefinedBehaviorSanitizer): clearing the (empty) seeds sets it.
+    mesher.clear_seeds();
+    mesher.refine_mesh();
+  }
+  catch (const std::exception& x)
+  {
+    error = where + ": the constrained triangulation failed (" + x.what() +
+            "): section-curve segments cross each other or the face boundary";
+    return false;
+  }
+  onArc.assign(ft.points.size(), 0);
+  for (const auto& c : ft.constrainedEdges)
+  {
+    onArc[c[0]] = onArc[c[1]] = 1;
+  }
+
+  const bool baseInside = !ca.faces[f].regions.empty() && ca.faces[f].regions[0].inside;
+  const bool hasArcs = !ca.faces[f].arcs.empty();
+  auto id_of = [](CDT::Vertex_handle vh) { return vh->info().id; };
+  // Domain (not reachable from infinity without crossing a constraint), components, labels.
+  auto label = [&]() -> bool
+  {
+    for (auto fh = cdt.all_faces_begin(); fh != cdt.all_faces_end(); ++fh)
+    {
+      fh->info() = FaceInfo();
+      fh->info().domain = !cdt.is_infinite(fh);
+    }
+    std::queue<CDT::Face_handle> queue;
+    cdt.infinite_face()->info().component = -2;
+    queue.push(cdt.infinite_face());
+    while (!queue.empty())
+    {
+      CDT::Face_handle fh = queue.front();
+      queue.pop();
+      fh->info().domain = false;
+      for (int i = 0; i < 3; ++i)
+      {
+        CDT::Face_handle nb = fh->neighbor(i);
+        if (!fh->is_constrained(i) && nb->info().component == -1)
+        {
+          nb->info().component = -2;
+          queue.push(nb);
+        }
+      }
+    }
+    int components = 0;
+    for (auto f0 = cdt.finite_faces_begin(); f0 != cdt.finite_faces_end(); ++f0)
+    {
+      if (!f0->info().domain || f0->info().component >= 0)
+      {
+        continue;
+      }
+      const int comp = components++;
+      int vote = -1; // -1 none, 0 outside, 1 inside
+      std::vector<CDT::Face_handle> members;
+      f0->info().component = comp;
+      queue.push(f0);
+      while (!queue.empty())
+      {
+        CDT::Face_handle fh = queue.front();
+        queue.pop();
+        members.push_back(fh);
+        for (int i = 0; i < 3; ++i)
+        {
+          if (fh->is_constrained(i))
+          {
+            // The face is on the left of ccw(i) -> cw(i).
+            const int a = id_of(fh->vertex(CDT::ccw(i))), b = id_of(fh->vertex(CDT::cw(i)));
+            int thisVote = -1;
+            if (arcEdge.count(key(a, b)))
+            {
+              thisVote = 1;
+            }
+            else if (arcEdge.count(key(b, a)))
+            {
+              thisVote = 0;
+            }
+            if (thisVote >= 0 && vote >= 0 && thisVote != vote)
+            {
+              error = where + ": a region lies on the inside of one arc and the outside of another";
+              return false;
+            }
+            if (thisVote >= 0)
+            {
+              vote = thisVote;
+            }
+            continue;
+          }
+          CDT::Face_handle nb = fh->neighbor(i);
+          if (nb->info().domain && nb->info().component == -1)
+          {
+            nb->info().component = comp;
+            queue.push(nb);
+          }
+        }
+      }
+      if (vote < 0 && hasArcs)
+      {
+        error = where + ": a region touches no arc, so its label is unknown";
+        return false;
+      }
+      const bool inside = vote < 0 ? baseInside : vote == 1;
+      for (CDT::Face_handle fh : members)
+      {
+        fh->info().inside = inside;
+      }
+    }
+    return true;
+  };
+
+  // Split outside chords and outside triangles with only curve corners (see the file comment).
+  // Each pass inserts points strictly inside the face; a few passes suffice in practice, and a
+  // leftover is still handled by refine_cell_boundary.
+  for (int pass = 0; pass < 8; ++pass)
+  {
+    if (!label())
+    {
+      return false;
+    }
+    if (!hasArcs)
+    {
+      break;
+    }
+    std::vector<K::Point_2> extra;
+    std::vector<std::int64_t> seen;
+    for (auto fh = cdt.finite_faces_begin(); fh != cdt.finite_faces_end(); ++fh)
+    {
+      if (!fh->info().domain || fh->info().inside)
+      {
+        continue;
+      }
+      int ids[3];
+      bool allArc = true, allConstrained = true;
+      for (int i = 0; i < 3; ++i)
+      {
+        ids[i] = id_of(fh->vertex(i));
+        allArc = allArc && ids[i] >= 0 && onArc[ids[i]];
+        allConstrained = allConstrained && fh->is_constrained(i);
+      }
+      for (int i = 0; i < 3; ++i)
+      {
+        const int a = ids[CDT::ccw(i)], b = ids[CDT::cw(i)];
+        if (!fh->is_constrained(i) && a >= 0 && b >= 0 && onArc[a] && onArc[b])
+        {
+          const std::int64_t k = key(std::min(a, b), std::max(a, b));
+          if (std::find(seen.begin(), seen.end(), k) == seen.end())
+          {
+            seen.push_back(k);
+            extra.push_back(
+              CGAL::midpoint(fh->vertex(CDT::ccw(i))->point(), fh->vertex(CDT::cw(i))->point()));
+          }
+        }
+      }
+      if (allArc && allConstrained)
+      {
+        extra.push_back(
+          CGAL::centroid(fh->vertex(0)->point(), fh->vertex(1)->point(), fh->vertex(2)->point()));
+      }
+    }
+    if (extra.empty())
+    {
+      break;
+    }
+    for (const K::Point_2& p : extra)
+    {
+      CDT::Vertex_handle vh = cdt.insert(p);
+      if (vh->info().id < 0)
+      {
+        vh->info().id = add_point(o + p.x() * u + p.y() * v);
+        onArc.push_back(0);
+      }
+    }
+  }
+
+  // Points the mesher added: back to 3D, exactly onto the plane (to rounding).
+  for (auto vh = cdt.finite_vertices_begin(); vh != cdt.finite_vertices_end(); ++vh)
+  {
+    if (vh->info().id < 0)
+    {
+      Eigen::Vector3d p = o + vh->point().x() * u + vh->point().y() * v;
+      vh->info().id = add_point(p);
+    }
+  }
+  for (std::size_t i = B; i < ft.points.size(); ++i)
+  {
+    Eigen::Vector3d& p = ft.points[i];
+    if (!onArc.empty() && i < onArc.size() && onArc[i])
+    {
+      continue; // curve points stay as they are
+    }
+    p -= (n.dot(p) - offset) * n;
+  }
+  onArc.resize(ft.points.size(), 0);
+  ft.steinerPoints = static_cast<int>(ft.points.size()) - B;
+
+  std::vector<int> vertexLabel(ft.points.size(), -1);
+  for (auto fh = cdt.finite_faces_begin(); fh != cdt.finite_faces_end(); ++fh)
+  {
+    if (!fh->info().domain)
+    {
+      continue;
+    }
+    std::array<int, 3> t;
+    for (int i = 0; i < 3; ++i)
+    {
+      t[i] = id_of(fh->vertex(i));
+      if (!onArc[t[i]])
+      {
+        if (vertexLabel[t[i]] >= 0 && vertexLabel[t[i]] != (fh->info().inside ? 1 : 0))
+        {
+          error = where + ": point " + num(t[i]) + " is both inside and outside";
+          return false;
+        }
+        vertexLabel[t[i]] = fh->info().inside ? 1 : 0;
+      }
+    }
+    ft.triangles.push_back(t);
+    ft.inside.push_back(fh->info().inside ? 1 : 0);
+  }
+  ft.seed.resize(ft.points.size());
+  for (std::size_t i = 0; i < ft.points.size(); ++i)
+  {
+    if (!onArc[i] && vertexLabel[i] < 0)
+    {
+      error = where + ": point " + num(static_cast<int>(i)) + " is in no triangle";
+      return false;
+    }
+    ft.seed[i] = onArc[i] ? 1 : vertexLabel[i];
+  }
+  return true;
+}
+
+} // namespace
+
+bool triangulate_arrangement(const Arrangement& arrangement,
+  const TriangulationOptions& options,
+  ArrangementTriangulation& out,
+  std::string& error)
+{
+  out = ArrangementTriangulation();
+  error.clear();
+  const PlaneArrangement& pa = arrangement.cells;
+  const CurveArrangement& ca = arrangement.curves;
+  const double diagonal = (pa.boxMax - pa.boxMin).norm();
+  if (!(diagonal > 0.0) || !(options.density > 0.0))
+  {
+    error = "triangulation needs a non-empty box and a positive density";
+    return false;
+  }
+  if (ca.faces.size() != pa.faces.size())
+  {
+    error = "the curve arrangement does not match the plane arrangement's faces";
+    return false;
+  }
+  Shared s;
+  s.pa = &pa;
+  s.ca = &ca;
+  s.options = &options;
+  s.h = options.density * diagonal;
+  s.tol = 2.0 * pa.eps + 1e-14 * diagonal;
+  s.out = &out;
+  out.h = s.h;
+  out.points = pa.vertices;
+
+  // Pass 1a: edges, keyed by their two vertex ids.
+  std::map<std::pair<int, int>, int> edgeIndex;
+  out.faceEdges.resize(pa.faces.size());
+  for (std::size_t f = 0; f < pa.faces.size(); ++f)
+  {
+    const std::vector<int>& V = pa.faces[f].vertices;
+    for (std::size_t j = 0; j < V.size(); ++j)
+    {
+      const int a = V[j], b = V[(j + 1) % V.size()];
+      const std::pair<int, int> k(std::min(a, b), std::max(a, b));
+      auto it = edgeIndex.find(k);
+      if (it == edgeIndex.end())
+      {
+        it = edgeIndex.emplace(k, static_cast<int>(out.edges.size())).first;
+        EdgeSubdivision e;
+        e.v0 = k.first;
+        e.v1 = k.second;
+        out.edges.push_back(e);
+      }
+      out.faceEdges[f].push_back(it->second);
+    }
+  }
+
+  // Pass 1b: curve points on edges and corners.
+  out.crossingPoint.assign(ca.vertices.size(), -1);
+  std::vector<int> crossingEdge(ca.vertices.size(), -1); // edge that holds it, -2 a corner
+  std::vector<char> curveCorner(pa.vertices.size(), 0);
+  std::vector<std::vector<EdgeHit>> hits(out.edges.size());
+  s.arcPointIds.resize(ca.arcs.size());
+  for (std::size_t f = 0; f < pa.faces.size(); ++f)
+  {
+    const std::vector<int>& V = pa.faces[f].vertices;
+    const int m = static_cast<int>(V.size());
+    for (int arc : ca.faces[f].arcs)
+    {
+      const Arc& A = ca.arcs[arc];
+      const int np = static_cast<int>(A.points.size());
+      s.arcPointIds[arc].assign(np, -1);
+      for (int i = 0; i < np; ++i)
+      {
+        const bool end = !A.closed() && (i == 0 || i == np - 1);
+        const int vertex = end ? (i == 0 ? A.vertex0 : A.vertex1) : -1;
+        const Eigen::Vector3d p = end ? ca.vertices[vertex].position : A.points[i];
+        int corner = -1, edge = -1;
+        double bestD = 1e300, bestT = 0.0;
+        for (int j = 0; j < m && corner < 0; ++j)
+        {
+          if ((p - pa.vertices[V[j]]).norm() <= s.tol)
+          {
+            corner = V[j];
+          }
+        }
+        for (int j = 0; j < m && corner < 0; ++j)
+        {
+          const EdgeSubdivision& e = out.edges[out.faceEdges[f][j]];
+          double t = 0.0;
+          const double d = segment_distance(p, pa.vertices[e.v0], pa.vertices[e.v1], t);
+          if (d < bestD)
+          {
+            bestD = d;
+            bestT = t;
+            edge = out.faceEdges[f][j];
+          }
+        }
+        if (corner >= 0)
+        {
+          curveCorner[corner] = 1;
+          s.arcPointIds[arc][i] = corner;
+          if (vertex >= 0)
+          {
+            if (out.crossingPoint[vertex] >= 0 && out.crossingPoint[vertex] != corner)
+            {
+              error = "crossing vertex " + num(vertex) + " lies on two arrangement vertices";
+              return false;
+            }
+            out.crossingPoint[vertex] = corner;
+            crossingEdge[vertex] = -2;
+          }
+        }
+        else if (bestD <= s.tol)
+        {
+          hits[edge].push_back({ bestT, vertex, arc, i, p });
+        }
+        else if (end)
+        {
+          error = "arc " + num(arc) + " on face " + num(static_cast<int>(f)) +
+                  " ends at crossing vertex " + num(vertex) + ", which is " + num(bestD) +
+                  " away from the face boundary";
+          return false;
+        }
+      }
+    }
+  }
+
+  // Pass 1c: group hits into points, then space every edge to <= h.
+  for (std::size_t ei = 0; ei < out.edges.size(); ++ei)
+  {
+    EdgeSubdivision& e = out.edges[ei];
+    const Eigen::Vector3d a = pa.vertices[e.v0], b = pa.vertices[e.v1];
+    const double len = (b - a).norm();
+    std::vector<EdgeHit>& H = hits[ei];
+    std::sort(H.begin(),
+      H.end(),
+      [](const EdgeHit& x, const EdgeHit& y)
+      {
+        return x.t != y.t ? x.t < y.t
+                          : (x.crossing != y.crossing
+                                ? x.crossing > y.crossing
+                                : (x.arc != y.arc ? x.arc < y.arc : x.index < y.index));
+      });
+    std::vector<double> ts { 0.0 };
+    std::vector<int> ids { e.v0 };
+    std::vector<char> curve { curveCorner[e.v0] };
+    for (std::size_t k0 = 0; k0 < H.size();)
+    {
+      std::size_t k1 = k0;
+      int crossing = -1;
+      while (k1 < H.size() && (H[k1].t - H[k0].t) * len <= s.tol)
+      {
+        if (H[k1].crossing >= 0)
+        {
+          if (crossing >= 0 && crossing != H[k1].crossing)
+          {
+            error = "crossing vertices " + num(crossing) + " and " + num(H[k1].crossing) +
+                    " coincide on an arrangement edge";
+            return false;
+          }
+          crossing = H[k1].crossing;
+        }
+        ++k1;
+      }
+      int id = -1;
+      if (crossing >= 0)
+      {
+        if (out.crossingPoint[crossing] >= 0 && crossingEdge[crossing] != static_cast<int>(ei))
+        {
+          error = "crossing vertex " + num(crossing) + " lies on two arrangement edges";
+          return false;
+        }
+        if (out.crossingPoint[crossing] < 0)
+        {
+          out.crossingPoint[crossing] = static_cast<int>(out.points.size());
+          crossingEdge[crossing] = static_cast<int>(ei);
+          out.points.push_back(ca.vertices[crossing].position);
+        }
+        id = out.crossingPoint[crossing];
+      }
+      else
+      {
+        // A touching curve point goes onto the edge (it moves by less than tol), so that it
+        // lies on the planes of all the faces holding the edge, not only on its curve's.
+        id = static_cast<int>(out.points.size());
+        out.points.push_back(a + H[k0].t * (b - a));
+      }
+      for (std::size_t k = k0; k < k1; ++k)
+      {
+        s.arcPointIds[H[k].arc][H[k].index] = id;
+      }
+      if (id != ids.back())
+      {
+        ts.push_back(H[k0].t);
+        ids.push_back(id);
+        curve.push_back(1);
+      }
+      k0 = k1;
+    }
+    ts.push_back(1.0);
+    ids.push_back(e.v1);
+    curve.push_back(curveCorner[e.v1]);
+    e.points.clear();
+    for (std::size_t k = 0; k + 1 < ids.size(); ++k)
+    {
+      e.points.push_back(ids[k]);
+      const double d = (ts[k + 1] - ts[k]) * len;
+      int pieces = std::max(1, static_cast<int>(std::ceil(d / s.h - 1e-9)));
+      if (curve[k] && curve[k + 1])
+      {
+        pieces = std::max(pieces, 2); // seeds of 1 are joined only through an inside region
+      }
+      for (int q = 1; q < pieces; ++q)
+      {
+        const double t = ts[k] + (ts[k + 1] - ts[k]) * q / pieces;
+        e.points.push_back(static_cast<int>(out.points.size()));
+        out.points.push_back(a + t * (b - a));
+      }
+    }
+    e.points.push_back(e.v1);
+  }
+  for (std::size_t v = 0; v < ca.vertices.size(); ++v)
+  {
+    if (out.crossingPoint[v] < 0)
+    {
+      bool used = false;
+      for (const Arc& A : ca.arcs)
+      {
+        used = used || A.vertex0 == static_cast<int>(v) || A.vertex1 == static_cast<int>(v);
+      }
+      if (used)
+      {
+        error = "crossing vertex " + num(static_cast<int>(v)) + " lies on no face boundary";
+        return false;
+      }
+    }
+  }
+
+  // Pass 2: faces, each into its own slot.
+  const int F = static_cast<int>(pa.faces.size());
+  out.faces.resize(F);
+  std::vector<std::string> errors(F);
+  std::vector<char> ok(F, 0);
+  auto work = [&](vtkIdType begin, vtkIdType end)
+  {
+    for (vtkIdType f = begin; f < end; ++f)
+    {
+      try
+      {
+        ok[f] = triangulate_face(s, static_cast<int>(f), out.faces[f], errors[f]) ? 1 : 0;
+      }
+      catch (const std::exception& x)
+      {
+        errors[f] = "face " + num(static_cast<int>(f)) + ": " + x.what();
+      }
+    }
+  };
+  if (options.parallel)
+  {
+    vtkSMPTools::For(0, F, 1, work);
+  }
+  else
+  {
+    work(0, F);
+  }
+  for (int f = 0; f < F; ++f)
+  {
+    if (!ok[f])
+    {
+      error = errors[f].empty() ? "face " + num(f) + " failed" : errors[f];
+      return false;
+    }
+  }
+
+  // Pass 3: global ids for face-interior points, in face order; seeds.
+  for (FaceTriangulation& ft : out.faces)
+  {
+    for (std::size_t i = 0; i < ft.pointIds.size(); ++i)
+    {
+      if (ft.pointIds[i] < 0)
+      {
+        ft.pointIds[i] = static_cast<int>(out.points.size());
+        out.points.push_back(ft.points[i]);
+      }
+    }
+  }
+  std::vector<char> seen0(out.points.size(), 0), seen1(out.points.size(), 0);
+  for (const FaceTriangulation& ft : out.faces)
+  {
+    for (std::size_t i = 0; i < ft.pointIds.size(); ++i)
+    {
+      (ft.seed[i] ? seen1 : seen0)[ft.pointIds[i]] = 1;
+    }
+  }
+  out.seed.assign(out.points.size(), 0);
+  for (std::size_t g = 0; g < out.points.size(); ++g)
+  {
+    out.seed[g] = seen1[g] ? 1 : 0;
+    out.seedConflicts += seen0[g] && seen1[g] ? 1 : 0;
+  }
+  return true;
+}
+
+} // namespace tcr

@@ -1,0 +1,870 @@
+/*
+ * CrossSectionSet <-> vtkPolyData, and .vtp/.vtk files (see cross_section_polydata.h for the
+ * layout). VTK reports problems through vtkErrorMacro on the reader or writer; an observer on
+ * ErrorEvent/WarningEvent (and on the XML parser) turns them into our error string, because
+ * library code must not print, and an observed error is not shown in the output window.
+ */
+#include "io/cross_section_polydata.h"
+
+#include "core/file_utilities.h"
+#include "core/tetgen_process.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkExecutive.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataReader.h>
+#include <vtkPolyDataWriter.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdint>
+#include <filesystem>
+#include <sstream>
+
+#include <sys/resource.h>
+
+namespace tcr
+{
+
+namespace
+{
+
+// Relative to the bounding-box diagonal: ends of a polyline closer than this are one point.
+constexpr double kClosingTolerance = 1e-6;
+
+// Collects the text of VTK error (and warning) events of the objects it observes.
+class MessageCatcher
+{
+public:
+  MessageCatcher()
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback(&MessageCatcher::Callback);
+  }
+  void observe(vtkObject* object)
+  {
+    object->AddObserver(vtkCommand::ErrorEvent, this->Command);
+    object->AddObserver(vtkCommand::WarningEvent, this->Command);
+  }
+  vtkCommand* command() { return this->Command; }
+  std::string Errors;
+  std::string Warnings;
+
+private:
+  static void Callback(vtkObject*, unsigned long event, void* client, void* data)
+  {
+    auto* self = static_cast<MessageCatcher*>(client);
+    std::string text = data ? static_cast<const char*>(data) : "";
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+    {
+      text.pop_back();
+    }
+    std::string& target = event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings;
+    target += (target.empty() ? "" : "; ") + text;
+  }
+  vtkNew<vtkCallbackCommand> Command;
+};
+
+// The raw appended data's block headers, which VTK 9.1 trusts when it reads them (a corrupt
+// compressed-block header crashed it in vtkXMLDataParser::ReadBlock, found by the fuzz
+// replay): every appended array's header and blocks must lie inside the file and add up to
+// the array's size.
+std::string appended_data_fault(const std::string& path, vtkXMLDataElement* root)
+{
+  vtkXMLDataElement* appended = root->FindNestedElementWithName("AppendedData");
+  if (!appended)
+  {
+    return std::string();
+  }
+  const char* encoding = appended->GetAttribute("encoding");
+  const bool base64 = encoding && std::string(encoding) == "base64";
+  if (encoding && !base64 && std::string(encoding) != "raw")
+  {
+    return "appended data of unknown encoding";
+  }
+  std::string file;
+  if (!read_file_to_string(path, file, nullptr))
+  {
+    return "cannot read the file";
+  }
+  // Base64 appended data: each array's header is one base64 unit at its offset, its blocks the
+  // next. Decoding from the offset to the end gives the header's words first.
+  const auto decoded_from = [&](std::size_t at) {
+    static const std::string alphabet =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    unsigned value = 0;
+    int bits = 0;
+    for (std::size_t i = at; i < file.size() && out.size() < 8 * 4096; ++i)
+    {
+      const std::size_t digit = alphabet.find(file[i]);
+      if (digit == std::string::npos)
+      {
+        break; // '=' padding ends the header's unit
+      }
+      value = (value << 6) | static_cast<unsigned>(digit);
+      bits += 6;
+      if (bits >= 8)
+      {
+        bits -= 8;
+        out.push_back(static_cast<char>((value >> bits) & 0xff));
+      }
+    }
+    return out;
+  };
+  std::string bytes = file;
+  const std::size_t tag = file.find("<AppendedData");
+  const std::size_t underscore = tag == std::string::npos ? tag : file.find('_', tag);
+  if (underscore == std::string::npos)
+  {
+    return "appended data without its '_' marker";
+  }
+  const std::size_t start = underscore + 1;
+  const char* headerType = root->GetAttribute("header_type");
+  const std::size_t word = headerType && std::string(headerType) == "UInt64" ? 8 : 4;
+  const char* order = root->GetAttribute("byte_order");
+  const bool swap = order && std::string(order) == "BigEndian";
+  const char* compressor = root->GetAttribute("compressor");
+  const bool compressed = compressor && *compressor;
+  const auto read_word = [&](std::size_t at, std::uint64_t& value) {
+    if (at > bytes.size() || bytes.size() - at < word)
+    {
+      return false;
+    }
+    value = 0;
+    for (std::size_t k = 0; k < word; ++k)
+    {
+      const std::size_t byte = swap ? word - 1 - k : k;
+      value |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[at + byte])) << (8 * k);
+    }
+    return true;
+  };
+  // VTK allocates the uncompressed size the header states before it inflates (a fuzzed header
+  // made it take 2.3 GB): no compressor inflates beyond its ratio limit (zlib: 1032 to 1).
+  const double ratio = std::string(compressed ? compressor : "").find("ZLib") != std::string::npos
+    ? 1100.0
+    : 20000.0;
+  const auto inflation_plausible = [ratio](std::uint64_t blocks, std::uint64_t blockSize,
+                                     std::uint64_t lastSize, std::uint64_t compressedTotal) {
+    const double uncompressed = static_cast<double>(blocks - 1) * static_cast<double>(blockSize) +
+      static_cast<double>(lastSize > 0 ? lastSize : blockSize);
+    return uncompressed <= ratio * static_cast<double>(compressedTotal) + 4096.0;
+  };
+  std::vector<vtkXMLDataElement*> stack = { root };
+  while (!stack.empty())
+  {
+    vtkXMLDataElement* e = stack.back();
+    stack.pop_back();
+    for (int i = 0; i < e->GetNumberOfNestedElements(); ++i)
+    {
+      stack.push_back(e->GetNestedElement(i));
+    }
+    const char* format = e->GetAttribute("format");
+    if (!format || std::string(format) != "appended")
+    {
+      continue;
+    }
+    vtkIdType offset = -1;
+    if (!e->GetScalarAttribute("offset", offset) || offset < 0 ||
+      static_cast<std::size_t>(offset) > file.size() - start)
+    {
+      return "an appended array's offset is outside the file";
+    }
+    std::size_t at = start + static_cast<std::size_t>(offset);
+    if (base64)
+    {
+      // The header alone is checked (sizes against the text that is left, 3 bytes per 4
+      // characters); VTK decodes the blocks within what it has.
+      bytes = decoded_from(at);
+      const std::size_t left = (file.size() - at) / 4 * 3;
+      at = 0;
+      std::uint64_t count = 0;
+      if (!read_word(0, count))
+      {
+        return "an appended array's header is corrupt";
+      }
+      if (!compressed)
+      {
+        if (count > left)
+        {
+          return "an appended array runs past the end of the file";
+        }
+        continue;
+      }
+      std::uint64_t blockSize = 0, lastSize = 0;
+      if (!read_word(word, blockSize) || !read_word(2 * word, lastSize) ||
+        count > left / word || (count > 0 && (blockSize == 0 || lastSize > blockSize)))
+      {
+        return "an appended array's compression header is corrupt";
+      }
+      std::uint64_t compressedTotal = 0;
+      for (std::uint64_t b = 0; b < count; ++b)
+      {
+        std::uint64_t size = 0;
+        if (!read_word((3 + b) * word, size) || size > left)
+        {
+          return "an appended array's compression header is corrupt";
+        }
+        compressedTotal += size;
+      }
+      if (compressedTotal > left)
+      {
+        return "an appended array's compressed blocks run past the end of the file";
+      }
+      if (count > 0 && !inflation_plausible(count, blockSize, lastSize, compressedTotal))
+      {
+        return "an appended array claims more data than its compressed blocks can hold";
+      }
+      continue;
+    }
+    bytes = file;
+    std::uint64_t total = 0, blocks = 0;
+    if (!compressed)
+    {
+      if (!read_word(at, total) || total > bytes.size() - at - word)
+      {
+        return "an appended array runs past the end of the file";
+      }
+      continue;
+    }
+    std::uint64_t blockSize = 0, lastSize = 0;
+    if (!read_word(at, blocks) || !read_word(at + word, blockSize) ||
+      !read_word(at + 2 * word, lastSize) || blocks > (bytes.size() - at) / word ||
+      (blocks > 0 && (blockSize == 0 || lastSize > blockSize)))
+    {
+      return "an appended array's compression header is corrupt";
+    }
+    std::uint64_t compressedTotal = 0;
+    for (std::uint64_t b = 0; b < blocks; ++b)
+    {
+      std::uint64_t size = 0;
+      if (!read_word(at + (3 + b) * word, size) || size > bytes.size())
+      {
+        return "an appended array's compression header is corrupt";
+      }
+      compressedTotal += size;
+    }
+    const std::uint64_t header = (3 + blocks) * word;
+    if (header > bytes.size() - at || compressedTotal > bytes.size() - at - header)
+    {
+      return "an appended array's compressed blocks run past the end of the file";
+    }
+    if (blocks > 0 && !inflation_plausible(blocks, blockSize, lastSize, compressedTotal))
+    {
+      return "an appended array claims more data than its compressed blocks can hold";
+    }
+  }
+  return std::string();
+}
+
+// VTK 9.1's XML reader dereferences a null array when a DataArray names a type it does not
+// know (found by the fuzz replay: "Float44" in FieldData crashed the process), and trusts the
+// element structure. The file is parsed once more here, and what the reader would trip over is
+// an error instead: the root must be a PolyData VTKFile, every data array a known type with a
+// positive component count and a non-negative tuple count.
+std::string vtp_structure_fault(const std::string& path, MessageCatcher& catcher)
+{
+  vtkNew<vtkXMLDataParser> parser;
+  catcher.observe(parser);
+  parser->SetFileName(path.c_str());
+  if (!parser->Parse() || !parser->GetRootElement())
+  {
+    return "not well-formed XML" + (catcher.Errors.empty() ? std::string() : " (" + catcher.Errors + ")");
+  }
+  vtkXMLDataElement* root = parser->GetRootElement();
+  const char* name = root->GetName();
+  const char* type = root->GetAttribute("type");
+  if (!name || std::string(name) != "VTKFile" || !type || std::string(type) != "PolyData")
+  {
+    return "not a VTK XML PolyData file (the root element is not <VTKFile type=\"PolyData\">)";
+  }
+  static const char* const known[] = { "Int8", "Int16", "Int32", "Int64", "UInt8", "UInt16",
+    "UInt32", "UInt64", "Float32", "Float64", "String", "Bit", "Char", "UChar", "Short",
+    "UShort", "Int", "UInt", "Long", "ULong", "Float", "Double", "IdType" };
+  std::vector<vtkXMLDataElement*> stack = { root };
+  while (!stack.empty())
+  {
+    vtkXMLDataElement* e = stack.back();
+    stack.pop_back();
+    const std::string element = e->GetName() ? e->GetName() : "";
+    vtkXMLDataElement* parent = e->GetParent();
+    // A field-data array without NumberOfTuples made VTK 9.1 allocate gigabytes (found by
+    // libFuzzer: 2.3 GB for a 5 kB file).
+    if ((element == "DataArray" || element == "Array") && parent && parent->GetName() &&
+      std::string(parent->GetName()) == "FieldData" && !e->GetAttribute("NumberOfTuples"))
+    {
+      return "a field-data array without NumberOfTuples";
+    }
+    if (element == "DataArray" || element == "Array")
+    {
+      const char* arrayType = e->GetAttribute("type");
+      bool ok = arrayType != nullptr;
+      for (std::size_t k = 0; ok && k < sizeof(known) / sizeof(known[0]); ++k)
+      {
+        if (std::string(arrayType) == known[k])
+        {
+          break;
+        }
+        ok = k + 1 < sizeof(known) / sizeof(known[0]);
+      }
+      if (!ok)
+      {
+        return std::string("a data array of unknown type '") + (arrayType ? arrayType : "") + "'";
+      }
+      int components = 1;
+      vtkIdType tuples = 0;
+      if ((e->GetAttribute("NumberOfComponents") &&
+            (!e->GetScalarAttribute("NumberOfComponents", components) || components < 1)) ||
+        (e->GetAttribute("NumberOfTuples") &&
+          (!e->GetScalarAttribute("NumberOfTuples", tuples) || tuples < 0)))
+      {
+        return "a data array with a bad component or tuple count";
+      }
+    }
+    for (int i = 0; i < e->GetNumberOfNestedElements(); ++i)
+    {
+      stack.push_back(e->GetNestedElement(i));
+    }
+  }
+  return appended_data_fault(path, root);
+}
+
+void set_error(std::string* error, const std::string& message)
+{
+  if (error)
+  {
+    *error = message;
+  }
+}
+
+// Integer value of a cell's tuple in a data array of any type; false when not an integer.
+bool integer_value(vtkDataArray* array, vtkIdType id, int& value)
+{
+  const double x = array->GetComponent(id, 0);
+  if (!std::isfinite(x) || x != std::floor(x) || std::abs(x) > 2e9)
+  {
+    return false;
+  }
+  value = static_cast<int>(x);
+  return true;
+}
+
+struct CellCurve
+{
+  vtkIdType cell = 0;
+  std::vector<Eigen::Vector3d> points;
+};
+
+// The closed curves of the lines and polygons, in cell order, with their cell ids.
+bool collect_curves(vtkPolyData* polydata, const std::string& source,
+  std::vector<CellCurve>& curves, std::string* error, std::vector<std::string>* warnings)
+{
+  double bounds[6];
+  polydata->GetBounds(bounds);
+  const double diagonal = polydata->GetNumberOfPoints() > 0
+    ? std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+        (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+        (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]))
+    : 0.0;
+  const double tolerance = kClosingTolerance * diagonal;
+  const vtkIdType verts = polydata->GetNumberOfVerts();
+  const vtkIdType lines = polydata->GetNumberOfLines();
+  const vtkIdType strips = polydata->GetNumberOfStrips();
+  if (warnings && verts > 0)
+  {
+    warnings->push_back(source + ": " + std::to_string(verts) + " vertex cell(s) ignored");
+  }
+  if (warnings && strips > 0)
+  {
+    warnings->push_back(source + ": " + std::to_string(strips) + " triangle strip(s) ignored");
+  }
+  vtkPoints* points = polydata->GetPoints();
+  vtkNew<vtkIdList> ids;
+  auto point = [points](vtkIdType id) {
+    double x[3];
+    points->GetPoint(id, x);
+    return Eigen::Vector3d(x[0], x[1], x[2]);
+  };
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    vtkCellArray* cells = pass == 0 ? polydata->GetLines() : polydata->GetPolys();
+    const vtkIdType first = pass == 0 ? verts : verts + lines;
+    if (!cells)
+    {
+      continue;
+    }
+    // A corrupt file can hold offsets that run past the connectivity, which VTK's readers pass
+    // on unchecked (found by the fuzz replay).
+    if (!cells->IsValid())
+    {
+      set_error(error, source + ": its " + (pass == 0 ? "lines" : "polygons") +
+          " are corrupt (cell offsets that do not match the connectivity)");
+      return false;
+    }
+    for (vtkIdType k = 0; k < cells->GetNumberOfCells(); ++k)
+    {
+      cells->GetCellAtId(k, ids);
+      const vtkIdType cell = first + k;
+      const std::string name = source + ", cell " + std::to_string(cell);
+      CellCurve curve;
+      curve.cell = cell;
+      for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+      {
+        const vtkIdType id = ids->GetId(i);
+        if (id < 0 || id >= polydata->GetNumberOfPoints())
+        {
+          set_error(error, name + ": point id " + std::to_string(id) + " out of range");
+          return false;
+        }
+        curve.points.push_back(point(id));
+      }
+      const vtkIdType n = ids->GetNumberOfIds();
+      const bool repeated = n > 1 &&
+        (ids->GetId(0) == ids->GetId(n - 1) ||
+          (curve.points.front() - curve.points.back()).norm() <= tolerance);
+      if (repeated)
+      {
+        curve.points.pop_back();
+      }
+      else if (pass == 0)
+      {
+        std::ostringstream s;
+        s << name << ": an open polyline of " << n << " points: its ends are "
+          << (n > 0 ? (curve.points.front() - curve.points.back()).norm() : 0.0)
+          << " apart (closing tolerance " << tolerance << "); cross-sections must be closed "
+          << "curves: repeat the first point at the end or use a polygon cell";
+        set_error(error, s.str());
+        return false;
+      }
+      if (curve.points.size() < 3)
+      {
+        set_error(error, name + ": " + std::to_string(curve.points.size()) +
+          " distinct points; a closed curve needs at least 3");
+        return false;
+      }
+      for (std::size_t i = 0; i < curve.points.size(); ++i)
+      {
+        if (!curve.points[i].allFinite())
+        {
+          set_error(error, name + ", point " + std::to_string(i) + ": not finite");
+          return false;
+        }
+      }
+      curves.push_back(std::move(curve));
+    }
+  }
+  return true;
+}
+
+vtkDataArray* plane_array(vtkPolyData* polydata, const char* name, vtkIdType tuples)
+{
+  vtkFieldData* field = polydata->GetFieldData();
+  vtkDataArray* array = field ? field->GetArray(name) : nullptr;
+  if (!array || array->GetNumberOfComponents() != 3 || array->GetNumberOfTuples() != tuples)
+  {
+    return nullptr;
+  }
+  return array;
+}
+
+} // namespace
+
+vtkSmartPointer<vtkPolyData> to_polydata(const CrossSectionSet& set)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->Allocate(static_cast<vtkIdType>(set.vertex_count()));
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIntArray> planeIds;
+  planeIds->SetName(kPlaneIdArray);
+  vtkNew<vtkIntArray> labels;
+  labels->SetName(kLabelArray);
+  std::vector<vtkIdType> cell;
+  for (const Curve& curve : set.curves)
+  {
+    cell.clear();
+    for (const Eigen::Vector3d& x : curve.points)
+    {
+      cell.push_back(points->InsertNextPoint(x.x(), x.y(), x.z()));
+    }
+    if (!cell.empty())
+    {
+      cell.push_back(cell.front());
+    }
+    lines->InsertNextCell(static_cast<vtkIdType>(cell.size()), cell.data());
+    planeIds->InsertNextValue(curve.plane);
+    labels->InsertNextValue(curve.label);
+  }
+  vtkNew<vtkDoubleArray> origins;
+  origins->SetName(kPlaneOriginArray);
+  origins->SetNumberOfComponents(3);
+  vtkNew<vtkDoubleArray> normals;
+  normals->SetName(kPlaneNormalArray);
+  normals->SetNumberOfComponents(3);
+  for (const Plane& plane : set.planes)
+  {
+    origins->InsertNextTuple3(plane.origin.x(), plane.origin.y(), plane.origin.z());
+    normals->InsertNextTuple3(plane.normal.x(), plane.normal.y(), plane.normal.z());
+  }
+  vtkNew<vtkIntArray> labelsExplicit;
+  labelsExplicit->SetName(kLabelsExplicitArray);
+  labelsExplicit->InsertNextValue(set.labelsExplicit ? 1 : 0);
+
+  auto polydata = vtkSmartPointer<vtkPolyData>::New();
+  polydata->SetPoints(points);
+  polydata->SetLines(lines);
+  polydata->GetCellData()->AddArray(planeIds);
+  polydata->GetCellData()->AddArray(labels);
+  polydata->GetFieldData()->AddArray(origins);
+  polydata->GetFieldData()->AddArray(normals);
+  polydata->GetFieldData()->AddArray(labelsExplicit);
+  return polydata;
+}
+
+bool has_cross_section_arrays(vtkPolyData* polydata)
+{
+  return polydata && polydata->GetCellData()->GetArray(kPlaneIdArray) != nullptr;
+}
+
+bool polydata_curves(vtkPolyData* polydata, const std::string& source,
+  std::vector<LooseCurve>& curves, std::string* error, std::vector<std::string>* warnings)
+{
+  if (!polydata)
+  {
+    set_error(error, source + ": no polydata");
+    return false;
+  }
+  std::vector<CellCurve> cells;
+  if (!collect_curves(polydata, source, cells, error, warnings))
+  {
+    return false;
+  }
+  for (CellCurve& c : cells)
+  {
+    LooseCurve curve;
+    curve.name = source + ", cell " + std::to_string(c.cell);
+    curve.points = std::move(c.points);
+    curves.push_back(std::move(curve));
+  }
+  return true;
+}
+
+bool from_polydata(vtkPolyData* polydata, CrossSectionSet& set, std::string* error,
+  std::vector<std::string>* warnings, const std::string& source,
+  const PlaneGroupingOptions& options)
+{
+  if (!polydata)
+  {
+    set_error(error, source + ": no polydata");
+    return false;
+  }
+  CrossSectionSet result;
+  result.source = source;
+  if (!has_cross_section_arrays(polydata))
+  {
+    std::vector<LooseCurve> curves;
+    if (!polydata_curves(polydata, source, curves, error, warnings) ||
+      !group_curves_by_plane(curves, result, error, options))
+    {
+      return false;
+    }
+    result.labelsExplicit = false;
+    set = std::move(result);
+    return true;
+  }
+
+  std::vector<CellCurve> cells;
+  if (!collect_curves(polydata, source, cells, error, warnings))
+  {
+    return false;
+  }
+  vtkDataArray* planeIds = polydata->GetCellData()->GetArray(kPlaneIdArray);
+  vtkDataArray* labels = polydata->GetCellData()->GetArray(kLabelArray);
+  int planeCount = 0;
+  for (const CellCurve& c : cells)
+  {
+    const std::string name = source + ", cell " + std::to_string(c.cell);
+    Curve curve;
+    if (!integer_value(planeIds, c.cell, curve.plane) || curve.plane < 0)
+    {
+      set_error(error, name + ": " + kPlaneIdArray + " " +
+        std::to_string(planeIds->GetComponent(c.cell, 0)) + " is not a plane index");
+      return false;
+    }
+    if (labels && (!integer_value(labels, c.cell, curve.label) || curve.label <= 0))
+    {
+      set_error(error, name + ": " + kLabelArray + " " +
+        std::to_string(labels->GetComponent(c.cell, 0)) + " is not a positive material label");
+      return false;
+    }
+    planeCount = std::max(planeCount, curve.plane + 1);
+    curve.points = c.points;
+    result.curves.push_back(std::move(curve));
+  }
+
+  vtkFieldData* field = polydata->GetFieldData();
+  vtkDataArray* anyOrigins = field ? field->GetArray(kPlaneOriginArray) : nullptr;
+  const vtkIdType stated = anyOrigins ? anyOrigins->GetNumberOfTuples() : 0;
+  vtkDataArray* origins = plane_array(polydata, kPlaneOriginArray, stated);
+  vtkDataArray* normals = plane_array(polydata, kPlaneNormalArray, stated);
+  if (origins && normals)
+  {
+    if (stated < planeCount)
+    {
+      set_error(error, source + ": a curve is on plane " + std::to_string(planeCount - 1) +
+        " but " + kPlaneOriginArray + " holds only " + std::to_string(stated) + " planes");
+      return false;
+    }
+    for (vtkIdType p = 0; p < stated; ++p)
+    {
+      Plane plane;
+      double o[3], n[3];
+      origins->GetTuple(p, o);
+      normals->GetTuple(p, n);
+      plane.origin = Eigen::Vector3d(o[0], o[1], o[2]);
+      plane.normal = Eigen::Vector3d(n[0], n[1], n[2]);
+      if (!plane.origin.allFinite() || !plane.normal.allFinite() || plane.normal.norm() == 0.0)
+      {
+        set_error(error, source + ": plane " + std::to_string(p) +
+          ": non-finite origin or zero normal in the field data");
+        return false;
+      }
+      plane.normal.normalize();
+      result.planes.push_back(plane);
+    }
+  }
+  else
+  {
+    // Plane ids without plane arrays (edited elsewhere): fit each plane to its curves.
+    std::vector<std::vector<Eigen::Vector3d>> points(planeCount);
+    for (const Curve& c : result.curves)
+    {
+      points[c.plane].insert(points[c.plane].end(), c.points.begin(), c.points.end());
+    }
+    for (int p = 0; p < planeCount; ++p)
+    {
+      if (points[p].empty())
+      {
+        set_error(error, source + ": plane " + std::to_string(p) + " has no curves and the " +
+          "field data has no " + kPlaneOriginArray + "/" + kPlaneNormalArray + " to define it");
+        return false;
+      }
+      result.planes.push_back(fit_plane(points[p]));
+    }
+    if (warnings)
+    {
+      warnings->push_back(source + ": no " + std::string(kPlaneOriginArray) + "/" +
+        kPlaneNormalArray + " field data; planes fitted to their curves");
+    }
+  }
+  vtkDataArray* labelsExplicit = field ? field->GetArray(kLabelsExplicitArray) : nullptr;
+  result.labelsExplicit = labelsExplicit && labelsExplicit->GetNumberOfTuples() > 0
+    ? labelsExplicit->GetComponent(0, 0) != 0.0
+    : labels != nullptr;
+  set = std::move(result);
+  return true;
+}
+
+namespace
+{
+// VTK's legacy reader in this process.
+bool read_legacy_polydata(const std::string& path, MessageCatcher& catcher,
+  vtkSmartPointer<vtkPolyData>& output, std::string* error)
+{
+  vtkNew<vtkPolyDataReader> reader;
+  catcher.observe(reader);
+  catcher.observe(reader->GetExecutive());
+  reader->SetFileName(path.c_str());
+  if (!reader->IsFilePolyData())
+  {
+    set_error(error, path + ": not a legacy VTK polydata file" +
+        (catcher.Errors.empty() ? std::string() : " (" + catcher.Errors + ")"));
+    return false;
+  }
+  reader->Update();
+  output = reader->GetOutput();
+  return true;
+}
+} // namespace
+
+int polydata_reader_main(const std::string& path)
+{
+  // A file that declares a billion points makes VTK allocate for them: the helper stops at
+  // 1 GB plus 64 bytes per byte of the file (a bounded failure, reported by the parent), and
+  // at a minute of CPU time.
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  struct rlimit limit;
+  limit.rlim_cur = limit.rlim_max = (static_cast<rlim_t>(1) << 30) + 64 * static_cast<rlim_t>(ec ? 0 : size);
+#ifndef __SANITIZE_ADDRESS__
+  ::setrlimit(RLIMIT_AS, &limit);
+#endif
+  limit.rlim_cur = 60;
+  limit.rlim_max = 65;
+  ::setrlimit(RLIMIT_CPU, &limit);
+  MessageCatcher catcher;
+  vtkSmartPointer<vtkPolyData> output;
+  std::string error;
+  std::string reply;
+  if (read_legacy_polydata(path, catcher, output, &error) && catcher.Errors.empty() && output)
+  {
+    vtkNew<vtkPolyDataWriter> writer;
+    writer->SetInputData(output);
+    writer->SetFileTypeToBinary();
+    writer->WriteToOutputStringOn();
+    writer->Write();
+    reply = "ok\n" + writer->GetOutputStdString();
+  }
+  else
+  {
+    reply = "error\n" + (error.empty() ? catcher.Errors : error.substr(path.size() + 2));
+  }
+  std::fwrite(reply.data(), 1, reply.size(), stdout);
+  std::fflush(stdout);
+  return 0;
+}
+
+vtkSmartPointer<vtkPolyData> read_polydata_file(const std::string& path, std::string* error)
+{
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+  {
+    set_error(error, path + ": " +
+        (std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"));
+    return nullptr;
+  }
+  const std::string extension = file_format_extension(path);
+  MessageCatcher catcher;
+  vtkSmartPointer<vtkPolyData> output;
+  if (extension == ".vtp")
+  {
+    const std::string fault = vtp_structure_fault(path, catcher);
+    if (!fault.empty())
+    {
+      set_error(error, path + ": " + fault);
+      return nullptr;
+    }
+    catcher.Errors.clear();
+    catcher.Warnings.clear();
+    vtkNew<vtkXMLPolyDataReader> reader;
+    catcher.observe(reader);
+    catcher.observe(reader->GetExecutive()); // "returned failure for request"
+    reader->SetParserErrorObserver(catcher.command());
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    output = reader->GetOutput();
+    if (reader->GetErrorCode() != 0 && catcher.Errors.empty())
+    {
+      catcher.Errors = "cannot read the file";
+    }
+  }
+  else if (extension == ".vtk")
+  {
+    // VTK 9.1's legacy reader crashes on some corrupt binary files (found by the fuzz replay,
+    // in vtkPolyDataReader::ReadMeshSimple): it reads them in the helper process, and what
+    // comes back is VTK's own binary output of what it read, which reads safely here.
+    if (!helper_path().empty())
+    {
+      std::string bytes;
+      const std::string failure = run_helper_command({ "--read-polydata", path }, 120.0, bytes);
+      if (!failure.empty())
+      {
+        set_error(error, path + ": VTK's legacy reader " + failure +
+            " on this file: it is corrupt, or declares more data than it holds");
+        return nullptr;
+      }
+      if (bytes.rfind("ok\n", 0) != 0)
+      {
+        set_error(error, path + ": " +
+            (bytes.rfind("error\n", 0) == 0 ? bytes.substr(6) : std::string("cannot read the file")));
+        return nullptr;
+      }
+      vtkNew<vtkPolyDataReader> reader;
+      catcher.observe(reader);
+      catcher.observe(reader->GetExecutive());
+      reader->ReadFromInputStringOn();
+      reader->SetInputString(bytes.data() + 3, static_cast<int>(bytes.size() - 3));
+      reader->Update();
+      output = reader->GetOutput();
+    }
+    else if (!read_legacy_polydata(path, catcher, output, error))
+    {
+      return nullptr;
+    }
+  }
+  else
+  {
+    set_error(error, path + ": not a .vtp or .vtk file");
+    return nullptr;
+  }
+  if (!catcher.Errors.empty() || !output)
+  {
+    set_error(error, path + ": " + (catcher.Errors.empty() ? "no output" : catcher.Errors));
+    return nullptr;
+  }
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(output);
+  return copy;
+}
+
+bool write_polydata_file(vtkPolyData* polydata, const std::string& path, std::string* error)
+{
+  if (!polydata)
+  {
+    set_error(error, path + ": no polydata to write");
+    return false;
+  }
+  const std::string extension = file_format_extension(path);
+  if (extension != ".vtp" && extension != ".vtk")
+  {
+    set_error(error, path + ": not a .vtp or .vtk file name");
+    return false;
+  }
+  return write_file_atomically(path,
+    [&](const std::string& temporary, std::string* message) {
+      MessageCatcher catcher;
+      int ok = 0;
+      if (extension == ".vtp")
+      {
+        vtkNew<vtkXMLPolyDataWriter> writer;
+        catcher.observe(writer);
+        catcher.observe(writer->GetExecutive());
+        writer->SetFileName(temporary.c_str());
+        writer->SetInputData(polydata);
+        ok = writer->Write();
+      }
+      else
+      {
+        vtkNew<vtkPolyDataWriter> writer;
+        catcher.observe(writer);
+        catcher.observe(writer->GetExecutive());
+        writer->SetFileName(temporary.c_str());
+        writer->SetFileTypeToBinary(); // ASCII legacy files round doubles
+        writer->SetInputData(polydata);
+        ok = writer->Write();
+      }
+      if (!ok || !catcher.Errors.empty())
+      {
+        *message = path + ": " + (catcher.Errors.empty() ? "write failed" : catcher.Errors);
+        return false;
+      }
+      return true;
+    },
+    error);
+}
+
+} // namespace tcr

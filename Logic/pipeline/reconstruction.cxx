@@ -1,0 +1,387 @@
+// The reconstruction pipeline. Stages and their share of the progress bar (measured on the
+// paper's examples: exploration and fairing dominate):
+//   validate 0.02, arrange 0.03, explore 0.60, select 0.05, extract + glue 0.05, fair 0.20,
+//   check 0.05.
+// Progress is reported from the calling thread only (the kernels call back between their
+// parallel batches), so a VTK filter can forward it as ProgressEvent.
+#include "pipeline/reconstruction.h"
+
+#include "pipeline/label_sets.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+
+namespace tcr
+{
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Maps a stage's own 0..1 onto its slice of the overall progress.
+struct Progress
+{
+  const std::function<bool(double)>& report;
+  double begin = 0.0;
+  double width = 0.0;
+  bool cancelled = false;
+
+  void stage(double b, double w)
+  {
+    begin = b;
+    width = w;
+  }
+  bool operator()(double fraction)
+  {
+    if (report && !report(begin + width * std::min(1.0, std::max(0.0, fraction))))
+    {
+      cancelled = true;
+    }
+    return !cancelled;
+  }
+};
+}
+
+const char* to_string(ReconstructionStatus status)
+{
+  switch (status)
+  {
+    case ReconstructionStatus::Success:
+      return "success";
+    case ReconstructionStatus::InvalidInput:
+      return "invalid-input";
+    case ReconstructionStatus::Unreachable:
+      return "unreachable";
+    case ReconstructionStatus::Failed:
+      return "failed";
+    case ReconstructionStatus::Cancelled:
+      return "cancelled";
+  }
+  return "failed";
+}
+
+namespace
+{
+bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& options,
+  const IntensitySampler& intensity, ReconstructionResult& result,
+  const std::function<bool(double)>& progress);
+}
+
+bool reconstruct(CrossSectionSet set, const ReconstructionOptions& options,
+  const IntensitySampler& intensity, ReconstructionResult& result,
+  const std::function<bool(double)>& progress)
+{
+  // Library code reports through the result; an exception (out of memory, a CGAL precondition)
+  // must not escape into a VTK pipeline or a Qt event loop.
+  try
+  {
+    return reconstruct_stages(std::move(set), options, intensity, result, progress);
+  }
+  catch (const std::bad_alloc&)
+  {
+    result.surface = GluedSurface();
+    result.status = ReconstructionStatus::Failed;
+    result.message = "out of memory; try a larger --mesh-density or --tet-volume";
+  }
+  catch (const std::exception& e)
+  {
+    result.surface = GluedSurface();
+    result.status = ReconstructionStatus::Failed;
+    result.message = std::string("internal error: ") + e.what();
+  }
+  return false;
+}
+
+namespace
+{
+bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& options,
+  const IntensitySampler& intensity, ReconstructionResult& result,
+  const std::function<bool(double)>& progress)
+{
+  result = ReconstructionResult();
+  const Clock::time_point total = Clock::now();
+  Progress p{ progress };
+  auto finish = [&](ReconstructionStatus status, const std::string& message) {
+    result.status = status;
+    result.message = message;
+    result.totalSeconds = seconds_since(total);
+    if (status != ReconstructionStatus::Success)
+    {
+      result.surface = GluedSurface(); // never hand out a half-made surface
+    }
+    return status == ReconstructionStatus::Success;
+  };
+  auto cancelled = [&]() { return finish(ReconstructionStatus::Cancelled, "cancelled"); };
+  auto timed = [&](const char* stage, Clock::time_point start) {
+    result.times.push_back({ stage, seconds_since(start) });
+  };
+
+  // 1. Validation and repair.
+  const std::vector<int> labels = material_labels(set);
+  if (labels.size() > 1)
+  {
+    return finish(ReconstructionStatus::InvalidInput,
+      "the curves bound " + std::to_string(labels.size()) + " materials (labels " +
+        labels_text(labels) + "); each is reconstructed on its own (reconstruct_labels, as "
+        "`toporecon reconstruct` does, or select_label)");
+  }
+  Clock::time_point start = Clock::now();
+  p.stage(0.0, 0.02);
+  result.validation = validate_cross_sections(set, options.validation);
+  timed("validate", start);
+  for (const Finding& f : result.validation.findings)
+  {
+    if (f.severity == Severity::Warning)
+    {
+      result.warnings.push_back(f.message);
+    }
+  }
+  if (!result.validation.ok())
+  {
+    return finish(ReconstructionStatus::InvalidInput, result.validation.first_error());
+  }
+  if (set.curves.empty())
+  {
+    return finish(ReconstructionStatus::InvalidInput, "the input holds no curves");
+  }
+  if (!p(1.0))
+  {
+    return cancelled();
+  }
+
+  // 2. Arrangement.
+  start = Clock::now();
+  p.stage(0.02, 0.03);
+  Arrangement arrangement;
+  std::string error;
+  if (!build_arrangement(set, options.arrangement, arrangement, error))
+  {
+    return finish(ReconstructionStatus::Failed, "arrangement: " + error);
+  }
+  timed("arrange", start);
+  result.cells = static_cast<int>(arrangement.cells.cells.size());
+  if (!p(1.0))
+  {
+    return cancelled();
+  }
+
+  // 3. Exploration.
+  start = Clock::now();
+  p.stage(0.05, 0.60);
+  ArrangementExplorationOptions exploreOptions = options.exploration;
+  exploreOptions.exploration.randomWalk.beta = intensity ? options.beta : 0.0;
+  ArrangementExploration exploration;
+  if (!explore_arrangement(arrangement, exploreOptions, intensity, exploration, error, std::ref(p)))
+  {
+    return p.cancelled ? cancelled() : finish(ReconstructionStatus::Failed, "exploration: " + error);
+  }
+  timed("explore", start);
+  for (const std::string& w : exploration.warnings)
+  {
+    result.warnings.push_back(w);
+  }
+  for (const CellExploration& e : exploration.cells)
+  {
+    result.candidatesPerCell.push_back(static_cast<int>(e.candidates.size()));
+    result.exploredCells += e.mesh.tets.empty() ? 0 : 1;
+    result.tetrahedra += static_cast<long long>(e.mesh.tets.size());
+  }
+
+  // 4. Selection.
+  start = Clock::now();
+  p.stage(0.65, 0.05);
+  SelectionOptions selectOptions;
+  selectOptions.genus = options.genus;
+  selectOptions.beamWidth = options.beamWidth;
+  selectOptions.progress = std::ref(p);
+  select_topology(exploration.problem, selectOptions, result.selection);
+  timed("select", start);
+  if (p.cancelled)
+  {
+    return cancelled();
+  }
+  if (result.selection.status == SelectionStatus::Unreachable)
+  {
+    return finish(ReconstructionStatus::Unreachable, result.selection.message);
+  }
+  if (result.selection.status != SelectionStatus::Success)
+  {
+    return finish(ReconstructionStatus::Failed, "selection: " + result.selection.message);
+  }
+
+  // 5. Surfacing: the chosen tiles, glued along the section curves.
+  start = Clock::now();
+  p.stage(0.70, 0.05);
+  std::vector<Tile> tiles;
+  for (int c = 0; c < result.cells; ++c)
+  {
+    const int k = result.selection.chosen[c];
+    if (k < 0)
+    {
+      continue; // a loop-less cell: the empty tile
+    }
+    Tile tile;
+    if (!extract_tile(exploration.cells[c], exploration.cells[c].candidates[k], c,
+          options.extraction, tile, error))
+    {
+      return finish(ReconstructionStatus::Failed, "surfacing: " + error);
+    }
+    tiles.push_back(std::move(tile));
+  }
+  GluedSurface glued;
+  GlueReport glueReport;
+  if (!glue_tiles(tiles, glued, glueReport, error))
+  {
+    return finish(ReconstructionStatus::Failed, "gluing the tiles: " + error);
+  }
+  timed("surface", start);
+  if (!p(1.0))
+  {
+    return cancelled();
+  }
+
+  // 6. Fairing with the curve vertices held fixed.
+  start = Clock::now();
+  p.stage(0.75, 0.20);
+  // A surface fairing cannot take is still a valid reconstruction: it is returned unfaired,
+  // and the user is told (the command line says so in its exit message).
+  // The surface's edge length follows --mesh-density (a quarter of the face triangulation's
+  // length), not the curves' sampling alone (surface_fairing.h).
+  FairingOptions fairing = options.fairing;
+  if (fairing.preferredEdgeLength <= 0.0)
+  {
+    fairing.preferredEdgeLength =
+      0.25 * options.exploration.triangulation.density * result.validation.diagonal;
+  }
+  fairing.progress = std::ref(p); // a cancel reaches the fairing between its passes
+  if (fair_surface(glued, fairing, result.surface, result.fairing, error))
+  {
+    if (p.cancelled)
+    {
+      return cancelled();
+    }
+    result.fairingRan = options.fairing.iterations > 0 &&
+      options.fairing.smoothing != FairingSmoothing::None;
+    if (result.fairing.stopped)
+    {
+      result.fairingMessage = "fairing stopped: " + result.fairing.stopReason;
+    }
+  }
+  else
+  {
+    result.surface = glued;
+    result.fairingMessage = "fairing could not run (" + error + "); the surface is the raw glued tiles";
+    result.warnings.push_back(result.fairingMessage);
+  }
+  for (const std::string& w : result.fairing.warnings)
+  {
+    result.warnings.push_back(w);
+  }
+  timed("fair", start);
+  if (!p(1.0))
+  {
+    return cancelled();
+  }
+
+  // 7. The checks every output must pass.
+  start = Clock::now();
+  p.stage(0.95, 0.05);
+  SurfaceCheckOptions checkOptions;
+  checkOptions.selfIntersections = options.checkSelfIntersections;
+  for (const Curve& c : set.curves)
+  {
+    checkOptions.curveVertices.insert(checkOptions.curveVertices.end(), c.points.begin(), c.points.end());
+  }
+  checkOptions.curveTolerance = 1e-9 * std::max(result.validation.diagonal, 1e-300);
+  result.check = check_surface(result.surface.surface, checkOptions);
+  timed("check", start);
+  const std::string problem = result.check.problem(options.genus);
+  if (!problem.empty())
+  {
+    return finish(ReconstructionStatus::Failed, "the result fails its checks: " + problem);
+  }
+  p(1.0);
+  return finish(ReconstructionStatus::Success, "");
+}
+} // namespace
+
+std::string reconstruction_report_json(const ReconstructionResult& r, const ReconstructionOptions& o)
+{
+  nlohmann::ordered_json j;
+  j["status"] = to_string(r.status);
+  j["message"] = r.message;
+  j["targetGenus"] = o.genus;
+  j["beta"] = o.beta;
+  j["beamWidth"] = o.beamWidth;
+  if (r.status == ReconstructionStatus::Success)
+  {
+    j["genus"] = r.check.genus;
+    j["score"] = r.selection.score;
+  }
+  if (r.status == ReconstructionStatus::Unreachable)
+  {
+    j["reachableGenera"] = r.selection.report.reachableGenera;
+    j["reachableSearchedUpTo"] = r.selection.report.reachableSearchedUpTo;
+  }
+  // The best score of every genus the search reached (0 to the target, or to the wider bound
+  // when the target was unreachable): what another genus would cost the user.
+  nlohmann::ordered_json genusScores = nlohmann::ordered_json::array();
+  for (const GenusOutcome& g : r.selection.perGenus)
+  {
+    if (g.reachable)
+    {
+      genusScores.push_back({ { "genus", g.genus }, { "score", g.score } });
+    }
+  }
+  j["genusScores"] = genusScores;
+  j["genusScoresSearchedUpTo"] = r.selection.report.reachableSearchedUpTo;
+  const SurfaceReport& c = r.check;
+  const FairingReport& f = r.fairing;
+  const SurfaceQuality& q = f.outputQuality;
+  j["quality"] = { { "dihedralMeanDegrees", q.dihedralMean },
+    { "dihedralP95Degrees", q.dihedralP95 }, { "curveEdgeDihedralMeanDegrees", q.curveDihedralMean },
+    { "otherEdgeDihedralMeanDegrees", q.otherDihedralMean }, { "curveEdges", q.curveEdges },
+    { "minTriangleAngleDegrees", q.minAngle } };
+  j["fairing"] = { { "ran", r.fairingRan }, { "mode", to_string(o.fairing.smoothing) },
+    { "iterationsRequested", f.iterationsRequested }, { "iterationsReached", f.iterationsReached },
+    { "steps", f.steps }, { "shapeSteps", f.shapeSteps }, { "stopped", f.stopped },
+    { "stopReason", f.stopReason },
+    { "message", r.fairingMessage }, { "remeshPassesUndone", f.remeshUndone },
+    { "remeshPassesLocallyUndone", f.remeshLocallyUndone },
+    { "defectsRepaired", f.defectsRepaired }, { "verticesDamped", f.verticesDamped },
+    { "verticesReverted", f.verticesReverted }, { "targetEdgeLength", f.targetEdgeLength },
+    { "rawDihedralMeanDegrees", f.inputQuality.dihedralMean },
+    { "rawCurveEdgeDihedralMeanDegrees", f.inputQuality.curveDihedralMean },
+    { "seconds", f.seconds }, { "remeshSeconds", f.remeshSeconds },
+    { "smoothSeconds", f.smoothSeconds }, { "repairSeconds", f.repairSeconds } };
+  j["checks"] = { { "closed", c.closed() }, { "manifold", c.manifold() },
+    { "oriented", c.oriented() }, { "components", c.components }, { "euler", c.euler },
+    { "genus", c.genus }, { "selfIntersections", c.selfIntersections },
+    { "curveVerticesOffSurface", c.curveVerticesOff }, { "curveDistance", c.curveDistance },
+    { "vertices", c.vertices }, { "triangles", c.triangles } };
+  nlohmann::ordered_json times = nlohmann::ordered_json::object();
+  for (const StageTime& t : r.times)
+  {
+    times[t.stage] = t.seconds;
+  }
+  times["total"] = r.totalSeconds;
+  j["seconds"] = times;
+  j["cells"] = r.cells;
+  j["exploredCells"] = r.exploredCells;
+  j["tetrahedra"] = r.tetrahedra;
+  j["candidatesPerCell"] = r.candidatesPerCell;
+  j["chosenPerCell"] = r.selection.chosen;
+  j["selection"] = { { "peakStates", r.selection.report.peakStates },
+    { "beamUsed", r.selection.report.beamUsed }, { "beamCut", r.selection.report.beamCut },
+    { "seconds", r.selection.report.orderSeconds + r.selection.report.searchSeconds } };
+  j["warnings"] = r.warnings;
+  return j.dump(2);
+}
+
+} // namespace tcr

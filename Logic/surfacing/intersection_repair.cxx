@@ -1,0 +1,188 @@
+// Local repair of a fairing step, see intersection_repair.h.
+#include "surfacing/intersection_repair.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace tcr
+{
+
+namespace
+{
+struct Defects
+{
+  std::vector<int> squashed;                // triangles squashed (or non-finite) by the step
+  std::vector<std::pair<int, int>> pairList; // every intersecting pair of `after`, sorted
+  bool checked = true;                      // false when the intersection test could not run
+  // From classify(): the triangles taking part in a defect (increasing, unique), and how many
+  // defects (squashed triangles and pairs `before` did not have).
+  std::vector<int> triangles;
+  int count = 0;
+  int pairs = 0; // all intersecting pairs, allowed ones included
+};
+
+Eigen::Vector3d triangle_normal(const std::array<int, 3>& t, const std::vector<Eigen::Vector3d>& p)
+{
+  return (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]);
+}
+
+// The squashed triangles and the intersecting pairs of `after` (one exact test).
+Defects test_step(const std::vector<std::array<int, 3>>& triangles,
+  const std::vector<Eigen::Vector3d>& before,
+  const std::vector<Eigen::Vector3d>& after,
+  double meanArea,
+  const IntersectionRepairOptions& options)
+{
+  Defects d;
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    const Eigen::Vector3d n0 = triangle_normal(triangles[t], before);
+    const Eigen::Vector3d n1 = triangle_normal(triangles[t], after);
+    const double a0 = n0.norm();
+    const double a1 = n1.norm();
+    const bool squashed = a1 < options.minAreaFraction * std::min(a0, 2.0 * meanArea) &&
+      !(a0 < options.minAreaFraction * 2.0 * meanArea);
+    if (squashed || !n1.allFinite())
+    {
+      d.squashed.push_back(static_cast<int>(t));
+    }
+  }
+  TriangleSurface moved;
+  moved.points = after;
+  moved.triangles = triangles;
+  d.checked = self_intersecting_pairs(moved, d.pairList);
+  d.pairs = static_cast<int>(d.pairList.size());
+  return d;
+}
+
+// Fills d.triangles and d.count with the defects `before` did not have; `allowedPairs` are
+// before's intersecting pairs (sorted).
+void classify(Defects& d, const std::vector<std::pair<int, int>>& allowedPairs)
+{
+  std::vector<int> found = d.squashed;
+  d.count = static_cast<int>(d.squashed.size());
+  for (const std::pair<int, int>& pair : d.pairList)
+  {
+    if (!std::binary_search(allowedPairs.begin(), allowedPairs.end(), pair))
+    {
+      found.push_back(pair.first);
+      found.push_back(pair.second);
+      ++d.count;
+    }
+  }
+  std::sort(found.begin(), found.end());
+  found.erase(std::unique(found.begin(), found.end()), found.end());
+  d.triangles = std::move(found);
+}
+} // namespace
+
+void repair_step_defects(const std::vector<std::array<int, 3>>& triangles,
+  const std::vector<Eigen::Vector3d>& before,
+  std::vector<Eigen::Vector3d>& after,
+  const IntersectionRepairOptions& options,
+  IntersectionRepairReport& report)
+{
+  report = IntersectionRepairReport();
+  const std::size_t nv = after.size();
+  double areaSum = 0.0;
+  for (const std::array<int, 3>& t : triangles)
+  {
+    areaSum += 0.5 * triangle_normal(t, before).norm();
+  }
+  const double meanArea = triangles.empty() ? 0.0 : areaSum / static_cast<double>(triangles.size());
+
+  // Cheap exit first: most steps make no defect at all, and then before's pairs are not needed.
+  Defects defects = test_step(triangles, before, after, meanArea, options);
+  classify(defects, {});
+  report.checked = defects.checked;
+  report.pairsAfter = defects.pairs;
+  if (defects.triangles.empty())
+  {
+    return;
+  }
+  std::vector<std::pair<int, int>> allowed;
+  {
+    TriangleSurface old;
+    old.points = before;
+    old.triangles = triangles;
+    self_intersecting_pairs(old, allowed);
+  }
+  classify(defects, allowed); // `after` is unchanged: its pairs are known already
+  report.defects = defects.count;
+  report.pairsAfter = defects.pairs;
+  if (defects.triangles.empty())
+  {
+    return;
+  }
+
+  // Vertex rings, for growing a neighbourhood.
+  std::vector<std::vector<int>> neighbours(nv);
+  for (const std::array<int, 3>& t : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      neighbours[t[k]].push_back(t[(k + 1) % 3]);
+      neighbours[t[k]].push_back(t[(k + 2) % 3]);
+    }
+  }
+  const std::vector<Eigen::Vector3d> stepped = after;
+  std::vector<double> keep(nv, 1.0); // fraction of the step each vertex keeps
+  int round = 0;
+  bool undoneAll = false;
+  while (!defects.triangles.empty())
+  {
+    std::set<int> region;
+    for (int t : defects.triangles)
+    {
+      region.insert(triangles[t].begin(), triangles[t].end());
+    }
+    for (int r = 0; r < options.ring; ++r)
+    {
+      const std::vector<int> current(region.begin(), region.end());
+      for (int v : current)
+      {
+        region.insert(neighbours[v].begin(), neighbours[v].end());
+      }
+    }
+    // Damping rounds halve the region's moves; after them, the region goes back fully. A vertex
+    // that already went back stays back, so every full round adds a vertex or ends the defects.
+    const bool full = round >= options.dampingRounds;
+    for (int v : region)
+    {
+      keep[v] = full ? 0.0 : std::min(keep[v], std::ldexp(1.0, -(round + 1)));
+      after[v] = before[v] + keep[v] * (stepped[v] - before[v]);
+    }
+    ++round;
+    defects = test_step(triangles, before, after, meanArea, options);
+    classify(defects, allowed);
+    if (!defects.checked)
+    {
+      // Without the exact test nothing can be trusted: undo the whole step.
+      after = before;
+      std::fill(keep.begin(), keep.end(), 0.0);
+      undoneAll = true;
+      break;
+    }
+    if (round > 64 + options.dampingRounds && !defects.triangles.empty())
+    {
+      // Unreachable in exact arithmetic (see the header); a guard against a loop all the same.
+      after = before;
+      std::fill(keep.begin(), keep.end(), 0.0);
+      undoneAll = true;
+      break;
+    }
+  }
+  report.rounds = round;
+  report.pairsAfter = undoneAll ? static_cast<int>(allowed.size()) : defects.pairs;
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    if (keep[v] < 1.0 && stepped[v] != before[v])
+    {
+      ++report.verticesDamped;
+      report.verticesReverted += keep[v] == 0.0 ? 1 : 0;
+    }
+  }
+}
+
+} // namespace tcr

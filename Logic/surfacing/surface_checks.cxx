@@ -1,0 +1,336 @@
+// Surface checks. Topology is counted on the triangle list with hashed undirected edges; a
+// vertex is manifold when the link formed by the edges opposite to it in its triangles is one
+// cycle (interior) or one path (on a boundary). Geometry (self-intersections, distances of the
+// curve vertices) goes through CGAL with exact predicates.
+#include "surfacing/surface_checks.h"
+#include "core/union_find.h"
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <numeric>
+#include <unordered_map>
+
+namespace tcr
+{
+
+namespace
+{
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point3 = Kernel::Point_3;
+
+std::uint64_t edge_key(int a, int b)
+{
+  const std::uint32_t lo = static_cast<std::uint32_t>(std::min(a, b));
+  const std::uint32_t hi = static_cast<std::uint32_t>(std::max(a, b));
+  return (static_cast<std::uint64_t>(hi) << 32) | lo;
+}
+
+struct EdgeUse
+{
+  int count = 0;
+  int forward = 0; // uses running from the smaller to the larger index
+  int firstTriangle = -1;
+};
+
+
+// Whether the link of a vertex (the opposite edges of its triangles) is a single cycle or a
+// single simple path.
+bool link_is_disc(const std::vector<std::array<int, 2>>& link)
+{
+  std::unordered_map<int, std::vector<int>> adjacency;
+  for (const auto& e : link)
+  {
+    adjacency[e[0]].push_back(e[1]);
+    adjacency[e[1]].push_back(e[0]);
+  }
+  int ends = 0;
+  for (const auto& [v, nbrs] : adjacency)
+  {
+    if (nbrs.size() > 2)
+    {
+      return false;
+    }
+    ends += nbrs.size() == 1 ? 1 : 0;
+  }
+  if (ends != 0 && ends != 2)
+  {
+    return false;
+  }
+  // Connected: walk from one vertex.
+  std::unordered_map<int, bool> seen;
+  std::vector<int> stack{ adjacency.begin()->first };
+  seen[stack.back()] = true;
+  std::size_t reached = 1;
+  while (!stack.empty())
+  {
+    const int v = stack.back();
+    stack.pop_back();
+    for (int w : adjacency[v])
+    {
+      if (!seen[w])
+      {
+        seen[w] = true;
+        ++reached;
+        stack.push_back(w);
+      }
+    }
+  }
+  return reached == adjacency.size();
+}
+
+std::string fmt(const char* format, int a, int b = 0)
+{
+  char buffer[256];
+  std::snprintf(buffer, sizeof(buffer), format, a, b);
+  return buffer;
+}
+} // namespace
+
+bool SurfaceReport::valid(int wantedGenus) const
+{
+  return problem(wantedGenus).empty();
+}
+
+std::string SurfaceReport::problem(int wantedGenus) const
+{
+  if (triangles == 0)
+  {
+    return "the surface has no triangles";
+  }
+  if (degenerateTriangles > 0)
+  {
+    return fmt("%d triangles are degenerate (repeated vertices or zero area)", degenerateTriangles);
+  }
+  if (boundaryEdges > 0)
+  {
+    return fmt("the surface is not closed: %d edges border only one triangle", boundaryEdges);
+  }
+  if (nonManifoldEdges > 0)
+  {
+    return fmt("%d edges are shared by three or more triangles", nonManifoldEdges);
+  }
+  if (nonManifoldVertices > 0)
+  {
+    return fmt("%d vertices are not manifold (their triangles do not form one disc)",
+      nonManifoldVertices);
+  }
+  if (inconsistentEdges > 0)
+  {
+    return fmt("the triangles are not consistently oriented along %d edges", inconsistentEdges);
+  }
+  if (components != 1)
+  {
+    return fmt("the surface has %d connected components instead of 1", components);
+  }
+  if (genus != wantedGenus)
+  {
+    return fmt("the surface has genus %d instead of %d", genus, wantedGenus);
+  }
+  if (selfIntersections == kSelfIntersectionsUnchecked)
+  {
+    return "the self-intersection test could not run (the triangles do not form a mesh CGAL "
+           "can build)";
+  }
+  if (selfIntersections > 0)
+  {
+    return fmt("%d pairs of triangles intersect", selfIntersections);
+  }
+  if (curveVerticesOff > 0)
+  {
+    return fmt("%d input curve vertices are not on the surface", curveVerticesOff);
+  }
+  return std::string();
+}
+
+bool self_intersecting_pairs(
+  const TriangleSurface& surface, std::vector<std::pair<int, int>>& pairs)
+{
+  pairs.clear();
+  using Mesh = CGAL::Surface_mesh<Point3>;
+  Mesh mesh;
+  const int nv = static_cast<int>(surface.points.size());
+  std::vector<Mesh::Vertex_index> ids(nv);
+  for (int v = 0; v < nv; ++v)
+  {
+    const Eigen::Vector3d& p = surface.points[v];
+    if (!p.allFinite())
+    {
+      return false;
+    }
+    ids[v] = mesh.add_vertex(Point3(p.x(), p.y(), p.z()));
+  }
+  for (const std::array<int, 3>& tri : surface.triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (tri[k] < 0 || tri[k] >= nv)
+      {
+        return false;
+      }
+    }
+    if (mesh.add_face(ids[tri[0]], ids[tri[1]], ids[tri[2]]) == Mesh::null_face())
+    {
+      return false;
+    }
+  }
+  // Faces are numbered in the order they were added, so a face index is a triangle index.
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> found;
+  CGAL::Polygon_mesh_processing::self_intersections<CGAL::Sequential_tag>(
+    mesh, std::back_inserter(found));
+  pairs.reserve(found.size());
+  for (const auto& [f, g] : found)
+  {
+    const int a = static_cast<int>(f.idx());
+    const int b = static_cast<int>(g.idx());
+    pairs.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  std::sort(pairs.begin(), pairs.end());
+  return true;
+}
+
+SurfaceReport check_surface(const TriangleSurface& surface, const SurfaceCheckOptions& options)
+{
+  SurfaceReport r;
+  const int nv = static_cast<int>(surface.points.size());
+  const int nf = static_cast<int>(surface.triangles.size());
+  r.triangles = nf;
+
+  std::unordered_map<std::uint64_t, EdgeUse> edges;
+  edges.reserve(static_cast<std::size_t>(nf) * 2);
+  std::vector<std::vector<int>> vertexTriangles(nv);
+  for (int t = 0; t < nf; ++t)
+  {
+    const std::array<int, 3>& tri = surface.triangles[t];
+    bool bad = false;
+    for (int k = 0; k < 3; ++k)
+    {
+      bad = bad || tri[k] < 0 || tri[k] >= nv;
+    }
+    if (bad || tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
+    {
+      ++r.degenerateTriangles;
+      continue;
+    }
+    const Eigen::Vector3d n = (surface.points[tri[1]] - surface.points[tri[0]])
+                                .cross(surface.points[tri[2]] - surface.points[tri[0]]);
+    if (!(n.squaredNorm() > 0.0))
+    {
+      ++r.degenerateTriangles;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = tri[k], b = tri[(k + 1) % 3];
+      EdgeUse& e = edges[edge_key(a, b)];
+      ++e.count;
+      e.forward += a < b ? 1 : 0;
+      if (e.firstTriangle < 0)
+      {
+        e.firstTriangle = t;
+      }
+      vertexTriangles[a].push_back(t);
+    }
+  }
+  r.edges = static_cast<int>(edges.size());
+  for (const auto& [key, e] : edges)
+  {
+    r.boundaryEdges += e.count == 1 ? 1 : 0;
+    r.nonManifoldEdges += e.count >= 3 ? 1 : 0;
+    r.inconsistentEdges += e.count == 2 && e.forward != 1 ? 1 : 0;
+  }
+
+  // Vertices: manifold links, and the count of used ones.
+  for (int v = 0; v < nv; ++v)
+  {
+    if (vertexTriangles[v].empty())
+    {
+      continue;
+    }
+    ++r.vertices;
+    std::vector<std::array<int, 2>> link;
+    for (int t : vertexTriangles[v])
+    {
+      const std::array<int, 3>& tri = surface.triangles[t];
+      const int k = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
+      link.push_back({ tri[(k + 1) % 3], tri[(k + 2) % 3] });
+    }
+    r.nonManifoldVertices += link_is_disc(link) ? 0 : 1;
+  }
+
+  // Components through shared edges.
+  std::vector<int> parent(nf);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int t = 0; t < nf; ++t)
+  {
+    const std::array<int, 3>& tri = surface.triangles[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto it = edges.find(edge_key(tri[k], tri[(k + 1) % 3]));
+      if (it != edges.end())
+      {
+        parent[find_root(parent, t)] = find_root(parent, it->second.firstTriangle);
+      }
+    }
+  }
+  for (int t = 0; t < nf; ++t)
+  {
+    r.components += find_root(parent, t) == t ? 1 : 0;
+  }
+  r.euler = r.vertices - r.edges + r.triangles;
+  if (r.closed() && r.manifold() && r.components == 1 && r.degenerateTriangles == 0 &&
+    (2 - r.euler) % 2 == 0)
+  {
+    r.genus = (2 - r.euler) / 2;
+  }
+
+  // Geometry needs a valid combinatorial surface to mean anything.
+  const bool wellFormed = r.degenerateTriangles == 0 && r.nonManifoldEdges == 0 &&
+    r.nonManifoldVertices == 0 && r.inconsistentEdges == 0;
+  if (options.selfIntersections && wellFormed && nf > 0)
+  {
+    std::vector<std::pair<int, int>> pairs;
+    r.selfIntersections = self_intersecting_pairs(surface, pairs)
+      ? static_cast<int>(pairs.size())
+      : kSelfIntersectionsUnchecked;
+  }
+
+  if (!options.curveVertices.empty() && nf > 0)
+  {
+    using Triangle3 = Kernel::Triangle_3;
+    using Primitive = CGAL::AABB_triangle_primitive<Kernel, std::vector<Triangle3>::iterator>;
+    using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+    std::vector<Triangle3> soup;
+    soup.reserve(nf);
+    for (const std::array<int, 3>& tri : surface.triangles)
+    {
+      if (tri[0] < 0 || tri[1] < 0 || tri[2] < 0 || tri[0] >= nv || tri[1] >= nv || tri[2] >= nv)
+      {
+        continue;
+      }
+      auto P = [&](int i) {
+        const Eigen::Vector3d& p = surface.points[i];
+        return Point3(p.x(), p.y(), p.z());
+      };
+      soup.emplace_back(P(tri[0]), P(tri[1]), P(tri[2]));
+    }
+    Tree tree(soup.begin(), soup.end());
+    tree.accelerate_distance_queries();
+    r.curveVerticesOff = 0;
+    for (const Eigen::Vector3d& p : options.curveVertices)
+    {
+      const double d = std::sqrt(CGAL::to_double(tree.squared_distance(Point3(p.x(), p.y(), p.z()))));
+      r.curveDistance = std::max(r.curveDistance, d);
+      r.curveVerticesOff += d > options.curveTolerance ? 1 : 0;
+    }
+  }
+  return r;
+}
+
+} // namespace tcr

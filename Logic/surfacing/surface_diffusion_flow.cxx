@@ -1,0 +1,225 @@
+// The semi-implicit surface-diffusion step (see surface_diffusion_flow.h). Assembly is serial
+// and in triangle order, and each coordinate's conjugate gradients run serially (no OpenMP;
+// the three coordinates side by side), so the same surface gives the same matrix and the same
+// solution bit for bit, whatever the thread count.
+#include "surfacing/surface_diffusion_flow.h"
+
+#include <Eigen/Sparse>
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
+
+#include <vtkSMPTools.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tcr
+{
+
+bool surface_diffusion_step(const TriangleSurface& surface,
+  const std::vector<char>& fixed,
+  const DiffusionFlowOptions& options,
+  std::vector<Eigen::Vector3d>& moved,
+  DiffusionFlowReport& report,
+  std::string& error)
+{
+  report = DiffusionFlowReport();
+  error.clear();
+  moved = surface.points;
+  const int nv = static_cast<int>(surface.points.size());
+  for (const Eigen::Vector3d& p : surface.points)
+  {
+    if (!p.allFinite())
+    {
+      error = "a vertex coordinate is not finite";
+      return false;
+    }
+  }
+
+  // Unknowns: the free vertices, numbered in vertex order.
+  std::vector<int> unknown(nv, -1);
+  int n = 0;
+  for (int v = 0; v < nv; ++v)
+  {
+    const bool isFixed = v < static_cast<int>(fixed.size()) && fixed[v];
+    if (!isFixed)
+    {
+      unknown[v] = n++;
+    }
+  }
+  report.freeVertices = n;
+
+  // Cotangent stiffness L (off-diagonal w_ij = (cot a + cot b) / 2, diagonal -sum), kept only
+  // in the rows of the free vertices (Lf, n x #V), and lumped (barycentric) mass. With the
+  // fixed positions xc (free ones zero), the system for the free vertices is
+  //   (Mf + t Lf M^-1 Lf^T) xf = Mf xf_old - t Lf M^-1 L xc.
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(surface.triangles.size() * 12);
+  Eigen::VectorXd mass = Eigen::VectorXd::Zero(nv);
+  Eigen::MatrixXd fixedLaplacian = Eigen::MatrixXd::Zero(nv, 3); // L xc
+  double lengthSum = 0.0;
+  long long lengths = 0;
+  auto fixedPoint = [&](int v) -> Eigen::RowVector3d {
+    if (unknown[v] >= 0)
+    {
+      return Eigen::RowVector3d::Zero();
+    }
+    return surface.points[v].transpose();
+  };
+  for (const std::array<int, 3>& tri : surface.triangles)
+  {
+    const Eigen::Vector3d* p[3] = { &surface.points[tri[0]], &surface.points[tri[1]],
+      &surface.points[tri[2]] };
+    const double area2 = (*p[1] - *p[0]).cross(*p[2] - *p[0]).norm();
+    for (int k = 0; k < 3; ++k)
+    {
+      mass[tri[k]] += area2 / 6.0;
+      // The angle at corner k faces the edge (k+1, k+2).
+      const Eigen::Vector3d u = *p[(k + 1) % 3] - *p[k];
+      const Eigen::Vector3d v = *p[(k + 2) % 3] - *p[k];
+      const double sine = u.cross(v).norm();
+      double cotangent = sine > 0.0 ? u.dot(v) / sine : options.maxCotangent;
+      cotangent = std::max(0.0, std::min(options.maxCotangent, cotangent));
+      const double w = 0.5 * cotangent;
+      const int i = tri[(k + 1) % 3];
+      const int j = tri[(k + 2) % 3];
+      for (const auto [a, b] : { std::pair<int, int>(i, j), std::pair<int, int>(j, i) })
+      {
+        if (unknown[a] >= 0)
+        {
+          entries.emplace_back(unknown[a], b, w);
+          entries.emplace_back(unknown[a], a, -w);
+        }
+        fixedLaplacian.row(a) += w * (fixedPoint(b) - fixedPoint(a));
+      }
+      lengthSum += u.norm();
+      ++lengths;
+    }
+  }
+  if (lengths == 0)
+  {
+    error = "the surface has no triangles";
+    return false;
+  }
+  report.meanEdgeLength = lengthSum / static_cast<double>(lengths);
+  const double h = options.lengthScale > 0.0 ? options.lengthScale : report.meanEdgeLength;
+  report.time = options.time * h * h * h * h;
+  if (n == 0)
+  {
+    return true;
+  }
+  // A vertex of zero mass (only degenerate triangles around it) gets the mass of a regular
+  // vertex, so that M^-1 exists; its row then only pulls it towards its neighbours.
+  // Scaled by the mesh's edge length, not the step's (a shape step's is far longer).
+  const double regularMass =
+    std::sqrt(3.0) / 4.0 * report.meanEdgeLength * report.meanEdgeLength * 2.0;
+  for (int v = 0; v < nv; ++v)
+  {
+    if (!(mass[v] > 1e-12 * regularMass))
+    {
+      mass[v] = regularMass;
+    }
+  }
+  const Eigen::VectorXd inverseMass = mass.cwiseInverse();
+
+  Eigen::SparseMatrix<double> Lf(n, nv);
+  Lf.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::SparseMatrix<double> LfT = Lf.transpose();
+  Eigen::SparseMatrix<double> A = Lf * (inverseMass.asDiagonal() * LfT);
+  A *= report.time;
+  Eigen::MatrixXd rhs(n, 3);
+  Eigen::MatrixXd guess(n, 3);
+  for (int v = 0; v < nv; ++v)
+  {
+    if (unknown[v] >= 0)
+    {
+      A.coeffRef(unknown[v], unknown[v]) += mass[v];
+      rhs.row(unknown[v]) = mass[v] * surface.points[v].transpose();
+      guess.row(unknown[v]) = surface.points[v].transpose();
+    }
+  }
+  rhs -= report.time * (Lf * (inverseMass.asDiagonal() * fixedLaplacian));
+
+  // Conjugate gradients for the displacement d = x' - x, A d = rhs - A x: the matrix is
+  // symmetric positive definite and well conditioned for steps of a few h^4 (4x faster than a
+  // sparse Cholesky factorisation of the two-ring stencil), and a residual relative to the
+  // step itself, not to the coordinates, stops as soon as the step is known well enough. A long
+  // step's matrix is ill conditioned (its condition number grows as t / h^4), so it is factored
+  // instead.
+  const Eigen::MatrixXd residual = rhs - A * guess;
+  Eigen::MatrixXd x = guess;
+  bool solved = true;
+  if (options.factorize)
+  {
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
+    solved = solver.info() == Eigen::Success;
+    if (solved && residual.norm() > 0.0)
+    {
+      x += solver.solve(residual);
+      solved = solver.info() == Eigen::Success;
+    }
+  }
+  else if (residual.norm() > 0.0)
+  {
+    // The three coordinates are three independent systems: solved side by side, each exactly
+    // as Eigen solves the columns of one right-hand side in turn, so the result does not depend
+    // on the number of threads.
+    int iterations[3] = { 0, 0, 0 };
+    bool ok[3] = { true, true, true };
+    vtkSMPTools::For(0, 3, 1,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType c = begin; c < end; ++c)
+        {
+          Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
+          solver.setTolerance(options.tolerance);
+          solver.setMaxIterations(options.maxIterations);
+          solver.compute(A);
+          const Eigen::VectorXd d = solver.solve(residual.col(c));
+          x.col(c) += d;
+          iterations[c] = static_cast<int>(solver.iterations());
+          ok[c] = solver.info() != Eigen::NumericalIssue;
+        }
+      });
+    report.solverIterations = std::max({ iterations[0], iterations[1], iterations[2] });
+    solved = ok[0] && ok[1] && ok[2];
+  }
+  if (!x.allFinite() || !solved)
+  {
+    error = "the flow's linear system could not be solved";
+    return false;
+  }
+  // Area-weighted vertex normals of the current surface, for a move along the normal only.
+  std::vector<Eigen::Vector3d> normals;
+  if (options.normalOnly)
+  {
+    normals.assign(nv, Eigen::Vector3d::Zero());
+    for (const std::array<int, 3>& tri : surface.triangles)
+    {
+      const Eigen::Vector3d n = (surface.points[tri[1]] - surface.points[tri[0]])
+                                  .cross(surface.points[tri[2]] - surface.points[tri[0]]);
+      for (const int v : tri)
+      {
+        normals[v] += n;
+      }
+    }
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    if (unknown[v] >= 0)
+    {
+      moved[v] = x.row(unknown[v]).transpose();
+      if (options.normalOnly)
+      {
+        // A vertex without a normal (only degenerate triangles around it) stays.
+        const Eigen::Vector3d n =
+          normals[v].norm() > 0.0 ? normals[v].normalized() : Eigen::Vector3d::Zero();
+        moved[v] = surface.points[v] + n * n.dot(moved[v] - surface.points[v]);
+      }
+      report.largestMove = std::max(report.largestMove, (moved[v] - surface.points[v]).norm());
+    }
+  }
+  return true;
+}
+
+} // namespace tcr

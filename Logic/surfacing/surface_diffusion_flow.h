@@ -1,0 +1,83 @@
+// Fairing by surface-diffusion flow with the section curves held fixed (paper Sec. 6, after
+// Xu, Pan and Bajaj 2006): one semi-implicit step of the fourth-order flow
+//     dx/dt = -Delta(Delta x)
+// discretised with the cotangent Laplace-Beltrami operator of the current surface (stiffness L,
+// lumped mass M, so Delta ~ M^-1 L), frozen for the step and solved implicitly:
+//     (M + t L M^-1 L) x' = M x      for the free vertices, the fixed ones as Dirichlet data.
+// Rebuilding L and M from the current positions at every step is what makes the linear solve a
+// step of the non-linear flow. The step is unconditionally stable, and, unlike mean-curvature
+// flow, whose steady state with the curves fixed is the minimal surface spanning them, the
+// fourth-order flow keeps thin parts and volumes: on a sphere of radius R a step of length t
+// moves it by about 4 t / R^3 against 2 t / R for the second-order flow.
+//
+// Why it removes the creases along the curves: the bi-Laplacian row of a free vertex next to a
+// curve reads the Laplacian *at* the curve vertex, which sums the neighbours on both sides of
+// the curve. So the flow bends the two sides towards one tangent plane through the fixed curve
+// (the discrete version of Delta x being continuous there), which no second-order smoothing
+// with frozen curve vertices can do.
+// Kernel header: no VTK, no CGAL (Eigen's conjugate gradients).
+#ifndef tcr_surface_diffusion_flow_h
+#define tcr_surface_diffusion_flow_h
+
+#include "surfacing/surface_checks.h"
+#include "vtkTopoReconLogicModule.h"
+
+#include <string>
+#include <vector>
+
+namespace tcr
+{
+
+struct DiffusionFlowOptions
+{
+  // Step length in units of h^4, h = the mean edge length: a step damps a wiggle of wavelength
+  // w by 1 / (1 + time (2 pi h / w)^4), so 1 removes facets (w ~ 2h) and keeps w > 10h.
+  double time = 1.0;
+  // The length h of `time`; <= 0: the mean edge length. Fixing it keeps the smoothing scale
+  // of the shape independent of how coarse the mesh is.
+  double lengthScale = 0.0;
+  // Keep only each free vertex's move along its normal. A long step (lengthScale at the
+  // shape's scale, not the mesh's) moves vertices far, and its tangential part on an irregular
+  // mesh folds triangles; the normal part is the change of shape.
+  bool normalOnly = false;
+  // Cotangent weights are clamped to [0, maxCotangent]: an obtuse or sliver triangle would
+  // otherwise give negative or huge weights (the operator stays symmetric positive either way).
+  double maxCotangent = 20.0;
+  // Conjugate-gradient stopping rule: residual relative to that of the current positions (the
+  // step is solved for as a displacement), and an iteration cap (a step that reaches the cap
+  // is still taken: the iterate is a partial step from the current positions).
+  double tolerance = 1e-6;
+  int maxIterations = 2000;
+  // Solve by a sparse Cholesky factorisation (Eigen's SimplicialLDLT) instead: for long steps,
+  // whose system conjugate gradients need thousands of iterations for.
+  bool factorize = false;
+};
+
+struct DiffusionFlowReport
+{
+  int freeVertices = 0;
+  double meanEdgeLength = 0.0;
+  double time = 0.0; // absolute step length (options.time * h^4)
+  double largestMove = 0.0;
+  int solverIterations = 0;
+};
+
+/// One implicit step of surface-diffusion flow.
+/// @param[in] surface  a triangle surface (closed or with a fixed boundary); points #V
+/// @param[in] fixed  #V flags: 1 keeps the vertex where it is (the section curves)
+/// @param[in] options  step length and weight clamp
+/// @param[out] moved  #V new positions; fixed vertices are copied bit for bit
+/// @param[out] report  sizes and the step taken
+/// @param[out] error  why the step could not be taken (the system is not positive definite,
+///   a coordinate is not finite); `moved` is then the input
+/// @return true when the step was taken
+VTKTOPORECONLOGIC_EXPORT bool surface_diffusion_step(const TriangleSurface& surface,
+  const std::vector<char>& fixed,
+  const DiffusionFlowOptions& options,
+  std::vector<Eigen::Vector3d>& moved,
+  DiffusionFlowReport& report,
+  std::string& error);
+
+} // namespace tcr
+
+#endif

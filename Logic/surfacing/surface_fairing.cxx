@@ -1,0 +1,833 @@
+// Refinement and fairing with the curves fixed (see surface_fairing.h for the iteration).
+//
+// The working mesh is a CGAL::Surface_mesh with these properties: "v:fixed" (curve vertices),
+// "v:fixedPoint" (their input coordinates), "e:constrained" (edges
+// between two fixed vertices, recomputed before each remeshing pass since flips can create new
+// ones) and "f:patch" (index of the face's (cell, contour) tile). CGAL gives faces made by
+// splits the patch of the face they were cut from, so the per-triangle origin survives
+// refinement. Patch borders are curve edges (a tile meets another tile only along the curves),
+// so the patch map adds no constraint of its own.
+//
+// Every moving step (relaxation, flow, Taubin pair, CGAL smoothing) is computed as a proposal
+// of new positions on the plain arrays, repaired locally
+// (repair_step_defects) and then written back. Remeshing changes the connectivity, so it cannot
+// be repaired vertex by vertex: a pass that makes an intersection is re-run from the mesh
+// before it with the faces near the intersection left out, and only a change of topology (which
+// has no place to point at) undoes the whole pass.
+//
+// Why these CGAL functions: isotropic_remeshing's splits, collapses and flips have exactly the
+// constraints we need (constrained vertices untouched, protected edges neither split nor
+// collapsed, collapses guarded by the link condition so the topology cannot change). Its
+// tangential relaxation is switched off (number_of_relaxation_steps 0), and so is its
+// projection (it projects onto the input surface, which splits already lie on): CGAL 5.5's
+// relaxation faulted (SIGSEGV) on two reconstructed surfaces. Our relaxation replaces it.
+#include "surfacing/surface_fairing.h"
+
+#include "surfacing/surface_diffusion_flow.h"
+#include "surfacing/tangential_relaxation.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Surface_mesh.h>
+#if !defined(CGAL_EIGEN3_ENABLED)
+#define CGAL_EIGEN3_ENABLED // Eigen is a public dependency of the module; smooth_shape needs it
+#endif
+#include <CGAL/Polygon_mesh_processing/fair.h>
+#include <CGAL/Polygon_mesh_processing/smooth_shape.h>
+
+#include <Eigen/Geometry>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <utility>
+
+namespace tcr
+{
+
+const char* to_string(FairingSmoothing smoothing)
+{
+  switch (smoothing)
+  {
+    case FairingSmoothing::None:
+      return "none";
+    case FairingSmoothing::SurfaceDiffusion:
+      return "diffusion";
+    case FairingSmoothing::Taubin:
+      return "taubin";
+    case FairingSmoothing::MeanCurvatureFlow:
+      return "flow";
+    case FairingSmoothing::Fair:
+      return "fair";
+  }
+  return "none";
+}
+
+namespace
+{
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point3 = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point3>;
+using VertexIndex = Mesh::Vertex_index;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+struct WorkMesh
+{
+  Mesh mesh;
+  Mesh::Property_map<VertexIndex, bool> fixed;
+  Mesh::Property_map<VertexIndex, Point3> fixedPoint;
+  Mesh::Property_map<Mesh::Edge_index, bool> constrained;
+  Mesh::Property_map<Mesh::Face_index, int> patch;
+
+  void attach()
+  {
+    fixed = mesh.add_property_map<VertexIndex, bool>("v:fixed", false).first;
+    fixedPoint = mesh.add_property_map<VertexIndex, Point3>("v:fixedPoint", Point3()).first;
+    constrained = mesh.add_property_map<Mesh::Edge_index, bool>("e:constrained", false).first;
+    patch = mesh.add_property_map<Mesh::Face_index, int>("f:patch", -1).first;
+  }
+  WorkMesh() = default;
+  WorkMesh(const WorkMesh& other)
+    : mesh(other.mesh)
+  {
+    attach();
+  }
+  WorkMesh& operator=(const WorkMesh& other)
+  {
+    mesh = other.mesh;
+    attach();
+    return *this;
+  }
+};
+
+void mark_constraints(WorkMesh& w)
+{
+  for (Mesh::Edge_index e : w.mesh.edges())
+  {
+    w.constrained[e] = w.fixed[w.mesh.vertex(e, 0)] && w.fixed[w.mesh.vertex(e, 1)];
+  }
+}
+
+void restore_fixed(WorkMesh& w)
+{
+  for (VertexIndex v : w.mesh.vertices())
+  {
+    if (w.fixed[v])
+    {
+      w.mesh.point(v) = w.fixedPoint[v];
+    }
+  }
+}
+
+// The working mesh as arrays. The mesh has no garbage (collect_garbage after every pass), so
+// vertex and face indices are 0..n-1 and equal the array positions.
+TriangleSurface to_surface(const WorkMesh& w)
+{
+  TriangleSurface s;
+  s.points.reserve(w.mesh.number_of_vertices());
+  for (VertexIndex v : w.mesh.vertices())
+  {
+    const Point3& p = w.mesh.point(v);
+    s.points.emplace_back(p.x(), p.y(), p.z());
+  }
+  s.triangles.reserve(w.mesh.number_of_faces());
+  for (Mesh::Face_index f : w.mesh.faces())
+  {
+    std::array<int, 3> tri;
+    int k = 0;
+    for (VertexIndex v : CGAL::vertices_around_face(w.mesh.halfedge(f), w.mesh))
+    {
+      tri[k++] = static_cast<int>(v.idx());
+    }
+    s.triangles.push_back(tri);
+  }
+  return s;
+}
+
+std::vector<char> fixed_flags(const WorkMesh& w)
+{
+  std::vector<char> flags;
+  flags.reserve(w.mesh.number_of_vertices());
+  for (VertexIndex v : w.mesh.vertices())
+  {
+    flags.push_back(w.fixed[v] ? 1 : 0);
+  }
+  return flags;
+}
+
+void set_points(WorkMesh& w, const std::vector<Eigen::Vector3d>& points)
+{
+  for (VertexIndex v : w.mesh.vertices())
+  {
+    const Eigen::Vector3d& p = points[v.idx()];
+    w.mesh.point(v) = Point3(p.x(), p.y(), p.z());
+  }
+  restore_fixed(w);
+}
+
+GluedSurface to_glued(const WorkMesh& w, const std::vector<std::pair<int, int>>& tiles)
+{
+  GluedSurface out;
+  out.surface = to_surface(w);
+  out.curveVertex = fixed_flags(w);
+  for (Mesh::Face_index f : w.mesh.faces())
+  {
+    const int p = w.patch[f];
+    out.triangleCell.push_back(p >= 0 ? tiles[p].first : -1);
+    out.triangleContour.push_back(p >= 0 ? tiles[p].second : -1);
+  }
+  return out;
+}
+
+double mean_length(const WorkMesh& w, bool constrainedOnly)
+{
+  double sum = 0.0;
+  int n = 0;
+  for (Mesh::Edge_index e : w.mesh.edges())
+  {
+    if (constrainedOnly && !w.constrained[e])
+    {
+      continue;
+    }
+    sum += std::sqrt(
+      CGAL::squared_distance(w.mesh.point(w.mesh.vertex(e, 0)), w.mesh.point(w.mesh.vertex(e, 1))));
+    ++n;
+  }
+  return n > 0 ? sum / n : 0.0;
+}
+
+// One Taubin lambda|mu pair (umbrella weights) on the arrays.
+std::vector<Eigen::Vector3d> taubin_pair(
+  const TriangleSurface& s, const std::vector<char>& fixed, double lambda, double mu)
+{
+  std::vector<std::vector<int>> ring(s.points.size());
+  for (const std::array<int, 3>& t : s.triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ring[t[k]].push_back(t[(k + 1) % 3]); // each neighbour once per oriented edge
+    }
+  }
+  std::vector<Eigen::Vector3d> p = s.points;
+  for (const double factor : { lambda, mu })
+  {
+    std::vector<Eigen::Vector3d> next = p;
+    for (std::size_t v = 0; v < p.size(); ++v)
+    {
+      if (fixed[v] || ring[v].empty())
+      {
+        continue;
+      }
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (int u : ring[v])
+      {
+        sum += p[u] - p[v];
+      }
+      next[v] = p[v] + factor / static_cast<double>(ring[v].size()) * sum;
+    }
+    p = std::move(next);
+  }
+  return p;
+}
+
+// "" when `r` keeps the input's topology and is well formed.
+std::string topology_fault(const SurfaceReport& r, const SurfaceReport& input)
+{
+  if (!r.closed() || !r.manifold() || !r.oriented() || r.degenerateTriangles > 0)
+  {
+    return r.problem(input.genus);
+  }
+  if (r.components != input.components || r.genus != input.genus)
+  {
+    return "the topology changed: " + std::to_string(r.components) + " components of genus " +
+      std::to_string(r.genus) + " instead of " + std::to_string(input.components) +
+      " of genus " + std::to_string(input.genus);
+  }
+  return std::string();
+}
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The fairing of one surface: the working mesh and what happens to it.
+class Fairing
+{
+public:
+  Fairing(const FairingOptions& options, FairingReport& report, const SurfaceReport& input)
+    : Options(options)
+    , Report(report)
+    , Input(input)
+  {
+  }
+
+  WorkMesh W;
+  int Pairs = 0; // intersecting pairs of W (kept up to date by remesh and apply)
+
+  // One refinement pass (remesh_pass says how it is undone where it breaks a check).
+  void remesh(int iteration)
+  {
+    const Clock::time_point start = Clock::now();
+    remesh_pass(iteration);
+    Report.remeshSeconds += seconds_since(start);
+  }
+
+  // The remesher works on the faces not set in `excluded`; the border of that range is held
+  // like a curve (its edges protected, its vertices constrained), so faces outside it keep
+  // their shape. Returns the result as arrays.
+  TriangleSurface remesh_range(const std::vector<char>& excluded)
+  {
+    Mesh::Property_map<VertexIndex, bool> locked =
+      W.mesh.add_property_map<VertexIndex, bool>("v:locked", false).first;
+    mark_constraints(W);
+    std::vector<Mesh::Face_index> range;
+    for (Mesh::Face_index f : W.mesh.faces())
+    {
+      if (!excluded[f.idx()])
+      {
+        range.push_back(f);
+      }
+    }
+    for (VertexIndex v : W.mesh.vertices())
+    {
+      locked[v] = W.fixed[v];
+    }
+    for (Mesh::Edge_index e : W.mesh.edges())
+    {
+      const Mesh::Halfedge_index h = W.mesh.halfedge(e);
+      if (excluded[W.mesh.face(h).idx()] != excluded[W.mesh.face(W.mesh.opposite(h)).idx()])
+      {
+        W.constrained[e] = true;
+        locked[W.mesh.vertex(e, 0)] = locked[W.mesh.vertex(e, 1)] = true;
+      }
+    }
+    PMP::isotropic_remeshing(range,
+      Report.targetEdgeLength,
+      W.mesh,
+      PMP::parameters::number_of_iterations(1)
+        .vertex_is_constrained_map(locked)
+        .edge_is_constrained_map(W.constrained)
+        .protect_constraints(true)
+        .face_patch_map(W.patch)
+        .number_of_relaxation_steps(0)
+        .do_project(false));
+    W.mesh.remove_property_map(locked);
+    W.mesh.collect_garbage();
+    restore_fixed(W);
+    return to_surface(W);
+  }
+
+  // One refinement pass. Where it breaks a check it is undone locally: the pass is run again
+  // from the mesh before it, with the faces near the trouble left out, a few times; only a
+  // fault that cannot be placed (a change of topology) undoes the whole pass.
+  void remesh_pass(int iteration)
+  {
+    const TriangleSurface before = to_surface(W);
+    const WorkMesh kept = W;
+    std::vector<char> excluded(before.triangles.size(), 0);
+    std::vector<Eigen::AlignedBox3d> trouble;
+    const int skipped = guard_faces(before, Report.targetEdgeLength, excluded);
+    std::string fault;
+    for (int attempt = 0; attempt < 4; ++attempt)
+    {
+      if (attempt > 0)
+      {
+        W = kept;
+        exclude_near(before, trouble, 2.0 * Report.targetEdgeLength, excluded);
+      }
+      const TriangleSurface after = remesh_range(excluded);
+      SurfaceCheckOptions checks;
+      checks.selfIntersections = false; // tested below, pair by pair
+      fault = topology_fault(check_surface(after, checks), Input);
+      if (!fault.empty())
+      {
+        break; // nowhere to point at: undo it all
+      }
+      if (!Options.checkSelfIntersections)
+      {
+        return;
+      }
+      std::vector<std::pair<int, int>> pairs;
+      if (!self_intersecting_pairs(after, pairs))
+      {
+        fault = "the intersection test could not run";
+        break;
+      }
+      if (static_cast<int>(pairs.size()) <= Pairs)
+      {
+        Pairs = static_cast<int>(pairs.size());
+        if (attempt > 0 || skipped > 0)
+        {
+          ++Report.remeshLocallyUndone;
+        }
+        return;
+      }
+      fault = std::to_string(pairs.size()) + " pairs of triangles intersect (" +
+        std::to_string(Pairs) + " before)";
+      trouble.clear();
+      for (const auto& pair : pairs)
+      {
+        for (const int t : { pair.first, pair.second })
+        {
+          Eigen::AlignedBox3d box;
+          for (const int v : after.triangles[t])
+          {
+            box.extend(after.points[v]);
+          }
+          trouble.push_back(box);
+        }
+      }
+    }
+    W = kept;
+    undone(iteration, "undone: " + fault);
+  }
+
+  // Marks the faces CGAL must not see (non-finite corners, almost no area) and two rings
+  // around them; returns how many faces were bad.
+  static int guard_faces(const TriangleSurface& s, double target, std::vector<char>& excluded)
+  {
+    const double minArea = 1e-10 * target * target;
+    std::vector<char> bad(s.points.size(), 0);
+    int count = 0;
+    for (const std::array<int, 3>& t : s.triangles)
+    {
+      const Eigen::Vector3d& a = s.points[t[0]];
+      const Eigen::Vector3d& b = s.points[t[1]];
+      const Eigen::Vector3d& c = s.points[t[2]];
+      const bool finite = a.allFinite() && b.allFinite() && c.allFinite();
+      if (!finite || !(0.5 * (b - a).cross(c - a).norm() > minArea))
+      {
+        ++count;
+        for (int v : t)
+        {
+          bad[v] = 1;
+        }
+      }
+    }
+    for (int ring = 0; count > 0 && ring < 2; ++ring)
+    {
+      std::vector<char> grown = bad;
+      for (const std::array<int, 3>& t : s.triangles)
+      {
+        if (bad[t[0]] || bad[t[1]] || bad[t[2]])
+        {
+          grown[t[0]] = grown[t[1]] = grown[t[2]] = 1;
+        }
+      }
+      bad.swap(grown);
+    }
+    for (std::size_t f = 0; count > 0 && f < s.triangles.size(); ++f)
+    {
+      const std::array<int, 3>& t = s.triangles[f];
+      if (bad[t[0]] || bad[t[1]] || bad[t[2]])
+      {
+        excluded[f] = 1;
+      }
+    }
+    return count;
+  }
+
+  // Marks the faces of `s` whose bounding box comes within `margin` of a box in `trouble`
+  // (a grid of cells `margin` wide finds the candidates).
+  static void exclude_near(const TriangleSurface& s, const std::vector<Eigen::AlignedBox3d>& trouble,
+    double margin, std::vector<char>& excluded)
+  {
+    const double cell = std::max(margin, 1e-12);
+    auto key = [cell](const Eigen::Vector3d& p) {
+      return std::array<long long, 3>{ static_cast<long long>(std::floor(p.x() / cell)),
+        static_cast<long long>(std::floor(p.y() / cell)), static_cast<long long>(std::floor(p.z() / cell)) };
+    };
+    std::vector<Eigen::AlignedBox3d> near; // the trouble boxes grown by the margin
+    std::map<std::array<long long, 3>, std::vector<int>> grid;
+    for (const Eigen::AlignedBox3d& box : trouble)
+    {
+      near.emplace_back(Eigen::Vector3d(box.min().array() - margin),
+        Eigen::Vector3d(box.max().array() + margin));
+      const auto a = key(near.back().min()), b = key(near.back().max());
+      for (long long x = a[0]; x <= b[0]; ++x)
+        for (long long y = a[1]; y <= b[1]; ++y)
+          for (long long z = a[2]; z <= b[2]; ++z)
+            grid[{ x, y, z }].push_back(static_cast<int>(near.size()) - 1);
+    }
+    for (std::size_t f = 0; f < s.triangles.size(); ++f)
+    {
+      Eigen::AlignedBox3d box;
+      for (const int v : s.triangles[f])
+      {
+        box.extend(s.points[v]);
+      }
+      const auto a = key(box.min()), b = key(box.max());
+      for (long long x = a[0]; x <= b[0] && !excluded[f]; ++x)
+        for (long long y = a[1]; y <= b[1] && !excluded[f]; ++y)
+          for (long long z = a[2]; z <= b[2] && !excluded[f]; ++z)
+          {
+            const auto it = grid.find({ x, y, z });
+            for (std::size_t k = 0; it != grid.end() && k < it->second.size() && !excluded[f]; ++k)
+            {
+              excluded[f] = near[it->second[k]].intersects(box) ? 1 : 0;
+            }
+          }
+    }
+  }
+
+  // Before the first refinement: Taubin pairs with umbrella weights, which need no triangle
+  // shape, take the marching-tetrahedra crumple out, so that the refinement's collapses and
+  // flips (and the flow's cotangent weights) work on a surface that no longer folds onto itself.
+  void presmooth()
+  {
+    const Clock::time_point start = Clock::now();
+    const TriangleSurface surface = to_surface(W);
+    const std::vector<char> fixed = fixed_flags(W);
+    std::vector<Eigen::Vector3d> points = surface.points;
+    for (int s = 0; s < Options.presmoothingSteps; ++s)
+    {
+      points = taubin_pair(TriangleSurface{ points, surface.triangles }, fixed,
+        Options.taubinLambda, Options.taubinMu);
+      ++Report.steps;
+    }
+    Report.smoothSeconds += seconds_since(start);
+    apply(surface, std::move(points));
+  }
+
+  // The iteration's moves: relaxation passes, then smoothing steps, chained on the arrays and
+  // checked once as one move (one exact intersection test per iteration, not one per step).
+  // False (with Report.stopReason) when a smoothing step could not be taken; the steps before
+  // it are kept.
+  bool move(int iteration)
+  {
+    const Clock::time_point start = Clock::now();
+    const TriangleSurface surface = to_surface(W);
+    const std::vector<char> fixed = fixed_flags(W);
+    TriangleSurface moving = surface;
+    std::string why;
+    for (int r = 0; Options.remesh && r < Options.relaxationSteps; ++r)
+    {
+      moving.points = relax_tangentially(moving, fixed);
+      ++Report.steps;
+    }
+    bool ok = true;
+    for (int s = 0; ok && s < shape_steps(); ++s)
+    {
+      std::vector<Eigen::Vector3d> next;
+      bool taken = false;
+      ok = shape_step(moving, fixed, next, taken, why);
+      if (ok && taken)
+      {
+        moving.points = std::move(next);
+        ++Report.steps;
+        ++Report.shapeSteps;
+      }
+    }
+    for (int s = 0; ok && s < Options.smoothingSteps; ++s)
+    {
+      std::vector<Eigen::Vector3d> next;
+      ok = smoothing_step(moving, fixed, next, why);
+      if (ok)
+      {
+        moving.points = std::move(next);
+        ++Report.steps;
+      }
+    }
+    Report.smoothSeconds += seconds_since(start);
+    if (Options.iterationHook)
+    {
+      Options.iterationHook(iteration, moving);
+    }
+    apply(surface, std::move(moving.points));
+    return ok || stop(iteration, why);
+  }
+
+private:
+  int shape_steps() const
+  {
+    return Options.smoothing == FairingSmoothing::SurfaceDiffusion && Options.shapeLength > 0.0
+      ? Options.shapeSteps
+      : 0;
+  }
+
+  // One long surface-diffusion step at the shape's scale (FairingOptions::shapeLength), the
+  // moves along the normals only.
+  // `taken` is false when the surface has no thickness to scale the step by (it is then not
+  // counted).
+  bool shape_step(const TriangleSurface& s, const std::vector<char>& fixed,
+    std::vector<Eigen::Vector3d>& next, bool& taken, std::string& why)
+  {
+    taken = false;
+    // The mean thickness 3 V / A (the radius of a ball, the radius of a long tube x 1.5).
+    double volume = 0.0, area = 0.0;
+    for (const std::array<int, 3>& t : s.triangles)
+    {
+      const Eigen::Vector3d& a = s.points[t[0]];
+      const Eigen::Vector3d& b = s.points[t[1]];
+      const Eigen::Vector3d& c = s.points[t[2]];
+      volume += a.dot(b.cross(c)) / 6.0;
+      area += 0.5 * (b - a).cross(c - a).norm();
+    }
+    const double thickness = area > 0.0 ? 3.0 * std::abs(volume) / area : 0.0;
+    next = s.points;
+    if (!(thickness > 0.0) || !std::isfinite(thickness))
+    {
+      return true;
+    }
+    DiffusionFlowOptions flow;
+    flow.time = 1.0;
+    flow.lengthScale = Options.shapeLength * thickness;
+    flow.normalOnly = true;
+    flow.factorize = true;
+    DiffusionFlowReport flowReport;
+    taken = surface_diffusion_step(s, fixed, flow, next, flowReport, why);
+    return taken;
+  }
+
+  // One smoothing step of the chosen kind from `s`.
+  bool smoothing_step(const TriangleSurface& s, const std::vector<char>& fixed,
+    std::vector<Eigen::Vector3d>& next, std::string& why)
+  {
+    switch (Options.smoothing)
+    {
+      case FairingSmoothing::None:
+        next = s.points;
+        return true;
+      case FairingSmoothing::SurfaceDiffusion:
+      {
+        DiffusionFlowOptions flow;
+        flow.time = Options.diffusionTime;
+        flow.lengthScale = Report.flowLengthScale;
+        DiffusionFlowReport flowReport;
+        return surface_diffusion_step(s, fixed, flow, next, flowReport, why);
+      }
+      case FairingSmoothing::Taubin:
+        next = taubin_pair(s, fixed, Options.taubinLambda, Options.taubinMu);
+        return true;
+      case FairingSmoothing::MeanCurvatureFlow:
+      case FairingSmoothing::Fair:
+      {
+        WorkMesh copy = W;
+        set_points(copy, s.points);
+        if (Options.smoothing == FairingSmoothing::MeanCurvatureFlow)
+        {
+          const double time = Options.flowTime * Report.targetEdgeLength * Report.targetEdgeLength;
+          PMP::smooth_shape(copy.mesh, time,
+            PMP::parameters::number_of_iterations(1).vertex_is_constrained_map(copy.fixed));
+        }
+        else
+        {
+          std::vector<VertexIndex> free;
+          for (VertexIndex v : copy.mesh.vertices())
+          {
+            if (!copy.fixed[v])
+            {
+              free.push_back(v);
+            }
+          }
+          if (!PMP::fair(copy.mesh, free))
+          {
+            why = "the fairing system could not be solved";
+            return false;
+          }
+        }
+        restore_fixed(copy);
+        next = to_surface(copy).points;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  const FairingOptions& Options;
+  FairingReport& Report;
+  const SurfaceReport& Input;
+
+  // Repairs what the proposal broke, keeps the rest. A vertex the repair sent back is as free
+  // as any other in the next step: a lasting penalty kept the raw surface's crumple in place
+  // wherever the presmoothing had made an intersection (specks on dense surfaces).
+  void apply(const TriangleSurface& surface, std::vector<Eigen::Vector3d> proposal)
+  {
+    for (VertexIndex v : W.mesh.vertices())
+    {
+      const std::size_t i = v.idx();
+      if (W.fixed[v] || !proposal[i].allFinite())
+      {
+        proposal[i] = surface.points[i];
+      }
+    }
+    const Clock::time_point start = Clock::now();
+    if (Options.checkSelfIntersections)
+    {
+      IntersectionRepairReport repair;
+      repair_step_defects(surface.triangles, surface.points, proposal, Options.repair, repair);
+      Report.defectsRepaired += repair.defects;
+      Report.verticesDamped += repair.verticesDamped;
+      Report.verticesReverted += repair.verticesReverted;
+      Pairs = repair.pairsAfter;
+    }
+    Report.repairSeconds += seconds_since(start);
+    set_points(W, proposal);
+    ++Report.steps;
+  }
+
+  void undone(int iteration, const std::string& what)
+  {
+    ++Report.remeshUndone;
+    Report.warnings.push_back("fairing iteration " + std::to_string(iteration + 1) +
+      ": the refinement pass was " + what);
+  }
+
+  bool stop(int iteration, const std::string& why)
+  {
+    Report.stopped = true;
+    Report.stopReason = "iteration " + std::to_string(iteration + 1) + ": " + why;
+    Report.warnings.push_back("fairing stopped after " + std::to_string(iteration) + " of " +
+      std::to_string(Options.iterations) + " iterations: " + Report.stopReason);
+    return false;
+  }
+};
+} // namespace
+
+bool fair_surface(const GluedSurface& input,
+  const FairingOptions& options,
+  GluedSurface& output,
+  FairingReport& report,
+  std::string& error)
+{
+  const auto start = std::chrono::steady_clock::now();
+  report = FairingReport();
+  report.iterationsRequested = std::max(options.iterations, 0);
+  output = GluedSurface();
+  error.clear();
+  SurfaceCheckOptions checks;
+  checks.selfIntersections = options.checkSelfIntersections;
+  for (const Eigen::Vector3d& p : input.surface.points)
+  {
+    if (!p.allFinite())
+    {
+      error = "fairing needs finite vertex coordinates";
+      return false;
+    }
+  }
+  report.input = check_surface(input.surface, checks);
+  const SurfaceReport& in = report.input;
+  if (!in.closed() || !in.manifold() || !in.oriented() || in.degenerateTriangles > 0)
+  {
+    error = "fairing needs a closed, manifold, oriented surface without degenerate triangles: " +
+      in.problem(in.genus);
+    return false;
+  }
+  report.inputQuality = measure_surface_quality(input.surface, input.curveVertex);
+
+  if (options.iterations <= 0)
+  {
+    output = input;
+    report.output = report.input;
+    report.outputQuality = report.inputQuality;
+    return true;
+  }
+
+  // Build the working mesh; tiles are numbered by (cell, contour).
+  Fairing fairing(options, report, in);
+  fairing.Pairs = std::max(in.selfIntersections, 0);
+  WorkMesh& w = fairing.W;
+  w.attach();
+  std::vector<std::pair<int, int>> tiles;
+  std::map<std::pair<int, int>, int> tileId;
+  std::vector<VertexIndex> vertex(input.surface.points.size());
+  for (std::size_t i = 0; i < vertex.size(); ++i)
+  {
+    const Eigen::Vector3d& p = input.surface.points[i];
+    vertex[i] = w.mesh.add_vertex(Point3(p.x(), p.y(), p.z()));
+    const bool isFixed = i < input.curveVertex.size() && input.curveVertex[i];
+    w.fixed[vertex[i]] = isFixed;
+    w.fixedPoint[vertex[i]] = w.mesh.point(vertex[i]);
+  }
+  for (std::size_t t = 0; t < input.surface.triangles.size(); ++t)
+  {
+    const auto& tri = input.surface.triangles[t];
+    const Mesh::Face_index f = w.mesh.add_face(vertex[tri[0]], vertex[tri[1]], vertex[tri[2]]);
+    if (f == Mesh::null_face())
+    {
+      error = "fairing could not build a halfedge mesh (triangle " + std::to_string(t) + ")";
+      return false;
+    }
+    const std::pair<int, int> key(t < input.triangleCell.size() ? input.triangleCell[t] : -1,
+      t < input.triangleContour.size() ? input.triangleContour[t] : -1);
+    const auto inserted = tileId.emplace(key, static_cast<int>(tiles.size()));
+    if (inserted.second)
+    {
+      tiles.push_back(key);
+    }
+    w.patch[f] = inserted.first->second;
+  }
+  // Vertices no triangle uses would break the array view (and mean nothing to the surface).
+  for (VertexIndex v : w.mesh.vertices())
+  {
+    if (w.mesh.is_isolated(v))
+    {
+      w.mesh.remove_vertex(v);
+    }
+  }
+  w.mesh.collect_garbage();
+  mark_constraints(w);
+  report.targetEdgeLength = options.targetEdgeLength;
+  if (!(report.targetEdgeLength > 0.0))
+  {
+    // The curves' sampling, coarsened towards the requested length where the curves are
+    // denser than it (dense segmentation contours), but never beyond maxCoarsening times it:
+    // the triangles along the fixed curve edges would become needles.
+    const double curves = mean_length(w, true);
+    report.targetEdgeLength = curves;
+    if (curves > 0.0 && options.preferredEdgeLength > curves)
+    {
+      report.targetEdgeLength =
+        std::min(options.preferredEdgeLength, std::max(1.0, options.maxCoarsening) * curves);
+      // The flow keeps smoothing at the curves' scale: on a coarser mesh a step in units of
+      // its own edge length would smooth the shape itself away (thin parts became spikes).
+      report.flowLengthScale = curves;
+    }
+  }
+  if (!(report.targetEdgeLength > 0.0))
+  {
+    report.targetEdgeLength = mean_length(w, false);
+  }
+
+  if (options.presmoothingSteps > 0 && options.smoothing != FairingSmoothing::None)
+  {
+    fairing.presmooth();
+  }
+  // A cancel is checked between passes: a pass is at most a few seconds on the largest meshes.
+  auto carry_on = [&](double done) {
+    if (!options.progress || options.progress(done))
+    {
+      return true;
+    }
+    report.stopped = true;
+    report.stopReason = "cancelled";
+    return false;
+  };
+  const double passes = 2.0 * std::max(1, options.iterations);
+  for (int iteration = 0; iteration < options.iterations; ++iteration)
+  {
+    if (options.remesh)
+    {
+      fairing.remesh(iteration);
+    }
+    if (!carry_on((2.0 * iteration + 1.0) / passes) || !fairing.move(iteration))
+    {
+      break;
+    }
+    ++report.iterationsReached;
+    if (!carry_on((2.0 * iteration + 2.0) / passes))
+    {
+      break;
+    }
+  }
+  output = to_glued(w, tiles);
+  report.output = check_surface(output.surface, checks);
+  report.outputQuality = measure_surface_quality(output.surface, output.curveVertex);
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return true;
+}
+
+} // namespace tcr

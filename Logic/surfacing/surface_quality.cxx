@@ -1,0 +1,123 @@
+// Dihedral angles over the edges of a triangle list (see surface_quality.h). The angle at an
+// edge is the one between the two unit normals of its triangles, so 0 on a flat patch and 180
+// on a fold; a triangle of zero area has no normal and its edges are left out.
+#include "surfacing/surface_quality.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+
+namespace tcr
+{
+
+SurfaceQuality measure_surface_quality(
+  const TriangleSurface& surface, const std::vector<char>& curveVertex)
+{
+  SurfaceQuality q;
+  const int nv = static_cast<int>(surface.points.size());
+  const int nf = static_cast<int>(surface.triangles.size());
+  std::vector<Eigen::Vector3d> normal(nf, Eigen::Vector3d::Zero());
+  std::vector<char> hasNormal(nf, 0);
+  double minAngle = 180.0;
+  double lengthSum = 0.0;
+  long long lengthCount = 0;
+  for (int t = 0; t < nf; ++t)
+  {
+    const auto& tri = surface.triangles[t];
+    if (tri[0] < 0 || tri[1] < 0 || tri[2] < 0 || tri[0] >= nv || tri[1] >= nv || tri[2] >= nv)
+    {
+      continue;
+    }
+    const Eigen::Vector3d& a = surface.points[tri[0]];
+    const Eigen::Vector3d& b = surface.points[tri[1]];
+    const Eigen::Vector3d& c = surface.points[tri[2]];
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    const double length = n.norm();
+    if (!(length > 0.0))
+    {
+      continue;
+    }
+    normal[t] = n / length;
+    hasNormal[t] = 1;
+    const Eigen::Vector3d* p[3] = { &a, &b, &c };
+    for (int k = 0; k < 3; ++k)
+    {
+      const Eigen::Vector3d u = *p[(k + 1) % 3] - *p[k];
+      const Eigen::Vector3d v = *p[(k + 2) % 3] - *p[k];
+      const double angle = std::atan2(u.cross(v).norm(), u.dot(v)) * 180.0 / M_PI;
+      minAngle = std::min(minAngle, angle);
+      lengthSum += u.norm();
+      ++lengthCount;
+    }
+  }
+
+  // Edge -> the triangles using it (the first two, and how many).
+  struct Use
+  {
+    int first = -1;
+    int second = -1;
+    int count = 0;
+  };
+  std::unordered_map<std::uint64_t, Use> edges;
+  edges.reserve(static_cast<std::size_t>(nf) * 2);
+  for (int t = 0; t < nf; ++t)
+  {
+    if (!hasNormal[t])
+    {
+      continue;
+    }
+    const auto& tri = surface.triangles[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = std::min(tri[k], tri[(k + 1) % 3]);
+      const int b = std::max(tri[k], tri[(k + 1) % 3]);
+      Use& u = edges[(static_cast<std::uint64_t>(b) << 32) | static_cast<std::uint32_t>(a)];
+      (u.count == 0 ? u.first : u.second) = t;
+      ++u.count;
+    }
+  }
+
+  std::vector<double> angles;
+  angles.reserve(edges.size());
+  double curveSum = 0.0;
+  double otherSum = 0.0;
+  for (const auto& [key, use] : edges)
+  {
+    if (use.count != 2)
+    {
+      continue;
+    }
+    const double cosine = std::max(-1.0, std::min(1.0, normal[use.first].dot(normal[use.second])));
+    const double angle = std::acos(cosine) * 180.0 / M_PI;
+    angles.push_back(angle);
+    const int a = static_cast<int>(key & 0xffffffffu);
+    const int b = static_cast<int>(key >> 32);
+    const bool curve = a < static_cast<int>(curveVertex.size()) &&
+      b < static_cast<int>(curveVertex.size()) && curveVertex[a] && curveVertex[b];
+    (curve ? curveSum : otherSum) += angle;
+    q.curveEdges += curve ? 1 : 0;
+  }
+  q.edges = static_cast<int>(angles.size());
+  if (q.edges == 0)
+  {
+    return q;
+  }
+  std::sort(angles.begin(), angles.end());
+  double sum = 0.0;
+  for (double a : angles)
+  {
+    sum += a;
+  }
+  q.dihedralMean = sum / q.edges;
+  q.dihedralP95 = angles[std::min<std::size_t>(angles.size() - 1,
+    static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(angles.size()))) - 1)];
+  q.dihedralMax = angles.back();
+  q.curveDihedralMean = q.curveEdges > 0 ? curveSum / q.curveEdges : 0.0;
+  q.otherDihedralMean = q.edges > q.curveEdges ? otherSum / (q.edges - q.curveEdges) : 0.0;
+  q.minAngle = minAngle;
+  q.meanEdgeLength = lengthCount > 0 ? lengthSum / static_cast<double>(lengthCount) : 0.0;
+  return q;
+}
+
+} // namespace tcr

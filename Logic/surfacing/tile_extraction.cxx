@@ -1,0 +1,285 @@
+// Marching tetrahedra with snapping (paper Sec. 6). One pass per contour:
+//  1. extract_level_set at the contour's symbolic level labels every crossed edge with its
+//     level-set component; the contour's components are those whose loops equal its loops.
+//  2. Every crossed edge of those components gets one tile vertex, created on first use: the
+//     curve end of a boundary edge with exactly one end on a section curve (snapping), else the
+//     linear interpolation of the level along the edge.
+//  3. Every tetrahedron whose crossed edges belong to the contour gets its 1 or 2 triangles.
+//
+// Orientation without geometry: for a positively oriented tetrahedron (v0, v1, v2, v3), the
+// faces opposite v0..v3 are outward as (1 2 3), (0 3 2), (0 1 3), (0 2 1). With one vertex s
+// above the level, the cut triangle on the edges from s, taken in the order of the outward face
+// opposite s, has the normal of that face: away from s, from inside to outside. With two above
+// (a, b) and two below (c, d), (a, b, c, d) an even permutation, the quadrilateral
+// (ac, ad, bd, bc) is outward (checked on the reference tetrahedron; TestTileExtraction checks
+// every case against the gradient). Being combinatorial, this holds for slivers too.
+//
+// Why clamp to [delta, 1 - delta]: representative levels may equal a vertex value, the tie
+// being broken symbolically (contour_topology.h). Unclamped, every crossed edge at that vertex
+// would put its contour vertex on it, making zero-area triangles that are not snapping's and that
+// the glue step would have to collapse; clamping keeps them distinct and moves them by at most
+// delta of an edge.
+#include "surfacing/tile_extraction.h"
+
+#include <algorithm>
+#include <unordered_map>
+
+namespace tcr
+{
+
+namespace
+{
+const int kOpposite[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+
+bool is_even_permutation(const std::array<int, 4>& p)
+{
+  int inversions = 0;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = i + 1; j < 4; ++j)
+    {
+      inversions += p[i] > p[j] ? 1 : 0;
+    }
+  }
+  return inversions % 2 == 0;
+}
+
+double squared_distance(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{
+  const double x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
+  return x * x + y * y + z * z;
+}
+
+int edge_index(const TetTopology& topology, int a, int b)
+{
+  const std::array<int, 2> key = { std::min(a, b), std::max(a, b) };
+  const auto it = std::lower_bound(topology.edges.begin(), topology.edges.end(), key);
+  return (it != topology.edges.end() && *it == key) ? static_cast<int>(it - topology.edges.begin())
+                                                    : -1;
+}
+} // namespace
+
+bool extract_contour(const TetMesh& mesh,
+  const TetTopology& topology,
+  const CellContourTree& tree,
+  const TilingContour& contour,
+  int contourIndex,
+  const TileExtractionOptions& options,
+  Tile& tile,
+  std::string& error)
+{
+  LevelSet levelSet;
+  extract_level_set(mesh, topology, tree.nodeOfVertex, tree.nodeValue, contour.level, levelSet);
+  std::vector<char> selected(levelSet.components.size(), 0);
+  int selectedCount = 0;
+  for (std::size_t c = 0; c < levelSet.components.size(); ++c)
+  {
+    if (levelSet.components[c].loops == contour.loops)
+    {
+      selected[c] = 1;
+      ++selectedCount;
+    }
+  }
+  if (selectedCount == 0)
+  {
+    std::string loops;
+    for (int l : contour.loops)
+    {
+      loops += (loops.empty() ? "" : " ") + std::to_string(l);
+    }
+    error = "cell " + std::to_string(tile.cell) + ", contour " + std::to_string(contourIndex) +
+            ": no level-set component at level " + std::to_string(contour.level.value) +
+            " is bounded by exactly loops {" + loops + "}";
+    return false;
+  }
+
+  const auto value = [&](int v) { return tree.nodeValue[tree.nodeOfVertex[v]]; };
+  const auto above = [&](int v)
+  {
+    const int n = tree.nodeOfVertex[v];
+    const double x = tree.nodeValue[n];
+    return x > contour.level.value || (x == contour.level.value && n > contour.level.tieBreak);
+  };
+  const auto on_curve = [&](int v)
+  { return v < mesh.boundaryVertexCount && mesh.curveLoop[v] >= 0; };
+
+  // Tile vertex of each mesh edge, and of each snapped boundary vertex (shared by all contours
+  // of the tile, so one curve vertex is one tile vertex).
+  std::unordered_map<int, int> vertexOfEdge;
+  std::unordered_map<int, int> vertexOfBoundaryVertex;
+  for (std::size_t i = 0; i < tile.points.size(); ++i)
+  {
+    if (tile.vertexBoundaryVertex[i] >= 0)
+    {
+      vertexOfBoundaryVertex[tile.vertexBoundaryVertex[i]] = static_cast<int>(i);
+    }
+  }
+  const auto tile_vertex = [&](int e) -> int
+  {
+    const auto found = vertexOfEdge.find(e);
+    if (found != vertexOfEdge.end())
+    {
+      return found->second;
+    }
+    const int a = topology.edges[e][0], b = topology.edges[e][1];
+    int id = -1;
+    if (options.snap && topology.boundaryEdge[e])
+    {
+      const bool ca = on_curve(a), cb = on_curve(b);
+      if (ca != cb)
+      {
+        const int s = ca ? a : b;
+        const auto snapped = vertexOfBoundaryVertex.find(s);
+        if (snapped != vertexOfBoundaryVertex.end())
+        {
+          id = snapped->second;
+        }
+        else
+        {
+          id = static_cast<int>(tile.points.size());
+          tile.points.push_back(mesh.points[s]);
+          tile.vertexEdge.push_back(-1);
+          tile.vertexBoundaryVertex.push_back(s);
+          tile.vertexContour.push_back(contourIndex);
+          tile.vertexCurveEnd.push_back(-1);
+          vertexOfBoundaryVertex[s] = id;
+        }
+      }
+      else
+      {
+        ++tile.unsnappedBoundaryCrossings;
+      }
+    }
+    if (id < 0)
+    {
+      const double fa = value(a), fb = value(b);
+      double t = fb != fa ? (contour.level.value - fa) / (fb - fa) : 0.5;
+      t = std::min(std::max(t, options.delta), 1.0 - options.delta);
+      const auto& pa = mesh.points[a];
+      const auto& pb = mesh.points[b];
+      id = static_cast<int>(tile.points.size());
+      tile.points.push_back(
+        { pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1]), pa[2] + t * (pb[2] - pa[2]) });
+      tile.vertexEdge.push_back(e);
+      tile.vertexBoundaryVertex.push_back(-1);
+      tile.vertexContour.push_back(contourIndex);
+      tile.vertexCurveEnd.push_back(on_curve(a) != on_curve(b) ? (on_curve(a) ? a : b) : -1);
+    }
+    vertexOfEdge[e] = id;
+    return id;
+  };
+  const auto add_triangle = [&](int t, int p, int q, int r)
+  {
+    tile.triangles.push_back({ p, q, r });
+    tile.triangleContour.push_back(contourIndex);
+    tile.triangleTet.push_back(t);
+  };
+
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+  {
+    const auto& v = mesh.tets[t];
+    std::array<char, 4> up;
+    int upCount = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      up[i] = above(v[i]) ? 1 : 0;
+      upCount += up[i];
+    }
+    if (upCount == 0 || upCount == 4)
+    {
+      continue;
+    }
+    // All crossed edges of a tetrahedron lie in one component (they are joined through it).
+    const auto upEnd = std::find(up.begin(), up.end(), 1) - up.begin();
+    const auto downEnd = std::find(up.begin(), up.end(), 0) - up.begin();
+    const int first = edge_index(topology, v[upEnd], v[downEnd]);
+    const int component = first >= 0 ? levelSet.componentOfEdge[first] : -1;
+    if (component < 0 || !selected[component])
+    {
+      continue;
+    }
+    const auto cut = [&](int i, int j) { return tile_vertex(edge_index(topology, v[i], v[j])); };
+    const int ti = static_cast<int>(t);
+    if (upCount == 1 || upCount == 3)
+    {
+      const char lonely = upCount == 1 ? 1 : 0;
+      const int s = static_cast<int>(std::find(up.begin(), up.end(), lonely) - up.begin());
+      const int x = cut(s, kOpposite[s][0]), y = cut(s, kOpposite[s][1]);
+      const int z = cut(s, kOpposite[s][2]);
+      if (upCount == 1)
+      {
+        add_triangle(ti, x, y, z);
+      }
+      else
+      {
+        add_triangle(ti, x, z, y);
+      }
+      continue;
+    }
+    std::array<int, 4> p; // a, b above; c, d below; (a, b, c, d) even
+    int na = 0, nc = 2;
+    for (int i = 0; i < 4; ++i)
+    {
+      p[up[i] ? na++ : nc++] = i;
+    }
+    if (!is_even_permutation(p))
+    {
+      std::swap(p[2], p[3]);
+    }
+    const int ac = cut(p[0], p[2]), ad = cut(p[0], p[3]), bd = cut(p[1], p[3]);
+    const int bc = cut(p[1], p[2]);
+    if (squared_distance(tile.points[ac], tile.points[bd]) <=
+        squared_distance(tile.points[ad], tile.points[bc]))
+    {
+      add_triangle(ti, ac, ad, bd);
+      add_triangle(ti, ac, bd, bc);
+    }
+    else
+    {
+      add_triangle(ti, ac, ad, bc);
+      add_triangle(ti, ad, bd, bc);
+    }
+  }
+  return true;
+}
+
+bool extract_tile(const CellExploration& exploration,
+  const TetTopology& topology,
+  const CellCandidate& candidate,
+  int cell,
+  const TileExtractionOptions& options,
+  Tile& tile,
+  std::string& error)
+{
+  tile = Tile();
+  tile.cell = cell;
+  for (std::size_t k = 0; k < candidate.contours.size(); ++k)
+  {
+    if (!extract_contour(exploration.mesh,
+          topology,
+          exploration.contourTree,
+          candidate.contours[k],
+          static_cast<int>(k),
+          options,
+          tile,
+          error))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool extract_tile(const CellExploration& exploration,
+  const CellCandidate& candidate,
+  int cell,
+  const TileExtractionOptions& options,
+  Tile& tile,
+  std::string& error)
+{
+  TetTopology topology;
+  tet_topology(exploration.mesh.tets, topology);
+  return extract_tile(exploration, topology, candidate, cell, options, tile, error);
+}
+
+} // namespace tcr

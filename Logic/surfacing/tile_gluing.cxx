@@ -1,0 +1,466 @@
+// Gluing tiles (see tile_gluing.h for the passes). Everything is exact combinatorics on indices
+// plus exact comparisons of coordinates; no geometry is constructed, so the curve vertices keep
+// their input coordinates bit for bit. Deterministic: vertices are numbered in tile order, and
+// removals keep the order of the remaining triangles.
+#include "surfacing/tile_gluing.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <map>
+#include <numeric>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace tcr
+{
+
+namespace
+{
+struct KeyHash
+{
+  std::size_t operator()(const TileVertexKey& k) const
+  {
+    std::uint64_t h = 1469598103934665603ull;
+    for (double x : k)
+    {
+      std::uint64_t bits;
+      std::memcpy(&bits, &x, sizeof bits);
+      h = (h ^ bits) * 1099511628211ull;
+    }
+    return static_cast<std::size_t>(h);
+  }
+};
+
+int find_root(std::vector<int>& parent, int i)
+{
+  while (parent[i] != i)
+  {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+
+// One key per undirected edge.
+std::uint64_t edge_key(std::uint32_t a, std::uint32_t b)
+{
+  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+}
+
+// +1 when (a, b, c) is an even permutation of its sorted order, -1 when odd.
+int orientation_sign(const std::array<int, 3>& t)
+{
+  int inversions = (t[0] > t[1]) + (t[0] > t[2]) + (t[1] > t[2]);
+  return inversions % 2 == 0 ? 1 : -1;
+}
+} // namespace
+
+void merge_tiles(const std::vector<Tile>& tiles, GluedSurface& glued, GlueReport& report)
+{
+  glued = GluedSurface();
+  report = GlueReport();
+
+  // Pass 1: merge snapped vertices by key.
+  std::vector<Eigen::Vector3d> points;
+  std::vector<char> curve;
+  std::vector<int> curveEnd; // surface vertex of the curve end of an interpolated vertex
+  std::unordered_map<TileVertexKey, int, KeyHash> vertexOfKey;
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<int> triangleCell, triangleContour;
+  for (const Tile& tile : tiles)
+  {
+    report.unsnappedBoundaryCrossings += tile.unsnappedBoundaryCrossings;
+    std::vector<int> global(tile.points.size());
+    for (std::size_t i = 0; i < tile.points.size(); ++i)
+    {
+      ++report.tileVertices;
+      const auto& p = tile.points[i];
+      if (tile.vertexBoundaryVertex[i] >= 0)
+      {
+        const auto inserted = vertexOfKey.emplace(p, static_cast<int>(points.size()));
+        if (!inserted.second)
+        {
+          global[i] = inserted.first->second;
+          ++report.mergedSnappedVertices;
+          continue;
+        }
+      }
+      global[i] = static_cast<int>(points.size());
+      points.emplace_back(p[0], p[1], p[2]);
+      curve.push_back(tile.vertexBoundaryVertex[i] >= 0 ? 1 : 0);
+      curveEnd.push_back(-1);
+    }
+    // The snapped vertex of each interpolated vertex's curve end, when the tile has it.
+    std::unordered_map<int, int> snappedOf;
+    for (std::size_t i = 0; i < tile.points.size(); ++i)
+    {
+      if (tile.vertexBoundaryVertex[i] >= 0)
+      {
+        snappedOf[tile.vertexBoundaryVertex[i]] = global[i];
+      }
+    }
+    for (std::size_t i = 0; i < tile.points.size() && i < tile.vertexCurveEnd.size(); ++i)
+    {
+      const auto found = snappedOf.find(tile.vertexCurveEnd[i]);
+      if (tile.vertexBoundaryVertex[i] < 0 && found != snappedOf.end())
+      {
+        curveEnd[global[i]] = found->second;
+      }
+    }
+    for (std::size_t t = 0; t < tile.triangles.size(); ++t)
+    {
+      const auto& tri = tile.triangles[t];
+      triangles.push_back({ global[tri[0]], global[tri[1]], global[tri[2]] });
+      triangleCell.push_back(tile.cell);
+      triangleContour.push_back(tile.triangleContour[t]);
+    }
+  }
+
+  // Pass 2: collapse zero-length edges.
+  const int nv = static_cast<int>(points.size());
+  std::vector<int> parent(nv);
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto unite = [&](int a, int b)
+  {
+    a = find_root(parent, a);
+    b = find_root(parent, b);
+    if (curve[b] && !curve[a])
+    {
+      std::swap(a, b);
+    }
+    parent[b] = a; // a curve vertex stays the representative
+  };
+  for (const auto& tri : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = find_root(parent, tri[k]), b = find_root(parent, tri[(k + 1) % 3]);
+      if (a != b && points[a] == points[b])
+      {
+        unite(a, b);
+        ++report.zeroLengthEdgesCollapsed;
+      }
+    }
+  }
+
+  // Passes 3 and 4 on the current contraction: drop triangles with a repeated vertex, then
+  // folded pairs (same vertices, opposite orientations), first come first paired.
+  std::vector<std::array<int, 3>> kept;
+  std::vector<int> keptCell, keptContour;
+  std::vector<char> removed;
+  const auto clean = [&]()
+  {
+    kept.clear();
+    keptCell.clear();
+    keptContour.clear();
+    report.degenerateTrianglesRemoved = 0;
+    report.foldedPairsRemoved = 0;
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+    {
+      std::array<int, 3> tri;
+      for (int k = 0; k < 3; ++k)
+      {
+        tri[k] = find_root(parent, triangles[t][k]);
+      }
+      if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
+      {
+        ++report.degenerateTrianglesRemoved;
+        continue;
+      }
+      kept.push_back(tri);
+      keptCell.push_back(triangleCell[t]);
+      keptContour.push_back(triangleContour[t]);
+    }
+    removed.assign(kept.size(), 0);
+    std::map<std::array<int, 3>, std::vector<int>> bySet;
+    for (std::size_t t = 0; t < kept.size(); ++t)
+    {
+      std::array<int, 3> key = kept[t];
+      std::sort(key.begin(), key.end());
+      bySet[key].push_back(static_cast<int>(t));
+    }
+    for (const auto& [key, list] : bySet)
+    {
+      if (list.size() < 2)
+      {
+        continue;
+      }
+      std::vector<int> positive, negative;
+      for (int t : list)
+      {
+        (orientation_sign(kept[t]) > 0 ? positive : negative).push_back(t);
+      }
+      const std::size_t pairs = std::min(positive.size(), negative.size());
+      for (std::size_t i = 0; i < pairs; ++i)
+      {
+        removed[positive[i]] = removed[negative[i]] = 1;
+        ++report.foldedPairsRemoved;
+      }
+    }
+  };
+
+  // Bubble collapse (completes the pinch repair): snapping the boundary crossings at c, and then
+  // a pinch vertex v, onto c contracts the whole boundary of a disc S of the contour (the part
+  // of the contour cut off by the chord through v) into c, so S becomes a closed sphere that
+  // touches the rest of the surface only at c. All of its vertices but c are interpolated
+  // vertices on mesh edges ending at c. Snapping them onto c as well makes every triangle of S
+  // degenerate: S disappears, which is the contraction of S into c, and nothing else changes.
+  // A candidate is an edge-connected set of triangles that is closed, has Euler
+  // characteristic 2, contains c, and whose other vertices are used by no other triangle and
+  // all have curve end c; c must keep triangles outside it. Returns the vertices snapped.
+  const auto collapse_bubbles = [&]() -> int
+  {
+    const int nk = static_cast<int>(kept.size());
+    std::vector<int> group(nk);
+    std::iota(group.begin(), group.end(), 0);
+    std::unordered_map<std::uint64_t, std::vector<int>> trianglesOfEdge;
+    for (int t = 0; t < nk; ++t)
+    {
+      for (int k = 0; removed[t] == 0 && k < 3; ++k)
+      {
+        const std::uint32_t a = kept[t][k], b = kept[t][(k + 1) % 3];
+        trianglesOfEdge[edge_key(a, b)].push_back(t);
+      }
+    }
+    for (const auto& [key, list] : trianglesOfEdge)
+    {
+      for (std::size_t i = 1; i < list.size(); ++i)
+      {
+        group[find_root(group, list[i])] = find_root(group, list[0]);
+      }
+    }
+    // Per group: triangles, and the groups each vertex is in.
+    std::unordered_map<int, std::vector<int>> trianglesOfGroup;
+    std::unordered_map<int, std::vector<int>> groupsOfVertex;
+    for (int t = 0; t < nk; ++t)
+    {
+      if (removed[t])
+      {
+        continue;
+      }
+      const int g = find_root(group, t);
+      trianglesOfGroup[g].push_back(t);
+      for (int v : kept[t])
+      {
+        auto& list = groupsOfVertex[v];
+        if (std::find(list.begin(), list.end(), g) == list.end())
+        {
+          list.push_back(g);
+        }
+      }
+    }
+    int snapped = 0;
+    std::vector<int> order;
+    for (const auto& [g, list] : trianglesOfGroup)
+    {
+      order.push_back(g);
+    }
+    std::sort(order.begin(), order.end()); // deterministic
+    for (int g : order)
+    {
+      const std::vector<int>& list = trianglesOfGroup[g];
+      // The pinch vertex: the one curve vertex, which other groups use too.
+      int c = -1;
+      bool ok = true;
+      // A bubble has one curve vertex: a group with two is rejected at once (the main surface
+      // is one large group, so this check comes before any per-group bookkeeping).
+      std::vector<int> others;
+      for (std::size_t i = 0; ok && i < list.size(); ++i)
+      {
+        for (const int v : kept[list[i]])
+        {
+          if (curve[v])
+          {
+            ok = ok && (c < 0 || c == v);
+            c = v;
+          }
+          else
+          {
+            others.push_back(v);
+          }
+        }
+      }
+      if (!ok || c < 0 || groupsOfVertex[c].size() < 2)
+      {
+        continue;
+      }
+      std::sort(others.begin(), others.end());
+      others.erase(std::unique(others.begin(), others.end()), others.end());
+      std::map<std::pair<int, int>, int> edgeUses;
+      for (int t : list)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          const int v = kept[t][k], w = kept[t][(k + 1) % 3];
+          ++edgeUses[{ std::min(v, w), std::max(v, w) }];
+        }
+      }
+      for (const auto& [edge, n] : edgeUses)
+      {
+        ok = ok && n == 2; // closed
+      }
+      const int euler = static_cast<int>(others.size()) + 1 - static_cast<int>(edgeUses.size()) +
+                        static_cast<int>(list.size());
+      ok = ok && euler == 2;
+      for (int v : others)
+      {
+        ok = ok && groupsOfVertex[v].size() == 1 && curveEnd[v] >= 0 &&
+             find_root(parent, curveEnd[v]) == c;
+      }
+      if (!ok)
+      {
+        continue;
+      }
+      for (int v : others)
+      {
+        unite(c, v);
+        ++snapped;
+      }
+      auto& cGroups = groupsOfVertex[c];
+      cGroups.erase(std::find(cGroups.begin(), cGroups.end(), g));
+    }
+    return snapped;
+  };
+
+  // Pinch repair: an edge (c, v) in three or more triangles, c a curve vertex and v
+  // interpolated on a mesh edge ending at c, is a chord that snapping the boundary crossings
+  // alone turned into a pinch (an interior mesh vertex next to the curve on both sides of a
+  // sharp turn). Snapping v onto c too removes it; v moves by less than one mesh edge.
+  for (;;)
+  {
+    clean();
+    std::unordered_map<std::uint64_t, int> uses;
+    for (std::size_t t = 0; t < kept.size(); ++t)
+    {
+      for (int k = 0; removed[t] == 0 && k < 3; ++k)
+      {
+        const std::uint32_t a = kept[t][k], b = kept[t][(k + 1) % 3];
+        ++uses[edge_key(a, b)];
+      }
+    }
+    int merged = 0, folds = 0;
+    std::unordered_set<std::uint64_t> overusedCurveEdges; // both ends on curves
+    for (const auto& [key, count] : uses)
+    {
+      if (count < 3)
+      {
+        continue;
+      }
+      const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
+      if (curve[a] && curve[b])
+      {
+        overusedCurveEdges.insert(key);
+      }
+      for (const auto& [c, v] : { std::make_pair(a, b), std::make_pair(b, a) })
+      {
+        // v may have been snapped onto another curve vertex earlier in this pass: never merge
+        // two curve vertices.
+        if (curve[c] && !curve[v] && curveEnd[v] >= 0 && find_root(parent, curveEnd[v]) == c &&
+            !curve[find_root(parent, v)])
+        {
+          unite(c, v);
+          ++merged;
+        }
+      }
+    }
+    report.pinchesSnapped += merged;
+    if (merged == 0)
+    {
+      merged = collapse_bubbles();
+      report.bubblesCollapsed += merged;
+    }
+    // The last resort, when neither a pinch nor a bubble explains what is left: a curve edge
+    // (a, b) in three or more triangles, where one cell's tile folds over the curve, its
+    // triangles on both sides of the edge with their third vertex interpolated next to a or b
+    // (found by the soak run: a cup cut by 9 oblique planes). Snapping those vertices onto
+    // their curve end makes the fold's triangles degenerate; the ones that reach the curve
+    // edge from elsewhere (third vertex on a curve or on an edge away from it) stay.
+    for (std::size_t t = 0; merged == 0 && !overusedCurveEdges.empty() && t < kept.size(); ++t)
+    {
+      for (int k = 0; removed[t] == 0 && k < 3; ++k)
+      {
+        const std::uint32_t a = kept[t][k], b = kept[t][(k + 1) % 3];
+        const int v = kept[t][(k + 2) % 3];
+        if (!overusedCurveEdges.count(edge_key(a, b)) || curve[v] || curveEnd[v] < 0)
+        {
+          continue;
+        }
+        const int end = find_root(parent, curveEnd[v]);
+        if ((end == static_cast<int>(a) || end == static_cast<int>(b)) && !curve[find_root(parent, v)])
+        {
+          unite(end, v);
+          ++report.foldsSnapped;
+          ++folds;
+        }
+      }
+    }
+    merged += folds;
+    if (merged == 0)
+    {
+      break;
+    }
+  }
+
+  // Pass 5: compact and check.
+  std::vector<int> newId(nv, -1);
+  for (std::size_t t = 0; t < kept.size(); ++t)
+  {
+    if (removed[t])
+    {
+      continue;
+    }
+    std::array<int, 3> tri;
+    for (int k = 0; k < 3; ++k)
+    {
+      int& id = newId[kept[t][k]];
+      if (id < 0)
+      {
+        id = static_cast<int>(glued.surface.points.size());
+        glued.surface.points.push_back(points[kept[t][k]]);
+        glued.curveVertex.push_back(curve[kept[t][k]]);
+      }
+      tri[k] = id;
+    }
+    glued.surface.triangles.push_back(tri);
+    glued.triangleCell.push_back(keptCell[t]);
+    glued.triangleContour.push_back(keptContour[t]);
+  }
+  SurfaceCheckOptions checks;
+  checks.selfIntersections = false;
+  report.check = check_surface(glued.surface, checks);
+}
+
+bool glue_tiles(const std::vector<Tile>& tiles,
+  GluedSurface& glued,
+  GlueReport& report,
+  std::string& error)
+{
+  error.clear();
+  merge_tiles(tiles, glued, report);
+  const SurfaceReport& r = report.check;
+  if (r.triangles == 0)
+  {
+    error = "the glued tiles have no triangles";
+  }
+  else if (!r.closed())
+  {
+    error = "the glued surface is not closed: " + std::to_string(r.boundaryEdges) +
+            " edges border one triangle (" + std::to_string(report.unsnappedBoundaryCrossings) +
+            " boundary crossings could not be snapped to a curve)";
+  }
+  else if (!r.manifold())
+  {
+    error = "the glued surface is not manifold: " + std::to_string(r.nonManifoldEdges) +
+            " edges in three or more triangles, " + std::to_string(r.nonManifoldVertices) +
+            " vertices whose triangles are not one disc";
+  }
+  else if (!r.oriented())
+  {
+    error = "the glued surface is not consistently oriented along " +
+            std::to_string(r.inconsistentEdges) + " edges";
+  }
+  return error.empty();
+}
+
+} // namespace tcr
