@@ -142,19 +142,39 @@ std::string file_format_extension(const std::string& path)
   return name.substr(dot);
 }
 
-bool write_text_atomically(const std::string& path, const std::string& text, std::string* error)
+bool write_stream_atomically(const std::string& path,
+  const std::function<bool(std::ostream& out, std::string* error)>& write, std::string* error)
 {
-  return write_file_atomically(
-    path,
+  return write_file_atomically(path,
     [&](const std::string& temporary, std::string* message) {
-      std::ofstream f(temporary, std::ios::binary);
-      f << text << "\n";
-      f.close();
-      if (!f)
+      std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+      if (!out)
       {
-        *message = path + ": write error";
+        *message = path + ": cannot create the file (" + std::strerror(errno) + ")";
         return false;
       }
+      std::string inner;
+      if (!write(out, &inner))
+      {
+        *message = path + ": " + inner;
+        return false;
+      }
+      out.close();
+      if (!out)
+      {
+        *message = path + ": write error (disk full?)";
+        return false;
+      }
+      return true;
+    },
+    error);
+}
+
+bool write_text_atomically(const std::string& path, const std::string& text, std::string* error)
+{
+  return write_stream_atomically(path,
+    [&](std::ostream& out, std::string*) {
+      out << text << "\n";
       return true;
     },
     error);

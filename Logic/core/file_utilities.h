@@ -6,6 +6,7 @@
 #include "vtkTopoReconLogicModule.h"
 
 #include <functional>
+#include <iosfwd>
 #include <string>
 
 namespace tcr
@@ -26,6 +27,13 @@ VTKTOPORECONLOGIC_EXPORT bool write_file_atomically(const std::string& path,
 /// The shortest decimal text that reads back as exactly `value` (std::to_chars), independent
 /// of the process locale.
 VTKTOPORECONLOGIC_EXPORT std::string format_double(double value);
+
+/// write_file_atomically through a binary output stream: `write` fills `out` and returns false
+/// with a message (without the path) when it finds a fault of its own. Every message names the
+/// path: "path: cannot create the file (reason)", "path: <write's message>", "path: write error
+/// (disk full?)".
+VTKTOPORECONLOGIC_EXPORT bool write_stream_atomically(const std::string& path,
+  const std::function<bool(std::ostream& out, std::string* error)>& write, std::string* error);
 
 /// write_file_atomically of a text (a report): `text` and a final newline, or nothing.
 VTKTOPORECONLOGIC_EXPORT bool write_text_atomically(

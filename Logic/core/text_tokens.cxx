@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <new>
 
 namespace tcr
 {
@@ -151,6 +152,38 @@ void TextTokens::fail(const std::string& message) const
 std::string TextTokens::where(const std::string& message) const
 {
   return this->Source + ":" + std::to_string(this->TokenLine) + ": " + message;
+}
+
+bool run_parser(const std::string& source,
+  const std::function<void(std::vector<std::string>& warnings)>& parse, std::string* error,
+  std::vector<std::string>* warnings)
+{
+  std::vector<std::string> found;
+  try
+  {
+    parse(found);
+  }
+  catch (const ParseError& e)
+  {
+    if (error)
+    {
+      *error = e.what();
+    }
+    return false;
+  }
+  catch (const std::bad_alloc&)
+  {
+    if (error)
+    {
+      *error = source + ": out of memory";
+    }
+    return false;
+  }
+  if (warnings)
+  {
+    warnings->insert(warnings->end(), found.begin(), found.end());
+  }
+  return true;
 }
 
 } // namespace tcr

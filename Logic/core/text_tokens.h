@@ -7,9 +7,11 @@
 #include "vtkTopoReconLogicModule.h"
 
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace tcr
 {
@@ -63,6 +65,13 @@ private:
   int Line = 1;      // line of Pos
   int TokenLine = 1; // line of the last token
 };
+
+/// A text reader's entry point: runs `parse`, which reads the input and collects warnings and
+/// throws ParseError at the first fault. Returns false with that message (or "source: out of
+/// memory") in `error`; on success appends the warnings to `warnings` (either may be null).
+VTKTOPORECONLOGIC_EXPORT bool run_parser(const std::string& source,
+  const std::function<void(std::vector<std::string>& warnings)>& parse, std::string* error,
+  std::vector<std::string>* warnings);
 
 } // namespace tcr
 

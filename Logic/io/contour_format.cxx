@@ -22,10 +22,7 @@
 #include "core/text_tokens.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <cmath>
-#include <fstream>
 #include <iterator>
 #include <limits>
 #include <ostream>
@@ -113,14 +110,22 @@ void read_plane(TextTokens& tokens, int p, RawPlane& raw)
   throw ParseError(tokens.source() + ":" + std::to_string(line) + ": " + message);
 }
 
-// Checks one plane's edges and turns them into oriented curves appended to `set`.
-void build_curves(const TextTokens& tokens, int p, const RawPlane& raw, CrossSectionSet& set,
-  std::vector<std::string>& warnings)
+// Each vertex's first two edges and its number of edges, of one plane.
+struct VertexEdges
 {
-  const std::string name = plane_name(p);
+  std::vector<std::array<int, 2>> incident;
+  std::vector<int> degree;
+};
+
+// Refuses an edge out of range, a loop, or labels that do not separate one material from the
+// outside; counts the edges at each vertex.
+VertexEdges check_edges(const TextTokens& tokens, const std::string& name, const RawPlane& raw)
+{
   const int nv = static_cast<int>(raw.vertices.size());
-  std::vector<std::array<int, 2>> incident(nv, { { -1, -1 } });
-  std::vector<int> degree(nv, 0);
+  VertexEdges edges{ std::vector<std::array<int, 2>>(nv, { { -1, -1 } }),
+    std::vector<int>(nv, 0) };
+  std::vector<std::array<int, 2>>& incident = edges.incident;
+  std::vector<int>& degree = edges.degree;
   for (std::size_t e = 0; e < raw.edges.size(); ++e)
   {
     const Edge& edge = raw.edges[e];
@@ -156,29 +161,44 @@ void build_curves(const TextTokens& tokens, int p, const RawPlane& raw, CrossSec
       ++degree[end];
     }
   }
+  return edges;
+}
+
+// Every curve vertex needs exactly two edges; a vertex of none is ignored with a warning.
+void check_vertex_degrees(const TextTokens& tokens, const std::string& name, const RawPlane& raw,
+  const VertexEdges& edges, std::vector<std::string>& warnings)
+{
+  const int nv = static_cast<int>(raw.vertices.size());
   for (int v = 0; v < nv; ++v)
   {
     const int line = raw.vertexLines[v];
-    if (degree[v] == 1)
+    if (edges.degree[v] == 1)
     {
       fail_at(tokens, line, name + ", vertex " + std::to_string(v) + ": only one edge (line " +
-        std::to_string(raw.edges[incident[v][0]].line) + ") ends here, so the curve is not "
+        std::to_string(raw.edges[edges.incident[v][0]].line) + ") ends here, so the curve is not "
         "closed; every curve vertex needs exactly two edges");
     }
-    if (degree[v] > 2)
+    if (edges.degree[v] > 2)
     {
       fail_at(tokens, line, name + ", vertex " + std::to_string(v) + ": " +
-        std::to_string(degree[v]) + " edges meet here (curves touch or branch); every curve "
-        "vertex needs exactly two edges");
+        std::to_string(edges.degree[v]) + " edges meet here (curves touch or branch); every "
+        "curve vertex needs exactly two edges");
     }
-    if (degree[v] == 0)
+    if (edges.degree[v] == 0)
     {
       warnings.push_back(tokens.source() + ":" + std::to_string(line) + ": " + name +
         ", vertex " + std::to_string(v) + " belongs to no edge and is ignored");
     }
   }
+}
 
-  // Sign of d (or a refit), judged on the vertices that belong to curves.
+// The plane of the stated equation: the sign of d (or a refit) judged on the vertices that
+// belong to curves. `vertices` are projected onto a refitted plane.
+Plane fit_plane(const TextTokens& tokens, const std::string& name, const RawPlane& raw,
+  const std::vector<int>& degree, std::vector<Eigen::Vector3d>& vertices,
+  std::vector<std::string>& warnings)
+{
+  const int nv = static_cast<int>(raw.vertices.size());
   std::vector<Eigen::Vector3d> used;
   used.reserve(nv);
   for (int v = 0; v < nv; ++v)
@@ -190,7 +210,6 @@ void build_curves(const TextTokens& tokens, int p, const RawPlane& raw, CrossSec
   }
   Plane plane;
   std::string detail;
-  std::vector<Eigen::Vector3d> vertices = raw.vertices; // projected when the plane is refitted
   switch (plane_from_equation(raw.abc, raw.d, used, PlaneEquationTolerances(), plane, &detail))
   {
     case PlaneEquationFit::Stated:
@@ -212,6 +231,97 @@ void build_curves(const TextTokens& tokens, int p, const RawPlane& raw, CrossSec
       fail_at(tokens, raw.line, name + ": the plane equation does not match its " +
         std::to_string(used.size()) + " vertices: " + detail);
   }
+  return plane;
+}
+
+// The cycle through vertex s (its lowest), walked from there and oriented with its material
+// on the left; refused when the material changes side or changes along it.
+Curve walk_cycle(const TextTokens& tokens, const std::string& name, const RawPlane& raw,
+  const VertexEdges& edges, int s, const std::vector<Eigen::Vector3d>& vertices,
+  std::vector<char>& done)
+{
+  const std::vector<std::array<int, 2>>& incident = edges.incident;
+  std::vector<int> cycle;
+  int forward = 0, backward = 0;
+  int firstFlip = -1;
+  int firstOther = -1; // first edge whose material differs from the cycle's first edge
+  int v = s;
+  int e = incident[s][0];
+  bool firstForward = true;
+  const int material = std::max(raw.edges[e].left, raw.edges[e].right);
+  while (true)
+  {
+    done[v] = 1;
+    cycle.push_back(v);
+    const Edge& edge = raw.edges[e];
+    const int w = edge.i == v ? edge.j : edge.i;
+    // The material side: left of i->j when l1 is the material, else left of j->i.
+    const int from = edge.left != 0 ? edge.i : edge.j;
+    const bool isForward = from == v;
+    if (cycle.size() == 1)
+    {
+      firstForward = isForward;
+    }
+    else if (isForward != firstForward && firstFlip < 0)
+    {
+      firstFlip = e;
+    }
+    (isForward ? forward : backward) += 1;
+    if (std::max(edge.left, edge.right) != material && firstOther < 0)
+    {
+      firstOther = e;
+    }
+    if (w == s)
+    {
+      break;
+    }
+    e = incident[w][0] == e ? incident[w][1] : incident[w][0];
+    v = w;
+  }
+  if (cycle.size() < 3)
+  {
+    fail_at(tokens, raw.edges[incident[s][0]].line, name + ", curve through vertex " +
+      std::to_string(s) + ": a closed curve needs at least 3 vertices, this one has " +
+      std::to_string(cycle.size()) + " (duplicate edge?)");
+  }
+  if (firstFlip >= 0)
+  {
+    fail_at(tokens, raw.edges[firstFlip].line, name + ", curve through vertex " +
+      std::to_string(s) + ": the material changes sides along the curve at this edge (labels "
+      "must keep the same side of a closed curve)");
+  }
+  if (firstOther >= 0)
+  {
+    const Edge& other = raw.edges[firstOther];
+    fail_at(tokens, other.line, name + ", curve through vertex " + std::to_string(s) +
+      ": material " + std::to_string(std::max(other.left, other.right)) + " at this edge, "
+      "but material " + std::to_string(material) + " at line " +
+      std::to_string(raw.edges[incident[s][0]].line) + "; a closed curve bounds one material");
+  }
+  if (backward > 0)
+  {
+    std::reverse(cycle.begin() + 1, cycle.end());
+  }
+  Curve curve;
+  curve.label = material;
+  curve.points.reserve(cycle.size());
+  for (int k : cycle)
+  {
+    curve.points.push_back(vertices[k]);
+  }
+  return curve;
+}
+
+// Checks one plane's edges and turns them into oriented curves appended to `set`.
+void build_curves(const TextTokens& tokens, int p, const RawPlane& raw, CrossSectionSet& set,
+  std::vector<std::string>& warnings)
+{
+  const std::string name = plane_name(p);
+  const int nv = static_cast<int>(raw.vertices.size());
+  const VertexEdges edges = check_edges(tokens, name, raw);
+  check_vertex_degrees(tokens, name, raw, edges, warnings);
+  std::vector<Eigen::Vector3d> vertices = raw.vertices; // projected when the plane is refitted
+  const Plane plane = fit_plane(tokens, name, raw, edges.degree, vertices, warnings);
   const int planeIndex = static_cast<int>(set.planes.size());
   set.planes.push_back(plane);
 
@@ -219,79 +329,12 @@ void build_curves(const TextTokens& tokens, int p, const RawPlane& raw, CrossSec
   std::vector<char> done(nv, 0);
   for (int s = 0; s < nv; ++s)
   {
-    if (degree[s] != 2 || done[s])
+    if (edges.degree[s] != 2 || done[s])
     {
       continue;
     }
-    std::vector<int> cycle;
-    int forward = 0, backward = 0;
-    int firstFlip = -1;
-    int firstOther = -1; // first edge whose material differs from the cycle's first edge
-    int v = s;
-    int e = incident[s][0];
-    bool firstForward = true;
-    const int material = std::max(raw.edges[e].left, raw.edges[e].right);
-    while (true)
-    {
-      done[v] = 1;
-      cycle.push_back(v);
-      const Edge& edge = raw.edges[e];
-      const int w = edge.i == v ? edge.j : edge.i;
-      // The material side: left of i->j when l1 is the material, else left of j->i.
-      const int from = edge.left != 0 ? edge.i : edge.j;
-      const bool isForward = from == v;
-      if (cycle.size() == 1)
-      {
-        firstForward = isForward;
-      }
-      else if (isForward != firstForward && firstFlip < 0)
-      {
-        firstFlip = e;
-      }
-      (isForward ? forward : backward) += 1;
-      if (std::max(edge.left, edge.right) != material && firstOther < 0)
-      {
-        firstOther = e;
-      }
-      if (w == s)
-      {
-        break;
-      }
-      e = incident[w][0] == e ? incident[w][1] : incident[w][0];
-      v = w;
-    }
-    if (cycle.size() < 3)
-    {
-      fail_at(tokens, raw.edges[incident[s][0]].line, name + ", curve through vertex " +
-        std::to_string(s) + ": a closed curve needs at least 3 vertices, this one has " +
-        std::to_string(cycle.size()) + " (duplicate edge?)");
-    }
-    if (firstFlip >= 0)
-    {
-      fail_at(tokens, raw.edges[firstFlip].line, name + ", curve through vertex " +
-        std::to_string(s) + ": the material changes sides along the curve at this edge (labels "
-        "must keep the same side of a closed curve)");
-    }
-    if (firstOther >= 0)
-    {
-      const Edge& other = raw.edges[firstOther];
-      fail_at(tokens, other.line, name + ", curve through vertex " + std::to_string(s) +
-        ": material " + std::to_string(std::max(other.left, other.right)) + " at this edge, "
-        "but material " + std::to_string(material) + " at line " +
-        std::to_string(raw.edges[incident[s][0]].line) + "; a closed curve bounds one material");
-    }
-    if (backward > 0)
-    {
-      std::reverse(cycle.begin() + 1, cycle.end());
-    }
-    Curve curve;
+    Curve curve = walk_cycle(tokens, name, raw, edges, s, vertices, done);
     curve.plane = planeIndex;
-    curve.label = material;
-    curve.points.reserve(cycle.size());
-    for (int k : cycle)
-    {
-      curve.points.push_back(vertices[k]);
-    }
     set.curves.push_back(std::move(curve));
   }
 }
@@ -310,56 +353,40 @@ bool read_contour_stream(std::istream& in, const std::string& source, CrossSecti
     }
     return false;
   }
-  std::vector<std::string> found;
   CrossSectionSet result;
   result.source = source;
   result.labelsExplicit = true;
-  try
+  const bool parsed = run_parser(source,
+    [&](std::vector<std::string>& found) {
+      TextTokens tokens(std::move(text), source);
+      if (tokens.at_end())
+      {
+        tokens.fail("the file is empty");
+      }
+      const long long planes =
+        tokens.read_integer("the plane count", 0, std::numeric_limits<int>::max());
+      // Every plane takes at least six numbers (a b c d nv ne).
+      tokens.require_tokens(static_cast<std::uint64_t>(planes) * 6,
+        std::to_string(planes) + " planes");
+      for (int p = 0; p < planes; ++p)
+      {
+        RawPlane raw;
+        read_plane(tokens, p, raw);
+        build_curves(tokens, p, raw, result, found);
+      }
+      std::string_view extra;
+      if (tokens.next(extra))
+      {
+        tokens.fail("unexpected data after the last of the " + std::to_string(planes) +
+          " planes (is the plane count or a vertex or edge count wrong?)");
+      }
+    },
+    error, warnings);
+  if (!parsed)
   {
-    TextTokens tokens(std::move(text), source);
-    if (tokens.at_end())
-    {
-      tokens.fail("the file is empty");
-    }
-    const long long planes =
-      tokens.read_integer("the plane count", 0, std::numeric_limits<int>::max());
-    // Every plane takes at least six numbers (a b c d nv ne).
-    tokens.require_tokens(static_cast<std::uint64_t>(planes) * 6,
-      std::to_string(planes) + " planes");
-    for (int p = 0; p < planes; ++p)
-    {
-      RawPlane raw;
-      read_plane(tokens, p, raw);
-      build_curves(tokens, p, raw, result, found);
-    }
-    std::string_view extra;
-    if (tokens.next(extra))
-    {
-      tokens.fail("unexpected data after the last of the " + std::to_string(planes) +
-        " planes (is the plane count or a vertex or edge count wrong?)");
-    }
-  }
-  catch (const ParseError& e)
-  {
-    if (error)
-    {
-      *error = e.what();
-    }
-    return false;
-  }
-  catch (const std::bad_alloc&)
-  {
-    if (error)
-    {
-      *error = source + ": out of memory";
-    }
     return false;
   }
   set = std::move(result);
-  if (warnings)
-  {
-    warnings->insert(warnings->end(), found.begin(), found.end());
-  }
   return true;
 }
 
@@ -463,27 +490,9 @@ bool write_contour_stream(const CrossSectionSet& set, std::ostream& out, std::st
 
 bool write_contour(const CrossSectionSet& set, const std::string& path, std::string* error)
 {
-  return write_file_atomically(path,
-    [&set, &path](const std::string& temporary, std::string* message) {
-      std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-      if (!out)
-      {
-        *message = path + ": cannot create the file (" + std::strerror(errno) + ")";
-        return false;
-      }
-      std::string inner;
-      if (!write_contour_stream(set, out, &inner))
-      {
-        *message = path + ": " + inner;
-        return false;
-      }
-      out.close();
-      if (!out)
-      {
-        *message = path + ": write error (disk full?)";
-        return false;
-      }
-      return true;
+  return write_stream_atomically(path,
+    [&set](std::ostream& out, std::string* message) {
+      return write_contour_stream(set, out, message);
     },
     error);
 }

@@ -79,6 +79,154 @@ private:
   vtkNew<vtkCallbackCommand> Command;
 };
 
+// Base64 appended data: each array's header is one base64 unit at its offset, its blocks the
+// next. Decoding from the offset to the end gives the header's words first.
+std::string decoded_base64_from(const std::string& file, std::size_t at)
+{
+  static const std::string alphabet =
+    "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  unsigned value = 0;
+  int bits = 0;
+  for (std::size_t i = at; i < file.size() && out.size() < 8 * 4096; ++i)
+  {
+    const std::size_t digit = alphabet.find(file[i]);
+    if (digit == std::string::npos)
+    {
+      break; // '=' padding ends the header's unit
+    }
+    value = (value << 6) | static_cast<unsigned>(digit);
+    bits += 6;
+    if (bits >= 8)
+    {
+      bits -= 8;
+      out.push_back(static_cast<char>((value >> bits) & 0xff));
+    }
+  }
+  return out;
+}
+
+// How the file's appended arrays are headed (the root's header_type, byte_order and
+// compressor) and the checks of one array's header.
+struct AppendedHeaders
+{
+  std::size_t word = 4; // bytes per header word
+  bool swap = false;    // big-endian words
+  bool compressed = false;
+  double ratio = 20000.0; // the compressor's largest inflation
+
+  bool read_word(const std::string& bytes, std::size_t at, std::uint64_t& value) const
+  {
+    if (at > bytes.size() || bytes.size() - at < word)
+    {
+      return false;
+    }
+    value = 0;
+    for (std::size_t k = 0; k < word; ++k)
+    {
+      const std::size_t byte = swap ? word - 1 - k : k;
+      value |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[at + byte])) << (8 * k);
+    }
+    return true;
+  }
+  bool inflation_plausible(std::uint64_t blocks, std::uint64_t blockSize, std::uint64_t lastSize,
+    std::uint64_t compressedTotal) const
+  {
+    const double uncompressed = static_cast<double>(blocks - 1) * static_cast<double>(blockSize) +
+      static_cast<double>(lastSize > 0 ? lastSize : blockSize);
+    return uncompressed <= ratio * static_cast<double>(compressedTotal) + 4096.0;
+  }
+  std::string base64_array_fault(const std::string& file, std::size_t at) const;
+  std::string raw_array_fault(const std::string& bytes, std::size_t at) const;
+};
+
+// The header alone is checked (sizes against the text that is left, 3 bytes per 4
+// characters); VTK decodes the blocks within what it has.
+std::string AppendedHeaders::base64_array_fault(const std::string& file, std::size_t at) const
+{
+  const std::string bytes = decoded_base64_from(file, at);
+  const std::size_t left = (file.size() - at) / 4 * 3;
+  std::uint64_t count = 0;
+  if (!read_word(bytes, 0, count))
+  {
+    return "an appended array's header is corrupt";
+  }
+  if (!compressed)
+  {
+    if (count > left)
+    {
+      return "an appended array runs past the end of the file";
+    }
+    return std::string();
+  }
+  std::uint64_t blockSize = 0, lastSize = 0;
+  if (!read_word(bytes, word, blockSize) || !read_word(bytes, 2 * word, lastSize) ||
+    count > left / word || (count > 0 && (blockSize == 0 || lastSize > blockSize)))
+  {
+    return "an appended array's compression header is corrupt";
+  }
+  std::uint64_t compressedTotal = 0;
+  for (std::uint64_t b = 0; b < count; ++b)
+  {
+    std::uint64_t size = 0;
+    if (!read_word(bytes, (3 + b) * word, size) || size > left)
+    {
+      return "an appended array's compression header is corrupt";
+    }
+    compressedTotal += size;
+  }
+  if (compressedTotal > left)
+  {
+    return "an appended array's compressed blocks run past the end of the file";
+  }
+  if (count > 0 && !inflation_plausible(count, blockSize, lastSize, compressedTotal))
+  {
+    return "an appended array claims more data than its compressed blocks can hold";
+  }
+  return std::string();
+}
+
+// Raw appended data: the header words at the array's offset, its blocks after them.
+std::string AppendedHeaders::raw_array_fault(const std::string& bytes, std::size_t at) const
+{
+  std::uint64_t total = 0, blocks = 0;
+  if (!compressed)
+  {
+    if (!read_word(bytes, at, total) || total > bytes.size() - at - word)
+    {
+      return "an appended array runs past the end of the file";
+    }
+    return std::string();
+  }
+  std::uint64_t blockSize = 0, lastSize = 0;
+  if (!read_word(bytes, at, blocks) || !read_word(bytes, at + word, blockSize) ||
+    !read_word(bytes, at + 2 * word, lastSize) || blocks > (bytes.size() - at) / word ||
+    (blocks > 0 && (blockSize == 0 || lastSize > blockSize)))
+  {
+    return "an appended array's compression header is corrupt";
+  }
+  std::uint64_t compressedTotal = 0;
+  for (std::uint64_t b = 0; b < blocks; ++b)
+  {
+    std::uint64_t size = 0;
+    if (!read_word(bytes, at + (3 + b) * word, size) || size > bytes.size())
+    {
+      return "an appended array's compression header is corrupt";
+    }
+    compressedTotal += size;
+  }
+  const std::uint64_t header = (3 + blocks) * word;
+  if (header > bytes.size() - at || compressedTotal > bytes.size() - at - header)
+  {
+    return "an appended array's compressed blocks run past the end of the file";
+  }
+  if (blocks > 0 && !inflation_plausible(blocks, blockSize, lastSize, compressedTotal))
+  {
+    return "an appended array claims more data than its compressed blocks can hold";
+  }
+  return std::string();
+}
+
 // The raw appended data's block headers, which VTK 9.1 trusts when it reads them (a corrupt
 // compressed-block header crashed it in vtkXMLDataParser::ReadBlock, found by the fuzz
 // replay): every appended array's header and blocks must lie inside the file and add up to
@@ -101,32 +249,6 @@ std::string appended_data_fault(const std::string& path, vtkXMLDataElement* root
   {
     return "cannot read the file";
   }
-  // Base64 appended data: each array's header is one base64 unit at its offset, its blocks the
-  // next. Decoding from the offset to the end gives the header's words first.
-  const auto decoded_from = [&](std::size_t at) {
-    static const std::string alphabet =
-      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    unsigned value = 0;
-    int bits = 0;
-    for (std::size_t i = at; i < file.size() && out.size() < 8 * 4096; ++i)
-    {
-      const std::size_t digit = alphabet.find(file[i]);
-      if (digit == std::string::npos)
-      {
-        break; // '=' padding ends the header's unit
-      }
-      value = (value << 6) | static_cast<unsigned>(digit);
-      bits += 6;
-      if (bits >= 8)
-      {
-        bits -= 8;
-        out.push_back(static_cast<char>((value >> bits) & 0xff));
-      }
-    }
-    return out;
-  };
-  std::string bytes = file;
   const std::size_t tag = file.find("<AppendedData");
   const std::size_t underscore = tag == std::string::npos ? tag : file.find('_', tag);
   if (underscore == std::string::npos)
@@ -134,36 +256,19 @@ std::string appended_data_fault(const std::string& path, vtkXMLDataElement* root
     return "appended data without its '_' marker";
   }
   const std::size_t start = underscore + 1;
+  AppendedHeaders headers;
   const char* headerType = root->GetAttribute("header_type");
-  const std::size_t word = headerType && std::string(headerType) == "UInt64" ? 8 : 4;
+  headers.word = headerType && std::string(headerType) == "UInt64" ? 8 : 4;
   const char* order = root->GetAttribute("byte_order");
-  const bool swap = order && std::string(order) == "BigEndian";
+  headers.swap = order && std::string(order) == "BigEndian";
   const char* compressor = root->GetAttribute("compressor");
-  const bool compressed = compressor && *compressor;
-  const auto read_word = [&](std::size_t at, std::uint64_t& value) {
-    if (at > bytes.size() || bytes.size() - at < word)
-    {
-      return false;
-    }
-    value = 0;
-    for (std::size_t k = 0; k < word; ++k)
-    {
-      const std::size_t byte = swap ? word - 1 - k : k;
-      value |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[at + byte])) << (8 * k);
-    }
-    return true;
-  };
+  headers.compressed = compressor && *compressor;
   // VTK allocates the uncompressed size the header states before it inflates (a fuzzed header
   // made it take 2.3 GB): no compressor inflates beyond its ratio limit (zlib: 1032 to 1).
-  const double ratio = std::string(compressed ? compressor : "").find("ZLib") != std::string::npos
+  headers.ratio =
+    std::string(headers.compressed ? compressor : "").find("ZLib") != std::string::npos
     ? 1100.0
     : 20000.0;
-  const auto inflation_plausible = [ratio](std::uint64_t blocks, std::uint64_t blockSize,
-                                     std::uint64_t lastSize, std::uint64_t compressedTotal) {
-    const double uncompressed = static_cast<double>(blocks - 1) * static_cast<double>(blockSize) +
-      static_cast<double>(lastSize > 0 ? lastSize : blockSize);
-    return uncompressed <= ratio * static_cast<double>(compressedTotal) + 4096.0;
-  };
   std::vector<vtkXMLDataElement*> stack = { root };
   while (!stack.empty())
   {
@@ -184,88 +289,12 @@ std::string appended_data_fault(const std::string& path, vtkXMLDataElement* root
     {
       return "an appended array's offset is outside the file";
     }
-    std::size_t at = start + static_cast<std::size_t>(offset);
-    if (base64)
+    const std::size_t at = start + static_cast<std::size_t>(offset);
+    const std::string fault =
+      base64 ? headers.base64_array_fault(file, at) : headers.raw_array_fault(file, at);
+    if (!fault.empty())
     {
-      // The header alone is checked (sizes against the text that is left, 3 bytes per 4
-      // characters); VTK decodes the blocks within what it has.
-      bytes = decoded_from(at);
-      const std::size_t left = (file.size() - at) / 4 * 3;
-      at = 0;
-      std::uint64_t count = 0;
-      if (!read_word(0, count))
-      {
-        return "an appended array's header is corrupt";
-      }
-      if (!compressed)
-      {
-        if (count > left)
-        {
-          return "an appended array runs past the end of the file";
-        }
-        continue;
-      }
-      std::uint64_t blockSize = 0, lastSize = 0;
-      if (!read_word(word, blockSize) || !read_word(2 * word, lastSize) ||
-        count > left / word || (count > 0 && (blockSize == 0 || lastSize > blockSize)))
-      {
-        return "an appended array's compression header is corrupt";
-      }
-      std::uint64_t compressedTotal = 0;
-      for (std::uint64_t b = 0; b < count; ++b)
-      {
-        std::uint64_t size = 0;
-        if (!read_word((3 + b) * word, size) || size > left)
-        {
-          return "an appended array's compression header is corrupt";
-        }
-        compressedTotal += size;
-      }
-      if (compressedTotal > left)
-      {
-        return "an appended array's compressed blocks run past the end of the file";
-      }
-      if (count > 0 && !inflation_plausible(count, blockSize, lastSize, compressedTotal))
-      {
-        return "an appended array claims more data than its compressed blocks can hold";
-      }
-      continue;
-    }
-    bytes = file;
-    std::uint64_t total = 0, blocks = 0;
-    if (!compressed)
-    {
-      if (!read_word(at, total) || total > bytes.size() - at - word)
-      {
-        return "an appended array runs past the end of the file";
-      }
-      continue;
-    }
-    std::uint64_t blockSize = 0, lastSize = 0;
-    if (!read_word(at, blocks) || !read_word(at + word, blockSize) ||
-      !read_word(at + 2 * word, lastSize) || blocks > (bytes.size() - at) / word ||
-      (blocks > 0 && (blockSize == 0 || lastSize > blockSize)))
-    {
-      return "an appended array's compression header is corrupt";
-    }
-    std::uint64_t compressedTotal = 0;
-    for (std::uint64_t b = 0; b < blocks; ++b)
-    {
-      std::uint64_t size = 0;
-      if (!read_word(at + (3 + b) * word, size) || size > bytes.size())
-      {
-        return "an appended array's compression header is corrupt";
-      }
-      compressedTotal += size;
-    }
-    const std::uint64_t header = (3 + blocks) * word;
-    if (header > bytes.size() - at || compressedTotal > bytes.size() - at - header)
-    {
-      return "an appended array's compressed blocks run past the end of the file";
-    }
-    if (blocks > 0 && !inflation_plausible(blocks, blockSize, lastSize, compressedTotal))
-    {
-      return "an appended array claims more data than its compressed blocks can hold";
+      return fault;
     }
   }
   return std::string();

@@ -11,9 +11,6 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <iterator>
 #include <limits>
 #include <sstream>
@@ -196,6 +193,165 @@ void resolve_plane_labels(const TextTokens& tokens, const std::string& name,
   }
 }
 
+// What the planes of one file share while they are read: the distinct non-zero labels in order
+// of appearance, and the curves of label 0 around nothing (curve, line), resolved at the end.
+struct CslLabels
+{
+  std::vector<int> materials;
+  std::vector<std::pair<std::size_t, int>> unlabelled;
+};
+
+// One component (curve) of a plane: its size, label and vertex cycle, appended to set.curves.
+// `owner` (per plane vertex, the last component using it) refuses a vertex used twice.
+Component read_component(TextTokens& tokens, const std::string& what, int maxCount,
+  long long nv, long long c, const std::vector<Eigen::Vector3d>& vertices,
+  std::vector<int>& owner, std::vector<Eigen::Vector3d>& used, CslLabels& labels,
+  CrossSectionSet& set)
+{
+  Component component;
+  long long m = 0;
+  read_component_size(tokens, what, maxCount, m, component.parent);
+  component.line = tokens.line();
+  component.label = static_cast<int>(
+    tokens.read_integer("the label of " + what, 0, std::numeric_limits<int>::max()));
+  if (component.label != 0 &&
+    std::find(labels.materials.begin(), labels.materials.end(), component.label) ==
+      labels.materials.end())
+  {
+    labels.materials.push_back(component.label);
+  }
+  tokens.require_tokens(static_cast<std::uint64_t>(m), what);
+  std::vector<int>& cycle = component.cycle;
+  cycle.reserve(static_cast<std::size_t>(m));
+  for (long long k = 0; k < m; ++k)
+  {
+    const int index = static_cast<int>(tokens.read_integer(
+      "vertex " + std::to_string(k) + " of " + what, 0, maxCount));
+    if (index >= nv)
+    {
+      tokens.fail(what + ": vertex index " + std::to_string(index) +
+        " out of range; the plane has " + std::to_string(nv) + " vertices (0-based)");
+    }
+    cycle.push_back(index);
+  }
+  // Some writers close the cycle by repeating its first index.
+  if (cycle.size() > 1 && cycle.front() == cycle.back())
+  {
+    cycle.pop_back();
+  }
+  if (cycle.size() < 3)
+  {
+    tokens.fail(what + ": " + std::to_string(cycle.size()) +
+      " distinct vertices; a closed curve needs at least 3");
+  }
+  Curve curve;
+  curve.plane = static_cast<int>(set.planes.size());
+  for (int index : cycle)
+  {
+    if (owner[index] == c)
+    {
+      tokens.fail(what + ": vertex " + std::to_string(index) +
+        " is used twice in this component; a curve must be simple");
+    }
+    // A vertex shared with another component is two curves touching (two lobes of a
+    // segmentation): each gets its own copy, and validation separates them (with a
+    // warning) or refuses them.
+    owner[index] = static_cast<int>(c);
+    curve.points.push_back(vertices[index]);
+    used.push_back(vertices[index]);
+  }
+  component.curve = set.curves.size();
+  set.curves.push_back(std::move(curve));
+  return component;
+}
+
+// The plane of the equation a x + b y + c z = d, checked against the vertices its components
+// use; a slightly different equation is refitted to them (with a warning), a wrong one refused.
+Plane plane_of_equation(const TextTokens& tokens, const std::string& name, int planeLine,
+  const Eigen::Vector3d& abc, double d, const std::vector<Eigen::Vector3d>& used,
+  const std::vector<Component>& components, const std::vector<int>& owner,
+  CrossSectionSet& set, std::vector<std::string>& warnings)
+{
+  Plane plane;
+  std::string detail;
+  const PlaneEquationFit fit =
+    plane_from_equation(abc, d, used, PlaneEquationTolerances(), plane, &detail);
+  if (fit == PlaneEquationFit::Mismatch)
+  {
+    throw ParseError(tokens.source() + ":" + std::to_string(planeLine) + ": " + name +
+      ": the plane equation does not match its vertices: " + detail);
+  }
+  if (fit == PlaneEquationFit::Refitted)
+  {
+    double moved = 0.0;
+    for (const Component& c : components)
+    {
+      moved = std::max(moved, project_onto_plane(plane, set.curves[c.curve].points));
+    }
+    std::ostringstream text;
+    text << moved;
+    warnings.push_back(tokens.source() + ":" + std::to_string(planeLine) + ": " + name + ": " +
+      detail + "; using the plane fitted to the vertices instead, onto which its " +
+      std::to_string(std::count_if(owner.begin(), owner.end(), [](int o) { return o >= 0; })) +
+      " vertices were projected (moved by up to " + text.str() +
+      ")");
+  }
+  return plane;
+}
+
+// Plane p of the file: its equation, vertices and components, appended to `set`.
+void read_plane(TextTokens& tokens, int p, int maxCount, CrossSectionSet& set,
+  CslLabels& labels, std::vector<std::string>& warnings)
+{
+  const std::string name = "plane " + std::to_string(p);
+  tokens.read_integer("the index of " + name, std::numeric_limits<int>::min(),
+    std::numeric_limits<int>::max());
+  const int planeLine = tokens.line();
+  const long long nv = tokens.read_integer("the vertex count of " + name, 0, maxCount);
+  const long long nc = tokens.read_integer("the component count of " + name, 0, maxCount);
+  Eigen::Vector3d abc;
+  for (int k = 0; k < 3; ++k)
+  {
+    abc[k] = tokens.read_double(std::string("coefficient ") + "abc"[k] + " of " + name);
+  }
+  const double d = tokens.read_double("coefficient d of " + name);
+  if (abc.norm() == 0.0)
+  {
+    tokens.fail(name + ": the normal (a, b, c) is zero");
+  }
+  tokens.require_tokens(static_cast<std::uint64_t>(3 * nv + 2 * nc),
+    name + " (" + std::to_string(nv) + " vertices, " + std::to_string(nc) + " components)");
+  std::vector<Eigen::Vector3d> vertices(static_cast<std::size_t>(nv));
+  for (long long v = 0; v < nv; ++v)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      vertices[v][k] = tokens.read_double(
+        std::string(1, "xyz"[k]) + " of vertex " + std::to_string(v) + " of " + name);
+    }
+  }
+  std::vector<int> owner(static_cast<std::size_t>(nv), -1);
+  std::vector<Eigen::Vector3d> used;
+  std::vector<Component> components;
+  for (long long c = 0; c < nc; ++c)
+  {
+    const std::string what = name + ", component " + std::to_string(c);
+    components.push_back(
+      read_component(tokens, what, maxCount, nv, c, vertices, owner, used, labels, set));
+  }
+  const Plane plane =
+    plane_of_equation(tokens, name, planeLine, abc, d, used, components, owner, set, warnings);
+  set.planes.push_back(plane);
+  resolve_plane_labels(tokens, name, plane, components, set);
+  for (const Component& c : components)
+  {
+    if (set.curves[c.curve].label < 0)
+    {
+      labels.unlabelled.emplace_back(c.curve, c.line);
+    }
+  }
+}
+
 void parse(TextTokens& tokens, CrossSectionSet& set, std::vector<std::string>& warnings)
 {
   if (tokens.at_end())
@@ -209,132 +365,10 @@ void parse(TextTokens& tokens, CrossSectionSet& set, std::vector<std::string>& w
   // A plane takes at least seven numbers (index, counts, a b c d).
   tokens.require_tokens(static_cast<std::uint64_t>(planes) * 7,
     std::to_string(planes) + " planes");
-  std::vector<int> materials; // distinct non-zero labels, in order of appearance
-  std::vector<std::pair<std::size_t, int>> unlabelled; // curve, line: label 0 around nothing
+  CslLabels labels;
   for (int p = 0; p < planes; ++p)
   {
-    const std::string name = "plane " + std::to_string(p);
-    tokens.read_integer("the index of " + name, std::numeric_limits<int>::min(),
-      std::numeric_limits<int>::max());
-    const int planeLine = tokens.line();
-    const long long nv = tokens.read_integer("the vertex count of " + name, 0, maxCount);
-    const long long nc = tokens.read_integer("the component count of " + name, 0, maxCount);
-    Eigen::Vector3d abc;
-    for (int k = 0; k < 3; ++k)
-    {
-      abc[k] = tokens.read_double(std::string("coefficient ") + "abc"[k] + " of " + name);
-    }
-    const double d = tokens.read_double("coefficient d of " + name);
-    if (abc.norm() == 0.0)
-    {
-      tokens.fail(name + ": the normal (a, b, c) is zero");
-    }
-    tokens.require_tokens(static_cast<std::uint64_t>(3 * nv + 2 * nc),
-      name + " (" + std::to_string(nv) + " vertices, " + std::to_string(nc) + " components)");
-    std::vector<Eigen::Vector3d> vertices(static_cast<std::size_t>(nv));
-    for (long long v = 0; v < nv; ++v)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        vertices[v][k] = tokens.read_double(
-          std::string(1, "xyz"[k]) + " of vertex " + std::to_string(v) + " of " + name);
-      }
-    }
-    const int planeIndex = static_cast<int>(set.planes.size());
-    std::vector<int> owner(static_cast<std::size_t>(nv), -1);
-    std::vector<Eigen::Vector3d> used;
-    std::vector<Component> components;
-    for (long long c = 0; c < nc; ++c)
-    {
-      const std::string what = name + ", component " + std::to_string(c);
-      Component component;
-      long long m = 0;
-      read_component_size(tokens, what, maxCount, m, component.parent);
-      component.line = tokens.line();
-      component.label = static_cast<int>(
-        tokens.read_integer("the label of " + what, 0, std::numeric_limits<int>::max()));
-      if (component.label != 0 &&
-        std::find(materials.begin(), materials.end(), component.label) == materials.end())
-      {
-        materials.push_back(component.label);
-      }
-      tokens.require_tokens(static_cast<std::uint64_t>(m), what);
-      std::vector<int>& cycle = component.cycle;
-      cycle.reserve(static_cast<std::size_t>(m));
-      for (long long k = 0; k < m; ++k)
-      {
-        const int index = static_cast<int>(tokens.read_integer(
-          "vertex " + std::to_string(k) + " of " + what, 0, maxCount));
-        if (index >= nv)
-        {
-          tokens.fail(what + ": vertex index " + std::to_string(index) +
-            " out of range; the plane has " + std::to_string(nv) + " vertices (0-based)");
-        }
-        cycle.push_back(index);
-      }
-      // Some writers close the cycle by repeating its first index.
-      if (cycle.size() > 1 && cycle.front() == cycle.back())
-      {
-        cycle.pop_back();
-      }
-      if (cycle.size() < 3)
-      {
-        tokens.fail(what + ": " + std::to_string(cycle.size()) +
-          " distinct vertices; a closed curve needs at least 3");
-      }
-      Curve curve;
-      curve.plane = planeIndex;
-      for (int index : cycle)
-      {
-        if (owner[index] == c)
-        {
-          tokens.fail(what + ": vertex " + std::to_string(index) +
-            " is used twice in this component; a curve must be simple");
-        }
-        // A vertex shared with another component is two curves touching (two lobes of a
-        // segmentation): each gets its own copy, and validation separates them (with a
-        // warning) or refuses them.
-        owner[index] = static_cast<int>(c);
-        curve.points.push_back(vertices[index]);
-        used.push_back(vertices[index]);
-      }
-      component.curve = set.curves.size();
-      set.curves.push_back(std::move(curve));
-      components.push_back(std::move(component));
-    }
-    Plane plane;
-    std::string detail;
-    const PlaneEquationFit fit =
-      plane_from_equation(abc, d, used, PlaneEquationTolerances(), plane, &detail);
-    if (fit == PlaneEquationFit::Mismatch)
-    {
-      throw ParseError(tokens.source() + ":" + std::to_string(planeLine) + ": " + name +
-        ": the plane equation does not match its vertices: " + detail);
-    }
-    if (fit == PlaneEquationFit::Refitted)
-    {
-      double moved = 0.0;
-      for (const Component& c : components)
-      {
-        moved = std::max(moved, project_onto_plane(plane, set.curves[c.curve].points));
-      }
-      std::ostringstream text;
-      text << moved;
-      warnings.push_back(tokens.source() + ":" + std::to_string(planeLine) + ": " + name + ": " +
-        detail + "; using the plane fitted to the vertices instead, onto which its " +
-        std::to_string(std::count_if(owner.begin(), owner.end(), [](int o) { return o >= 0; })) +
-        " vertices were projected (moved by up to " + text.str() +
-        ")");
-    }
-    set.planes.push_back(plane);
-    resolve_plane_labels(tokens, name, plane, components, set);
-    for (const Component& c : components)
-    {
-      if (set.curves[c.curve].label < 0)
-      {
-        unlabelled.emplace_back(c.curve, c.line);
-      }
-    }
+    read_plane(tokens, p, maxCount, set, labels, warnings);
   }
   std::string_view extra;
   if (tokens.next(extra))
@@ -343,15 +377,15 @@ void parse(TextTokens& tokens, CrossSectionSet& set, std::vector<std::string>& w
       " planes (is the plane count or a vertex or component count wrong?)");
   }
   // Label 0 around nothing: the file's one material (1 when every label is 0).
-  if (!unlabelled.empty() && materials.size() > 1)
+  if (!labels.unlabelled.empty() && labels.materials.size() > 1)
   {
-    throw ParseError(tokens.source() + ":" + std::to_string(unlabelled.front().second) +
+    throw ParseError(tokens.source() + ":" + std::to_string(labels.unlabelled.front().second) +
       ": the component has label 0 and lies inside no labelled component, and the file has " +
-      std::to_string(materials.size()) + " materials: which one it bounds is unknown");
+      std::to_string(labels.materials.size()) + " materials: which one it bounds is unknown");
   }
-  for (const auto& [curve, line] : unlabelled)
+  for (const auto& [curve, line] : labels.unlabelled)
   {
-    set.curves[curve].label = materials.empty() ? 1 : materials.front();
+    set.curves[curve].label = labels.materials.empty() ? 1 : labels.materials.front();
   }
   // Inside and outside by nesting, per label (see the header).
   std::vector<std::vector<Curve*>> onPlane(set.planes.size());
@@ -406,33 +440,17 @@ bool read_csl_stream(std::istream& in, const std::string& source, CrossSectionSe
   CrossSectionSet result;
   result.source = source;
   result.labelsExplicit = false;
-  std::vector<std::string> found;
-  try
+  const bool parsed = run_parser(source,
+    [&](std::vector<std::string>& found) {
+      TextTokens tokens(std::move(text), source);
+      parse(tokens, result, found);
+    },
+    error, warnings);
+  if (!parsed)
   {
-    TextTokens tokens(std::move(text), source);
-    parse(tokens, result, found);
-  }
-  catch (const ParseError& e)
-  {
-    if (error)
-    {
-      *error = e.what();
-    }
-    return false;
-  }
-  catch (const std::bad_alloc&)
-  {
-    if (error)
-    {
-      *error = source + ": out of memory";
-    }
     return false;
   }
   set = std::move(result);
-  if (warnings)
-  {
-    warnings->insert(warnings->end(), found.begin(), found.end());
-  }
   return true;
 }
 
@@ -468,14 +486,8 @@ bool write_csl(const CrossSectionSet& set, const std::string& path, std::string*
     maxLabel = std::max(maxLabel, curve.label);
     curvesOf[curve.plane].push_back(static_cast<int>(c));
   }
-  return write_file_atomically(path,
-    [&](const std::string& temporary, std::string* message) {
-      std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-      if (!out)
-      {
-        *message = path + ": cannot create the file (" + std::strerror(errno) + ")";
-        return false;
-      }
+  return write_stream_atomically(path,
+    [&](std::ostream& out, std::string* message) {
       out << "CSLC\n" << planes << " " << maxLabel + 1 << "\n";
       for (int p = 0; p < planes; ++p)
       {
@@ -495,7 +507,7 @@ bool write_csl(const CrossSectionSet& set, const std::string& path, std::string*
           {
             if (!x.allFinite())
             {
-              *message = path + ": curve " + std::to_string(c) + ": non-finite coordinates";
+              *message = "curve " + std::to_string(c) + ": non-finite coordinates";
               return false;
             }
             out << format_double(x.x()) << " " << format_double(x.y()) << " "
@@ -521,12 +533,6 @@ bool write_csl(const CrossSectionSet& set, const std::string& path, std::string*
           out << "\n";
           base += curve.points.size();
         }
-      }
-      out.close();
-      if (!out)
-      {
-        *message = path + ": write error (disk full?)";
-        return false;
       }
       return true;
     },

@@ -9,10 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <map>
 
 namespace tcr
@@ -279,21 +276,9 @@ bool write_markups(const CrossSectionSet& set, const std::string& path, std::str
                             "https://raw.githubusercontent.com/slicer/slicer/master/Modules/"
                             "Loadable/Markups/Resources/Schema/markups-schema-v1.0.3.json#" },
     { "markups", std::move(markups) } };
-  return write_file_atomically(path,
-    [&](const std::string& temporary, std::string* message) {
-      std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-      if (!out)
-      {
-        *message = path + ": cannot create the file (" + std::strerror(errno) + ")";
-        return false;
-      }
+  return write_stream_atomically(path,
+    [&document](std::ostream& out, std::string*) {
       out << document.dump(2) << "\n";
-      out.close();
-      if (!out)
-      {
-        *message = path + ": write error (disk full?)";
-        return false;
-      }
       return true;
     },
     error);
