@@ -100,14 +100,23 @@ bool reconstruct(CrossSectionSet set, const ReconstructionOptions& options,
 
 namespace
 {
-bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& options,
-  const IntensitySampler& intensity, ReconstructionResult& result,
-  const std::function<bool(double)>& progress)
+// One run of the pipeline: the inputs, the result being filled and what one stage hands the
+// next. Each stage returns true to go on; a stage that stops the run has called finish(),
+// whose status says why (the last stage's finish(Success) returns true).
+struct PipelineRun
 {
-  result = ReconstructionResult();
-  const Clock::time_point total = Clock::now();
-  Progress p{ progress };
-  auto finish = [&](ReconstructionStatus status, const std::string& message) {
+  CrossSectionSet& set;
+  const ReconstructionOptions& options;
+  const IntensitySampler& intensity;
+  ReconstructionResult& result;
+  Progress p;
+  Clock::time_point total;
+  Arrangement arrangement;
+  ArrangementExploration exploration;
+  GluedSurface glued;
+
+  bool finish(ReconstructionStatus status, const std::string& message)
+  {
     result.status = status;
     result.message = message;
     result.totalSeconds = seconds_since(total);
@@ -116,13 +125,25 @@ bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& option
       result.surface = GluedSurface(); // never hand out a half-made surface
     }
     return status == ReconstructionStatus::Success;
-  };
-  auto cancelled = [&]() { return finish(ReconstructionStatus::Cancelled, "cancelled"); };
-  auto timed = [&](const char* stage, Clock::time_point start) {
+  }
+  bool cancelled() { return finish(ReconstructionStatus::Cancelled, "cancelled"); }
+  void timed(const char* stage, Clock::time_point start)
+  {
     result.times.push_back({ stage, seconds_since(start) });
-  };
+  }
 
-  // 1. Validation and repair.
+  bool validate();
+  bool arrange();
+  bool explore();
+  bool select();
+  bool surface();
+  bool fair();
+  bool check();
+};
+
+// 1. Validation and repair.
+bool PipelineRun::validate()
+{
   const std::vector<int> labels = material_labels(set);
   if (labels.size() > 1)
   {
@@ -154,11 +175,14 @@ bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& option
   {
     return cancelled();
   }
+  return true;
+}
 
-  // 2. Arrangement.
-  start = Clock::now();
+// 2. Arrangement.
+bool PipelineRun::arrange()
+{
+  Clock::time_point start = Clock::now();
   p.stage(0.02, 0.03);
-  Arrangement arrangement;
   std::string error;
   if (!build_arrangement(set, options.arrangement, arrangement, error))
   {
@@ -170,13 +194,17 @@ bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& option
   {
     return cancelled();
   }
+  return true;
+}
 
-  // 3. Exploration.
-  start = Clock::now();
+// 3. Exploration.
+bool PipelineRun::explore()
+{
+  Clock::time_point start = Clock::now();
   p.stage(0.05, 0.60);
   ArrangementExplorationOptions exploreOptions = options.exploration;
   exploreOptions.exploration.randomWalk.beta = intensity ? options.beta : 0.0;
-  ArrangementExploration exploration;
+  std::string error;
   if (!explore_arrangement(arrangement, exploreOptions, intensity, exploration, error, std::ref(p)))
   {
     return p.cancelled ? cancelled() : finish(ReconstructionStatus::Failed, "exploration: " + error);
@@ -192,9 +220,13 @@ bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& option
     result.exploredCells += e.mesh.tets.empty() ? 0 : 1;
     result.tetrahedra += static_cast<long long>(e.mesh.tets.size());
   }
+  return true;
+}
 
-  // 4. Selection.
-  start = Clock::now();
+// 4. Selection.
+bool PipelineRun::select()
+{
+  Clock::time_point start = Clock::now();
   p.stage(0.65, 0.05);
   SelectionOptions selectOptions;
   selectOptions.genus = options.genus;
@@ -214,11 +246,16 @@ bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& option
   {
     return finish(ReconstructionStatus::Failed, "selection: " + result.selection.message);
   }
+  return true;
+}
 
-  // 5. Surfacing: the chosen tiles, glued along the section curves.
-  start = Clock::now();
+// 5. Surfacing: the chosen tiles, glued along the section curves.
+bool PipelineRun::surface()
+{
+  Clock::time_point start = Clock::now();
   p.stage(0.70, 0.05);
   std::vector<Tile> tiles;
+  std::string error;
   for (int c = 0; c < result.cells; ++c)
   {
     const int k = result.selection.chosen[c];
@@ -234,7 +271,6 @@ bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& option
     }
     tiles.push_back(std::move(tile));
   }
-  GluedSurface glued;
   GlueReport glueReport;
   if (!glue_tiles(tiles, glued, glueReport, error))
   {
@@ -245,9 +281,13 @@ bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& option
   {
     return cancelled();
   }
+  return true;
+}
 
-  // 6. Fairing with the curve vertices held fixed.
-  start = Clock::now();
+// 6. Fairing with the curve vertices held fixed.
+bool PipelineRun::fair()
+{
+  Clock::time_point start = Clock::now();
   p.stage(0.75, 0.20);
   // A surface fairing cannot take is still a valid reconstruction: it is returned unfaired,
   // and the user is told (the command line says so in its exit message).
@@ -260,6 +300,7 @@ bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& option
       0.25 * options.exploration.triangulation.density * result.validation.diagonal;
   }
   fairing.progress = std::ref(p); // a cancel reaches the fairing between its passes
+  std::string error;
   if (fair_surface(glued, fairing, result.surface, result.fairing, error))
   {
     if (p.cancelled)
@@ -288,9 +329,13 @@ bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& option
   {
     return cancelled();
   }
+  return true;
+}
 
-  // 7. The checks every output must pass.
-  start = Clock::now();
+// 7. The checks every output must pass.
+bool PipelineRun::check()
+{
+  Clock::time_point start = Clock::now();
   p.stage(0.95, 0.05);
   SurfaceCheckOptions checkOptions;
   checkOptions.selfIntersections = options.checkSelfIntersections;
@@ -308,6 +353,17 @@ bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& option
   }
   p(1.0);
   return finish(ReconstructionStatus::Success, "");
+}
+
+bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& options,
+  const IntensitySampler& intensity, ReconstructionResult& result,
+  const std::function<bool(double)>& progress)
+{
+  result = ReconstructionResult();
+  PipelineRun run{ set, options, intensity, result, Progress{ progress }, Clock::now(), {}, {},
+    {} };
+  return run.validate() && run.arrange() && run.explore() && run.select() && run.surface() &&
+    run.fair() && run.check();
 }
 } // namespace
 

@@ -1101,23 +1101,47 @@ int lift_touching_vertices(CrossSectionSet& set, const std::vector<std::vector<c
   return moved;
 }
 
-// Pass 7: curves of crossing planes agree on the common line; shared crossing points.
-bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& byPlane,
-  const ValidationOptions& opt, double diag, Reporter& r)
+// Pass 7: curves of crossing planes agree on the common line; shared crossing points. The
+// state every plane pair and label shares (tolerances, the vertices already pinned to a
+// crossing); one pair and one label at a time: slivers, agreement, snapping.
+struct CrossingCheck
 {
-  bool ok = true;
-  const double tol = opt.crossingTolerance * diag;
-  const double snapRadius = opt.planeTolerance * diag;
-  // Crossing points of different lines closer than this are one point (planes meeting in a
-  // point or a line on a curve); far below the arrangement's own tolerance.
-  const double samePoint = std::max(opt.duplicateTolerance, 1e-12) * diag;
-  std::vector<std::vector<char>> pinned(set.curves.size());
-  for (std::size_t c = 0; c < set.curves.size(); ++c)
+  CrossSectionSet& set;
+  const ValidationOptions& opt;
+  double diag;
+  Reporter& r;
+  double tol;
+  double snapRadius;
+  double samePoint;
+  std::vector<std::vector<char>> pinned;
+
+  // The line where planes i and j cross (through p0, along d) and the curves of one label.
+  struct Line
   {
-    pinned[c].assign(set.curves[c].points.size(), 0);
-  }
+    int i, j;
+    const Plane& A;
+    const Plane& B;
+    const Eigen::Vector3d& p0;
+    const Eigen::Vector3d& d;
+    const std::vector<std::vector<int>>& labelled;
+  };
+
+  bool check_line(const Line& line);
+  void remove_line_slivers(
+    const Line& line, std::vector<Crossing>& xa, std::vector<Crossing>& xb);
+  void report_mismatch(const Line& line, const std::vector<Crossing>& xa,
+    const std::vector<Crossing>& xb, std::size_t bad);
+  void snap_crossings(const Line& line, const std::vector<Crossing>& xa,
+    const std::vector<Crossing>& xb, double worst);
+  void lift_touching();
+};
+
+// Each label is its own object: its curves' intervals must agree on every crossing line.
+// Returns, per label (in increasing order), each plane's curves of that label.
+std::vector<std::vector<std::vector<int>>> curves_by_label(
+  const CrossSectionSet& set, const std::vector<std::vector<int>>& byPlane)
+{
   const int n = static_cast<int>(set.planes.size());
-  // Each label is its own object: its curves' intervals must agree on every crossing line.
   std::vector<int> labels;
   for (const Curve& c : set.curves)
   {
@@ -1136,6 +1160,24 @@ bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& 
       byLabel[l][p].push_back(c);
     }
   }
+  return byLabel;
+}
+
+bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& byPlane,
+  const ValidationOptions& opt, double diag, Reporter& r)
+{
+  // Crossing points of different lines closer than this are one point (planes meeting in a
+  // point or a line on a curve); far below the arrangement's own tolerance.
+  CrossingCheck check{ set, opt, diag, r, opt.crossingTolerance * diag,
+    opt.planeTolerance * diag, std::max(opt.duplicateTolerance, 1e-12) * diag, {} };
+  check.pinned.resize(set.curves.size());
+  for (std::size_t c = 0; c < set.curves.size(); ++c)
+  {
+    check.pinned[c].assign(set.curves[c].points.size(), 0);
+  }
+  bool ok = true;
+  const int n = static_cast<int>(set.planes.size());
+  const std::vector<std::vector<std::vector<int>>> byLabel = curves_by_label(set, byPlane);
   for (int i = 0; i < n; ++i)
   {
     for (int j = i + 1; j < n; ++j)
@@ -1149,131 +1191,176 @@ bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& 
       }
       for (const std::vector<std::vector<int>>& labelled : byLabel)
       {
-      // Sides as the arrangement decides them: of A's curves against B, of B's against A.
-      std::vector<Crossing> xa = line_crossings(set, labelled[i], B, samePoint, p0, d);
-      std::vector<Crossing> xb = line_crossings(set, labelled[j], A, samePoint, p0, d);
-      if (xa.size() != xb.size() && opt.repair)
-      {
-        // A poke of one plane's curve across the line, thinner than the tolerance.
-        double longest = 0.0;
-        Eigen::Vector3d where = Eigen::Vector3d::Zero();
-        const bool aMore = xa.size() > xb.size();
-        const int moved = aMore
-          ? remove_slivers(set, pinned, xa, xb, A, B, d, tol, samePoint, snapRadius, longest, where)
-          : remove_slivers(set, pinned, xb, xa, B, A, d, tol, samePoint, snapRadius, longest, where);
-        if (moved > 0)
+        if (!check.check_line({ i, j, A, B, p0, d, labelled }))
         {
-          r.report.verticesMoved += moved;
-          r.report.largestMove = std::max(r.report.largestMove, longest);
-          Finding& f = r.add(Severity::Warning, "crossing-sliver",
-            fmt("a curve on plane %d crosses the line where it meets plane %d twice within the "
-                "snap radius near %s, where plane %d's curves do not cross it: %d "
-                "vertices of the poke were moved back across the line (by up to %.3g)",
-              (aMore ? i : j) + 1, (aMore ? j : i) + 1, point_text(where).c_str(),
-              (aMore ? j : i) + 1, moved, longest));
-          f.plane = aMore ? i : j;
-          f.otherPlane = aMore ? j : i;
-          xa = line_crossings(set, labelled[i], B, samePoint, p0, d);
-          xb = line_crossings(set, labelled[j], A, samePoint, p0, d);
+          ok = false;
         }
-      }
-      bool agree = xa.size() == xb.size();
-      std::size_t bad = 0;
-      double worst = 0.0;
-      for (std::size_t k = 0; agree && k < xa.size(); ++k)
-      {
-        const double gap = std::abs(xa[k].t - xb[k].t);
-        worst = std::max(worst, gap);
-        if (gap > tol)
-        {
-          agree = false;
-          bad = k;
-        }
-      }
-      if (!agree)
-      {
-        if (xa.size() != xb.size())
-        {
-          // Name the first place where the two lists part.
-          bad = 0;
-          while (bad < xa.size() && bad < xb.size() && std::abs(xa[bad].t - xb[bad].t) <= tol)
-          {
-            ++bad;
-          }
-        }
-        const std::vector<Crossing>& ref = bad < xa.size() ? xa : xb;
-        const Eigen::Vector3d where = ref.empty() ? p0 : p0 + d * ref[std::min(bad, ref.size() - 1)].t;
-        const double gap = bad < xa.size() && bad < xb.size() ? std::abs(xa[bad].t - xb[bad].t)
-                                                              : -1.0;
-        const std::string gapText = gap >= 0 ? fmt("they differ by %.3g there", gap)
-                                             : std::string("one plane's curves cross the line "
-                                                           "where the other's do not");
-        Finding& f = r.add(Severity::Error, "crossing-mismatch",
-          fmt("curves on planes %d and %d disagree on the line where the planes cross, near %s: "
-              "plane %d is %s, plane %d is %s along the line; %s, and the tolerance is %.3g",
-            i + 1, j + 1, point_text(where).c_str(), i + 1, intervals_text(xa).c_str(), j + 1,
-            intervals_text(xb).c_str(), gapText.c_str(), tol));
-        f.plane = i;
-        f.otherPlane = j;
-        ok = false;
-        continue;
-      }
-      if (xa.empty() || !opt.repair)
-      {
-        continue;
-      }
-      std::vector<Edit> ea, eb;
-      for (std::size_t k = 0; k < xa.size(); ++k)
-      {
-        Eigen::Vector3d q = p0 + d * (0.5 * (xa[k].t + xb[k].t));
-        // Where three or more planes meet on a curve, an earlier pair already placed a vertex
-        // here: reuse its coordinates so that every plane's curve holds the same single point.
-        const Eigen::Vector3d* placed = pinned_vertex_near(set, pinned, xa[k], q, samePoint);
-        if (!placed)
-        {
-          placed = pinned_vertex_near(set, pinned, xb[k], q, samePoint);
-        }
-        if (placed)
-        {
-          q = *placed;
-        }
-        ea.push_back({ xa[k].curve, xa[k].segment, xa[k].along, q });
-        eb.push_back({ xb[k].curve, xb[k].segment, xb[k].along, q });
-      }
-      r.report.crossingPointsInserted += apply_snaps(set, pinned, ea, snapRadius, r.report);
-      r.report.crossingPointsInserted += apply_snaps(set, pinned, eb, snapRadius, r.report);
-      if (worst > opt.planeTolerance * diag)
-      {
-        Finding& f = r.add(Severity::Warning, "crossing-snapped",
-          fmt("curves on planes %d and %d disagreed by up to %.3g on their common line; the "
-              "crossing points were snapped together",
-            i + 1, j + 1, worst));
-        f.plane = i;
-        f.otherPlane = j;
-      }
       }
     }
   }
   if (ok && opt.repair)
   {
-    double longest = 0.0;
-    Eigen::Vector3d where = Eigen::Vector3d::Zero();
-    // Well above the arrangement's ON test (1e-9 of its diagonal) and far below the snap radius.
-    const double onLine = 1e-7 * diag;
-    const int lifted =
-      lift_touching_vertices(
-      set, pinned, onLine, samePoint, snapRadius, opt.parallelTolerance, longest, where);
-    if (lifted > 0)
-    {
-      r.report.verticesMoved += lifted;
-      r.report.largestMove = std::max(r.report.largestMove, longest);
-      r.add(Severity::Warning, "crossing-touch",
-        fmt("%d curve vertices (the first near %s) lay on the line where their plane meets "
-            "another without crossing it; they were lifted off the line by up to %.3g",
-          lifted, point_text(where).c_str(), longest));
-    }
+    check.lift_touching();
   }
   return ok;
+}
+
+// One label's curves on one crossing line: false when the two planes disagree.
+bool CrossingCheck::check_line(const Line& line)
+{
+  // Sides as the arrangement decides them: of A's curves against B, of B's against A.
+  std::vector<Crossing> xa =
+    line_crossings(set, line.labelled[line.i], line.B, samePoint, line.p0, line.d);
+  std::vector<Crossing> xb =
+    line_crossings(set, line.labelled[line.j], line.A, samePoint, line.p0, line.d);
+  if (xa.size() != xb.size() && opt.repair)
+  {
+    remove_line_slivers(line, xa, xb);
+  }
+  bool agree = xa.size() == xb.size();
+  std::size_t bad = 0;
+  double worst = 0.0;
+  for (std::size_t k = 0; agree && k < xa.size(); ++k)
+  {
+    const double gap = std::abs(xa[k].t - xb[k].t);
+    worst = std::max(worst, gap);
+    if (gap > tol)
+    {
+      agree = false;
+      bad = k;
+    }
+  }
+  if (!agree)
+  {
+    report_mismatch(line, xa, xb, bad);
+    return false;
+  }
+  if (xa.empty() || !opt.repair)
+  {
+    return true;
+  }
+  snap_crossings(line, xa, xb, worst);
+  return true;
+}
+
+// A poke of one plane's curve across the line, thinner than the tolerance: moved back, and the
+// crossings recomputed.
+void CrossingCheck::remove_line_slivers(
+  const Line& line, std::vector<Crossing>& xa, std::vector<Crossing>& xb)
+{
+  const int i = line.i;
+  const int j = line.j;
+  double longest = 0.0;
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();
+  const bool aMore = xa.size() > xb.size();
+  const int moved = aMore ? remove_slivers(set, pinned, xa, xb, line.A, line.B, line.d, tol,
+                             samePoint, snapRadius, longest, where)
+                          : remove_slivers(set, pinned, xb, xa, line.B, line.A, line.d, tol,
+                              samePoint, snapRadius, longest, where);
+  if (moved > 0)
+  {
+    r.report.verticesMoved += moved;
+    r.report.largestMove = std::max(r.report.largestMove, longest);
+    Finding& f = r.add(Severity::Warning, "crossing-sliver",
+      fmt("a curve on plane %d crosses the line where it meets plane %d twice within the "
+          "snap radius near %s, where plane %d's curves do not cross it: %d "
+          "vertices of the poke were moved back across the line (by up to %.3g)",
+        (aMore ? i : j) + 1, (aMore ? j : i) + 1, point_text(where).c_str(),
+        (aMore ? j : i) + 1, moved, longest));
+    f.plane = aMore ? i : j;
+    f.otherPlane = aMore ? j : i;
+    xa = line_crossings(set, line.labelled[i], line.B, samePoint, line.p0, line.d);
+    xb = line_crossings(set, line.labelled[j], line.A, samePoint, line.p0, line.d);
+  }
+}
+
+// The error for two planes' curves that disagree on their line; `bad` is the first crossing
+// found apart when the counts are equal.
+void CrossingCheck::report_mismatch(const Line& line, const std::vector<Crossing>& xa,
+  const std::vector<Crossing>& xb, std::size_t bad)
+{
+  const int i = line.i;
+  const int j = line.j;
+  if (xa.size() != xb.size())
+  {
+    // Name the first place where the two lists part.
+    bad = 0;
+    while (bad < xa.size() && bad < xb.size() && std::abs(xa[bad].t - xb[bad].t) <= tol)
+    {
+      ++bad;
+    }
+  }
+  const std::vector<Crossing>& ref = bad < xa.size() ? xa : xb;
+  const Eigen::Vector3d where =
+    ref.empty() ? line.p0 : line.p0 + line.d * ref[std::min(bad, ref.size() - 1)].t;
+  const double gap = bad < xa.size() && bad < xb.size() ? std::abs(xa[bad].t - xb[bad].t)
+                                                        : -1.0;
+  const std::string gapText = gap >= 0 ? fmt("they differ by %.3g there", gap)
+                                       : std::string("one plane's curves cross the line "
+                                                     "where the other's do not");
+  Finding& f = r.add(Severity::Error, "crossing-mismatch",
+    fmt("curves on planes %d and %d disagree on the line where the planes cross, near %s: "
+        "plane %d is %s, plane %d is %s along the line; %s, and the tolerance is %.3g",
+      i + 1, j + 1, point_text(where).c_str(), i + 1, intervals_text(xa).c_str(), j + 1,
+      intervals_text(xb).c_str(), gapText.c_str(), tol));
+  f.plane = i;
+  f.otherPlane = j;
+}
+
+// Agreeing crossings become one shared vertex of both curves, midway (`worst` is their
+// largest disagreement).
+void CrossingCheck::snap_crossings(const Line& line, const std::vector<Crossing>& xa,
+  const std::vector<Crossing>& xb, double worst)
+{
+  std::vector<Edit> ea, eb;
+  for (std::size_t k = 0; k < xa.size(); ++k)
+  {
+    Eigen::Vector3d q = line.p0 + line.d * (0.5 * (xa[k].t + xb[k].t));
+    // Where three or more planes meet on a curve, an earlier pair already placed a vertex
+    // here: reuse its coordinates so that every plane's curve holds the same single point.
+    const Eigen::Vector3d* placed = pinned_vertex_near(set, pinned, xa[k], q, samePoint);
+    if (!placed)
+    {
+      placed = pinned_vertex_near(set, pinned, xb[k], q, samePoint);
+    }
+    if (placed)
+    {
+      q = *placed;
+    }
+    ea.push_back({ xa[k].curve, xa[k].segment, xa[k].along, q });
+    eb.push_back({ xb[k].curve, xb[k].segment, xb[k].along, q });
+  }
+  r.report.crossingPointsInserted += apply_snaps(set, pinned, ea, snapRadius, r.report);
+  r.report.crossingPointsInserted += apply_snaps(set, pinned, eb, snapRadius, r.report);
+  if (worst > opt.planeTolerance * diag)
+  {
+    Finding& f = r.add(Severity::Warning, "crossing-snapped",
+      fmt("curves on planes %d and %d disagreed by up to %.3g on their common line; the "
+          "crossing points were snapped together",
+        line.i + 1, line.j + 1, worst));
+    f.plane = line.i;
+    f.otherPlane = line.j;
+  }
+}
+
+// After every line agrees: vertices touching a crossing line without crossing it.
+void CrossingCheck::lift_touching()
+{
+  double longest = 0.0;
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();
+  // Well above the arrangement's ON test (1e-9 of its diagonal) and far below the snap radius.
+  const double onLine = 1e-7 * diag;
+  const int lifted = lift_touching_vertices(
+    set, pinned, onLine, samePoint, snapRadius, opt.parallelTolerance, longest, where);
+  if (lifted > 0)
+  {
+    r.report.verticesMoved += lifted;
+    r.report.largestMove = std::max(r.report.largestMove, longest);
+    r.add(Severity::Warning, "crossing-touch",
+      fmt("%d curve vertices (the first near %s) lay on the line where their plane meets "
+          "another without crossing it; they were lifted off the line by up to %.3g",
+        lifted, point_text(where).c_str(), longest));
+  }
 }
 
 } // namespace
