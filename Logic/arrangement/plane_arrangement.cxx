@@ -1,16 +1,18 @@
 // Cells of a box cut by planes.
 //
 // Passes:
-//  1. the box is one cell with six faces, each a loop of global vertex ids, CCW seen from
-//     outside;
-//  2. for each plane in turn: every current vertex is classified once as NEG, ON or POS against
-//     the plane with tolerance eps; every cell with a NEG and a POS vertex is split: each face is
-//     cut into its NEG and POS part (ON vertices go to both), the point where an edge crosses
-//     the plane is created once per edge (keyed by its two vertex ids) so that every cell holding
-//     that edge gets the same new vertex, and the cap face on the plane is chained from the
-//     edges of the NEG parts that lie on the plane (combinatorial, no angle sorting);
-//  3. faces are matched between cells by their vertex-id sets: an interior face must occur in
-//     exactly two cells with opposite orientation, a box face in one.
+//  1. box_cell: the box is one cell with six faces, each a loop of global vertex ids, CCW seen
+//     from outside;
+//  2. cut_cells_by_plane, for each plane in turn: every current vertex is classified once as
+//     NEG, ON or POS against the plane with tolerance eps; every cell with a NEG and a POS vertex
+//     is split (PlaneCut::split_cell): each face is cut into its NEG and POS part (ON vertices go
+//     to both; PlaneCut::cut_face), the point where an edge crosses the plane is created once per
+//     edge (keyed by its two vertex ids) so that every cell holding that edge gets the same new
+//     vertex, and the cap face on the plane is chained from the edges of the NEG parts that lie
+//     on the plane (combinatorial, no angle sorting);
+//  3. match_faces: faces are matched between cells by their vertex-id sets: an interior face
+//     must occur in exactly two cells with opposite orientation, a box face in one;
+//     link_neighbour_cells then lists each cell's neighbours.
 // Why per-vertex classification: two cells holding the same vertex see the same sign, so the
 // complex stays face-to-face (no T-junctions), and a vertex within eps of the plane is never
 // split off, so no sliver cell of zero volume appears. Three or more planes through one line or
@@ -129,14 +131,11 @@ void volume_and_centroid(const std::vector<Eigen::Vector3d>& x, const WorkCell& 
   centroid = ref + (vol6 != 0.0 ? Eigen::Vector3d(c / vol6) : Eigen::Vector3d::Zero());
 }
 
-} // namespace
-
-bool build_plane_arrangement(const Eigen::Vector3d& boxMin, const Eigen::Vector3d& boxMax,
+// Checks the box, stores it with the planes (normals made unit) and the absolute tolerance.
+bool store_box_and_planes(const Eigen::Vector3d& boxMin, const Eigen::Vector3d& boxMax,
   const std::vector<Plane>& planes, const PlaneArrangementOptions& options,
   PlaneArrangement& out, std::string& error)
 {
-  error.clear();
-  out = PlaneArrangement();
   if (!((boxMax - boxMin).minCoeff() > 0.0) || !boxMin.allFinite() || !boxMax.allFinite())
   {
     error = "the bounding box is empty or not finite";
@@ -156,9 +155,14 @@ bool build_plane_arrangement(const Eigen::Vector3d& boxMin, const Eigen::Vector3
     out.planes[k].normal /= len;
   }
   out.eps = options.tolerance * (boxMax - boxMin).norm();
+  return true;
+}
 
-  // Pass 1: the box. Vertex i has bit 0 = x max, bit 1 = y max, bit 2 = z max.
-  std::vector<Eigen::Vector3d>& x = out.vertices;
+// Pass 1: the box as the only cell; its corners become the first eight vertices.
+std::vector<WorkCell> box_cell(const Eigen::Vector3d& boxMin, const Eigen::Vector3d& boxMax,
+  std::vector<Eigen::Vector3d>& x)
+{
+  // Vertex i has bit 0 = x max, bit 1 = y max, bit 2 = z max.
   for (int i = 0; i < 8; ++i)
   {
     x.emplace_back((i & 1) ? boxMax.x() : boxMin.x(), (i & 2) ? boxMax.y() : boxMin.y(),
@@ -169,128 +173,193 @@ bool build_plane_arrangement(const Eigen::Vector3d& boxMin, const Eigen::Vector3
   cells[0] = { { BoxXMin, true, { 0, 4, 6, 2 } }, { BoxXMax, true, { 1, 3, 7, 5 } },
     { BoxYMin, true, { 0, 1, 5, 4 } }, { BoxYMax, true, { 2, 6, 7, 3 } },
     { BoxZMin, true, { 0, 2, 3, 1 } }, { BoxZMax, true, { 4, 5, 7, 6 } } };
+  return cells;
+}
 
-  // Pass 2: cut by each plane.
-  std::vector<signed char> sign;
-  std::vector<double> dist;
-  for (int k = 0; k < static_cast<int>(planes.size()); ++k)
+// The state of cutting the cells by plane k (pass 2): the side of every vertex that existed
+// before the cut, and the vertices made where edges cross the plane, shared by all cells.
+struct PlaneCut
+{
+  PlaneCut(std::vector<Eigen::Vector3d>& x_, const std::vector<signed char>& sign_,
+    const std::vector<double>& dist_, std::size_t oldCount_, int k_, const Eigen::Vector3d& n_)
+    : x(x_)
+    , sign(sign_)
+    , dist(dist_)
+    , oldCount(oldCount_)
+    , k(k_)
+    , n(n_)
   {
-    const Eigen::Vector3d n = out.planes[k].normal;
-    const double d = n.dot(out.planes[k].origin);
-    const std::size_t oldCount = x.size();
-    sign.assign(oldCount, 0);
-    dist.assign(oldCount, 0.0);
-    for (std::size_t i = 0; i < oldCount; ++i)
-    {
-      dist[i] = n.dot(x[i]) - d;
-      sign[i] = dist[i] > out.eps ? 1 : (dist[i] < -out.eps ? -1 : 0);
-    }
-    auto sgn = [&](int v) { return v < static_cast<int>(oldCount) ? sign[v] : 0; };
-    std::unordered_map<std::uint64_t, int> cut;
-    auto cut_vertex = [&](int a, int b)
-    {
-      auto it = cut.find(edge_key(a, b));
-      if (it != cut.end())
-      {
-        return it->second;
-      }
-      // Interpolate from the lower id so that the point does not depend on the traversal.
-      const int lo = std::min(a, b), hi = std::max(a, b);
-      const double t = dist[lo] / (dist[lo] - dist[hi]);
-      x.push_back(x[lo] + t * (x[hi] - x[lo]));
-      const int id = static_cast<int>(x.size()) - 1;
-      cut.emplace(edge_key(a, b), id);
-      return id;
-    };
-
-    const std::size_t cellCount = cells.size();
-    for (std::size_t c = 0; c < cellCount; ++c)
-    {
-      bool hasNeg = false, hasPos = false;
-      for (const WorkFace& f : cells[c])
-      {
-        for (int v : f.v)
-        {
-          hasNeg |= sgn(v) < 0;
-          hasPos |= sgn(v) > 0;
-        }
-      }
-      if (!hasNeg || !hasPos)
-      {
-        continue; // the plane misses this cell or only touches it
-      }
-      WorkCell neg, pos;
-      std::vector<std::pair<int, int>> capEdges; // on the plane, as seen by the NEG cell's cap
-      for (const WorkFace& f : cells[c])
-      {
-        WorkFace fn { f.plane, f.outwardPositive, {} }, fp { f.plane, f.outwardPositive, {} };
-        const std::size_t m = f.v.size();
-        for (std::size_t i = 0; i < m; ++i)
-        {
-          const int a = f.v[i], b = f.v[(i + 1) % m];
-          if (sgn(a) <= 0)
-          {
-            fn.v.push_back(a);
-          }
-          if (sgn(a) >= 0)
-          {
-            fp.v.push_back(a);
-          }
-          if (sgn(a) * sgn(b) < 0)
-          {
-            const int q = cut_vertex(a, b);
-            fn.v.push_back(q);
-            fp.v.push_back(q);
-          }
-        }
-        const bool allOn =
-          std::all_of(f.v.begin(), f.v.end(), [&](int v) { return sgn(v) == 0; });
-        if (allOn)
-        {
-          // A face within eps of the plane in a cell that the plane still crosses (only when
-          // the tolerance is near the cell size): give it to the side its outward normal faces.
-          const Eigen::Vector3d fnrm = (x[f.v[1]] - x[f.v[0]]).cross(x[f.v[2]] - x[f.v[0]]);
-          (fnrm.dot(n) > 0 ? neg : pos).push_back(f);
-          continue;
-        }
-        for (WorkFace* part : { &fn, &fp })
-        {
-          if (part->v.size() < 3)
-          {
-            continue;
-          }
-          if (part == &fn)
-          {
-            const std::size_t pm = fn.v.size();
-            for (std::size_t i = 0; i < pm; ++i)
-            {
-              const int a = fn.v[i], b = fn.v[(i + 1) % pm];
-              if (sgn(a) == 0 && sgn(b) == 0)
-              {
-                capEdges.emplace_back(b, a); // the cap runs the shared edge the other way
-              }
-            }
-          }
-          (part == &fn ? neg : pos).push_back(*part);
-        }
-      }
-      WorkFace capNeg { k, true, {} };
-      if (!chain_cycle(capEdges, capNeg.v))
-      {
-        error = "plane " + std::to_string(k) +
-          " cuts a cell in a degenerate way (its section is not one polygon); the tolerance " +
-          std::to_string(options.tolerance) + " may be too large";
-        return false;
-      }
-      WorkFace capPos { k, false, std::vector<int>(capNeg.v.rbegin(), capNeg.v.rend()) };
-      neg.push_back(std::move(capNeg));
-      pos.push_back(std::move(capPos));
-      cells[c] = std::move(neg);
-      cells.push_back(std::move(pos));
-    }
   }
 
-  // Pass 3: match faces between cells.
+  std::vector<Eigen::Vector3d>& x;     // all vertices; cut points are appended
+  const std::vector<signed char>& sign; // NEG -1, ON 0, POS 1 of the vertices older than the cut
+  const std::vector<double>& dist;      // their signed distances from the plane
+  const std::size_t oldCount;
+  const int k;
+  const Eigen::Vector3d n;
+  std::unordered_map<std::uint64_t, int> cut; // edge key -> the vertex made on that edge
+
+  int sgn(int v) const { return v < static_cast<int>(oldCount) ? sign[v] : 0; }
+  int cut_vertex(int a, int b);
+  void cut_face(const WorkFace& f, WorkCell& neg, WorkCell& pos,
+    std::vector<std::pair<int, int>>& capEdges);
+  bool split_cell(std::vector<WorkCell>& cells, std::size_t c,
+    const PlaneArrangementOptions& options, std::string& error);
+};
+
+// The vertex where the plane crosses edge a-b, made once per edge so that every cell holding the
+// edge gets the same one.
+int PlaneCut::cut_vertex(int a, int b)
+{
+  auto it = cut.find(edge_key(a, b));
+  if (it != cut.end())
+  {
+    return it->second;
+  }
+  // Interpolate from the lower id so that the point does not depend on the traversal.
+  const int lo = std::min(a, b), hi = std::max(a, b);
+  const double t = dist[lo] / (dist[lo] - dist[hi]);
+  x.push_back(x[lo] + t * (x[hi] - x[lo]));
+  const int id = static_cast<int>(x.size()) - 1;
+  cut.emplace(edge_key(a, b), id);
+  return id;
+}
+
+// Cuts one face of a split cell into its NEG part (for neg) and its POS part (for pos), ON
+// vertices going to both, and collects the edges of the NEG part on the plane, from which the
+// cap face is chained.
+void PlaneCut::cut_face(const WorkFace& f, WorkCell& neg, WorkCell& pos,
+  std::vector<std::pair<int, int>>& capEdges)
+{
+  WorkFace fn { f.plane, f.outwardPositive, {} }, fp { f.plane, f.outwardPositive, {} };
+  const std::size_t m = f.v.size();
+  for (std::size_t i = 0; i < m; ++i)
+  {
+    const int a = f.v[i], b = f.v[(i + 1) % m];
+    if (sgn(a) <= 0)
+    {
+      fn.v.push_back(a);
+    }
+    if (sgn(a) >= 0)
+    {
+      fp.v.push_back(a);
+    }
+    if (sgn(a) * sgn(b) < 0)
+    {
+      const int q = cut_vertex(a, b);
+      fn.v.push_back(q);
+      fp.v.push_back(q);
+    }
+  }
+  const bool allOn =
+    std::all_of(f.v.begin(), f.v.end(), [&](int v) { return sgn(v) == 0; });
+  if (allOn)
+  {
+    // A face within eps of the plane in a cell that the plane still crosses (only when
+    // the tolerance is near the cell size): give it to the side its outward normal faces.
+    const Eigen::Vector3d fnrm = (x[f.v[1]] - x[f.v[0]]).cross(x[f.v[2]] - x[f.v[0]]);
+    (fnrm.dot(n) > 0 ? neg : pos).push_back(f);
+    return;
+  }
+  for (WorkFace* part : { &fn, &fp })
+  {
+    if (part->v.size() < 3)
+    {
+      continue;
+    }
+    if (part == &fn)
+    {
+      const std::size_t pm = fn.v.size();
+      for (std::size_t i = 0; i < pm; ++i)
+      {
+        const int a = fn.v[i], b = fn.v[(i + 1) % pm];
+        if (sgn(a) == 0 && sgn(b) == 0)
+        {
+          capEdges.emplace_back(b, a); // the cap runs the shared edge the other way
+        }
+      }
+    }
+    (part == &fn ? neg : pos).push_back(*part);
+  }
+}
+
+// Splits cell c, when it has vertices strictly on both sides of the plane, into its NEG part
+// (kept at c) and its POS part (appended), each closed by a cap face on the plane; false when
+// the section is not one polygon.
+bool PlaneCut::split_cell(std::vector<WorkCell>& cells, std::size_t c,
+  const PlaneArrangementOptions& options, std::string& error)
+{
+  bool hasNeg = false, hasPos = false;
+  for (const WorkFace& f : cells[c])
+  {
+    for (int v : f.v)
+    {
+      hasNeg |= sgn(v) < 0;
+      hasPos |= sgn(v) > 0;
+    }
+  }
+  if (!hasNeg || !hasPos)
+  {
+    return true; // the plane misses this cell or only touches it
+  }
+  WorkCell neg, pos;
+  std::vector<std::pair<int, int>> capEdges; // on the plane, as seen by the NEG cell's cap
+  for (const WorkFace& f : cells[c])
+  {
+    cut_face(f, neg, pos, capEdges);
+  }
+  WorkFace capNeg { k, true, {} };
+  if (!chain_cycle(capEdges, capNeg.v))
+  {
+    error = "plane " + std::to_string(k) +
+      " cuts a cell in a degenerate way (its section is not one polygon); the tolerance " +
+      std::to_string(options.tolerance) + " may be too large";
+    return false;
+  }
+  WorkFace capPos { k, false, std::vector<int>(capNeg.v.rbegin(), capNeg.v.rend()) };
+  neg.push_back(std::move(capNeg));
+  pos.push_back(std::move(capPos));
+  cells[c] = std::move(neg);
+  cells.push_back(std::move(pos));
+  return true;
+}
+
+// Pass 2 for plane k: classifies every current vertex once against the plane (sign and dist are
+// the caller's buffers), then splits the cells the plane crosses; cells made by this plane are
+// not visited again.
+bool cut_cells_by_plane(int k, const PlaneArrangementOptions& options, PlaneArrangement& out,
+  std::vector<WorkCell>& cells, std::vector<signed char>& sign, std::vector<double>& dist,
+  std::string& error)
+{
+  std::vector<Eigen::Vector3d>& x = out.vertices;
+  const Eigen::Vector3d n = out.planes[k].normal;
+  const double d = n.dot(out.planes[k].origin);
+  const std::size_t oldCount = x.size();
+  sign.assign(oldCount, 0);
+  dist.assign(oldCount, 0.0);
+  for (std::size_t i = 0; i < oldCount; ++i)
+  {
+    dist[i] = n.dot(x[i]) - d;
+    sign[i] = dist[i] > out.eps ? 1 : (dist[i] < -out.eps ? -1 : 0);
+  }
+  PlaneCut planeCut(x, sign, dist, oldCount, k, n);
+
+  const std::size_t cellCount = cells.size();
+  for (std::size_t c = 0; c < cellCount; ++c)
+  {
+    if (!planeCut.split_cell(cells, c, options, error))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Pass 3: stores every face once, with the cells on its two sides, and each cell's faces, volume
+// and centroid; refuses a cell without volume and a face not shared face-to-face.
+bool match_faces(const std::vector<WorkCell>& cells, PlaneArrangement& out, std::string& error)
+{
+  const std::vector<Eigen::Vector3d>& x = out.vertices;
   std::map<std::vector<int>, int> byKey;
   out.cells.resize(cells.size());
   for (std::size_t c = 0; c < cells.size(); ++c)
@@ -334,6 +403,13 @@ bool build_plane_arrangement(const Eigen::Vector3d& boxMin, const Eigen::Vector3
       cell.faces.push_back(it->second);
     }
   }
+  return true;
+}
+
+// Lists the neighbours of every cell (ascending, once each) across the faces on input planes;
+// refuses such a face with a cell on one side only.
+bool link_neighbour_cells(PlaneArrangement& out, std::string& error)
+{
   for (std::size_t fi = 0; fi < out.faces.size(); ++fi)
   {
     const ArrangementFace& f = out.faces[fi];
@@ -356,6 +432,41 @@ bool build_plane_arrangement(const Eigen::Vector3d& boxMin, const Eigen::Vector3
       std::unique(cell.neighbours.begin(), cell.neighbours.end()), cell.neighbours.end());
   }
   return true;
+}
+
+} // namespace
+
+bool build_plane_arrangement(const Eigen::Vector3d& boxMin, const Eigen::Vector3d& boxMax,
+  const std::vector<Plane>& planes, const PlaneArrangementOptions& options,
+  PlaneArrangement& out, std::string& error)
+{
+  error.clear();
+  out = PlaneArrangement();
+  if (!store_box_and_planes(boxMin, boxMax, planes, options, out, error))
+  {
+    return false;
+  }
+
+  // Pass 1: the box.
+  std::vector<WorkCell> cells = box_cell(boxMin, boxMax, out.vertices);
+
+  // Pass 2: cut by each plane.
+  std::vector<signed char> sign;
+  std::vector<double> dist;
+  for (int k = 0; k < static_cast<int>(planes.size()); ++k)
+  {
+    if (!cut_cells_by_plane(k, options, out, cells, sign, dist, error))
+    {
+      return false;
+    }
+  }
+
+  // Pass 3: match faces between cells.
+  if (!match_faces(cells, out, error))
+  {
+    return false;
+  }
+  return link_neighbour_cells(out, error);
 }
 
 } // namespace tcr
