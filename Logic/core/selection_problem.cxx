@@ -5,6 +5,9 @@
 // endpoint in that cell's loop. That "partner" table is all the union needs to trace the loops
 // of a known volume's boundary through a point where four arcs meet: walking around the point,
 // each cell hands the walk from one of its arcs to the other.
+//
+// Validation passes: validate_arc_endpoints, then trace_cell_loops (register_loop_arcs and
+// walk_open_loop per loop, filling the incidence), validate_arc_sharing and validate_candidates.
 #include "core/selection_problem.h"
 #include "core/union_find.h"
 
@@ -89,20 +92,11 @@ bool validate_candidates(const SelectionProblem& problem, std::ostringstream& er
   return true;
 }
 
-} // namespace
-
-bool validate_selection_problem(
-  const SelectionProblem& problem, ArcIncidence& incidence, std::string& message)
+// Arc endpoints: an open arc has two distinct vertices in range, a closed arc none (-1, -1).
+// Checked first, because the loop walk below follows arcs from endpoint to endpoint.
+bool validate_arc_endpoints(const SelectionProblem& problem, std::ostringstream& err)
 {
-  std::ostringstream err;
-  message.clear();
   const int arcCount = static_cast<int>(problem.arcs.size());
-  const int cellCount = static_cast<int>(problem.cells.size());
-  if (problem.vertexCount < 0)
-  {
-    message = "vertexCount is negative";
-    return false;
-  }
   for (int a = 0; a < arcCount; ++a)
   {
     const SelectionArc& arc = problem.arcs[a];
@@ -114,19 +108,171 @@ bool validate_selection_problem(
       err << "arc " << a << " has endpoints (" << arc.vertex0 << ", " << arc.vertex1
           << "): an open arc needs two distinct vertices in 0.." << problem.vertexCount - 1
           << ", a closed arc -1, -1";
-      message = err.str();
       return false;
     }
   }
+  return true;
+}
 
-  incidence.cells.assign(arcCount, { -1, -1 });
-  incidence.loops.assign(arcCount, { -1, -1 });
-  incidence.partner.assign(arcCount, { { { -1, -1 }, { -1, -1 } } });
+// The state of the incidence derivation: the incidence being filled, the first fault, and what
+// the cell-by-cell checks remember between cells.
+struct IncidenceTrace
+{
+  const SelectionProblem& problem;
+  ArcIncidence& incidence;
+  std::ostringstream& err;
   // Orientation per occurrence: -1 unknown, 0 forward, 1 reversed.
-  std::vector<std::array<int, 2>> direction(arcCount, { -1, -1 });
-  std::vector<int> occurrences(arcCount, 0);
-  std::vector<int> vertexSeenInCell(problem.vertexCount, -1);
+  std::vector<std::array<int, 2>> direction;
+  std::vector<int> occurrences;
+  std::vector<int> vertexSeenInCell;
+};
 
+// Gives every arc of loop l of cell c its slot in that cell, so that the walk can look up the
+// slot of any arc of the loop; rejects arcs out of range, arcs used too often and closed arcs
+// sharing a loop.
+bool register_loop_arcs(IncidenceTrace& trace, int c, std::size_t l)
+{
+  const SelectionProblem& problem = trace.problem;
+  ArcIncidence& incidence = trace.incidence;
+  std::ostringstream& err = trace.err;
+  std::vector<int>& occurrences = trace.occurrences;
+  const int arcCount = static_cast<int>(problem.arcs.size());
+  const SelectionLoop& loop = problem.cells[c].loops[l];
+  const int n = static_cast<int>(loop.arcs.size());
+  if (n == 0)
+  {
+    err << "cell " << c << " loop " << l << " has no arc";
+    return false;
+  }
+  if (!loop.reversed.empty() && static_cast<int>(loop.reversed.size()) != n)
+  {
+    err << "cell " << c << " loop " << l << " has " << n << " arcs but "
+        << loop.reversed.size() << " orientation flags";
+    return false;
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    const int a = loop.arcs[i];
+    if (a < 0 || a >= arcCount)
+    {
+      err << "cell " << c << " loop " << l << " names arc " << a << " (there are "
+          << arcCount << " arcs)";
+      return false;
+    }
+    if (occurrences[a] == 2 || (occurrences[a] == 1 && incidence.cells[a][0] == c))
+    {
+      err << "arc " << a << " appears more than twice, or twice in cell " << c
+          << "; every arc is shared by exactly two cells";
+      return false;
+    }
+    const int slot = occurrences[a]++;
+    incidence.cells[a][slot] = c;
+    incidence.loops[a][slot] = static_cast<int>(l);
+    if (problem.arcs[a].closed() && n != 1)
+    {
+      err << "cell " << c << " loop " << l << " holds closed arc " << a
+          << " with other arcs; a closed arc is a loop by itself";
+      return false;
+    }
+  }
+  return true;
+}
+
+// Walks open loop l of cell c around its vertices, recording at each corner which arc follows
+// which (the partner table) and the direction of each arc; rejects loops that do not continue
+// from arc to arc, that contradict their orientation flags, pass a vertex twice or do not close.
+bool walk_open_loop(IncidenceTrace& trace, int c, std::size_t l)
+{
+  const SelectionProblem& problem = trace.problem;
+  ArcIncidence& incidence = trace.incidence;
+  std::ostringstream& err = trace.err;
+  std::vector<std::array<int, 2>>& direction = trace.direction;
+  std::vector<int>& vertexSeenInCell = trace.vertexSeenInCell;
+  const SelectionLoop& loop = problem.cells[c].loops[l];
+  const int n = static_cast<int>(loop.arcs.size());
+  if (n == 1)
+  {
+    err << "cell " << c << " loop " << l << " is the single open arc " << loop.arcs[0]
+        << ", which does not close";
+    return false;
+  }
+  // Walk the loop: the exit vertex of arc i is the entry vertex of arc i+1.
+  auto other_end = [&](int a, int v) {
+    return problem.arcs[a].vertex0 == v ? problem.arcs[a].vertex1 : problem.arcs[a].vertex0;
+  };
+  const SelectionArc& first = problem.arcs[loop.arcs[0]];
+  const SelectionArc& second = problem.arcs[loop.arcs[1]];
+  int exit = first.vertex1;
+  if (!loop.reversed.empty())
+  {
+    exit = loop.reversed[0] ? first.vertex0 : first.vertex1;
+  }
+  else if (n > 2 && (first.vertex0 == second.vertex0 || first.vertex0 == second.vertex1))
+  {
+    exit = first.vertex0;
+  }
+  const int start = other_end(loop.arcs[0], exit);
+  for (int i = 0; i < n; ++i)
+  {
+    const int a = loop.arcs[i];
+    const int entry = i == 0 ? start : exit;
+    const SelectionArc& arc = problem.arcs[a];
+    if (arc.closed() || (arc.vertex0 != entry && arc.vertex1 != entry))
+    {
+      err << "cell " << c << " loop " << l << ": arc " << a << " at position " << i
+          << " does not continue from vertex " << entry
+          << " (consecutive arcs must share an endpoint)";
+      return false;
+    }
+    if (i > 0)
+    {
+      exit = other_end(a, entry);
+    }
+    const int slot = incidence.slot(a, c);
+    const int dir = arc.vertex0 == entry ? 0 : 1;
+    if (!loop.reversed.empty() && (loop.reversed[i] ? 1 : 0) != dir)
+    {
+      err << "cell " << c << " loop " << l << ": orientation flag of arc " << a
+          << " contradicts the order of the loop";
+      return false;
+    }
+    if (!loop.reversed.empty())
+    {
+      direction[a][slot] = dir;
+    }
+    // Corner at `exit` between arc i and arc i+1.
+    const int next = loop.arcs[(i + 1) % n];
+    if (vertexSeenInCell[exit] == c)
+    {
+      err << "cell " << c << " visits vertex " << exit
+          << " twice; a cell's loops pass a vertex at most once";
+      return false;
+    }
+    vertexSeenInCell[exit] = c;
+    // Every arc of this loop already has its slot in cell c (registered above).
+    const int nextSlot = incidence.slot(next, c);
+    const SelectionArc& na = problem.arcs[next];
+    incidence.partner[a][slot][arc.vertex0 == exit ? 0 : 1] = next;
+    incidence.partner[next][nextSlot][na.vertex0 == exit ? 0 : 1] = a;
+  }
+  if (exit != start)
+  {
+    err << "cell " << c << " loop " << l << " does not close: it ends at vertex " << exit
+        << " but started at vertex " << start;
+    return false;
+  }
+  return true;
+}
+
+// Derives the incidence cell by cell, loop by loop, in input order, so that the first fault
+// reported is the first in that order; checks the neighbour lists on the way.
+bool trace_cell_loops(IncidenceTrace& trace)
+{
+  const SelectionProblem& problem = trace.problem;
+  ArcIncidence& incidence = trace.incidence;
+  std::ostringstream& err = trace.err;
+  std::vector<std::array<int, 2>>& direction = trace.direction;
+  const int cellCount = static_cast<int>(problem.cells.size());
   for (int c = 0; c < cellCount; ++c)
   {
     const SelectionCell& cell = problem.cells[c];
@@ -136,54 +282,15 @@ bool validate_selection_problem(
       {
         err << "cell " << c << " lists neighbour " << n << " (there are " << cellCount
             << " cells)";
-        message = err.str();
         return false;
       }
     }
     for (std::size_t l = 0; l < cell.loops.size(); ++l)
     {
       const SelectionLoop& loop = cell.loops[l];
-      const int n = static_cast<int>(loop.arcs.size());
-      if (n == 0)
+      if (!register_loop_arcs(trace, c, l))
       {
-        err << "cell " << c << " loop " << l << " has no arc";
-        message = err.str();
         return false;
-      }
-      if (!loop.reversed.empty() && static_cast<int>(loop.reversed.size()) != n)
-      {
-        err << "cell " << c << " loop " << l << " has " << n << " arcs but "
-            << loop.reversed.size() << " orientation flags";
-        message = err.str();
-        return false;
-      }
-      for (int i = 0; i < n; ++i)
-      {
-        const int a = loop.arcs[i];
-        if (a < 0 || a >= arcCount)
-        {
-          err << "cell " << c << " loop " << l << " names arc " << a << " (there are "
-              << arcCount << " arcs)";
-          message = err.str();
-          return false;
-        }
-        if (occurrences[a] == 2 || (occurrences[a] == 1 && incidence.cells[a][0] == c))
-        {
-          err << "arc " << a << " appears more than twice, or twice in cell " << c
-              << "; every arc is shared by exactly two cells";
-          message = err.str();
-          return false;
-        }
-        const int slot = occurrences[a]++;
-        incidence.cells[a][slot] = c;
-        incidence.loops[a][slot] = static_cast<int>(l);
-        if (problem.arcs[a].closed() && n != 1)
-        {
-          err << "cell " << c << " loop " << l << " holds closed arc " << a
-              << " with other arcs; a closed arc is a loop by itself";
-          message = err.str();
-          return false;
-        }
       }
       if (problem.arcs[loop.arcs[0]].closed())
       {
@@ -193,102 +300,69 @@ bool validate_selection_problem(
         }
         continue;
       }
-      if (n == 1)
+      if (!walk_open_loop(trace, c, l))
       {
-        err << "cell " << c << " loop " << l << " is the single open arc " << loop.arcs[0]
-            << ", which does not close";
-        message = err.str();
-        return false;
-      }
-      // Walk the loop: the exit vertex of arc i is the entry vertex of arc i+1.
-      auto other_end = [&](int a, int v) {
-        return problem.arcs[a].vertex0 == v ? problem.arcs[a].vertex1 : problem.arcs[a].vertex0;
-      };
-      const SelectionArc& first = problem.arcs[loop.arcs[0]];
-      const SelectionArc& second = problem.arcs[loop.arcs[1]];
-      int exit = first.vertex1;
-      if (!loop.reversed.empty())
-      {
-        exit = loop.reversed[0] ? first.vertex0 : first.vertex1;
-      }
-      else if (n > 2 && (first.vertex0 == second.vertex0 || first.vertex0 == second.vertex1))
-      {
-        exit = first.vertex0;
-      }
-      const int start = other_end(loop.arcs[0], exit);
-      for (int i = 0; i < n; ++i)
-      {
-        const int a = loop.arcs[i];
-        const int entry = i == 0 ? start : exit;
-        const SelectionArc& arc = problem.arcs[a];
-        if (arc.closed() || (arc.vertex0 != entry && arc.vertex1 != entry))
-        {
-          err << "cell " << c << " loop " << l << ": arc " << a << " at position " << i
-              << " does not continue from vertex " << entry
-              << " (consecutive arcs must share an endpoint)";
-          message = err.str();
-          return false;
-        }
-        if (i > 0)
-        {
-          exit = other_end(a, entry);
-        }
-        const int slot = incidence.slot(a, c);
-        const int dir = arc.vertex0 == entry ? 0 : 1;
-        if (!loop.reversed.empty() && (loop.reversed[i] ? 1 : 0) != dir)
-        {
-          err << "cell " << c << " loop " << l << ": orientation flag of arc " << a
-              << " contradicts the order of the loop";
-          message = err.str();
-          return false;
-        }
-        if (!loop.reversed.empty())
-        {
-          direction[a][slot] = dir;
-        }
-        // Corner at `exit` between arc i and arc i+1.
-        const int next = loop.arcs[(i + 1) % n];
-        if (vertexSeenInCell[exit] == c)
-        {
-          err << "cell " << c << " visits vertex " << exit
-              << " twice; a cell's loops pass a vertex at most once";
-          message = err.str();
-          return false;
-        }
-        vertexSeenInCell[exit] = c;
-        // Every arc of this loop already has its slot in cell c (registered above).
-        const int nextSlot = incidence.slot(next, c);
-        const SelectionArc& na = problem.arcs[next];
-        incidence.partner[a][slot][arc.vertex0 == exit ? 0 : 1] = next;
-        incidence.partner[next][nextSlot][na.vertex0 == exit ? 0 : 1] = a;
-      }
-      if (exit != start)
-      {
-        err << "cell " << c << " loop " << l << " does not close: it ends at vertex " << exit
-            << " but started at vertex " << start;
-        message = err.str();
         return false;
       }
     }
   }
+  return true;
+}
+
+// Once every cell is traced: each arc lies in exactly two cells, which run it in opposite
+// directions where both give an orientation.
+bool validate_arc_sharing(const IncidenceTrace& trace)
+{
+  const ArcIncidence& incidence = trace.incidence;
+  std::ostringstream& err = trace.err;
+  const std::vector<std::array<int, 2>>& direction = trace.direction;
+  const std::vector<int>& occurrences = trace.occurrences;
+  const int arcCount = static_cast<int>(trace.problem.arcs.size());
   for (int a = 0; a < arcCount; ++a)
   {
     if (occurrences[a] != 2)
     {
       err << "arc " << a << " lies on the boundary of " << occurrences[a]
           << " cell(s); every arc is shared by exactly two cells";
-      message = err.str();
       return false;
     }
     if (direction[a][0] >= 0 && direction[a][1] >= 0 && direction[a][0] == direction[a][1])
     {
       err << "arc " << a << " is run in the same direction by cells " << incidence.cells[a][0]
           << " and " << incidence.cells[a][1] << "; neighbouring cells run it oppositely";
-      message = err.str();
       return false;
     }
   }
-  if (!validate_candidates(problem, err))
+  return true;
+}
+
+} // namespace
+
+bool validate_selection_problem(
+  const SelectionProblem& problem, ArcIncidence& incidence, std::string& message)
+{
+  std::ostringstream err;
+  message.clear();
+  const int arcCount = static_cast<int>(problem.arcs.size());
+  if (problem.vertexCount < 0)
+  {
+    message = "vertexCount is negative";
+    return false;
+  }
+  if (!validate_arc_endpoints(problem, err))
+  {
+    message = err.str();
+    return false;
+  }
+
+  incidence.cells.assign(arcCount, { -1, -1 });
+  incidence.loops.assign(arcCount, { -1, -1 });
+  incidence.partner.assign(arcCount, { { { -1, -1 }, { -1, -1 } } });
+  IncidenceTrace trace{ problem, incidence, err,
+    std::vector<std::array<int, 2>>(arcCount, { -1, -1 }), std::vector<int>(arcCount, 0),
+    std::vector<int>(problem.vertexCount, -1) };
+  if (!trace_cell_loops(trace) || !validate_arc_sharing(trace) ||
+    !validate_candidates(problem, err))
   {
     message = err.str();
     return false;

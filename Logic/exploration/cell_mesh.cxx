@@ -7,6 +7,13 @@
 // cap, which bounds the refinement on any input), then check that the boundary came back
 // unchanged, then split inconsistent edges.
 //
+// In code: validate_cell_boundary (validate_boundary_sizes, measure_boundary_points,
+// validate_point_labels, validate_triangle_edges, validate_vertex_links,
+// validate_outward_sphere, validate_faces, validate_curve_edges), refine_cell_boundary, then
+// tetrahedralize_cell: compose_tetgen_switches, run_tetgen_attempts (attempt_point_order,
+// permute_boundary, restore_point_order), copy_tetgen_mesh, validate_boundary_kept,
+// attach_boundary_labels, split_inconsistent_edges.
+//
 // Guard: Debian's libtet is built with TETLIBRARY, so TetGen throws an int on the errors it
 // detects, but it can also segfault or loop forever (ARCHITECTURE.md). With `isolate`, TetGen
 // runs in a child process (tetgen_process.h: the toporecon-helper helper, or a fork()ed copy
@@ -115,14 +122,36 @@ std::mutex& tetgen_mutex()
   return m;
 }
 
-} // namespace
-
-bool validate_cell_boundary(
-  const CellBoundary& b, const CellMeshOptions& options, std::string& error)
+// The state of the boundary validation: the boundary, where the first fault goes, and what the
+// later checks reuse from the earlier ones.
+struct BoundaryCheck
 {
-  const std::string cell = cell_name(b);
-  const std::size_t V = b.points.size();
-  const std::size_t F = b.triangles.size();
+  BoundaryCheck(const CellBoundary& boundary, std::string& error_)
+    : b(boundary)
+    , error(error_)
+    , cell(cell_name(boundary))
+    , V(boundary.points.size())
+    , F(boundary.triangles.size())
+  {
+  }
+
+  const CellBoundary& b;
+  std::string& error;
+  std::string cell; // the cell's name, for messages
+  std::size_t V = 0;
+  std::size_t F = 0;
+  double scale = 0.0; // bounding-box diagonal: the unit of the tolerances
+  std::map<std::pair<int, int>, int> directed; // uses of each directed triangle edge
+};
+
+// Array sizes first: every later check indexes the per-point and per-triangle arrays.
+bool validate_boundary_sizes(BoundaryCheck& check)
+{
+  const CellBoundary& b = check.b;
+  std::string& error = check.error;
+  const std::string& cell = check.cell;
+  const std::size_t V = check.V;
+  const std::size_t F = check.F;
   if (V < 4 || F < 4)
   {
     error = cell + ": boundary has " + std::to_string(V) + " points and " + std::to_string(F) +
@@ -136,6 +165,16 @@ bool validate_cell_boundary(
                    "one per point";
     return false;
   }
+  return true;
+}
+
+// Finite coordinates, and the bounding-box diagonal that scales the area and planarity
+// tolerances.
+bool measure_boundary_points(BoundaryCheck& check)
+{
+  const CellBoundary& b = check.b;
+  std::string& error = check.error;
+  const std::string& cell = check.cell;
   Point lo = b.points[0], hi = b.points[0];
   for (const auto& p : b.points)
   {
@@ -150,7 +189,17 @@ bool validate_cell_boundary(
       hi[k] = std::max(hi[k], p[k]);
     }
   }
-  const double scale = norm(sub(hi, lo));
+  check.scale = norm(sub(hi, lo));
+  return true;
+}
+
+// Seed labels 0/1 and curve loops in range, curve points being labelled 1.
+bool validate_point_labels(const BoundaryCheck& check)
+{
+  const CellBoundary& b = check.b;
+  std::string& error = check.error;
+  const std::string& cell = check.cell;
+  const std::size_t V = check.V;
   for (std::size_t v = 0; v < V; ++v)
   {
     if (b.seed[v] != 0 && b.seed[v] != 1)
@@ -167,7 +216,21 @@ bool validate_cell_boundary(
       return false;
     }
   }
-  std::map<std::pair<int, int>, int> directed;
+  return true;
+}
+
+// A closed, consistently oriented edge structure: indices in range, no degenerate triangle,
+// each directed edge used once and its reverse too, every point used. Records the directed
+// edges for the Euler characteristic and the curve-edge check.
+bool validate_triangle_edges(BoundaryCheck& check)
+{
+  const CellBoundary& b = check.b;
+  std::string& error = check.error;
+  const std::string& cell = check.cell;
+  const std::size_t V = check.V;
+  const std::size_t F = check.F;
+  const double scale = check.scale;
+  std::map<std::pair<int, int>, int>& directed = check.directed;
   std::vector<int> used(V, 0);
   for (std::size_t f = 0; f < F; ++f)
   {
@@ -217,33 +280,54 @@ bool validate_cell_boundary(
       return false;
     }
   }
+  return true;
+}
+
+// Manifold at every vertex, which the edge checks alone do not ensure (two cones meeting at a
+// point pass them).
+bool validate_vertex_links(const BoundaryCheck& check)
+{
+  const CellBoundary& b = check.b;
+  std::string& error = check.error;
+  const std::string& cell = check.cell;
+  const std::size_t V = check.V;
   // Vertex manifoldness: the link of each vertex is one cycle.
+  std::vector<std::vector<std::pair<int, int>>> link(V);
+  for (const auto& t : b.triangles)
   {
-    std::vector<std::vector<std::pair<int, int>>> link(V);
-    for (const auto& t : b.triangles)
+    for (int k = 0; k < 3; ++k)
     {
-      for (int k = 0; k < 3; ++k)
-      {
-        link[t[k]].push_back({ t[(k + 1) % 3], t[(k + 2) % 3] });
-      }
-    }
-    for (std::size_t v = 0; v < V; ++v)
-    {
-      std::map<int, int> next(link[v].begin(), link[v].end());
-      int steps = 0;
-      int x = link[v][0].first;
-      do
-      {
-        x = next[x];
-        ++steps;
-      } while (x != link[v][0].first && steps <= static_cast<int>(link[v].size()));
-      if (steps != static_cast<int>(link[v].size()))
-      {
-        error = cell + ": the surface is not manifold at point " + std::to_string(v);
-        return false;
-      }
+      link[t[k]].push_back({ t[(k + 1) % 3], t[(k + 2) % 3] });
     }
   }
+  for (std::size_t v = 0; v < V; ++v)
+  {
+    std::map<int, int> next(link[v].begin(), link[v].end());
+    int steps = 0;
+    int x = link[v][0].first;
+    do
+    {
+      x = next[x];
+      ++steps;
+    } while (x != link[v][0].first && steps <= static_cast<int>(link[v].size()));
+    if (steps != static_cast<int>(link[v].size()))
+    {
+      error = cell + ": the surface is not manifold at point " + std::to_string(v);
+      return false;
+    }
+  }
+  return true;
+}
+
+// A sphere (Euler characteristic 2) facing outward (positive enclosed volume).
+bool validate_outward_sphere(const BoundaryCheck& check)
+{
+  const CellBoundary& b = check.b;
+  std::string& error = check.error;
+  const std::string& cell = check.cell;
+  const std::size_t V = check.V;
+  const std::size_t F = check.F;
+  const std::map<std::pair<int, int>, int>& directed = check.directed;
   const long long euler = static_cast<long long>(V) - static_cast<long long>(directed.size() / 2) +
     static_cast<long long>(F);
   if (euler != 2)
@@ -257,6 +341,102 @@ bool validate_cell_boundary(
     error = cell + ": the boundary encloses a non-positive volume (triangles face inward?)";
     return false;
   }
+  return true;
+}
+
+// One face: planar within `tolerance`, its triangles facing along its normal, every boundary
+// point on the inner side of its plane (convexity), and its triangles not overlapping.
+bool validate_face(const BoundaryCheck& check, int face, const std::vector<int>& tris,
+  double tolerance)
+{
+  const CellBoundary& b = check.b;
+  std::string& error = check.error;
+  const std::string& cell = check.cell;
+  const std::size_t V = check.V;
+  const double scale = check.scale;
+  Point normal = { 0, 0, 0 };
+  double area = 0.0;
+  std::set<int> vertices;
+  for (int f : tris)
+  {
+    const auto& t = b.triangles[f];
+    const Point n = cross(sub(b.points[t[1]], b.points[t[0]]), sub(b.points[t[2]], b.points[t[0]]));
+    for (int k = 0; k < 3; ++k)
+    {
+      normal[k] += n[k];
+      vertices.insert(t[k]);
+    }
+    area += 0.5 * norm(n);
+  }
+  const double length = norm(normal);
+  for (int k = 0; k < 3; ++k)
+  {
+    normal[k] /= length;
+  }
+  const Point origin = b.points[*vertices.begin()];
+  for (int v : vertices)
+  {
+    const double d = dot(sub(b.points[v], origin), normal);
+    if (std::abs(d) > tolerance)
+    {
+      error = cell + ": face " + std::to_string(face) + " is not planar: point " +
+        std::to_string(v) + " is " + std::to_string(d) + " off its plane (tolerance " +
+        std::to_string(tolerance) + "); project the face onto its plane first";
+      return false;
+    }
+  }
+  for (int f : tris)
+  {
+    const auto& t = b.triangles[f];
+    const Point n = cross(sub(b.points[t[1]], b.points[t[0]]), sub(b.points[t[2]], b.points[t[0]]));
+    if (dot(n, normal) <= 0.0)
+    {
+      error = cell + ": triangle " + std::to_string(f) + " is folded over on face " +
+        std::to_string(face);
+      return false;
+    }
+  }
+  for (std::size_t v = 0; v < V; ++v)
+  {
+    if (dot(sub(b.points[v], origin), normal) > tolerance)
+    {
+      error = cell + ": point " + std::to_string(v) + " lies outside the plane of face " +
+        std::to_string(face) + ": the cell is not convex";
+      return false;
+    }
+  }
+  // Overlap: the triangles of a face must add up to the area of the face polygon, which is
+  // the convex hull of its points (the cell is convex, so every face is).
+  Point e1 = std::abs(normal[0]) < 0.9 ? Point{ 1, 0, 0 } : Point{ 0, 1, 0 };
+  e1 = cross(normal, e1);
+  const double l1 = norm(e1);
+  for (int k = 0; k < 3; ++k)
+  {
+    e1[k] /= l1;
+  }
+  const Point e2 = cross(normal, e1);
+  std::vector<std::array<double, 2>> planar;
+  for (int v : vertices)
+  {
+    const Point d = sub(b.points[v], origin);
+    planar.push_back({ dot(d, e1), dot(d, e2) });
+  }
+  const double hull = hull_area(planar);
+  if (area > hull * (1.0 + 1e-9) + 1e-14 * scale * scale)
+  {
+    error = cell + ": the triangles of face " + std::to_string(face) + " overlap (area " +
+      std::to_string(area) + " > face area " + std::to_string(hull) + ")";
+    return false;
+  }
+  return true;
+}
+
+// Every face in increasing faceId order, so that the first fault reported is the first face's.
+bool validate_faces(const BoundaryCheck& check, const CellMeshOptions& options)
+{
+  const CellBoundary& b = check.b;
+  const std::size_t F = check.F;
+  const double scale = check.scale;
   // Faces: planar, outward triangles, convex cell, no overlap.
   std::map<int, std::vector<int>> trianglesOfFace;
   for (std::size_t f = 0; f < F; ++f)
@@ -266,81 +446,23 @@ bool validate_cell_boundary(
   const double tolerance = options.planarityTolerance * scale;
   for (const auto& [face, tris] : trianglesOfFace)
   {
-    Point normal = { 0, 0, 0 };
-    double area = 0.0;
-    std::set<int> vertices;
-    for (int f : tris)
+    if (!validate_face(check, face, tris, tolerance))
     {
-      const auto& t = b.triangles[f];
-      const Point n = cross(sub(b.points[t[1]], b.points[t[0]]), sub(b.points[t[2]], b.points[t[0]]));
-      for (int k = 0; k < 3; ++k)
-      {
-        normal[k] += n[k];
-        vertices.insert(t[k]);
-      }
-      area += 0.5 * norm(n);
-    }
-    const double length = norm(normal);
-    for (int k = 0; k < 3; ++k)
-    {
-      normal[k] /= length;
-    }
-    const Point origin = b.points[*vertices.begin()];
-    for (int v : vertices)
-    {
-      const double d = dot(sub(b.points[v], origin), normal);
-      if (std::abs(d) > tolerance)
-      {
-        error = cell + ": face " + std::to_string(face) + " is not planar: point " +
-          std::to_string(v) + " is " + std::to_string(d) + " off its plane (tolerance " +
-          std::to_string(tolerance) + "); project the face onto its plane first";
-        return false;
-      }
-    }
-    for (int f : tris)
-    {
-      const auto& t = b.triangles[f];
-      const Point n = cross(sub(b.points[t[1]], b.points[t[0]]), sub(b.points[t[2]], b.points[t[0]]));
-      if (dot(n, normal) <= 0.0)
-      {
-        error = cell + ": triangle " + std::to_string(f) + " is folded over on face " +
-          std::to_string(face);
-        return false;
-      }
-    }
-    for (std::size_t v = 0; v < V; ++v)
-    {
-      if (dot(sub(b.points[v], origin), normal) > tolerance)
-      {
-        error = cell + ": point " + std::to_string(v) + " lies outside the plane of face " +
-          std::to_string(face) + ": the cell is not convex";
-        return false;
-      }
-    }
-    // Overlap: the triangles of a face must add up to the area of the face polygon, which is
-    // the convex hull of its points (the cell is convex, so every face is).
-    Point e1 = std::abs(normal[0]) < 0.9 ? Point{ 1, 0, 0 } : Point{ 0, 1, 0 };
-    e1 = cross(normal, e1);
-    const double l1 = norm(e1);
-    for (int k = 0; k < 3; ++k)
-    {
-      e1[k] /= l1;
-    }
-    const Point e2 = cross(normal, e1);
-    std::vector<std::array<double, 2>> planar;
-    for (int v : vertices)
-    {
-      const Point d = sub(b.points[v], origin);
-      planar.push_back({ dot(d, e1), dot(d, e2) });
-    }
-    const double hull = hull_area(planar);
-    if (area > hull * (1.0 + 1e-9) + 1e-14 * scale * scale)
-    {
-      error = cell + ": the triangles of face " + std::to_string(face) + " overlap (area " +
-        std::to_string(area) + " > face area " + std::to_string(hull) + ")";
       return false;
     }
   }
+  return true;
+}
+
+// Curve segments are edges of the triangulation joining two points of one loop, so that the
+// mesh can carry the curves exactly.
+bool validate_curve_edges(const BoundaryCheck& check)
+{
+  const CellBoundary& b = check.b;
+  std::string& error = check.error;
+  const std::string& cell = check.cell;
+  const std::size_t V = check.V;
+  const std::map<std::pair<int, int>, int>& directed = check.directed;
   for (const auto& e : b.curveEdges)
   {
     if (e[0] < 0 || e[1] < 0 || static_cast<std::size_t>(e[0]) >= V ||
@@ -359,6 +481,18 @@ bool validate_cell_boundary(
     }
   }
   return true;
+}
+
+} // namespace
+
+bool validate_cell_boundary(
+  const CellBoundary& b, const CellMeshOptions& options, std::string& error)
+{
+  BoundaryCheck check(b, error);
+  return validate_boundary_sizes(check) && measure_boundary_points(check) &&
+    validate_point_labels(check) && validate_triangle_edges(check) &&
+    validate_vertex_links(check) && validate_outward_sphere(check) &&
+    validate_faces(check, options) && validate_curve_edges(check);
 }
 
 void refine_cell_boundary(CellBoundary& b, CellMeshReport& report)
@@ -522,19 +656,13 @@ int split_inconsistent_edges(TetMesh& mesh)
   return static_cast<int>(midpoint.size());
 }
 
-bool tetrahedralize_cell(const CellBoundary& input, const CellMeshOptions& options,
-  TetMesh& mesh, CellMeshReport& report, std::string& error)
+namespace
 {
-  report = CellMeshReport();
-  mesh = TetMesh();
-  if (!validate_cell_boundary(input, options, error))
-  {
-    return false;
-  }
-  CellBoundary b = input;
-  refine_cell_boundary(b, report);
-  const std::string cell = cell_name(b);
-  report.cellVolume = boundary_volume(b.points, b.triangles);
+
+// The TetGen command line ("pYzQ" + "q" + "a" + "S", see the top of the file) for these
+// options; the volume limit is relative to the refined cell's volume.
+void compose_tetgen_switches(const CellMeshOptions& options, CellMeshReport& report)
+{
   char volume[64];
   std::snprintf(volume, sizeof(volume), "%.6g", options.maxVolumeFraction * report.cellVolume);
   report.switches = "pYzQ";
@@ -552,44 +680,84 @@ bool tetrahedralize_cell(const CellBoundary& input, const CellMeshOptions& optio
   {
     report.switches += "S" + std::to_string(options.maxSteinerPoints);
   }
+}
 
+// The point order of one attempt: the caller's order first, then a shuffle seeded by the
+// attempt number, so that the attempts are the same on every run.
+std::vector<int> attempt_point_order(std::size_t count, int attempt)
+{
+  std::vector<int> order(count);
+  std::iota(order.begin(), order.end(), 0);
+  if (attempt > 0)
+  {
+    std::mt19937 shuffle(static_cast<unsigned>(attempt));
+    for (std::size_t i = order.size(); i > 1; --i)
+    {
+      std::swap(order[i - 1], order[shuffle() % i]);
+    }
+  }
+  return order;
+}
+
+// The boundary with its points reordered: point i of the result is point order[i] of `b`, and
+// the triangles follow their points.
+CellBoundary permute_boundary(const CellBoundary& b, const std::vector<int>& order)
+{
+  CellBoundary permuted = b;
+  std::vector<int> position(b.points.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+  {
+    permuted.points[i] = b.points[order[i]];
+    position[order[i]] = static_cast<int>(i);
+  }
+  for (auto& t : permuted.triangles)
+  {
+    for (int& v : t)
+    {
+      v = position[v];
+    }
+  }
+  return permuted;
+}
+
+// Undoes permute_boundary on TetGen's output, so that the mesh does not depend on the attempt.
+void restore_point_order(const std::vector<int>& order, TetGenOutput& out)
+{
+  // Back to the caller's order: boundary point i of the output is input point order[i].
+  const int n = static_cast<int>(order.size());
+  std::vector<double> points(out.points);
+  for (int i = 0; i < n && 3 * i + 2 < static_cast<int>(out.points.size()); ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      points[3 * order[i] + k] = out.points[3 * i + k];
+    }
+  }
+  out.points = std::move(points);
+  for (int& v : out.tets)
+  {
+    v = v < n ? order[v] : v;
+  }
+}
+
+// Runs TetGen on the refined boundary, isolated or under the mutex, retrying a hang or a crash
+// with other point orders. `failure` is the last attempt's failure ("" on success) and
+// `failures` lists them all.
+void run_tetgen_attempts(const CellBoundary& b, const CellMeshOptions& options,
+  CellMeshReport& report, TetGenOutput& out, std::string& failure, std::string& failures)
+{
   // TetGen's boundary recovery (-Y: no points on the boundary) can run forever on some inputs,
   // and whether it does depends only on the order of the points (measured on the paper's hip
   // and hand examples). A run that does not finish within its share of the CPU-time limit is
   // therefore retried with the points in another, deterministic, order. The limit is on CPU
   // time, not wall time, so that a loaded machine takes the same attempts as an idle one.
-  TetGenOutput out;
-  std::string failure;
   const int attempts = options.isolate ? std::max(1, options.attempts) : 1;
   const double cpuSeconds = std::ceil(std::max(1.0, options.timeoutSeconds / attempts));
   const double wallSeconds = std::max(60.0, 10.0 * cpuSeconds);
-  std::string failures;
   for (int attempt = 0; attempt < attempts; ++attempt)
   {
-    std::vector<int> order(b.points.size());
-    std::iota(order.begin(), order.end(), 0);
-    if (attempt > 0)
-    {
-      std::mt19937 shuffle(static_cast<unsigned>(attempt));
-      for (std::size_t i = order.size(); i > 1; --i)
-      {
-        std::swap(order[i - 1], order[shuffle() % i]);
-      }
-    }
-    CellBoundary permuted = b;
-    std::vector<int> position(b.points.size());
-    for (std::size_t i = 0; i < order.size(); ++i)
-    {
-      permuted.points[i] = b.points[order[i]];
-      position[order[i]] = static_cast<int>(i);
-    }
-    for (auto& t : permuted.triangles)
-    {
-      for (int& v : t)
-      {
-        v = position[v];
-      }
-    }
+    const std::vector<int> order = attempt_point_order(b.points.size(), attempt);
+    const CellBoundary permuted = permute_boundary(b, order);
     out = TetGenOutput();
     if (options.isolate)
     {
@@ -604,21 +772,7 @@ bool tetrahedralize_cell(const CellBoundary& input, const CellMeshOptions& optio
     report.attempts = attempt + 1;
     if (failure.empty())
     {
-      // Back to the caller's order: boundary point i of the output is input point order[i].
-      const int n = static_cast<int>(order.size());
-      std::vector<double> points(out.points);
-      for (int i = 0; i < n && 3 * i + 2 < static_cast<int>(out.points.size()); ++i)
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          points[3 * order[i] + k] = out.points[3 * i + k];
-        }
-      }
-      out.points = std::move(points);
-      for (int& v : out.tets)
-      {
-        v = v < n ? order[v] : v;
-      }
+      restore_point_order(order, out);
       break;
     }
     failures += (failures.empty() ? "" : "; ") + failure;
@@ -630,13 +784,13 @@ bool tetrahedralize_cell(const CellBoundary& input, const CellMeshOptions& optio
       break;
     }
   }
-  if (!failure.empty())
-  {
-    error = cell + ": " + failures + " (switches -" + report.switches + ", " +
-      std::to_string(report.attempts) + " attempt(s) with different point orders)";
-    return false;
-  }
-  const std::size_t V = out.points.size() / 3;
+}
+
+// Copies TetGen's V points and its tetrahedra into the mesh, rejecting output that moved a
+// boundary point or indexes out of range, and orients every tetrahedron positively.
+bool copy_tetgen_mesh(const TetGenOutput& out, const CellBoundary& b, const std::string& cell,
+  std::size_t V, TetMesh& mesh, std::string& error)
+{
   const std::size_t n = b.points.size();
   if (V < n || out.tets.empty())
   {
@@ -675,40 +829,54 @@ bool tetrahedralize_cell(const CellBoundary& input, const CellMeshOptions& optio
     }
     mesh.tets[t] = tet;
   }
+  return true;
+}
+
+// Compares the faces of the mesh that lie on one tetrahedron only with the given boundary
+// triangles.
+bool validate_boundary_kept(
+  const TetMesh& mesh, const CellBoundary& b, const std::string& cell, std::string& error)
+{
   // The boundary must come back unchanged (-Y), else the neighbours would not match.
+  std::map<std::array<int, 3>, int> faces;
+  static const int opposite[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
+  for (const auto& t : mesh.tets)
   {
-    std::map<std::array<int, 3>, int> faces;
-    static const int opposite[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
-    for (const auto& t : mesh.tets)
+    for (const auto& o : opposite)
     {
-      for (const auto& o : opposite)
-      {
-        std::array<int, 3> f = { t[o[0]], t[o[1]], t[o[2]] };
-        std::sort(f.begin(), f.end());
-        ++faces[f];
-      }
-    }
-    std::set<std::array<int, 3>> hull;
-    for (const auto& [f, count] : faces)
-    {
-      if (count == 1)
-      {
-        hull.insert(f);
-      }
-    }
-    std::set<std::array<int, 3>> given;
-    for (auto t : b.triangles)
-    {
-      std::sort(t.begin(), t.end());
-      given.insert(t);
-    }
-    if (hull != given)
-    {
-      error = cell + ": TetGen changed the boundary triangulation (" + std::to_string(hull.size()) +
-        " boundary triangles for " + std::to_string(given.size()) + " given)";
-      return false;
+      std::array<int, 3> f = { t[o[0]], t[o[1]], t[o[2]] };
+      std::sort(f.begin(), f.end());
+      ++faces[f];
     }
   }
+  std::set<std::array<int, 3>> hull;
+  for (const auto& [f, count] : faces)
+  {
+    if (count == 1)
+    {
+      hull.insert(f);
+    }
+  }
+  std::set<std::array<int, 3>> given;
+  for (auto t : b.triangles)
+  {
+    std::sort(t.begin(), t.end());
+    given.insert(t);
+  }
+  if (hull != given)
+  {
+    error = cell + ": TetGen changed the boundary triangulation (" + std::to_string(hull.size()) +
+      " boundary triangles for " + std::to_string(given.size()) + " given)";
+    return false;
+  }
+  return true;
+}
+
+// Carries the boundary and its labels over to the n boundary vertices of the V-vertex mesh;
+// TetGen's interior points get no seed and no loop.
+void attach_boundary_labels(const CellBoundary& b, std::size_t V, TetMesh& mesh)
+{
+  const std::size_t n = b.points.size();
   mesh.boundaryTriangles = b.triangles;
   mesh.boundaryVertexCount = static_cast<int>(n);
   mesh.loopCount = b.loopCount;
@@ -719,6 +887,43 @@ bool tetrahedralize_cell(const CellBoundary& input, const CellMeshOptions& optio
     mesh.seed[i] = b.seed[i];
     mesh.curveLoop[i] = b.curveLoop[i];
   }
+}
+
+} // namespace
+
+bool tetrahedralize_cell(const CellBoundary& input, const CellMeshOptions& options,
+  TetMesh& mesh, CellMeshReport& report, std::string& error)
+{
+  report = CellMeshReport();
+  mesh = TetMesh();
+  if (!validate_cell_boundary(input, options, error))
+  {
+    return false;
+  }
+  CellBoundary b = input;
+  refine_cell_boundary(b, report);
+  const std::string cell = cell_name(b);
+  report.cellVolume = boundary_volume(b.points, b.triangles);
+  compose_tetgen_switches(options, report);
+
+  TetGenOutput out;
+  std::string failure;
+  std::string failures;
+  run_tetgen_attempts(b, options, report, out, failure, failures);
+  if (!failure.empty())
+  {
+    error = cell + ": " + failures + " (switches -" + report.switches + ", " +
+      std::to_string(report.attempts) + " attempt(s) with different point orders)";
+    return false;
+  }
+  const std::size_t V = out.points.size() / 3;
+  const std::size_t n = b.points.size();
+  if (!copy_tetgen_mesh(out, b, cell, V, mesh, error) ||
+    !validate_boundary_kept(mesh, b, cell, error))
+  {
+    return false;
+  }
+  attach_boundary_labels(b, V, mesh);
   report.steinerPoints = static_cast<int>(V - n);
   report.inconsistentEdgesSplit = split_inconsistent_edges(mesh);
   return true;

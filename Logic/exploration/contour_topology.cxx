@@ -1,12 +1,15 @@
-// Contour topologies of one cell, in four passes:
-// 1. contract the boundary regions (union-find over boundary edges joining equal seeds);
-// 2. contour tree of the contracted graph (contour_tree.h);
-// 3. loops per arc: for each loop, the tree path from its outside region to its inside region;
-// 4. cut arcs into stretches of constant genus (Euler change at a vertex from its link);
+// Contour topologies of one cell, in five passes:
+// 1. contract the boundary regions (union-find over boundary edges joining equal seeds;
+//    contract_boundary_regions);
+// 2. contour tree of the contracted graph (contour_tree.h; count_interior_extrema);
+// 3. loops per arc: for each loop, the tree path from its outside region to its inside region
+//    (find_regions_next_to_loops, collect_loops_of_arcs);
+// 4. cut arcs into stretches of constant genus (Euler change at a vertex from its link;
+//    cut_arcs_at_euler_changes);
 // 5. genus per stretch: marching tetrahedra at its representative level, counted
 //    combinatorially (no geometry, so no round-off), the component bounded by exactly the arc's
 //    loops gives chi and b, and g = (2 - b - chi) / 2. Arcs sharing a level share one
-//    extraction (most arcs that span 0.5 do).
+//    extraction (most arcs that span 0.5 do; measure_genus_per_level).
 #include "exploration/contour_topology.h"
 #include "core/union_find.h"
 
@@ -262,28 +265,18 @@ void extract_level_set(const TetMesh& mesh, const TetTopology& topology,
   }
 }
 
-bool cell_contour_tree(const TetMesh& mesh, const std::vector<double>& f,
-  CellContourTree& result, std::string& message)
+namespace
 {
-  TetTopology topology;
-  tet_topology(mesh.tets, topology);
-  return cell_contour_tree(mesh, topology, f, result, message);
-}
 
-bool cell_contour_tree(const TetMesh& mesh, const TetTopology& topology,
-  const std::vector<double>& f, CellContourTree& result, std::string& message)
+// Pass 1: numbers the nodes of the contracted graph (every boundary region of one seed label
+// becomes one node of value 0 or 1, regions first, then every interior vertex) and lists its
+// edges, sorted and without repeats. Fails on an edge between equal seeds through the interior
+// or a non-finite indicator value.
+bool contract_boundary_regions(const TetMesh& mesh, const TetTopology& topology,
+  const std::vector<double>& f, CellContourTree& result, int& nodes,
+  std::vector<std::array<int, 2>>& edges, std::string& message)
 {
-  result = CellContourTree();
-  message.clear();
   const int V = static_cast<int>(mesh.points.size());
-  if (static_cast<int>(f.size()) != V || static_cast<int>(mesh.seed.size()) != V ||
-    static_cast<int>(mesh.curveLoop.size()) != V)
-  {
-    message = "indicator, seed and curve-loop arrays need one value per mesh vertex";
-    return false;
-  }
-
-  // 1. Contract boundary regions.
   std::vector<int> parent(V);
   std::iota(parent.begin(), parent.end(), 0);
   for (std::size_t e = 0; e < topology.edges.size(); ++e)
@@ -304,7 +297,7 @@ bool cell_contour_tree(const TetMesh& mesh, const TetTopology& topology,
   }
   result.nodeOfVertex.assign(V, -1);
   std::vector<int> nodeOfRoot(V, -1);
-  int nodes = 0;
+  nodes = 0;
   for (int v = 0; v < V; ++v)
   {
     if (mesh.seed[v] >= 0)
@@ -337,7 +330,6 @@ bool cell_contour_tree(const TetMesh& mesh, const TetTopology& topology,
       result.nodeValue.push_back(inside);
     }
   }
-  std::vector<std::array<int, 2>> edges;
   edges.reserve(topology.edges.size());
   for (const auto& e : topology.edges)
   {
@@ -350,36 +342,41 @@ bool cell_contour_tree(const TetMesh& mesh, const TetTopology& topology,
   }
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return true;
+}
 
-  // 2. The contour tree.
-  if (!contour_tree(nodes, edges, result.nodeValue, result.tree, message))
-  {
-    message = "contour tree: " + message;
-    return false;
-  }
+// Pass 2, after the contour tree: counts the leaves of the tree that are not boundary regions,
+// and warns about them, since each one breaks the one-leaf-per-region picture of the header.
+void count_interior_extrema(int nodes, CellContourTree& result)
+{
   const ContourTree& tree = result.tree;
+  std::vector<int> upCount(nodes, 0), downCount(nodes, 0);
+  for (const auto& a : tree.augmentedArcs)
   {
-    std::vector<int> upCount(nodes, 0), downCount(nodes, 0);
-    for (const auto& a : tree.augmentedArcs)
+    ++upCount[a[0]];
+    ++downCount[a[1]];
+  }
+  for (int n : tree.nodes)
+  {
+    if ((upCount[n] == 0 || downCount[n] == 0) && n >= result.regionCount)
     {
-      ++upCount[a[0]];
-      ++downCount[a[1]];
-    }
-    for (int n : tree.nodes)
-    {
-      if ((upCount[n] == 0 || downCount[n] == 0) && n >= result.regionCount)
-      {
-        ++result.interiorExtrema;
-      }
-    }
-    if (result.interiorExtrema > 0)
-    {
-      result.warnings.push_back(std::to_string(result.interiorExtrema) +
-        " interior extrema of the indicator (the maximum principle is broken)");
+      ++result.interiorExtrema;
     }
   }
+  if (result.interiorExtrema > 0)
+  {
+    result.warnings.push_back(std::to_string(result.interiorExtrema) +
+      " interior extrema of the indicator (the maximum principle is broken)");
+  }
+}
 
-  // 3. Regions next to each loop, and the arcs on the path between them.
+// Pass 3a: finds the inside and outside region next to every loop (result.loopInside,
+// result.loopOutside), refusing a loop vertex that is not a seed labelled 1 and a loop that
+// touches two regions of one side or none.
+bool find_regions_next_to_loops(const TetMesh& mesh, const TetTopology& topology,
+  CellContourTree& result, std::string& message)
+{
+  const int V = static_cast<int>(mesh.points.size());
   const int loopCount = mesh.loopCount;
   result.loopInside.assign(loopCount, -1);
   result.loopOutside.assign(loopCount, -1);
@@ -437,6 +434,16 @@ bool cell_contour_tree(const TetMesh& mesh, const TetTopology& topology,
       return false;
     }
   }
+  return true;
+}
+
+// Pass 3b: the loops of each arc (arcLoops, per arc in increasing loop order): the arcs on the
+// tree path from a loop's outside region to its inside region are the ones whose contours run
+// next to it.
+bool collect_loops_of_arcs(int loopCount, const CellContourTree& result,
+  std::vector<std::vector<int>>& arcLoops, std::string& message)
+{
+  const ContourTree& tree = result.tree;
   const int A = static_cast<int>(tree.arcs.size());
   const int N = static_cast<int>(tree.nodes.size());
   std::vector<std::vector<std::pair<int, int>>> incident(N); // (arc, other node index)
@@ -447,7 +454,7 @@ bool cell_contour_tree(const TetMesh& mesh, const TetTopology& topology,
     incident[l].push_back({ a, h });
     incident[h].push_back({ a, l });
   }
-  std::vector<std::vector<int>> arcLoops(A);
+  arcLoops.assign(A, std::vector<int>());
   for (int L = 0; L < loopCount; ++L)
   {
     const int from = tree.nodeOfVertex[result.loopOutside[L]];
@@ -483,33 +490,53 @@ bool cell_contour_tree(const TetMesh& mesh, const TetTopology& topology,
       x = (l == x) ? tree.nodeOfVertex[tree.arcs[a].upper] : l;
     }
   }
+  return true;
+}
 
-  // 4. Cut arcs where the contour's Euler characteristic changes: passing vertex v changes it
-  // by chi(upper link of v) - chi(lower link of v) (the rest of the contour is unchanged and
-  // the two link parts are glued along the same circles).
-  std::vector<int> vertexOfNode(nodes, -1);
-  for (int v = 0; v < V; ++v)
+// The state of pass 4: what is needed to read the change of the contour's Euler characteristic
+// off the link of a vertex.
+struct VertexLinks
+{
+  const TetMesh& mesh;
+  const CellContourTree& result;
+  std::vector<int> vertexOfNode;              // #nodes: vertex of an interior node, else -1
+  std::vector<std::vector<int>> tetsOfVertex; // #V: the tetrahedra around each vertex
+
+  // Indexes the vertex of every interior node and the tetrahedra around every vertex, once for
+  // all arcs.
+  void build(int nodes)
   {
-    if (result.nodeOfVertex[v] >= result.regionCount)
+    const int V = static_cast<int>(mesh.points.size());
+    vertexOfNode.assign(nodes, -1);
+    for (int v = 0; v < V; ++v)
     {
-      vertexOfNode[result.nodeOfVertex[v]] = v;
+      if (result.nodeOfVertex[v] >= result.regionCount)
+      {
+        vertexOfNode[result.nodeOfVertex[v]] = v;
+      }
+    }
+    tetsOfVertex.resize(V);
+    for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    {
+      for (int v : mesh.tets[t])
+      {
+        tetsOfVertex[v].push_back(static_cast<int>(t));
+      }
     }
   }
-  std::vector<std::vector<int>> tetsOfVertex(V);
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+
+  // True when vertex w is above node n in the tree's (value, index) order.
+  bool key_above(int w, int n) const
   {
-    for (int v : mesh.tets[t])
-    {
-      tetsOfVertex[v].push_back(static_cast<int>(t));
-    }
-  }
-  const std::vector<double>& value = result.nodeValue;
-  auto key_above = [&](int w, int n)
-  {
+    const std::vector<double>& value = result.nodeValue;
     const int m = result.nodeOfVertex[w];
     return value[m] > value[n] || (value[m] == value[n] && m > n);
-  };
-  auto euler_change = [&](int n)
+  }
+
+  // The change of the contour's Euler characteristic when the level passes node n: passing
+  // vertex v changes it by chi(upper link of v) - chi(lower link of v) (the rest of the contour
+  // is unchanged and the two link parts are glued along the same circles).
+  int euler_change(int n) const
   {
     const int v = vertexOfNode[n];
     if (v < 0)
@@ -558,14 +585,27 @@ bool cell_contour_tree(const TetMesh& mesh, const TetTopology& topology,
       }
     }
     return chi[1] - chi[0];
-  };
+  }
+};
+
+// Pass 4: cuts every arc at the vertices where the contour's Euler characteristic changes and
+// appends one ContourTopology per stretch (result.topologies, by arc, then along the arc), with
+// its loops, value range and representative level.
+void cut_arcs_at_euler_changes(const TetMesh& mesh, int nodes,
+  const std::vector<std::vector<int>>& arcLoops, CellContourTree& result)
+{
+  VertexLinks links{ mesh, result, {}, {} };
+  links.build(nodes);
+  const ContourTree& tree = result.tree;
+  const std::vector<double>& value = result.nodeValue;
+  const int A = static_cast<int>(tree.arcs.size());
   for (int a = 0; a < A; ++a)
   {
     int start = tree.arcs[a].lower;
     std::vector<int> cuts;
     for (int n : tree.arcs[a].vertices)
     {
-      if (euler_change(n) != 0)
+      if (links.euler_change(n) != 0)
       {
         cuts.push_back(n);
       }
@@ -587,8 +627,14 @@ bool cell_contour_tree(const TetMesh& mesh, const TetTopology& topology,
       start = end;
     }
   }
+}
 
-  // 5. Genus of each stretch at its representative level, one extraction per distinct level.
+// Pass 5: measures the genus of every stretch on the contour at its representative level that
+// is bounded by exactly its loops, extracting each distinct level once; a stretch with no such
+// contour, or an inconsistent one, keeps genus -1 and gets a warning.
+void measure_genus_per_level(const TetMesh& mesh, const TetTopology& topology,
+  CellContourTree& result)
+{
   std::map<std::pair<double, double>, std::vector<int>> topologiesOfLevel;
   for (std::size_t i = 0; i < result.topologies.size(); ++i)
   {
@@ -630,6 +676,63 @@ bool cell_contour_tree(const TetMesh& mesh, const TetTopology& topology,
       }
     }
   }
+}
+
+} // namespace
+
+bool cell_contour_tree(const TetMesh& mesh, const std::vector<double>& f,
+  CellContourTree& result, std::string& message)
+{
+  TetTopology topology;
+  tet_topology(mesh.tets, topology);
+  return cell_contour_tree(mesh, topology, f, result, message);
+}
+
+bool cell_contour_tree(const TetMesh& mesh, const TetTopology& topology,
+  const std::vector<double>& f, CellContourTree& result, std::string& message)
+{
+  result = CellContourTree();
+  message.clear();
+  const int V = static_cast<int>(mesh.points.size());
+  if (static_cast<int>(f.size()) != V || static_cast<int>(mesh.seed.size()) != V ||
+    static_cast<int>(mesh.curveLoop.size()) != V)
+  {
+    message = "indicator, seed and curve-loop arrays need one value per mesh vertex";
+    return false;
+  }
+
+  // 1. Contract boundary regions.
+  int nodes = 0;
+  std::vector<std::array<int, 2>> edges;
+  if (!contract_boundary_regions(mesh, topology, f, result, nodes, edges, message))
+  {
+    return false;
+  }
+
+  // 2. The contour tree.
+  if (!contour_tree(nodes, edges, result.nodeValue, result.tree, message))
+  {
+    message = "contour tree: " + message;
+    return false;
+  }
+  count_interior_extrema(nodes, result);
+
+  // 3. Regions next to each loop, and the arcs on the path between them.
+  if (!find_regions_next_to_loops(mesh, topology, result, message))
+  {
+    return false;
+  }
+  std::vector<std::vector<int>> arcLoops;
+  if (!collect_loops_of_arcs(mesh.loopCount, result, arcLoops, message))
+  {
+    return false;
+  }
+
+  // 4. Cut arcs where the contour's Euler characteristic changes.
+  cut_arcs_at_euler_changes(mesh, nodes, arcLoops, result);
+
+  // 5. Genus of each stretch at its representative level, one extraction per distinct level.
+  measure_genus_per_level(mesh, topology, result);
   return true;
 }
 

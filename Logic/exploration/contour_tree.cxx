@@ -7,6 +7,9 @@
 // from both trees (splicing it out of the one where it is regular) exposes the next leaves.
 // Leaves are peeled in first-in first-out order from a queue filled in (value, index) order, so
 // the result does not depend on anything but the input.
+//
+// Passes: build_adjacency, sweep_join_and_split_trees (the two sweeps), peel_contour_tree_leaves
+// (the merge) and reduce_to_critical_arcs (the unaugmented tree of critical vertices).
 #include "exploration/contour_tree.h"
 #include "core/union_find.h"
 
@@ -60,20 +63,12 @@ std::vector<int> sweep(const std::vector<int>& order, const std::vector<int>& ra
   return merge;
 }
 
-} // namespace
-
-bool contour_tree(int pointCount, const std::vector<std::array<int, 2>>& edges,
-  const std::vector<double>& values, ContourTree& tree, std::string& message)
+// Builds the compressed adjacency (offsets, adjacency) of the edge graph, rejecting edges that
+// are not pairs of distinct vertices.
+bool build_adjacency(int n, const std::vector<std::array<int, 2>>& edges,
+  std::vector<int>& offsets, std::vector<int>& adjacency, std::string& message)
 {
-  tree = ContourTree();
-  message.clear();
-  const int n = pointCount;
-  if (n <= 0 || static_cast<int>(values.size()) != n)
-  {
-    message = "need one value per vertex and at least one vertex";
-    return false;
-  }
-  std::vector<int> offsets(n + 1, 0);
+  offsets.assign(n + 1, 0);
   for (const auto& e : edges)
   {
     if (e[0] < 0 || e[1] < 0 || e[0] >= n || e[1] >= n || e[0] == e[1])
@@ -86,7 +81,7 @@ bool contour_tree(int pointCount, const std::vector<std::array<int, 2>>& edges,
     ++offsets[e[1] + 1];
   }
   std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
-  std::vector<int> adjacency(offsets[n]);
+  adjacency.assign(offsets[n], 0);
   {
     std::vector<int> fill(offsets.begin(), offsets.end() - 1);
     for (const auto& e : edges)
@@ -95,8 +90,16 @@ bool contour_tree(int pointCount, const std::vector<std::array<int, 2>>& edges,
       adjacency[fill[e[1]]++] = e[0];
     }
   }
+  return true;
+}
 
-  std::vector<int> ascending(n);
+// Orders the vertices by (value, index) and computes the augmented join and split trees; a
+// graph with more than one component is rejected here, where it shows as several join roots.
+bool sweep_join_and_split_trees(int n, const std::vector<double>& values,
+  const std::vector<int>& offsets, const std::vector<int>& adjacency,
+  std::vector<int>& ascending, ContourTree& tree, std::string& message)
+{
+  ascending.resize(n);
   std::iota(ascending.begin(), ascending.end(), 0);
   std::sort(ascending.begin(), ascending.end(),
     [&values](int a, int b) { return sos_below(values, a, b); });
@@ -120,7 +123,14 @@ bool contour_tree(int pointCount, const std::vector<std::array<int, 2>>& edges,
     message = "the graph has " + std::to_string(roots) + " connected components, not 1";
     return false;
   }
+  return true;
+}
 
+// Merges the join and split trees into the augmented contour tree (tree.augmentedArcs) by
+// peeling leaves in first-in first-out order.
+bool peel_contour_tree_leaves(int n, const std::vector<int>& ascending, ContourTree& tree,
+  std::string& message)
+{
   // Merge. joinUp/splitDown are the children lists; joinDown/splitUp the parents (copies).
   std::vector<int> jDown = tree.joinDown, sUp = tree.splitUp;
   std::vector<std::vector<int>> jUp(n), sDown(n);
@@ -206,7 +216,14 @@ bool contour_tree(int pointCount, const std::vector<std::array<int, 2>>& edges,
     message = "contour tree merge stalled with " + std::to_string(remaining) + " vertices left";
     return false;
   }
+  return true;
+}
 
+// Reduces the augmented contour tree to its critical vertices (tree.nodes) and the arcs between
+// them, recording which node or arc each vertex belongs to.
+void reduce_to_critical_arcs(int n, const std::vector<double>& values,
+  const std::vector<int>& ascending, ContourTree& tree)
+{
   // Reduce: critical vertices are those not with exactly one arc up and one down.
   std::vector<std::vector<int>> up(n);
   std::vector<int> downCount(n, 0);
@@ -247,6 +264,36 @@ bool contour_tree(int pointCount, const std::vector<std::array<int, 2>>& edges,
       tree.arcs.push_back(std::move(arc));
     }
   }
+}
+
+} // namespace
+
+bool contour_tree(int pointCount, const std::vector<std::array<int, 2>>& edges,
+  const std::vector<double>& values, ContourTree& tree, std::string& message)
+{
+  tree = ContourTree();
+  message.clear();
+  const int n = pointCount;
+  if (n <= 0 || static_cast<int>(values.size()) != n)
+  {
+    message = "need one value per vertex and at least one vertex";
+    return false;
+  }
+  std::vector<int> offsets, adjacency;
+  if (!build_adjacency(n, edges, offsets, adjacency, message))
+  {
+    return false;
+  }
+  std::vector<int> ascending;
+  if (!sweep_join_and_split_trees(n, values, offsets, adjacency, ascending, tree, message))
+  {
+    return false;
+  }
+  if (!peel_contour_tree_leaves(n, ascending, tree, message))
+  {
+    return false;
+  }
+  reduce_to_critical_arcs(n, values, ascending, tree);
   return true;
 }
 

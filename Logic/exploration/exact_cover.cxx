@@ -6,6 +6,8 @@
 // Secondary items have headers that are not in the header list, so they are never chosen but
 // are still covered when a row using them is taken (at most once). The recursion is written with
 // an explicit stack so that deep searches cannot overflow the call stack.
+//
+// Passes: check_rows, build_links, search_exact_covers.
 #include "exploration/exact_cover.h"
 
 #include <algorithm>
@@ -54,21 +56,12 @@ struct Links
   }
 };
 
-} // namespace
-
-bool exact_cover(int primaryCount, const std::vector<std::vector<int>>& rows,
-  const ExactCoverOptions& options,
-  const std::function<bool(const std::vector<int>&)>& onSolution, ExactCoverReport& report)
+// Checks that every row lists items in range without repeats, and counts the 1s of the matrix
+// (ones) so that the links can be allocated once.
+bool check_rows(const std::vector<std::vector<int>>& rows, int itemCount, std::size_t& ones,
+  ExactCoverReport& report)
 {
-  report = ExactCoverReport();
-  const int secondaryCount = std::max(0, options.secondaryCount);
-  const int itemCount = std::max(0, primaryCount) + secondaryCount;
-  if (primaryCount < 0)
-  {
-    report.message = "negative item count";
-    return false;
-  }
-  std::size_t ones = 0;
+  ones = 0;
   for (std::size_t r = 0; r < rows.size(); ++r)
   {
     std::vector<int> sorted = rows[r];
@@ -90,8 +83,14 @@ bool exact_cover(int primaryCount, const std::vector<std::vector<int>>& rows,
     }
     ones += sorted.size();
   }
+  return true;
+}
 
-  Links L;
+// Builds the toroidal lists of the matrix: item headers (only primary ones in the root's list)
+// and one node per 1, rows linked left-right in their given order, columns top-down by row.
+void build_links(int primaryCount, int itemCount, std::size_t ones,
+  const std::vector<std::vector<int>>& rows, Links& L)
+{
   const std::size_t nodes = 1 + itemCount + ones;
   L.left.resize(nodes);
   L.right.resize(nodes);
@@ -143,7 +142,13 @@ bool exact_cover(int primaryCount, const std::vector<std::vector<int>>& rows,
       }
     }
   }
+}
 
+// Knuth's Algorithm X on the links, delivering every exact cover to onSolution until the search
+// is exhausted, capped or cancelled (report.solutions, report.capped, report.cancelled).
+void search_exact_covers(Links& L, const ExactCoverOptions& options,
+  const std::function<bool(const std::vector<int>&)>& onSolution, ExactCoverReport& report)
+{
   // Explicit-stack Algorithm X: chosen[k] is the node of the row taken at depth k.
   std::vector<int> chosen;
   std::vector<int> columnAt;
@@ -246,7 +251,31 @@ bool exact_cover(int primaryCount, const std::vector<std::vector<int>>& rows,
       L.uncover(c);
     }
   }
+}
 
+} // namespace
+
+bool exact_cover(int primaryCount, const std::vector<std::vector<int>>& rows,
+  const ExactCoverOptions& options,
+  const std::function<bool(const std::vector<int>&)>& onSolution, ExactCoverReport& report)
+{
+  report = ExactCoverReport();
+  const int secondaryCount = std::max(0, options.secondaryCount);
+  const int itemCount = std::max(0, primaryCount) + secondaryCount;
+  if (primaryCount < 0)
+  {
+    report.message = "negative item count";
+    return false;
+  }
+  std::size_t ones = 0;
+  if (!check_rows(rows, itemCount, ones, report))
+  {
+    return false;
+  }
+
+  Links L;
+  build_links(primaryCount, itemCount, ones, rows, L);
+  search_exact_covers(L, options, onSolution, report);
   report.updates = L.updates;
   return true;
 }

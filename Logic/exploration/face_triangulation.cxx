@@ -1,6 +1,14 @@
 // Face triangulations of the arrangement: shared edge subdivisions, one constrained Delaunay
 // triangulation per face, inside/outside labels and seeds.
 //
+// Passes (the header's numbering): triangulate_arrangement runs index_edges (1a),
+// locate_curve_points (1b), subdivide_edges and check_crossings_placed (1c), triangulate_faces
+// (2) and number_face_points and merge_seeds (3). Pass 2 runs triangulate_face on each face: a
+// FaceTriangulator sets up the plane frame, collects the boundary points, adds the arc
+// constraints, checks the orientation, builds the constrained triangulation, splits outside
+// curve joins (labelling the regions each time), places the Steiner points and collects the
+// triangles and seeds.
+//
 // Why it is built this way:
 // - Sharing must be exact, so nothing that two faces see is decided twice. Edge points are
 //   computed once per arrangement edge (keyed by its two global vertex ids), crossing vertices
@@ -115,59 +123,69 @@ struct Shared
   std::vector<std::vector<int>> arcPointIds; // #arcs: global id of each point, -1 interior
 };
 
-// Constrained triangulation of one face; writes ft (local ids; Steiner and arc-interior points
-// get pointIds -1, numbered globally afterwards).
-bool triangulate_face(const Shared& s, int f, FaceTriangulation& ft, std::string& error)
+int id_of(CDT::Vertex_handle vh)
 {
-  const PlaneArrangement& pa = *s.pa;
-  const CurveArrangement& ca = *s.ca;
-  const ArrangementTriangulation& out = *s.out;
-  const ArrangementFace& face = pa.faces[f];
-  const int m = static_cast<int>(face.vertices.size());
-  const std::string where = "face " + num(f) + " (plane " + num(face.plane) + ")";
-  ft = FaceTriangulation();
-  ft.face = f;
+  return vh->info().id;
+}
+
+// The state of one face's triangulation, shared by its passes (triangulate_face runs them in
+// order). Local ids index ft.points; ft and error are triangulate_face's outputs.
+struct FaceTriangulator
+{
+  FaceTriangulator(const Shared& shared, int faceIndex, FaceTriangulation& result, std::string& err)
+    : s(shared)
+    , pa(*shared.pa)
+    , ca(*shared.ca)
+    , out(*shared.out)
+    , f(faceIndex)
+    , face(pa.faces[f])
+    , m(static_cast<int>(face.vertices.size()))
+    , where("face " + num(f) + " (plane " + num(face.plane) + ")")
+    , baseInside(!ca.faces[f].regions.empty() && ca.faces[f].regions[0].inside)
+    , hasArcs(!ca.faces[f].arcs.empty())
+    , ft(result)
+    , error(err)
+  {
+  }
+
+  const Shared& s;
+  const PlaneArrangement& pa;
+  const CurveArrangement& ca;
+  const ArrangementTriangulation& out;
+  const int f;
+  const ArrangementFace& face;
+  const int m;
+  const std::string where;
+  const bool baseInside; // the label of a face without arcs
+  const bool hasArcs;
+  FaceTriangulation& ft;
+  std::string& error;
 
   Eigen::Vector3d n;
   double offset = 0.0;
-  pa.plane_equation(face.plane, n, offset);
-  Eigen::Vector3d u, v;
-  plane_basis(n, u, v);
-  const Eigen::Vector3d o = pa.vertices[face.vertices[0]];
-  auto to2d = [&](const Eigen::Vector3d& p) { return K::Point_2((p - o).dot(u), (p - o).dot(v)); };
+  Eigen::Vector3d u, v;                          // the 2D basis of the face plane
+  Eigen::Vector3d o;                             // the 2D origin: the face's first vertex
+  std::unordered_map<int, int> local;            // global id -> local id
+  std::vector<int> sideStart;                    // sideStart[j] = loop index of corner j
+  int B = 0;                                     // polygon points (with edge subdivisions)
+  std::unordered_map<std::int64_t, int> arcEdge; // directed (a, b) -> arc
+  std::vector<char> onArc;
+  std::vector<std::array<int, 2>> constraints; // arc constraints, local ids
+  CDT cdt;
 
-  // Polygon with its edge subdivisions; sideStart[j] = loop index of corner j.
-  std::unordered_map<int, int> local; // global id -> local id
-  std::vector<int> sideStart(m + 1);
-  for (int j = 0; j < m; ++j)
+  K::Point_2 to2d(const Eigen::Vector3d& p) const
   {
-    sideStart[j] = static_cast<int>(ft.pointIds.size());
-    const EdgeSubdivision& e = out.edges[out.faceEdges[f][j]];
-    const bool forward = e.v0 == face.vertices[j];
-    const int k = static_cast<int>(e.points.size());
-    for (int i = 0; i + 1 < k; ++i)
-    {
-      const int g = forward ? e.points[i] : e.points[k - 1 - i];
-      local[g] = static_cast<int>(ft.pointIds.size());
-      ft.pointIds.push_back(g);
-      ft.points.push_back(out.points[g]);
-    }
+    return K::Point_2((p - o).dot(u), (p - o).dot(v));
   }
-  const int B = static_cast<int>(ft.pointIds.size());
-  sideStart[m] = B;
-  ft.boundaryCount = B;
-  auto add_point = [&](const Eigen::Vector3d& p)
+
+  int add_point(const Eigen::Vector3d& p)
   {
     ft.pointIds.push_back(-1);
     ft.points.push_back(p);
     return static_cast<int>(ft.points.size()) - 1;
-  };
+  }
 
-  // Arcs as chains of local ids, segments along a polygon side replaced by its boundary points.
-  std::unordered_map<std::int64_t, int> arcEdge; // directed (a, b) -> arc
-  std::vector<char> onArc;
-  std::vector<std::array<int, 2>> constraints; // arc constraints, local ids
-  auto on_side = [&](int a, int j, int& off)
+  bool on_side(int a, int j, int& off) const
   {
     const int len = sideStart[j + 1] - sideStart[j];
     off = (a - sideStart[j] + B) % B;
@@ -176,18 +194,72 @@ bool triangulate_face(const Shared& s, int f, FaceTriangulation& ft, std::string
       off = len; // the first corner ends the last side
     }
     return a < B && off <= len;
-  };
-  auto add_segment = [&](int arc, int a, int b)
+  }
+
+  void add_segment(int arc, int a, int b)
   {
     ft.constrainedEdges.push_back({ { a, b } });
     ft.constrainedEdgeArc.push_back(arc);
     arcEdge[key(a, b)] = arc;
-  };
-  for (int arc : ca.faces[f].arcs)
+  }
+
+  // Starts ft afresh and sets up the face plane's 2D frame, in which CGAL works.
+  void set_up_plane_frame()
+  {
+    ft = FaceTriangulation();
+    ft.face = f;
+
+    pa.plane_equation(face.plane, n, offset);
+    plane_basis(n, u, v);
+    o = pa.vertices[face.vertices[0]];
+  }
+
+  // The polygon from the shared edge subdivisions, so that neighbouring faces match point for
+  // point along their common edges.
+  void collect_boundary_points()
+  {
+    // Polygon with its edge subdivisions; sideStart[j] = loop index of corner j.
+    sideStart.resize(m + 1);
+    for (int j = 0; j < m; ++j)
+    {
+      sideStart[j] = static_cast<int>(ft.pointIds.size());
+      const EdgeSubdivision& e = out.edges[out.faceEdges[f][j]];
+      const bool forward = e.v0 == face.vertices[j];
+      const int k = static_cast<int>(e.points.size());
+      for (int i = 0; i + 1 < k; ++i)
+      {
+        const int g = forward ? e.points[i] : e.points[k - 1 - i];
+        local[g] = static_cast<int>(ft.pointIds.size());
+        ft.pointIds.push_back(g);
+        ft.points.push_back(out.points[g]);
+      }
+    }
+    B = static_cast<int>(ft.pointIds.size());
+    sideStart[m] = B;
+    ft.boundaryCount = B;
+  }
+
+  // Arcs as chains of local ids, segments along a polygon side replaced by its boundary points.
+  bool add_arc_constraints()
+  {
+    for (int arc : ca.faces[f].arcs)
+    {
+      std::vector<int> chain;
+      if (!chain_arc_points(arc, chain))
+      {
+        return false;
+      }
+      constrain_arc_chain(arc, chain);
+    }
+    return true;
+  }
+
+  // One arc's points as local ids: boundary points where the arc meets an edge, new points
+  // elsewhere, repeated points dropped (closed arcs come back to their first point).
+  bool chain_arc_points(int arc, std::vector<int>& chain)
   {
     const Arc& A = ca.arcs[arc];
     const std::vector<int>& gid = s.arcPointIds[arc];
-    std::vector<int> chain;
     for (std::size_t i = 0; i < A.points.size(); ++i)
     {
       int id = -1;
@@ -241,6 +313,13 @@ bool triangulate_face(const Shared& s, int f, FaceTriangulation& ft, std::string
       }
       chain.push_back(chain.front());
     }
+    return true;
+  }
+
+  // The constrained segments of one arc's chain: along a polygon side, the side's own pieces
+  // (the boundary is constrained already); elsewhere, pieces of at most h.
+  void constrain_arc_chain(int arc, const std::vector<int>& chain)
+  {
     for (std::size_t i = 0; i + 1 < chain.size(); ++i)
     {
       const int a = chain[i], b = chain[i + 1];
@@ -280,70 +359,77 @@ bool triangulate_face(const Shared& s, int f, FaceTriangulation& ft, std::string
     }
   }
 
-  // The polygon must be counter-clockwise about its plane's normal (plane_arrangement.h).
-  double area2 = 0.0;
-  for (int i = 0; i < B; ++i)
+  // Rejects a polygon whose orientation would flip the inside/outside labels.
+  bool check_polygon_orientation()
   {
-    const K::Point_2 p = to2d(ft.points[i]), q = to2d(ft.points[(i + 1) % B]);
-    area2 += p.x() * q.y() - p.y() * q.x();
-  }
-  if (!(area2 > 0.0))
-  {
-    error = where + ": the polygon is not counter-clockwise about its plane's normal";
-    return false;
-  }
-
-  CDT cdt;
-  std::vector<CDT::Vertex_handle> handle(ft.points.size());
-  for (std::size_t i = 0; i < ft.points.size(); ++i)
-  {
-    handle[i] = cdt.insert(to2d(ft.points[i]));
-    if (handle[i]->info().id >= 0)
-    {
-      error = where + ": points " + num(handle[i]->info().id) + " and " + num(static_cast<int>(i)) +
-              " coincide";
-      return false;
-    }
-    handle[i]->info().id = static_cast<int>(i);
-  }
-  try
-  {
+    // The polygon must be counter-clockwise about its plane's normal (plane_arrangement.h).
+    double area2 = 0.0;
     for (int i = 0; i < B; ++i)
     {
-      cdt.insert_constraint(handle[i], handle[(i + 1) % B]);
+      const K::Point_2 p = to2d(ft.points[i]), q = to2d(ft.points[(i + 1) % B]);
+      area2 += p.x() * q.y() - p.y() * q.x();
     }
-    for (const auto& c : constraints)
+    if (!(area2 > 0.0))
     {
-      cdt.insert_constraint(handle[c[0]], handle[c[1]]);
-    }
-    if (cdt.number_of_vertices() != ft.points.size())
-    {
-      error = where + ": constraints cross (the curves intersect each other or the boundary)";
+      error = where + ": the polygon is not counter-clockwise about its plane's normal";
       return false;
     }
-    Mesher mesher(cdt, Criteria(s.options->shapeBound, s.h));
-    // CGAL's constructor leaves its seed mark uninitialised and refine_mesh() reads it (found by
-    // UndefinedBehaviorSanitizer): clearing the (empty) seeds sets it.
-    mesher.clear_seeds();
-    mesher.refine_mesh();
-  }
-  catch (const std::exception& x)
-  {
-    error = where + ": the constrained triangulation failed (" + x.what() +
-            "): section-curve segments cross each other or the face boundary";
-    return false;
-  }
-  onArc.assign(ft.points.size(), 0);
-  for (const auto& c : ft.constrainedEdges)
-  {
-    onArc[c[0]] = onArc[c[1]] = 1;
+    return true;
   }
 
-  const bool baseInside = !ca.faces[f].regions.empty() && ca.faces[f].regions[0].inside;
-  const bool hasArcs = !ca.faces[f].arcs.empty();
-  auto id_of = [](CDT::Vertex_handle vh) { return vh->info().id; };
-  // Domain (not reachable from infinity without crossing a constraint), components, labels.
-  auto label = [&]() -> bool
+  // The CGAL triangulation of the polygon and the arcs, refined for shape and size with no
+  // point on a constrained edge; marks the points on arcs.
+  bool build_constrained_triangulation()
+  {
+    std::vector<CDT::Vertex_handle> handle(ft.points.size());
+    for (std::size_t i = 0; i < ft.points.size(); ++i)
+    {
+      handle[i] = cdt.insert(to2d(ft.points[i]));
+      if (handle[i]->info().id >= 0)
+      {
+        error = where + ": points " + num(handle[i]->info().id) + " and " +
+                num(static_cast<int>(i)) + " coincide";
+        return false;
+      }
+      handle[i]->info().id = static_cast<int>(i);
+    }
+    try
+    {
+      for (int i = 0; i < B; ++i)
+      {
+        cdt.insert_constraint(handle[i], handle[(i + 1) % B]);
+      }
+      for (const auto& c : constraints)
+      {
+        cdt.insert_constraint(handle[c[0]], handle[c[1]]);
+      }
+      if (cdt.number_of_vertices() != ft.points.size())
+      {
+        error = where + ": constraints cross (the curves intersect each other or the boundary)";
+        return false;
+      }
+      Mesher mesher(cdt, Criteria(s.options->shapeBound, s.h));
+      // CGAL's constructor leaves its seed mark uninitialised and refine_mesh() reads it (found
+      // by UndefinedBehaviorSanitizer): clearing the (empty) seeds sets it.
+      mesher.clear_seeds();
+      mesher.refine_mesh();
+    }
+    catch (const std::exception& x)
+    {
+      error = where + ": the constrained triangulation failed (" + x.what() +
+              "): section-curve segments cross each other or the face boundary";
+      return false;
+    }
+    onArc.assign(ft.points.size(), 0);
+    for (const auto& c : ft.constrainedEdges)
+    {
+      onArc[c[0]] = onArc[c[1]] = 1;
+    }
+    return true;
+  }
+
+  // Domain: the triangles not reachable from infinity without crossing a constraint.
+  void mark_domain()
   {
     for (auto fh = cdt.all_faces_begin(); fh != cdt.all_faces_end(); ++fh)
     {
@@ -368,6 +454,13 @@ bool triangulate_face(const Shared& s, int f, FaceTriangulation& ft, std::string
         }
       }
     }
+  }
+
+  // Components of the domain across unconstrained edges, each labelled by the arcs' votes
+  // (mark_domain first).
+  bool label_components()
+  {
+    std::queue<CDT::Face_handle> queue;
     int components = 0;
     for (auto f0 = cdt.finite_faces_begin(); f0 != cdt.finite_faces_end(); ++f0)
     {
@@ -431,22 +524,54 @@ bool triangulate_face(const Shared& s, int f, FaceTriangulation& ft, std::string
       }
     }
     return true;
-  };
+  }
+
+  // Domain, components, labels.
+  bool label_regions()
+  {
+    mark_domain();
+    return label_components();
+  }
 
   // Split outside chords and outside triangles with only curve corners (see the file comment).
   // Each pass inserts points strictly inside the face; a few passes suffice in practice, and a
   // leftover is still handled by refine_cell_boundary.
-  for (int pass = 0; pass < 8; ++pass)
+  bool split_outside_curve_joins()
   {
-    if (!label())
+    for (int pass = 0; pass < 8; ++pass)
     {
-      return false;
+      if (!label_regions())
+      {
+        return false;
+      }
+      if (!hasArcs)
+      {
+        break;
+      }
+      std::vector<K::Point_2> extra;
+      find_outside_curve_joins(extra);
+      if (extra.empty())
+      {
+        break;
+      }
+      for (const K::Point_2& p : extra)
+      {
+        CDT::Vertex_handle vh = cdt.insert(p);
+        if (vh->info().id < 0)
+        {
+          vh->info().id = add_point(o + p.x() * u + p.y() * v);
+          onArc.push_back(0);
+        }
+      }
     }
-    if (!hasArcs)
-    {
-      break;
-    }
-    std::vector<K::Point_2> extra;
+    return true;
+  }
+
+  // The points that split the outside triangulation's curve joins: the midpoint of each
+  // unconstrained edge between two curve points, the centroid of each triangle whose corners
+  // are all curve points and whose edges are all constrained.
+  void find_outside_curve_joins(std::vector<K::Point_2>& extra)
+  {
     std::vector<std::int64_t> seen;
     for (auto fh = cdt.finite_faces_begin(); fh != cdt.finite_faces_end(); ++fh)
     {
@@ -482,112 +607,96 @@ bool triangulate_face(const Shared& s, int f, FaceTriangulation& ft, std::string
           CGAL::centroid(fh->vertex(0)->point(), fh->vertex(1)->point(), fh->vertex(2)->point()));
       }
     }
-    if (extra.empty())
+  }
+
+  // Gives the points the mesher added local ids, and puts every point not on a curve back
+  // onto the face plane in 3D.
+  void place_steiner_points()
+  {
+    // Points the mesher added: back to 3D, exactly onto the plane (to rounding).
+    for (auto vh = cdt.finite_vertices_begin(); vh != cdt.finite_vertices_end(); ++vh)
     {
-      break;
-    }
-    for (const K::Point_2& p : extra)
-    {
-      CDT::Vertex_handle vh = cdt.insert(p);
       if (vh->info().id < 0)
       {
-        vh->info().id = add_point(o + p.x() * u + p.y() * v);
-        onArc.push_back(0);
+        Eigen::Vector3d p = o + vh->point().x() * u + vh->point().y() * v;
+        vh->info().id = add_point(p);
       }
     }
-  }
-
-  // Points the mesher added: back to 3D, exactly onto the plane (to rounding).
-  for (auto vh = cdt.finite_vertices_begin(); vh != cdt.finite_vertices_end(); ++vh)
-  {
-    if (vh->info().id < 0)
+    for (std::size_t i = B; i < ft.points.size(); ++i)
     {
-      Eigen::Vector3d p = o + vh->point().x() * u + vh->point().y() * v;
-      vh->info().id = add_point(p);
-    }
-  }
-  for (std::size_t i = B; i < ft.points.size(); ++i)
-  {
-    Eigen::Vector3d& p = ft.points[i];
-    if (!onArc.empty() && i < onArc.size() && onArc[i])
-    {
-      continue; // curve points stay as they are
-    }
-    p -= (n.dot(p) - offset) * n;
-  }
-  onArc.resize(ft.points.size(), 0);
-  ft.steinerPoints = static_cast<int>(ft.points.size()) - B;
-
-  std::vector<int> vertexLabel(ft.points.size(), -1);
-  for (auto fh = cdt.finite_faces_begin(); fh != cdt.finite_faces_end(); ++fh)
-  {
-    if (!fh->info().domain)
-    {
-      continue;
-    }
-    std::array<int, 3> t;
-    for (int i = 0; i < 3; ++i)
-    {
-      t[i] = id_of(fh->vertex(i));
-      if (!onArc[t[i]])
+      Eigen::Vector3d& p = ft.points[i];
+      if (!onArc.empty() && i < onArc.size() && onArc[i])
       {
-        if (vertexLabel[t[i]] >= 0 && vertexLabel[t[i]] != (fh->info().inside ? 1 : 0))
-        {
-          error = where + ": point " + num(t[i]) + " is both inside and outside";
-          return false;
-        }
-        vertexLabel[t[i]] = fh->info().inside ? 1 : 0;
+        continue; // curve points stay as they are
       }
+      p -= (n.dot(p) - offset) * n;
     }
-    ft.triangles.push_back(t);
-    ft.inside.push_back(fh->info().inside ? 1 : 0);
+    onArc.resize(ft.points.size(), 0);
+    ft.steinerPoints = static_cast<int>(ft.points.size()) - B;
   }
-  ft.seed.resize(ft.points.size());
-  for (std::size_t i = 0; i < ft.points.size(); ++i)
+
+  // The domain's triangles with their labels, and each point's seed (1 on an arc, else its
+  // triangles' label, which must agree).
+  bool collect_triangles_and_seeds()
   {
-    if (!onArc[i] && vertexLabel[i] < 0)
+    std::vector<int> vertexLabel(ft.points.size(), -1);
+    for (auto fh = cdt.finite_faces_begin(); fh != cdt.finite_faces_end(); ++fh)
     {
-      error = where + ": point " + num(static_cast<int>(i)) + " is in no triangle";
-      return false;
+      if (!fh->info().domain)
+      {
+        continue;
+      }
+      std::array<int, 3> t;
+      for (int i = 0; i < 3; ++i)
+      {
+        t[i] = id_of(fh->vertex(i));
+        if (!onArc[t[i]])
+        {
+          if (vertexLabel[t[i]] >= 0 && vertexLabel[t[i]] != (fh->info().inside ? 1 : 0))
+          {
+            error = where + ": point " + num(t[i]) + " is both inside and outside";
+            return false;
+          }
+          vertexLabel[t[i]] = fh->info().inside ? 1 : 0;
+        }
+      }
+      ft.triangles.push_back(t);
+      ft.inside.push_back(fh->info().inside ? 1 : 0);
     }
-    ft.seed[i] = onArc[i] ? 1 : vertexLabel[i];
+    ft.seed.resize(ft.points.size());
+    for (std::size_t i = 0; i < ft.points.size(); ++i)
+    {
+      if (!onArc[i] && vertexLabel[i] < 0)
+      {
+        error = where + ": point " + num(static_cast<int>(i)) + " is in no triangle";
+        return false;
+      }
+      ft.seed[i] = onArc[i] ? 1 : vertexLabel[i];
+    }
+    return true;
   }
-  return true;
+};
+
+// Constrained triangulation of one face; writes ft (local ids; Steiner and arc-interior points
+// get pointIds -1, numbered globally afterwards).
+bool triangulate_face(const Shared& s, int f, FaceTriangulation& ft, std::string& error)
+{
+  FaceTriangulator t(s, f, ft, error);
+  t.set_up_plane_frame();
+  t.collect_boundary_points();
+  if (!t.add_arc_constraints() || !t.check_polygon_orientation() ||
+      !t.build_constrained_triangulation() || !t.split_outside_curve_joins())
+  {
+    return false;
+  }
+  t.place_steiner_points();
+  return t.collect_triangles_and_seeds();
 }
 
-} // namespace
-
-bool triangulate_arrangement(const Arrangement& arrangement,
-  const TriangulationOptions& options,
-  ArrangementTriangulation& out,
-  std::string& error)
+// Pass 1a: edges, keyed by their two vertex ids, so that each is subdivided once for all the
+// faces holding it.
+void index_edges(const PlaneArrangement& pa, ArrangementTriangulation& out)
 {
-  out = ArrangementTriangulation();
-  error.clear();
-  const PlaneArrangement& pa = arrangement.cells;
-  const CurveArrangement& ca = arrangement.curves;
-  const double diagonal = (pa.boxMax - pa.boxMin).norm();
-  if (!(diagonal > 0.0) || !(options.density > 0.0))
-  {
-    error = "triangulation needs a non-empty box and a positive density";
-    return false;
-  }
-  if (ca.faces.size() != pa.faces.size())
-  {
-    error = "the curve arrangement does not match the plane arrangement's faces";
-    return false;
-  }
-  Shared s;
-  s.pa = &pa;
-  s.ca = &ca;
-  s.options = &options;
-  s.h = options.density * diagonal;
-  s.tol = 2.0 * pa.eps + 1e-14 * diagonal;
-  s.out = &out;
-  out.h = s.h;
-  out.points = pa.vertices;
-
-  // Pass 1a: edges, keyed by their two vertex ids.
   std::map<std::pair<int, int>, int> edgeIndex;
   out.faceEdges.resize(pa.faces.size());
   for (std::size_t f = 0; f < pa.faces.size(); ++f)
@@ -609,12 +718,29 @@ bool triangulate_arrangement(const Arrangement& arrangement,
       out.faceEdges[f].push_back(it->second);
     }
   }
+}
 
-  // Pass 1b: curve points on edges and corners.
+// The curve points found on the arrangement's corners and edges, between passes 1b and 1c.
+struct CurvePointsOnEdges
+{
+  std::vector<int> crossingEdge;          // #crossing vertices: edge that holds it, -2 a corner
+  std::vector<char> curveCorner;          // #PlaneArrangement vertices: 1 at a curve point
+  std::vector<std::vector<EdgeHit>> hits; // #edges: curve points within tol, unsorted
+};
+
+// Pass 1b: curve points on edges and corners, found once per arc point so that every face
+// holding an edge sees the same ones.
+bool locate_curve_points(Shared& s,
+  CurvePointsOnEdges& c,
+  ArrangementTriangulation& out,
+  std::string& error)
+{
+  const PlaneArrangement& pa = *s.pa;
+  const CurveArrangement& ca = *s.ca;
   out.crossingPoint.assign(ca.vertices.size(), -1);
-  std::vector<int> crossingEdge(ca.vertices.size(), -1); // edge that holds it, -2 a corner
-  std::vector<char> curveCorner(pa.vertices.size(), 0);
-  std::vector<std::vector<EdgeHit>> hits(out.edges.size());
+  c.crossingEdge.assign(ca.vertices.size(), -1);
+  c.curveCorner.assign(pa.vertices.size(), 0);
+  c.hits.resize(out.edges.size());
   s.arcPointIds.resize(ca.arcs.size());
   for (std::size_t f = 0; f < pa.faces.size(); ++f)
   {
@@ -653,7 +779,7 @@ bool triangulate_arrangement(const Arrangement& arrangement,
         }
         if (corner >= 0)
         {
-          curveCorner[corner] = 1;
+          c.curveCorner[corner] = 1;
           s.arcPointIds[arc][i] = corner;
           if (vertex >= 0)
           {
@@ -663,12 +789,12 @@ bool triangulate_arrangement(const Arrangement& arrangement,
               return false;
             }
             out.crossingPoint[vertex] = corner;
-            crossingEdge[vertex] = -2;
+            c.crossingEdge[vertex] = -2;
           }
         }
         else if (bestD <= s.tol)
         {
-          hits[edge].push_back({ bestT, vertex, arc, i, p });
+          c.hits[edge].push_back({ bestT, vertex, arc, i, p });
         }
         else if (end)
         {
@@ -680,101 +806,133 @@ bool triangulate_arrangement(const Arrangement& arrangement,
       }
     }
   }
+  return true;
+}
 
-  // Pass 1c: group hits into points, then space every edge to <= h.
-  for (std::size_t ei = 0; ei < out.edges.size(); ++ei)
-  {
-    EdgeSubdivision& e = out.edges[ei];
-    const Eigen::Vector3d a = pa.vertices[e.v0], b = pa.vertices[e.v1];
-    const double len = (b - a).norm();
-    std::vector<EdgeHit>& H = hits[ei];
-    std::sort(H.begin(),
-      H.end(),
-      [](const EdgeHit& x, const EdgeHit& y)
-      {
-        return x.t != y.t ? x.t < y.t
-                          : (x.crossing != y.crossing
-                                ? x.crossing > y.crossing
-                                : (x.arc != y.arc ? x.arc < y.arc : x.index < y.index));
-      });
-    std::vector<double> ts { 0.0 };
-    std::vector<int> ids { e.v0 };
-    std::vector<char> curve { curveCorner[e.v0] };
-    for (std::size_t k0 = 0; k0 < H.size();)
+// Pass 1c for one edge: group its hits into points (one global point per crossing vertex),
+// then space the edge to <= h with at least one point between two curve points.
+bool subdivide_edge(Shared& s,
+  CurvePointsOnEdges& c,
+  std::size_t ei,
+  ArrangementTriangulation& out,
+  std::string& error)
+{
+  const PlaneArrangement& pa = *s.pa;
+  const CurveArrangement& ca = *s.ca;
+  EdgeSubdivision& e = out.edges[ei];
+  const Eigen::Vector3d a = pa.vertices[e.v0], b = pa.vertices[e.v1];
+  const double len = (b - a).norm();
+  std::vector<EdgeHit>& H = c.hits[ei];
+  std::sort(H.begin(),
+    H.end(),
+    [](const EdgeHit& x, const EdgeHit& y)
     {
-      std::size_t k1 = k0;
-      int crossing = -1;
-      while (k1 < H.size() && (H[k1].t - H[k0].t) * len <= s.tol)
+      return x.t != y.t
+               ? x.t < y.t
+               : (x.crossing != y.crossing ? x.crossing > y.crossing
+                                           : (x.arc != y.arc ? x.arc < y.arc : x.index < y.index));
+    });
+  std::vector<double> ts { 0.0 };
+  std::vector<int> ids { e.v0 };
+  std::vector<char> curve { c.curveCorner[e.v0] };
+  for (std::size_t k0 = 0; k0 < H.size();)
+  {
+    std::size_t k1 = k0;
+    int crossing = -1;
+    while (k1 < H.size() && (H[k1].t - H[k0].t) * len <= s.tol)
+    {
+      if (H[k1].crossing >= 0)
       {
-        if (H[k1].crossing >= 0)
+        if (crossing >= 0 && crossing != H[k1].crossing)
         {
-          if (crossing >= 0 && crossing != H[k1].crossing)
-          {
-            error = "crossing vertices " + num(crossing) + " and " + num(H[k1].crossing) +
-                    " coincide on an arrangement edge";
-            return false;
-          }
-          crossing = H[k1].crossing;
-        }
-        ++k1;
-      }
-      int id = -1;
-      if (crossing >= 0)
-      {
-        if (out.crossingPoint[crossing] >= 0 && crossingEdge[crossing] != static_cast<int>(ei))
-        {
-          error = "crossing vertex " + num(crossing) + " lies on two arrangement edges";
+          error = "crossing vertices " + num(crossing) + " and " + num(H[k1].crossing) +
+                  " coincide on an arrangement edge";
           return false;
         }
-        if (out.crossingPoint[crossing] < 0)
-        {
-          out.crossingPoint[crossing] = static_cast<int>(out.points.size());
-          crossingEdge[crossing] = static_cast<int>(ei);
-          out.points.push_back(ca.vertices[crossing].position);
-        }
-        id = out.crossingPoint[crossing];
+        crossing = H[k1].crossing;
       }
-      else
-      {
-        // A touching curve point goes onto the edge (it moves by less than tol), so that it
-        // lies on the planes of all the faces holding the edge, not only on its curve's.
-        id = static_cast<int>(out.points.size());
-        out.points.push_back(a + H[k0].t * (b - a));
-      }
-      for (std::size_t k = k0; k < k1; ++k)
-      {
-        s.arcPointIds[H[k].arc][H[k].index] = id;
-      }
-      if (id != ids.back())
-      {
-        ts.push_back(H[k0].t);
-        ids.push_back(id);
-        curve.push_back(1);
-      }
-      k0 = k1;
+      ++k1;
     }
-    ts.push_back(1.0);
-    ids.push_back(e.v1);
-    curve.push_back(curveCorner[e.v1]);
-    e.points.clear();
-    for (std::size_t k = 0; k + 1 < ids.size(); ++k)
+    int id = -1;
+    if (crossing >= 0)
     {
-      e.points.push_back(ids[k]);
-      const double d = (ts[k + 1] - ts[k]) * len;
-      int pieces = std::max(1, static_cast<int>(std::ceil(d / s.h - 1e-9)));
-      if (curve[k] && curve[k + 1])
+      if (out.crossingPoint[crossing] >= 0 && c.crossingEdge[crossing] != static_cast<int>(ei))
       {
-        pieces = std::max(pieces, 2); // seeds of 1 are joined only through an inside region
+        error = "crossing vertex " + num(crossing) + " lies on two arrangement edges";
+        return false;
       }
-      for (int q = 1; q < pieces; ++q)
+      if (out.crossingPoint[crossing] < 0)
       {
-        const double t = ts[k] + (ts[k + 1] - ts[k]) * q / pieces;
-        e.points.push_back(static_cast<int>(out.points.size()));
-        out.points.push_back(a + t * (b - a));
+        out.crossingPoint[crossing] = static_cast<int>(out.points.size());
+        c.crossingEdge[crossing] = static_cast<int>(ei);
+        out.points.push_back(ca.vertices[crossing].position);
       }
+      id = out.crossingPoint[crossing];
     }
-    e.points.push_back(e.v1);
+    else
+    {
+      // A touching curve point goes onto the edge (it moves by less than tol), so that it
+      // lies on the planes of all the faces holding the edge, not only on its curve's.
+      id = static_cast<int>(out.points.size());
+      out.points.push_back(a + H[k0].t * (b - a));
+    }
+    for (std::size_t k = k0; k < k1; ++k)
+    {
+      s.arcPointIds[H[k].arc][H[k].index] = id;
+    }
+    if (id != ids.back())
+    {
+      ts.push_back(H[k0].t);
+      ids.push_back(id);
+      curve.push_back(1);
+    }
+    k0 = k1;
   }
+  ts.push_back(1.0);
+  ids.push_back(e.v1);
+  curve.push_back(c.curveCorner[e.v1]);
+  e.points.clear();
+  for (std::size_t k = 0; k + 1 < ids.size(); ++k)
+  {
+    e.points.push_back(ids[k]);
+    const double d = (ts[k + 1] - ts[k]) * len;
+    int pieces = std::max(1, static_cast<int>(std::ceil(d / s.h - 1e-9)));
+    if (curve[k] && curve[k + 1])
+    {
+      pieces = std::max(pieces, 2); // seeds of 1 are joined only through an inside region
+    }
+    for (int q = 1; q < pieces; ++q)
+    {
+      const double t = ts[k] + (ts[k + 1] - ts[k]) * q / pieces;
+      e.points.push_back(static_cast<int>(out.points.size()));
+      out.points.push_back(a + t * (b - a));
+    }
+  }
+  e.points.push_back(e.v1);
+  return true;
+}
+
+// Pass 1c: group hits into points, then space every edge to <= h.
+bool subdivide_edges(Shared& s,
+  CurvePointsOnEdges& c,
+  ArrangementTriangulation& out,
+  std::string& error)
+{
+  for (std::size_t ei = 0; ei < out.edges.size(); ++ei)
+  {
+    if (!subdivide_edge(s, c, ei, out, error))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Every crossing vertex an arc ends at must have been placed on a corner or an edge.
+bool check_crossings_placed(const CurveArrangement& ca,
+  const ArrangementTriangulation& out,
+  std::string& error)
+{
   for (std::size_t v = 0; v < ca.vertices.size(); ++v)
   {
     if (out.crossingPoint[v] < 0)
@@ -791,9 +949,17 @@ bool triangulate_arrangement(const Arrangement& arrangement,
       }
     }
   }
+  return true;
+}
 
-  // Pass 2: faces, each into its own slot.
-  const int F = static_cast<int>(pa.faces.size());
+// Pass 2: faces, each into its own slot (so the result does not depend on the thread count);
+// the first failing face, in face order, gives the error.
+bool triangulate_faces(const Shared& s,
+  const TriangulationOptions& options,
+  ArrangementTriangulation& out,
+  std::string& error)
+{
+  const int F = static_cast<int>(s.pa->faces.size());
   out.faces.resize(F);
   std::vector<std::string> errors(F);
   std::vector<char> ok(F, 0);
@@ -827,8 +993,13 @@ bool triangulate_arrangement(const Arrangement& arrangement,
       return false;
     }
   }
+  return true;
+}
 
-  // Pass 3: global ids for face-interior points, in face order; seeds.
+// Pass 3a: global ids for face-interior points, in face order (deterministic for any thread
+// count).
+void number_face_points(ArrangementTriangulation& out)
+{
   for (FaceTriangulation& ft : out.faces)
   {
     for (std::size_t i = 0; i < ft.pointIds.size(); ++i)
@@ -840,6 +1011,11 @@ bool triangulate_arrangement(const Arrangement& arrangement,
       }
     }
   }
+}
+
+// Pass 3b: global seeds, 1 where any face holding the point says 1; disagreements are counted.
+void merge_seeds(ArrangementTriangulation& out)
+{
   std::vector<char> seen0(out.points.size(), 0), seen1(out.points.size(), 0);
   for (const FaceTriangulation& ft : out.faces)
   {
@@ -854,6 +1030,50 @@ bool triangulate_arrangement(const Arrangement& arrangement,
     out.seed[g] = seen1[g] ? 1 : 0;
     out.seedConflicts += seen0[g] && seen1[g] ? 1 : 0;
   }
+}
+
+} // namespace
+
+bool triangulate_arrangement(const Arrangement& arrangement,
+  const TriangulationOptions& options,
+  ArrangementTriangulation& out,
+  std::string& error)
+{
+  out = ArrangementTriangulation();
+  error.clear();
+  const PlaneArrangement& pa = arrangement.cells;
+  const CurveArrangement& ca = arrangement.curves;
+  const double diagonal = (pa.boxMax - pa.boxMin).norm();
+  if (!(diagonal > 0.0) || !(options.density > 0.0))
+  {
+    error = "triangulation needs a non-empty box and a positive density";
+    return false;
+  }
+  if (ca.faces.size() != pa.faces.size())
+  {
+    error = "the curve arrangement does not match the plane arrangement's faces";
+    return false;
+  }
+  Shared s;
+  s.pa = &pa;
+  s.ca = &ca;
+  s.options = &options;
+  s.h = options.density * diagonal;
+  s.tol = 2.0 * pa.eps + 1e-14 * diagonal;
+  s.out = &out;
+  out.h = s.h;
+  out.points = pa.vertices;
+
+  index_edges(pa, out);
+  CurvePointsOnEdges curvePoints;
+  if (!locate_curve_points(s, curvePoints, out, error) ||
+      !subdivide_edges(s, curvePoints, out, error) || !check_crossings_placed(ca, out, error) ||
+      !triangulate_faces(s, options, out, error))
+  {
+    return false;
+  }
+  number_face_points(out);
+  merge_seeds(out);
   return true;
 }
 

@@ -4,6 +4,9 @@
 // instead of surfacing as a zero pivot. Eigen's SimplicialLDLT with its default AMD ordering
 // factors the tetrahedral-mesh Laplacians of a cell (10^4-10^5 unknowns) in well under a
 // second; see Docs/Exploration.md for the figures against CHOLMOD.
+//
+// Passes: index_unknowns, compute_edge_weights, check_unknowns_reach_seeds,
+// assemble_dirichlet_system, solve_dirichlet_system.
 #include "exploration/random_walk.h"
 #include "core/union_find.h"
 
@@ -18,22 +21,14 @@ namespace tcr
 {
 namespace
 {
-}
 
-bool random_walk(int pointCount, const std::vector<std::array<int, 2>>& edges,
-  const std::vector<int>& seed, const std::vector<double>& intensity,
-  const RandomWalkOptions& options, std::vector<double>& probability, RandomWalkReport& report)
+// Numbers the non-seed vertices 0..n-1 (unknownIndex, -1 for seeds) so that the system has one
+// row per unknown; rejects seed labels other than -1, 0 and 1.
+bool index_unknowns(int pointCount, const std::vector<int>& seed, std::vector<int>& unknownIndex,
+  int& n, RandomWalkReport& report)
 {
-  report = RandomWalkReport();
-  report.edges = static_cast<int>(edges.size());
-  if (static_cast<int>(seed.size()) != pointCount ||
-    (!intensity.empty() && static_cast<int>(intensity.size()) != pointCount))
-  {
-    report.message = "seed or intensity array does not have one value per vertex";
-    return false;
-  }
-  std::vector<int> unknownIndex(pointCount, -1);
-  int n = 0;
+  unknownIndex.assign(pointCount, -1);
+  n = 0;
   for (int v = 0; v < pointCount; ++v)
   {
     if (seed[v] < 0)
@@ -47,19 +42,17 @@ bool random_walk(int pointCount, const std::vector<std::array<int, 2>>& edges,
       return false;
     }
   }
-  report.unknowns = n;
-  probability.assign(pointCount, 0.0);
-  for (int v = 0; v < pointCount; ++v)
-  {
-    probability[v] = seed[v] == 1 ? 1.0 : 0.0;
-  }
-  if (n == 0)
-  {
-    return true;
-  }
+  return true;
+}
 
+// Eq. 2 edge weights (1 when unbiased), after checking that every edge joins two distinct
+// vertices of the graph.
+bool compute_edge_weights(int pointCount, const std::vector<std::array<int, 2>>& edges,
+  const std::vector<double>& intensity, const RandomWalkOptions& options,
+  std::vector<double>& weight, RandomWalkReport& report)
+{
   const bool biased = !intensity.empty() && options.beta > 0.0;
-  std::vector<double> weight(edges.size(), 1.0);
+  weight.assign(edges.size(), 1.0);
   for (std::size_t e = 0; e < edges.size(); ++e)
   {
     const int a = edges[e][0];
@@ -75,7 +68,14 @@ bool random_walk(int pointCount, const std::vector<std::array<int, 2>>& edges,
       weight[e] = std::max(options.minimumWeight, std::exp(-options.beta * d * d));
     }
   }
+  return true;
+}
 
+// Checks that every connected component of unknowns touches a seed, so that a singular L_II is
+// reported by the vertex that causes it rather than as a failed factorisation.
+bool check_unknowns_reach_seeds(int pointCount, const std::vector<std::array<int, 2>>& edges,
+  const std::vector<int>& unknownIndex, int n, RandomWalkReport& report)
+{
   // Every component of unknowns must reach a seed, else L_II is singular.
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
@@ -110,11 +110,19 @@ bool random_walk(int pointCount, const std::vector<std::array<int, 2>>& edges,
       return false;
     }
   }
+  return true;
+}
 
+// Fills the n x n matrix L with L_II and rhs with -L_IB x_B of Grady's Dirichlet problem, the seed
+// values in probability being the boundary x_B.
+void assemble_dirichlet_system(const std::vector<std::array<int, 2>>& edges,
+  const std::vector<int>& unknownIndex, int n, const std::vector<double>& weight,
+  const std::vector<double>& probability, Eigen::SparseMatrix<double>& L, Eigen::VectorXd& rhs)
+{
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(edges.size() * 2 + n);
   Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(n);
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+  rhs = Eigen::VectorXd::Zero(n);
   for (std::size_t e = 0; e < edges.size(); ++e)
   {
     const int ia = unknownIndex[edges[e][0]];
@@ -146,9 +154,15 @@ bool random_walk(int pointCount, const std::vector<std::array<int, 2>>& edges,
   {
     triplets.emplace_back(i, i, diagonal[i]);
   }
-  Eigen::SparseMatrix<double> L(n, n);
   L.setFromTriplets(triplets.begin(), triplets.end());
+}
 
+// Solves the system by sparse LDL^T, checks the residual against the tolerance and writes the
+// clamped solution into the unknown vertices of probability.
+bool solve_dirichlet_system(int pointCount, const std::vector<int>& unknownIndex,
+  const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& rhs,
+  const RandomWalkOptions& options, std::vector<double>& probability, RandomWalkReport& report)
+{
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
   solver.compute(L);
   if (solver.info() != Eigen::Success)
@@ -179,6 +193,52 @@ bool random_walk(int pointCount, const std::vector<std::array<int, 2>>& edges,
     }
   }
   return true;
+}
+
+} // namespace
+
+bool random_walk(int pointCount, const std::vector<std::array<int, 2>>& edges,
+  const std::vector<int>& seed, const std::vector<double>& intensity,
+  const RandomWalkOptions& options, std::vector<double>& probability, RandomWalkReport& report)
+{
+  report = RandomWalkReport();
+  report.edges = static_cast<int>(edges.size());
+  if (static_cast<int>(seed.size()) != pointCount ||
+    (!intensity.empty() && static_cast<int>(intensity.size()) != pointCount))
+  {
+    report.message = "seed or intensity array does not have one value per vertex";
+    return false;
+  }
+  std::vector<int> unknownIndex;
+  int n = 0;
+  if (!index_unknowns(pointCount, seed, unknownIndex, n, report))
+  {
+    return false;
+  }
+  report.unknowns = n;
+  probability.assign(pointCount, 0.0);
+  for (int v = 0; v < pointCount; ++v)
+  {
+    probability[v] = seed[v] == 1 ? 1.0 : 0.0;
+  }
+  if (n == 0)
+  {
+    return true;
+  }
+
+  std::vector<double> weight;
+  if (!compute_edge_weights(pointCount, edges, intensity, options, weight, report))
+  {
+    return false;
+  }
+  if (!check_unknowns_reach_seeds(pointCount, edges, unknownIndex, n, report))
+  {
+    return false;
+  }
+  Eigen::SparseMatrix<double> L(n, n);
+  Eigen::VectorXd rhs;
+  assemble_dirichlet_system(edges, unknownIndex, n, weight, probability, L, rhs);
+  return solve_dirichlet_system(pointCount, unknownIndex, L, rhs, options, probability, report);
 }
 
 std::vector<int> interior_extrema(int pointCount, const std::vector<std::array<int, 2>>& edges,
