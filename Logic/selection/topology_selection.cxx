@@ -8,7 +8,11 @@
 // 2. Search: layer by layer. A layer maps a state key to its best score; each new state records
 //    (parent state in the previous layer, candidate). Eq. 6 is the max over all (state,
 //    candidate) pairs giving the same union topology. Only the previous and the current layer
-//    hold keys; older layers keep just their back-pointers (8 bytes a state).
+//    hold keys; older layers keep just their back-pointers (8 bytes a state). One step
+//    (LayerSearch::add_step) groups the previous states by partition, unites each group with
+//    each tile once and extends the group's states with the outcome, cuts the layer to the beam,
+//    and keeps its back-pointers (group_states_by_partition, unite_groups_with_tiles,
+//    add_member_states, cut_to_beam, finish_layer).
 // 3. Read back the winners of each genus by walking the back-pointers.
 //
 // State. The paper's state is the topology in V: the components (as blocks of V's boundary
@@ -304,11 +308,74 @@ struct SearchOutcome
   std::vector<std::vector<BackPointer>> backs; // per step
 };
 
-void search(const Plan& plan, int maxGenus, int beamWidth, bool perComponentGenus,
-  std::size_t budget, const std::function<bool(double)>& progress, SelectionReport* report,
-  SearchOutcome& out)
+// The step being added, as every pass of that step reads it.
+struct StepFrame
 {
-  const int steps = static_cast<int>(plan.steps.size());
+  int s;
+  const UnionStep& step;
+  const StepTiles& st;
+  int m;    // loops on the known volume's boundary before the step
+  int mNew; // and after it
+};
+
+// The state of one search: its settings, the two live layers, and the scratch space every
+// union of every step reuses. Each pass returns false where the search stops (out says why,
+// unless nothing survived).
+struct LayerSearch
+{
+  LayerSearch(const Plan& plan_, int maxGenus_, int beamWidth_, bool perComponentGenus_,
+    std::size_t budget_, const std::function<bool(double)>& progress_, SelectionReport* report_,
+    SearchOutcome& out_)
+    : plan(plan_)
+    , maxGenus(maxGenus_)
+    , beamWidth(beamWidth_)
+    , perComponentGenus(perComponentGenus_)
+    , budget(budget_)
+    , progress(progress_)
+    , report(report_)
+    , out(out_)
+  {
+  }
+
+  const Plan& plan;
+  int maxGenus;
+  int beamWidth;
+  bool perComponentGenus;
+  std::size_t budget;
+  const std::function<bool(double)>& progress;
+  SelectionReport* report;
+  SearchOutcome& out;
+
+  int steps = 0;
+  StateTable previous, current;
+  std::size_t backBytes = 0;
+  UnionScratch scratch;
+  CodedState coded;
+  StateTable groupOf;
+  std::vector<std::vector<int>> members;
+  const std::vector<std::uint8_t> zeroGenus = std::vector<std::uint8_t>(256, 0);
+  std::vector<std::uint8_t> structGenus = std::vector<std::uint8_t>(256, 0);
+  std::vector<std::uint8_t> key;
+
+  // Key layout: [closed 0/1][component of each of the m loops][total genus][genus of each
+  // component, padded with 0 to m: only when perComponentGenus].
+  int stride_for(int loops) const { return 2 + loops + (perComponentGenus ? loops : 0); }
+
+  void start_with_empty_volume();
+  bool add_step(int s);
+  void group_states_by_partition(int m);
+  bool unite_groups_with_tiles(const StepFrame& frame);
+  bool add_member_states(const StepFrame& frame, std::size_t gid, std::size_t t,
+    const UnionOutcome& u, int blocks);
+  void cut_to_beam(int stride);
+  bool finish_layer(int s);
+  void collect_final_states();
+};
+
+// Sizes the outcome and the report, and seeds the first layer with the empty volume's one state.
+void LayerSearch::start_with_empty_volume()
+{
+  steps = static_cast<int>(plan.steps.size());
   out.backs.assign(steps, {});
   out.finalState.assign(maxGenus + 1, -1);
   out.finalScore.assign(maxGenus + 1, -std::numeric_limits<double>::infinity());
@@ -319,209 +386,250 @@ void search(const Plan& plan, int maxGenus, int beamWidth, bool perComponentGenu
     report->beamUsed = beamWidth > 0;
   }
 
-  // Key layout: [closed 0/1][component of each of the m loops][total genus][genus of each
-  // component, padded with 0 to m: only when perComponentGenus].
-  auto stride_for = [perComponentGenus](int loops) {
-    return 2 + loops + (perComponentGenus ? loops : 0);
-  };
-  StateTable previous, current;
   previous.reset(stride_for(0));
   {
     const std::uint8_t empty[2] = { 0, 0 }; // the empty volume holds the empty surface
     bool inserted = false;
     previous.find_or_insert(empty, 0.0, { -1, -1 }, inserted);
   }
-  std::size_t backBytes = 0;
-  UnionScratch scratch;
-  CodedState coded;
-  StateTable groupOf;
-  std::vector<std::vector<int>> members;
-  const std::vector<std::uint8_t> zeroGenus(256, 0);
-  std::vector<std::uint8_t> structGenus(256, 0);
-  std::vector<std::uint8_t> key;
+}
 
-  for (int s = 0; s < steps; ++s)
+// Step s of Eq. 6: builds the layer after adding cell plan.order[s] from the previous layer.
+bool LayerSearch::add_step(int s)
+{
+  const UnionStep& step = plan.steps[s];
+  const StepTiles& st = plan.tiles[s];
+  const int m = step.volumeLoopCount;
+  const int mNew = static_cast<int>(step.newBoundary.loops.size());
+  if (mNew > 255 || m > 255)
   {
-    const UnionStep& step = plan.steps[s];
-    const StepTiles& st = plan.tiles[s];
-    const int m = step.volumeLoopCount;
-    const int mNew = static_cast<int>(step.newBoundary.loops.size());
-    if (mNew > 255 || m > 255)
+    out.status = SelectionStatus::TooLarge;
+    out.message = "more than 255 loops on the known volume's boundary at step " +
+      std::to_string(s + 1) + "; the selector's states hold at most 255";
+    return false;
+  }
+  const int stride = stride_for(mNew);
+  key.assign(stride, 0);
+  current.reset(stride);
+  group_states_by_partition(m);
+  if (!unite_groups_with_tiles({ s, step, st, m, mNew }))
+  {
+    return false;
+  }
+  if (report)
+  {
+    report->statesBeforeBeam[s] = current.size();
+  }
+  cut_to_beam(stride);
+  return finish_layer(s);
+}
+
+// States with the same closed flag and partition of the loops share the structural union
+// (evaluated with every part of genus 0): group them, in order of first appearance.
+void LayerSearch::group_states_by_partition(int m)
+{
+  groupOf.reset(1 + m);
+  members.clear();
+  for (int i = 0; i < previous.size(); ++i)
+  {
+    bool inserted = false;
+    const int gid = groupOf.find_or_insert(previous.key(i), 0.0, { -1, -1 }, inserted);
+    if (inserted)
     {
-      out.status = SelectionStatus::TooLarge;
-      out.message = "more than 255 loops on the known volume's boundary at step " +
-        std::to_string(s + 1) + "; the selector's states hold at most 255";
-      return;
+      members.emplace_back();
     }
-    const int stride = stride_for(mNew);
-    key.assign(stride, 0);
-    std::uint8_t* outLabels = key.data() + 1;
-    std::uint8_t* outGenus = key.data() + 2 + mNew;
-    current.reset(stride);
-    // States with the same closed flag and partition of the loops share the structural union
-    // (evaluated with every part of genus 0): group them, in order of first appearance.
-    groupOf.reset(1 + m);
-    members.clear();
-    for (int i = 0; i < previous.size(); ++i)
-    {
-      bool inserted = false;
-      const int gid = groupOf.find_or_insert(previous.key(i), 0.0, { -1, -1 }, inserted);
-      if (inserted)
-      {
-        members.emplace_back();
-      }
-      members[gid].push_back(i);
-    }
-    for (std::size_t gid = 0; gid < members.size(); ++gid)
-    {
-      // Long steps report (and may be cancelled) part-way.
-      if (progress && gid > 0 && gid % 4096 == 0 &&
-        !progress((s + static_cast<double>(gid) / members.size()) / steps))
-      {
-        out.status = SelectionStatus::Cancelled;
-        out.message = "topology selection cancelled";
-        return;
-      }
-      const std::uint8_t* prefix = groupOf.key(static_cast<int>(gid));
-      const bool closed = prefix[0] != 0;
-      prepare_coded_state(step, prefix + 1, zeroGenus.data(), coded);
-      const int blocks = coded.blockCount;
-      for (std::size_t t = 0; t < st.tiles.size(); ++t)
-      {
-        UnionOutcome u;
-        unite_coded(step, coded, st.tiles[t], scratch, outLabels, structGenus.data(), u);
-        if (report)
-        {
-          ++report->structuralUnions;
-          report->unions += members[gid].size();
-        }
-        if (!u.consistent)
-        {
-          out.status = SelectionStatus::InvalidInput;
-          out.message = "adding cell " + std::to_string(step.cell) + " with its candidate " +
-            std::to_string(st.candidateIndex[t]) +
-            " gives no surface: the loops' arc order contradicts itself around the cell";
-          return;
-        }
-        const int closedCount = (closed ? 1 : 0) + u.closedCount;
-        if (closedCount > 1 || (closedCount == 1 && u.blockCount > 0))
-        {
-          if (report)
-          {
-            report->prunedClosed += members[gid].size();
-          }
-          continue;
-        }
-        key[0] = closedCount ? 1 : 0;
-        // Genus is additive: the union's genus is the structural genus plus the parts' genera.
-        const int structural = u.openGenus + u.closedGenus;
-        for (int i : members[gid])
-        {
-          const std::uint8_t* pk = previous.key(i);
-          const int total = pk[1 + m] + structural;
-          if (total > maxGenus)
-          {
-            if (report)
-            {
-              ++report->prunedGenus;
-            }
-            continue;
-          }
-          key[1 + mNew] = static_cast<std::uint8_t>(total);
-          if (perComponentGenus)
-          {
-            const std::uint8_t* genus = pk + 2 + m;
-            std::fill(outGenus, outGenus + mNew, 0);
-            std::copy(structGenus.begin(), structGenus.begin() + u.blockCount, outGenus);
-            for (int b = 0; b < blocks; ++b)
-            {
-              const int target = scratch.blockTarget[b];
-              if (target >= 0)
-              {
-                outGenus[target] = static_cast<std::uint8_t>(outGenus[target] + genus[b]);
-              }
-            }
-          }
-          const double score = previous.scores[i] + st.scores[t];
-          const BackPointer back { i, static_cast<int>(t) };
-          bool inserted = false;
-          const int id = current.find_or_insert(key.data(), score, back, inserted);
-          if (inserted)
-          {
-            const std::size_t bytes = backBytes + previous.bytes() + current.bytes();
-            if (report)
-            {
-              report->estimatedBytes = std::max(report->estimatedBytes, bytes);
-            }
-            if (bytes > budget)
-            {
-              std::ostringstream msg;
-              msg << "the topology selection would need more than " << budget / (1024 * 1024)
-                  << " MiB (" << current.size() << " states at step " << s + 1 << " of "
-                  << steps << ", " << mNew << " loops on the known volume's boundary); use a "
-                  << "beam width (for example 1000) or a larger memory budget";
-              out.status = SelectionStatus::MemoryBudgetExceeded;
-              out.message = msg.str();
-              return;
-            }
-          }
-          else if (score > current.scores[id])
-          {
-            current.scores[id] = score;
-            current.backs[id] = back;
-          }
-        }
-      }
-    }
-    if (report)
-    {
-      report->statesBeforeBeam[s] = current.size();
-    }
-    if (beamWidth > 0 && current.size() > beamWidth)
-    {
-      // Keep the k best (ties: first found), in their original order.
-      std::vector<int> ids(current.size());
-      std::iota(ids.begin(), ids.end(), 0);
-      std::nth_element(ids.begin(), ids.begin() + beamWidth, ids.end(), [&](int a, int b) {
-        return current.scores[a] > current.scores[b] ||
-          (current.scores[a] == current.scores[b] && a < b);
-      });
-      ids.resize(beamWidth);
-      std::sort(ids.begin(), ids.end());
-      StateTable kept;
-      kept.reset(stride);
-      for (int id : ids)
-      {
-        bool inserted = false;
-        kept.find_or_insert(current.key(id), current.scores[id], current.backs[id], inserted);
-      }
-      std::swap(current, kept);
-      if (report)
-      {
-        report->beamCut = true;
-      }
-    }
-    if (report)
-    {
-      report->states[s] = current.size();
-      report->peakStates = std::max<std::size_t>(report->peakStates, current.size());
-    }
-    backBytes += current.backs.size() * sizeof(BackPointer);
-    out.backs[s] = current.backs;
-    std::swap(previous, current);
-    if (previous.size() == 0)
-    {
-      return; // nothing survives; no genus is reachable within the bound
-    }
-    if (progress && !progress(static_cast<double>(s + 1) / steps))
+    members[gid].push_back(i);
+  }
+}
+
+// Unites each group's partition with each tile of the cell once, and hands the outcome to the
+// group's states; prunes unions that close a component too early.
+bool LayerSearch::unite_groups_with_tiles(const StepFrame& frame)
+{
+  const int s = frame.s;
+  const UnionStep& step = frame.step;
+  const StepTiles& st = frame.st;
+  std::uint8_t* outLabels = key.data() + 1;
+  for (std::size_t gid = 0; gid < members.size(); ++gid)
+  {
+    // Long steps report (and may be cancelled) part-way.
+    if (progress && gid > 0 && gid % 4096 == 0 &&
+      !progress((s + static_cast<double>(gid) / members.size()) / steps))
     {
       out.status = SelectionStatus::Cancelled;
       out.message = "topology selection cancelled";
-      return;
+      return false;
+    }
+    const std::uint8_t* prefix = groupOf.key(static_cast<int>(gid));
+    const bool closed = prefix[0] != 0;
+    prepare_coded_state(step, prefix + 1, zeroGenus.data(), coded);
+    const int blocks = coded.blockCount;
+    for (std::size_t t = 0; t < st.tiles.size(); ++t)
+    {
+      UnionOutcome u;
+      unite_coded(step, coded, st.tiles[t], scratch, outLabels, structGenus.data(), u);
+      if (report)
+      {
+        ++report->structuralUnions;
+        report->unions += members[gid].size();
+      }
+      if (!u.consistent)
+      {
+        out.status = SelectionStatus::InvalidInput;
+        out.message = "adding cell " + std::to_string(step.cell) + " with its candidate " +
+          std::to_string(st.candidateIndex[t]) +
+          " gives no surface: the loops' arc order contradicts itself around the cell";
+        return false;
+      }
+      const int closedCount = (closed ? 1 : 0) + u.closedCount;
+      if (closedCount > 1 || (closedCount == 1 && u.blockCount > 0))
+      {
+        if (report)
+        {
+          report->prunedClosed += members[gid].size();
+        }
+        continue;
+      }
+      key[0] = closedCount ? 1 : 0;
+      if (!add_member_states(frame, gid, t, u, blocks))
+      {
+        return false;
+      }
     }
   }
-  // After the last step no boundary is left: every surviving state is one closed component,
-  // or the empty surface (no curves at all, closed flag 0).
+  return true;
+}
+
+// Each state of group gid, extended by tile t, gives a state of the new layer (Eq. 6: the
+// better score wins, ties keep the first); stops when the layers outgrow the memory budget.
+bool LayerSearch::add_member_states(const StepFrame& frame, std::size_t gid, std::size_t t,
+  const UnionOutcome& u, int blocks)
+{
+  const int s = frame.s;
+  const StepTiles& st = frame.st;
+  const int m = frame.m;
+  const int mNew = frame.mNew;
+  std::uint8_t* outGenus = key.data() + 2 + mNew;
+  // Genus is additive: the union's genus is the structural genus plus the parts' genera.
+  const int structural = u.openGenus + u.closedGenus;
+  for (int i : members[gid])
+  {
+    const std::uint8_t* pk = previous.key(i);
+    const int total = pk[1 + m] + structural;
+    if (total > maxGenus)
+    {
+      if (report)
+      {
+        ++report->prunedGenus;
+      }
+      continue;
+    }
+    key[1 + mNew] = static_cast<std::uint8_t>(total);
+    if (perComponentGenus)
+    {
+      const std::uint8_t* genus = pk + 2 + m;
+      std::fill(outGenus, outGenus + mNew, 0);
+      std::copy(structGenus.begin(), structGenus.begin() + u.blockCount, outGenus);
+      for (int b = 0; b < blocks; ++b)
+      {
+        const int target = scratch.blockTarget[b];
+        if (target >= 0)
+        {
+          outGenus[target] = static_cast<std::uint8_t>(outGenus[target] + genus[b]);
+        }
+      }
+    }
+    const double score = previous.scores[i] + st.scores[t];
+    const BackPointer back { i, static_cast<int>(t) };
+    bool inserted = false;
+    const int id = current.find_or_insert(key.data(), score, back, inserted);
+    if (inserted)
+    {
+      const std::size_t bytes = backBytes + previous.bytes() + current.bytes();
+      if (report)
+      {
+        report->estimatedBytes = std::max(report->estimatedBytes, bytes);
+      }
+      if (bytes > budget)
+      {
+        std::ostringstream msg;
+        msg << "the topology selection would need more than " << budget / (1024 * 1024)
+            << " MiB (" << current.size() << " states at step " << s + 1 << " of "
+            << steps << ", " << mNew << " loops on the known volume's boundary); use a "
+            << "beam width (for example 1000) or a larger memory budget";
+        out.status = SelectionStatus::MemoryBudgetExceeded;
+        out.message = msg.str();
+        return false;
+      }
+    }
+    else if (score > current.scores[id])
+    {
+      current.scores[id] = score;
+      current.backs[id] = back;
+    }
+  }
+  return true;
+}
+
+// With a beam, keeps only the beamWidth best states of the new layer, bounding time and memory
+// at the price of optimality.
+void LayerSearch::cut_to_beam(int stride)
+{
+  if (beamWidth > 0 && current.size() > beamWidth)
+  {
+    // Keep the k best (ties: first found), in their original order.
+    std::vector<int> ids(current.size());
+    std::iota(ids.begin(), ids.end(), 0);
+    std::nth_element(ids.begin(), ids.begin() + beamWidth, ids.end(), [&](int a, int b) {
+      return current.scores[a] > current.scores[b] ||
+        (current.scores[a] == current.scores[b] && a < b);
+    });
+    ids.resize(beamWidth);
+    std::sort(ids.begin(), ids.end());
+    StateTable kept;
+    kept.reset(stride);
+    for (int id : ids)
+    {
+      bool inserted = false;
+      kept.find_or_insert(current.key(id), current.scores[id], current.backs[id], inserted);
+    }
+    std::swap(current, kept);
+    if (report)
+    {
+      report->beamCut = true;
+    }
+  }
+}
+
+// Keeps the new layer's back-pointers, makes it the previous layer, and reports progress;
+// false when nothing survives or the caller cancels.
+bool LayerSearch::finish_layer(int s)
+{
+  if (report)
+  {
+    report->states[s] = current.size();
+    report->peakStates = std::max<std::size_t>(report->peakStates, current.size());
+  }
+  backBytes += current.backs.size() * sizeof(BackPointer);
+  out.backs[s] = current.backs;
+  std::swap(previous, current);
+  if (previous.size() == 0)
+  {
+    return false; // nothing survives; no genus is reachable within the bound
+  }
+  if (progress && !progress(static_cast<double>(s + 1) / steps))
+  {
+    out.status = SelectionStatus::Cancelled;
+    out.message = "topology selection cancelled";
+    return false;
+  }
+  return true;
+}
+
+// After the last step no boundary is left: every surviving state is one closed component,
+// or the empty surface (no curves at all, closed flag 0).
+void LayerSearch::collect_final_states()
+{
   for (int i = 0; i < previous.size() && steps > 0; ++i)
   {
     const std::uint8_t* k = previous.key(i);
@@ -532,6 +640,23 @@ void search(const Plan& plan, int maxGenus, int beamWidth, bool perComponentGenu
       out.finalState[g] = i;
     }
   }
+}
+
+void search(const Plan& plan, int maxGenus, int beamWidth, bool perComponentGenus,
+  std::size_t budget, const std::function<bool(double)>& progress, SelectionReport* report,
+  SearchOutcome& out)
+{
+  LayerSearch layers(
+    plan, maxGenus, beamWidth, perComponentGenus, budget, progress, report, out);
+  layers.start_with_empty_volume();
+  for (int s = 0; s < layers.steps; ++s)
+  {
+    if (!layers.add_step(s))
+    {
+      return;
+    }
+  }
+  layers.collect_final_states();
 }
 
 std::vector<int> read_back(const Plan& plan, const SearchOutcome& out, int finalState, int cells)

@@ -2,6 +2,9 @@
 // and in triangle order, and each coordinate's conjugate gradients run serially (no OpenMP;
 // the three coordinates side by side), so the same surface gives the same matrix and the same
 // solution bit for bit, whatever the thread count.
+//
+// surface_diffusion_step runs the passes: number_free_vertices, assemble_stiffness_and_mass,
+// build_free_system, solve_for_displacement, move_free_vertices.
 #include "surfacing/surface_diffusion_flow.h"
 
 #include <Eigen/Sparse>
@@ -16,28 +19,27 @@
 namespace tcr
 {
 
-bool surface_diffusion_step(const TriangleSurface& surface,
-  const std::vector<char>& fixed,
-  const DiffusionFlowOptions& options,
-  std::vector<Eigen::Vector3d>& moved,
-  DiffusionFlowReport& report,
-  std::string& error)
+namespace
 {
-  report = DiffusionFlowReport();
-  error.clear();
-  moved = surface.points;
-  const int nv = static_cast<int>(surface.points.size());
-  for (const Eigen::Vector3d& p : surface.points)
-  {
-    if (!p.allFinite())
-    {
-      error = "a vertex coordinate is not finite";
-      return false;
-    }
-  }
+// The linear system of one step, for the free vertices, and what assembling it measures.
+struct DiffusionSystem
+{
+  std::vector<int> unknown; // #V: the free vertex's unknown, -1 for a fixed vertex
+  int n = 0; // unknowns
+  std::vector<Eigen::Triplet<double>> entries; // of Lf
+  Eigen::VectorXd mass;
+  Eigen::MatrixXd fixedLaplacian; // L xc
+  double lengthSum = 0.0;
+  long long lengths = 0;
+  Eigen::SparseMatrix<double> A; // Mf + t Lf M^-1 Lf^T
+  Eigen::MatrixXd rhs;
+  Eigen::MatrixXd guess; // the current positions of the free vertices
+};
 
-  // Unknowns: the free vertices, numbered in vertex order.
-  std::vector<int> unknown(nv, -1);
+/// Numbers the unknowns, the free vertices, in vertex order; returns how many there are.
+int number_free_vertices(int nv, const std::vector<char>& fixed, std::vector<int>& unknown)
+{
+  unknown.assign(nv, -1);
   int n = 0;
   for (int v = 0; v < nv; ++v)
   {
@@ -47,18 +49,29 @@ bool surface_diffusion_step(const TriangleSurface& surface,
       unknown[v] = n++;
     }
   }
-  report.freeVertices = n;
+  return n;
+}
 
+/// The operator of the current surface: the free rows of the cotangent stiffness, the lumped
+/// mass, the fixed vertices' part of L, and the edge lengths (for h).
+void assemble_stiffness_and_mass(const TriangleSurface& surface,
+  const DiffusionFlowOptions& options,
+  DiffusionSystem& system)
+{
+  const int nv = static_cast<int>(surface.points.size());
   // Cotangent stiffness L (off-diagonal w_ij = (cot a + cot b) / 2, diagonal -sum), kept only
   // in the rows of the free vertices (Lf, n x #V), and lumped (barycentric) mass. With the
   // fixed positions xc (free ones zero), the system for the free vertices is
   //   (Mf + t Lf M^-1 Lf^T) xf = Mf xf_old - t Lf M^-1 L xc.
-  std::vector<Eigen::Triplet<double>> entries;
+  const std::vector<int>& unknown = system.unknown;
+  std::vector<Eigen::Triplet<double>>& entries = system.entries;
   entries.reserve(surface.triangles.size() * 12);
-  Eigen::VectorXd mass = Eigen::VectorXd::Zero(nv);
-  Eigen::MatrixXd fixedLaplacian = Eigen::MatrixXd::Zero(nv, 3); // L xc
-  double lengthSum = 0.0;
-  long long lengths = 0;
+  system.mass = Eigen::VectorXd::Zero(nv);
+  system.fixedLaplacian = Eigen::MatrixXd::Zero(nv, 3); // L xc
+  Eigen::VectorXd& mass = system.mass;
+  Eigen::MatrixXd& fixedLaplacian = system.fixedLaplacian;
+  double& lengthSum = system.lengthSum;
+  long long& lengths = system.lengths;
   auto fixedPoint = [&](int v) -> Eigen::RowVector3d {
     if (unknown[v] >= 0)
     {
@@ -96,23 +109,23 @@ bool surface_diffusion_step(const TriangleSurface& surface,
       ++lengths;
     }
   }
-  if (lengths == 0)
-  {
-    error = "the surface has no triangles";
-    return false;
-  }
-  report.meanEdgeLength = lengthSum / static_cast<double>(lengths);
-  const double h = options.lengthScale > 0.0 ? options.lengthScale : report.meanEdgeLength;
-  report.time = options.time * h * h * h * h;
-  if (n == 0)
-  {
-    return true;
-  }
+}
+
+/// The system (Mf + t Lf M^-1 Lf^T) xf = Mf xf_old - t Lf M^-1 L xc for a step of length
+/// time, and its initial guess, the current positions.
+void build_free_system(const TriangleSurface& surface,
+  double meanEdgeLength,
+  double time,
+  DiffusionSystem& system)
+{
+  const int nv = static_cast<int>(surface.points.size());
+  const int n = system.n;
+  const std::vector<int>& unknown = system.unknown;
+  Eigen::VectorXd& mass = system.mass;
   // A vertex of zero mass (only degenerate triangles around it) gets the mass of a regular
   // vertex, so that M^-1 exists; its row then only pulls it towards its neighbours.
   // Scaled by the mesh's edge length, not the step's (a shape step's is far longer).
-  const double regularMass =
-    std::sqrt(3.0) / 4.0 * report.meanEdgeLength * report.meanEdgeLength * 2.0;
+  const double regularMass = std::sqrt(3.0) / 4.0 * meanEdgeLength * meanEdgeLength * 2.0;
   for (int v = 0; v < nv; ++v)
   {
     if (!(mass[v] > 1e-12 * regularMass))
@@ -123,10 +136,10 @@ bool surface_diffusion_step(const TriangleSurface& surface,
   const Eigen::VectorXd inverseMass = mass.cwiseInverse();
 
   Eigen::SparseMatrix<double> Lf(n, nv);
-  Lf.setFromTriplets(entries.begin(), entries.end());
+  Lf.setFromTriplets(system.entries.begin(), system.entries.end());
   const Eigen::SparseMatrix<double> LfT = Lf.transpose();
   Eigen::SparseMatrix<double> A = Lf * (inverseMass.asDiagonal() * LfT);
-  A *= report.time;
+  A *= time;
   Eigen::MatrixXd rhs(n, 3);
   Eigen::MatrixXd guess(n, 3);
   for (int v = 0; v < nv; ++v)
@@ -138,16 +151,28 @@ bool surface_diffusion_step(const TriangleSurface& surface,
       guess.row(unknown[v]) = surface.points[v].transpose();
     }
   }
-  rhs -= report.time * (Lf * (inverseMass.asDiagonal() * fixedLaplacian));
+  rhs -= time * (Lf * (inverseMass.asDiagonal() * system.fixedLaplacian));
+  system.A.swap(A);
+  system.rhs.swap(rhs);
+  system.guess.swap(guess);
+}
 
+/// Solves the system for the new positions x of the free vertices, starting from the guess.
+/// Returns whether the solver succeeded.
+bool solve_for_displacement(const DiffusionSystem& system,
+  const DiffusionFlowOptions& options,
+  Eigen::MatrixXd& x,
+  DiffusionFlowReport& report)
+{
+  const Eigen::SparseMatrix<double>& A = system.A;
   // Conjugate gradients for the displacement d = x' - x, A d = rhs - A x: the matrix is
   // symmetric positive definite and well conditioned for steps of a few h^4 (4x faster than a
   // sparse Cholesky factorisation of the two-ring stencil), and a residual relative to the
   // step itself, not to the coordinates, stops as soon as the step is known well enough. A long
   // step's matrix is ill conditioned (its condition number grows as t / h^4), so it is factored
   // instead.
-  const Eigen::MatrixXd residual = rhs - A * guess;
-  Eigen::MatrixXd x = guess;
+  const Eigen::MatrixXd residual = system.rhs - A * system.guess;
+  x = system.guess;
   bool solved = true;
   if (options.factorize)
   {
@@ -184,11 +209,19 @@ bool surface_diffusion_step(const TriangleSurface& surface,
     report.solverIterations = std::max({ iterations[0], iterations[1], iterations[2] });
     solved = ok[0] && ok[1] && ok[2];
   }
-  if (!x.allFinite() || !solved)
-  {
-    error = "the flow's linear system could not be solved";
-    return false;
-  }
+  return solved;
+}
+
+/// Moves the free vertices to their solved positions, or along their normal only, and
+/// records the largest move.
+void move_free_vertices(const TriangleSurface& surface,
+  const DiffusionFlowOptions& options,
+  const std::vector<int>& unknown,
+  const Eigen::MatrixXd& x,
+  std::vector<Eigen::Vector3d>& moved,
+  DiffusionFlowReport& report)
+{
+  const int nv = static_cast<int>(surface.points.size());
   // Area-weighted vertex normals of the current surface, for a move along the normal only.
   std::vector<Eigen::Vector3d> normals;
   if (options.normalOnly)
@@ -219,6 +252,57 @@ bool surface_diffusion_step(const TriangleSurface& surface,
       report.largestMove = std::max(report.largestMove, (moved[v] - surface.points[v]).norm());
     }
   }
+}
+} // namespace
+
+bool surface_diffusion_step(const TriangleSurface& surface,
+  const std::vector<char>& fixed,
+  const DiffusionFlowOptions& options,
+  std::vector<Eigen::Vector3d>& moved,
+  DiffusionFlowReport& report,
+  std::string& error)
+{
+  report = DiffusionFlowReport();
+  error.clear();
+  moved = surface.points;
+  const int nv = static_cast<int>(surface.points.size());
+  for (const Eigen::Vector3d& p : surface.points)
+  {
+    if (!p.allFinite())
+    {
+      error = "a vertex coordinate is not finite";
+      return false;
+    }
+  }
+
+  // Unknowns: the free vertices, numbered in vertex order.
+  DiffusionSystem system;
+  system.n = number_free_vertices(nv, fixed, system.unknown);
+  report.freeVertices = system.n;
+
+  assemble_stiffness_and_mass(surface, options, system);
+  if (system.lengths == 0)
+  {
+    error = "the surface has no triangles";
+    return false;
+  }
+  report.meanEdgeLength = system.lengthSum / static_cast<double>(system.lengths);
+  const double h = options.lengthScale > 0.0 ? options.lengthScale : report.meanEdgeLength;
+  report.time = options.time * h * h * h * h;
+  if (system.n == 0)
+  {
+    return true;
+  }
+  build_free_system(surface, report.meanEdgeLength, report.time, system);
+
+  Eigen::MatrixXd x;
+  const bool solved = solve_for_displacement(system, options, x, report);
+  if (!x.allFinite() || !solved)
+  {
+    error = "the flow's linear system could not be solved";
+    return false;
+  }
+  move_free_vertices(surface, options, system.unknown, x, moved, report);
   return true;
 }
 

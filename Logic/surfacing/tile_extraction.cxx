@@ -1,10 +1,12 @@
 // Marching tetrahedra with snapping (paper Sec. 6). One pass per contour:
 //  1. extract_level_set at the contour's symbolic level labels every crossed edge with its
-//     level-set component; the contour's components are those whose loops equal its loops.
+//     level-set component; the contour's components are those whose loops equal its loops
+//     (select_contour_components).
 //  2. Every crossed edge of those components gets one tile vertex, created on first use: the
 //     curve end of a boundary edge with exactly one end on a section curve (snapping), else the
-//     linear interpolation of the level along the edge.
-//  3. Every tetrahedron whose crossed edges belong to the contour gets its 1 or 2 triangles.
+//     linear interpolation of the level along the edge (ContourExtraction::tile_vertex).
+//  3. Every tetrahedron whose crossed edges belong to the contour gets its 1 or 2 triangles
+//     (ContourExtraction::cut_selected_tetrahedra).
 //
 // Orientation without geometry: for a positively oriented tetrahedron (v0, v1, v2, v3), the
 // faces opposite v0..v3 are outward as (1 2 3), (0 3 2), (0 1 3), (0 2 1). With one vertex s
@@ -57,20 +59,17 @@ int edge_index(const TetTopology& topology, int a, int b)
   return (it != topology.edges.end() && *it == key) ? static_cast<int>(it - topology.edges.begin())
                                                     : -1;
 }
-} // namespace
 
-bool extract_contour(const TetMesh& mesh,
-  const TetTopology& topology,
-  const CellContourTree& tree,
+/// Pass 1, which part of the level set is the contour: marks the components whose loops are
+/// the contour's. Sets error and returns false when there is none.
+bool select_contour_components(const LevelSet& levelSet,
   const TilingContour& contour,
   int contourIndex,
-  const TileExtractionOptions& options,
-  Tile& tile,
+  int cell,
+  std::vector<char>& selected,
   std::string& error)
 {
-  LevelSet levelSet;
-  extract_level_set(mesh, topology, tree.nodeOfVertex, tree.nodeValue, contour.level, levelSet);
-  std::vector<char> selected(levelSet.components.size(), 0);
+  selected.assign(levelSet.components.size(), 0);
   int selectedCount = 0;
   for (std::size_t c = 0; c < levelSet.components.size(); ++c)
   {
@@ -87,26 +86,54 @@ bool extract_contour(const TetMesh& mesh,
     {
       loops += (loops.empty() ? "" : " ") + std::to_string(l);
     }
-    error = "cell " + std::to_string(tile.cell) + ", contour " + std::to_string(contourIndex) +
+    error = "cell " + std::to_string(cell) + ", contour " + std::to_string(contourIndex) +
             ": no level-set component at level " + std::to_string(contour.level.value) +
             " is bounded by exactly loops {" + loops + "}";
     return false;
   }
+  return true;
+}
 
-  const auto value = [&](int v) { return tree.nodeValue[tree.nodeOfVertex[v]]; };
-  const auto above = [&](int v)
-  {
-    const int n = tree.nodeOfVertex[v];
-    const double x = tree.nodeValue[n];
-    return x > contour.level.value || (x == contour.level.value && n > contour.level.tieBreak);
-  };
-  const auto on_curve = [&](int v)
-  { return v < mesh.boundaryVertexCount && mesh.curveLoop[v] >= 0; };
-
+// The state of one contour's extraction (passes 2 and 3): its inputs, the tile it adds to, and
+// the tile vertex of each crossed mesh edge and of each snapped boundary vertex.
+struct ContourExtraction
+{
+  const TetMesh& mesh;
+  const TetTopology& topology;
+  const CellContourTree& tree;
+  const TilingContour& contour;
+  int contourIndex;
+  const TileExtractionOptions& options;
+  Tile& tile;
   // Tile vertex of each mesh edge, and of each snapped boundary vertex (shared by all contours
   // of the tile, so one curve vertex is one tile vertex).
   std::unordered_map<int, int> vertexOfEdge;
   std::unordered_map<int, int> vertexOfBoundaryVertex;
+
+  /// The function value of mesh vertex v.
+  double value(int v) const { return tree.nodeValue[tree.nodeOfVertex[v]]; }
+  /// Whether mesh vertex v is above the contour's symbolic level.
+  bool above(int v) const
+  {
+    const int n = tree.nodeOfVertex[v];
+    const double x = tree.nodeValue[n];
+    return x > contour.level.value || (x == contour.level.value && n > contour.level.tieBreak);
+  }
+  /// Whether mesh vertex v is a boundary vertex on a section curve (a snapping target).
+  bool on_curve(int v) const { return v < mesh.boundaryVertexCount && mesh.curveLoop[v] >= 0; }
+
+  /// Finds the snapped vertices the tile's earlier contours made, so that they are shared.
+  void index_snapped_vertices();
+  /// Pass 2: the tile vertex of crossed mesh edge e, created on first use.
+  int tile_vertex(int e);
+  /// Appends triangle (p, q, r) cut from tetrahedron t to the tile.
+  void add_triangle(int t, int p, int q, int r);
+  /// Pass 3: the triangles of every tetrahedron that the contour crosses.
+  void cut_selected_tetrahedra(const LevelSet& levelSet, const std::vector<char>& selected);
+};
+
+void ContourExtraction::index_snapped_vertices()
+{
   for (std::size_t i = 0; i < tile.points.size(); ++i)
   {
     if (tile.vertexBoundaryVertex[i] >= 0)
@@ -114,67 +141,77 @@ bool extract_contour(const TetMesh& mesh,
       vertexOfBoundaryVertex[tile.vertexBoundaryVertex[i]] = static_cast<int>(i);
     }
   }
-  const auto tile_vertex = [&](int e) -> int
+}
+
+// A snapped vertex is the curve end of a boundary edge with exactly one end on a section
+// curve; any other crossing is interpolated, clamped to [delta, 1 - delta] along the edge.
+int ContourExtraction::tile_vertex(int e)
+{
+  const auto found = vertexOfEdge.find(e);
+  if (found != vertexOfEdge.end())
   {
-    const auto found = vertexOfEdge.find(e);
-    if (found != vertexOfEdge.end())
+    return found->second;
+  }
+  const int a = topology.edges[e][0], b = topology.edges[e][1];
+  int id = -1;
+  if (options.snap && topology.boundaryEdge[e])
+  {
+    const bool ca = on_curve(a), cb = on_curve(b);
+    if (ca != cb)
     {
-      return found->second;
-    }
-    const int a = topology.edges[e][0], b = topology.edges[e][1];
-    int id = -1;
-    if (options.snap && topology.boundaryEdge[e])
-    {
-      const bool ca = on_curve(a), cb = on_curve(b);
-      if (ca != cb)
+      const int s = ca ? a : b;
+      const auto snapped = vertexOfBoundaryVertex.find(s);
+      if (snapped != vertexOfBoundaryVertex.end())
       {
-        const int s = ca ? a : b;
-        const auto snapped = vertexOfBoundaryVertex.find(s);
-        if (snapped != vertexOfBoundaryVertex.end())
-        {
-          id = snapped->second;
-        }
-        else
-        {
-          id = static_cast<int>(tile.points.size());
-          tile.points.push_back(mesh.points[s]);
-          tile.vertexEdge.push_back(-1);
-          tile.vertexBoundaryVertex.push_back(s);
-          tile.vertexContour.push_back(contourIndex);
-          tile.vertexCurveEnd.push_back(-1);
-          vertexOfBoundaryVertex[s] = id;
-        }
+        id = snapped->second;
       }
       else
       {
-        ++tile.unsnappedBoundaryCrossings;
+        id = static_cast<int>(tile.points.size());
+        tile.points.push_back(mesh.points[s]);
+        tile.vertexEdge.push_back(-1);
+        tile.vertexBoundaryVertex.push_back(s);
+        tile.vertexContour.push_back(contourIndex);
+        tile.vertexCurveEnd.push_back(-1);
+        vertexOfBoundaryVertex[s] = id;
       }
     }
-    if (id < 0)
+    else
     {
-      const double fa = value(a), fb = value(b);
-      double t = fb != fa ? (contour.level.value - fa) / (fb - fa) : 0.5;
-      t = std::min(std::max(t, options.delta), 1.0 - options.delta);
-      const auto& pa = mesh.points[a];
-      const auto& pb = mesh.points[b];
-      id = static_cast<int>(tile.points.size());
-      tile.points.push_back(
-        { pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1]), pa[2] + t * (pb[2] - pa[2]) });
-      tile.vertexEdge.push_back(e);
-      tile.vertexBoundaryVertex.push_back(-1);
-      tile.vertexContour.push_back(contourIndex);
-      tile.vertexCurveEnd.push_back(on_curve(a) != on_curve(b) ? (on_curve(a) ? a : b) : -1);
+      ++tile.unsnappedBoundaryCrossings;
     }
-    vertexOfEdge[e] = id;
-    return id;
-  };
-  const auto add_triangle = [&](int t, int p, int q, int r)
+  }
+  if (id < 0)
   {
-    tile.triangles.push_back({ p, q, r });
-    tile.triangleContour.push_back(contourIndex);
-    tile.triangleTet.push_back(t);
-  };
+    const double fa = value(a), fb = value(b);
+    double t = fb != fa ? (contour.level.value - fa) / (fb - fa) : 0.5;
+    t = std::min(std::max(t, options.delta), 1.0 - options.delta);
+    const auto& pa = mesh.points[a];
+    const auto& pb = mesh.points[b];
+    id = static_cast<int>(tile.points.size());
+    tile.points.push_back(
+      { pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1]), pa[2] + t * (pb[2] - pa[2]) });
+    tile.vertexEdge.push_back(e);
+    tile.vertexBoundaryVertex.push_back(-1);
+    tile.vertexContour.push_back(contourIndex);
+    tile.vertexCurveEnd.push_back(on_curve(a) != on_curve(b) ? (on_curve(a) ? a : b) : -1);
+  }
+  vertexOfEdge[e] = id;
+  return id;
+}
 
+void ContourExtraction::add_triangle(int t, int p, int q, int r)
+{
+  tile.triangles.push_back({ p, q, r });
+  tile.triangleContour.push_back(contourIndex);
+  tile.triangleTet.push_back(t);
+}
+
+// One triangle for one vertex on one side, the quadrilateral split along its shorter diagonal
+// for two on each side; oriented as the header comment explains.
+void ContourExtraction::cut_selected_tetrahedra(const LevelSet& levelSet,
+  const std::vector<char>& selected)
+{
   for (std::size_t t = 0; t < mesh.tets.size(); ++t)
   {
     const auto& v = mesh.tets[t];
@@ -240,6 +277,30 @@ bool extract_contour(const TetMesh& mesh,
       add_triangle(ti, ad, bd, bc);
     }
   }
+}
+} // namespace
+
+bool extract_contour(const TetMesh& mesh,
+  const TetTopology& topology,
+  const CellContourTree& tree,
+  const TilingContour& contour,
+  int contourIndex,
+  const TileExtractionOptions& options,
+  Tile& tile,
+  std::string& error)
+{
+  LevelSet levelSet;
+  extract_level_set(mesh, topology, tree.nodeOfVertex, tree.nodeValue, contour.level, levelSet);
+  std::vector<char> selected;
+  if (!select_contour_components(levelSet, contour, contourIndex, tile.cell, selected, error))
+  {
+    return false;
+  }
+
+  ContourExtraction extraction{ mesh, topology, tree, contour, contourIndex, options, tile, {},
+    {} };
+  extraction.index_snapped_vertices();
+  extraction.cut_selected_tetrahedra(levelSet, selected);
   return true;
 }
 

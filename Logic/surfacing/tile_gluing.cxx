@@ -2,6 +2,14 @@
 // plus exact comparisons of coordinates; no geometry is constructed, so the curve vertices keep
 // their input coordinates bit for bit. Deterministic: vertices are numbered in tile order, and
 // removals keep the order of the remaining triangles.
+//
+// merge_tiles runs the passes of tile_gluing.h on a TileGluing, the state they share:
+//  1. merge_snapped_vertices
+//  2. collapse_zero_length_edges
+//  3-4. repair_until_clean: remove_degenerate_and_folded_triangles on the current contraction,
+//     then the repairs snap_pinch_vertices, collapse_bubbles and snap_folds_over_curve_edges,
+//     until none of them snaps a vertex
+//  5. compact_surface, then check_surface
 #include "surfacing/tile_gluing.h"
 
 #include <algorithm>
@@ -54,20 +62,56 @@ int orientation_sign(const std::array<int, 3>& t)
   int inversions = (t[0] > t[1]) + (t[0] > t[2]) + (t[1] > t[2]);
   return inversions % 2 == 0 ? 1 : -1;
 }
-} // namespace
 
-void merge_tiles(const std::vector<Tile>& tiles, GluedSurface& glued, GlueReport& report)
+// The state of the gluing: the merged vertices and triangles of pass 1, the contraction of the
+// vertices (union-find) that passes 2 and 4 grow, and the triangles that survive it (passes 3-4).
+struct TileGluing
 {
-  glued = GluedSurface();
-  report = GlueReport();
+  explicit TileGluing(GlueReport& r)
+    : report(r)
+  {
+  }
 
-  // Pass 1: merge snapped vertices by key.
+  GlueReport& report;
   std::vector<Eigen::Vector3d> points;
   std::vector<char> curve;
   std::vector<int> curveEnd; // surface vertex of the curve end of an interpolated vertex
-  std::unordered_map<TileVertexKey, int, KeyHash> vertexOfKey;
   std::vector<std::array<int, 3>> triangles;
   std::vector<int> triangleCell, triangleContour;
+  std::vector<int> parent;
+  std::vector<std::array<int, 3>> kept;
+  std::vector<int> keptCell, keptContour;
+  std::vector<char> removed;
+
+  /// Pass 1: one surface vertex per snapped key, so that the tiles close along the curves.
+  void merge_snapped_vertices(const std::vector<Tile>& tiles);
+  /// Pass 2: merges the ends of edges that snapping made zero-length.
+  void collapse_zero_length_edges();
+  /// Merges the classes of a and b; a curve vertex stays the representative, so curves never
+  /// move.
+  void unite(int a, int b);
+  /// Passes 3 and 4 on the current contraction: the triangles that snapping made degenerate or
+  /// folded go, keeping every directed edge matched by its reverse.
+  void remove_degenerate_and_folded_triangles();
+  /// Pinch repair: snaps the interpolated end of an overused edge at a curve vertex onto it.
+  /// Collects the overused edges with both ends on curves for the fold repair.
+  int snap_pinch_vertices(std::unordered_set<std::uint64_t>& overusedCurveEdges);
+  /// Edge-connected groups of the surviving triangles, for the bubble collapse.
+  void group_triangles_by_edges(std::unordered_map<int, std::vector<int>>& trianglesOfGroup,
+    std::unordered_map<int, std::vector<int>>& groupsOfVertex);
+  /// Bubble collapse: contracts closed spheres hanging at one curve vertex into it.
+  int collapse_bubbles();
+  /// Fold repair, the last resort: snaps the fold of a tile over an overused curve edge.
+  int snap_folds_over_curve_edges(const std::unordered_set<std::uint64_t>& overusedCurveEdges);
+  /// Passes 3-4 and the repairs, until the repairs have nothing left to snap.
+  void repair_until_clean();
+  /// Pass 5: the surviving triangles on the vertices they use, in order.
+  void compact_surface(GluedSurface& glued) const;
+};
+
+void TileGluing::merge_snapped_vertices(const std::vector<Tile>& tiles)
+{
+  std::unordered_map<TileVertexKey, int, KeyHash> vertexOfKey;
   for (const Tile& tile : tiles)
   {
     report.unsnappedBoundaryCrossings += tile.unsnappedBoundaryCrossings;
@@ -116,21 +160,13 @@ void merge_tiles(const std::vector<Tile>& tiles, GluedSurface& glued, GlueReport
       triangleContour.push_back(tile.triangleContour[t]);
     }
   }
+}
 
-  // Pass 2: collapse zero-length edges.
+void TileGluing::collapse_zero_length_edges()
+{
   const int nv = static_cast<int>(points.size());
-  std::vector<int> parent(nv);
+  parent.resize(nv);
   std::iota(parent.begin(), parent.end(), 0);
-  const auto unite = [&](int a, int b)
-  {
-    a = find_root(parent, a);
-    b = find_root(parent, b);
-    if (curve[b] && !curve[a])
-    {
-      std::swap(a, b);
-    }
-    parent[b] = a; // a curve vertex stays the representative
-  };
   for (const auto& tri : triangles)
   {
     for (int k = 0; k < 3; ++k)
@@ -143,257 +179,302 @@ void merge_tiles(const std::vector<Tile>& tiles, GluedSurface& glued, GlueReport
       }
     }
   }
+}
 
-  // Passes 3 and 4 on the current contraction: drop triangles with a repeated vertex, then
-  // folded pairs (same vertices, opposite orientations), first come first paired.
-  std::vector<std::array<int, 3>> kept;
-  std::vector<int> keptCell, keptContour;
-  std::vector<char> removed;
-  const auto clean = [&]()
+void TileGluing::unite(int a, int b)
+{
+  a = find_root(parent, a);
+  b = find_root(parent, b);
+  if (curve[b] && !curve[a])
   {
-    kept.clear();
-    keptCell.clear();
-    keptContour.clear();
-    report.degenerateTrianglesRemoved = 0;
-    report.foldedPairsRemoved = 0;
-    for (std::size_t t = 0; t < triangles.size(); ++t)
-    {
-      std::array<int, 3> tri;
-      for (int k = 0; k < 3; ++k)
-      {
-        tri[k] = find_root(parent, triangles[t][k]);
-      }
-      if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
-      {
-        ++report.degenerateTrianglesRemoved;
-        continue;
-      }
-      kept.push_back(tri);
-      keptCell.push_back(triangleCell[t]);
-      keptContour.push_back(triangleContour[t]);
-    }
-    removed.assign(kept.size(), 0);
-    std::map<std::array<int, 3>, std::vector<int>> bySet;
-    for (std::size_t t = 0; t < kept.size(); ++t)
-    {
-      std::array<int, 3> key = kept[t];
-      std::sort(key.begin(), key.end());
-      bySet[key].push_back(static_cast<int>(t));
-    }
-    for (const auto& [key, list] : bySet)
-    {
-      if (list.size() < 2)
-      {
-        continue;
-      }
-      std::vector<int> positive, negative;
-      for (int t : list)
-      {
-        (orientation_sign(kept[t]) > 0 ? positive : negative).push_back(t);
-      }
-      const std::size_t pairs = std::min(positive.size(), negative.size());
-      for (std::size_t i = 0; i < pairs; ++i)
-      {
-        removed[positive[i]] = removed[negative[i]] = 1;
-        ++report.foldedPairsRemoved;
-      }
-    }
-  };
+    std::swap(a, b);
+  }
+  parent[b] = a; // a curve vertex stays the representative
+}
 
-  // Bubble collapse (completes the pinch repair): snapping the boundary crossings at c, and then
-  // a pinch vertex v, onto c contracts the whole boundary of a disc S of the contour (the part
-  // of the contour cut off by the chord through v) into c, so S becomes a closed sphere that
-  // touches the rest of the surface only at c. All of its vertices but c are interpolated
-  // vertices on mesh edges ending at c. Snapping them onto c as well makes every triangle of S
-  // degenerate: S disappears, which is the contraction of S into c, and nothing else changes.
-  // A candidate is an edge-connected set of triangles that is closed, has Euler
-  // characteristic 2, contains c, and whose other vertices are used by no other triangle and
-  // all have curve end c; c must keep triangles outside it. Returns the vertices snapped.
-  const auto collapse_bubbles = [&]() -> int
+// Drops triangles with a repeated vertex, then folded pairs (same vertices, opposite
+// orientations), first come first paired.
+void TileGluing::remove_degenerate_and_folded_triangles()
+{
+  kept.clear();
+  keptCell.clear();
+  keptContour.clear();
+  report.degenerateTrianglesRemoved = 0;
+  report.foldedPairsRemoved = 0;
+  for (std::size_t t = 0; t < triangles.size(); ++t)
   {
-    const int nk = static_cast<int>(kept.size());
-    std::vector<int> group(nk);
-    std::iota(group.begin(), group.end(), 0);
-    std::unordered_map<std::uint64_t, std::vector<int>> trianglesOfEdge;
-    for (int t = 0; t < nk; ++t)
+    std::array<int, 3> tri;
+    for (int k = 0; k < 3; ++k)
     {
-      for (int k = 0; removed[t] == 0 && k < 3; ++k)
-      {
-        const std::uint32_t a = kept[t][k], b = kept[t][(k + 1) % 3];
-        trianglesOfEdge[edge_key(a, b)].push_back(t);
-      }
+      tri[k] = find_root(parent, triangles[t][k]);
     }
-    for (const auto& [key, list] : trianglesOfEdge)
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
     {
-      for (std::size_t i = 1; i < list.size(); ++i)
-      {
-        group[find_root(group, list[i])] = find_root(group, list[0]);
-      }
+      ++report.degenerateTrianglesRemoved;
+      continue;
     }
-    // Per group: triangles, and the groups each vertex is in.
-    std::unordered_map<int, std::vector<int>> trianglesOfGroup;
-    std::unordered_map<int, std::vector<int>> groupsOfVertex;
-    for (int t = 0; t < nk; ++t)
+    kept.push_back(tri);
+    keptCell.push_back(triangleCell[t]);
+    keptContour.push_back(triangleContour[t]);
+  }
+  removed.assign(kept.size(), 0);
+  std::map<std::array<int, 3>, std::vector<int>> bySet;
+  for (std::size_t t = 0; t < kept.size(); ++t)
+  {
+    std::array<int, 3> key = kept[t];
+    std::sort(key.begin(), key.end());
+    bySet[key].push_back(static_cast<int>(t));
+  }
+  for (const auto& [key, list] : bySet)
+  {
+    if (list.size() < 2)
     {
-      if (removed[t])
-      {
-        continue;
-      }
-      const int g = find_root(group, t);
-      trianglesOfGroup[g].push_back(t);
-      for (int v : kept[t])
-      {
-        auto& list = groupsOfVertex[v];
-        if (std::find(list.begin(), list.end(), g) == list.end())
-        {
-          list.push_back(g);
-        }
-      }
+      continue;
     }
-    int snapped = 0;
-    std::vector<int> order;
-    for (const auto& [g, list] : trianglesOfGroup)
+    std::vector<int> positive, negative;
+    for (int t : list)
     {
-      order.push_back(g);
+      (orientation_sign(kept[t]) > 0 ? positive : negative).push_back(t);
     }
-    std::sort(order.begin(), order.end()); // deterministic
-    for (int g : order)
+    const std::size_t pairs = std::min(positive.size(), negative.size());
+    for (std::size_t i = 0; i < pairs; ++i)
     {
-      const std::vector<int>& list = trianglesOfGroup[g];
-      // The pinch vertex: the one curve vertex, which other groups use too.
-      int c = -1;
-      bool ok = true;
-      // A bubble has one curve vertex: a group with two is rejected at once (the main surface
-      // is one large group, so this check comes before any per-group bookkeeping).
-      std::vector<int> others;
-      for (std::size_t i = 0; ok && i < list.size(); ++i)
-      {
-        for (const int v : kept[list[i]])
-        {
-          if (curve[v])
-          {
-            ok = ok && (c < 0 || c == v);
-            c = v;
-          }
-          else
-          {
-            others.push_back(v);
-          }
-        }
-      }
-      if (!ok || c < 0 || groupsOfVertex[c].size() < 2)
-      {
-        continue;
-      }
-      std::sort(others.begin(), others.end());
-      others.erase(std::unique(others.begin(), others.end()), others.end());
-      std::map<std::pair<int, int>, int> edgeUses;
-      for (int t : list)
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          const int v = kept[t][k], w = kept[t][(k + 1) % 3];
-          ++edgeUses[{ std::min(v, w), std::max(v, w) }];
-        }
-      }
-      for (const auto& [edge, n] : edgeUses)
-      {
-        ok = ok && n == 2; // closed
-      }
-      const int euler = static_cast<int>(others.size()) + 1 - static_cast<int>(edgeUses.size()) +
-                        static_cast<int>(list.size());
-      ok = ok && euler == 2;
-      for (int v : others)
-      {
-        ok = ok && groupsOfVertex[v].size() == 1 && curveEnd[v] >= 0 &&
-             find_root(parent, curveEnd[v]) == c;
-      }
-      if (!ok)
-      {
-        continue;
-      }
-      for (int v : others)
+      removed[positive[i]] = removed[negative[i]] = 1;
+      ++report.foldedPairsRemoved;
+    }
+  }
+}
+
+// Pinch repair: an edge (c, v) in three or more triangles, c a curve vertex and v
+// interpolated on a mesh edge ending at c, is a chord that snapping the boundary crossings
+// alone turned into a pinch (an interior mesh vertex next to the curve on both sides of a
+// sharp turn). Snapping v onto c too removes it; v moves by less than one mesh edge.
+// Returns the vertices snapped.
+int TileGluing::snap_pinch_vertices(std::unordered_set<std::uint64_t>& overusedCurveEdges)
+{
+  std::unordered_map<std::uint64_t, int> uses;
+  for (std::size_t t = 0; t < kept.size(); ++t)
+  {
+    for (int k = 0; removed[t] == 0 && k < 3; ++k)
+    {
+      const std::uint32_t a = kept[t][k], b = kept[t][(k + 1) % 3];
+      ++uses[edge_key(a, b)];
+    }
+  }
+  int merged = 0;
+  for (const auto& [key, count] : uses)
+  {
+    if (count < 3)
+    {
+      continue;
+    }
+    const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
+    if (curve[a] && curve[b])
+    {
+      overusedCurveEdges.insert(key);
+    }
+    for (const auto& [c, v] : { std::make_pair(a, b), std::make_pair(b, a) })
+    {
+      // v may have been snapped onto another curve vertex earlier in this pass: never merge
+      // two curve vertices.
+      if (curve[c] && !curve[v] && curveEnd[v] >= 0 && find_root(parent, curveEnd[v]) == c &&
+          !curve[find_root(parent, v)])
       {
         unite(c, v);
-        ++snapped;
+        ++merged;
       }
-      auto& cGroups = groupsOfVertex[c];
-      cGroups.erase(std::find(cGroups.begin(), cGroups.end(), g));
     }
-    return snapped;
-  };
+  }
+  return merged;
+}
 
-  // Pinch repair: an edge (c, v) in three or more triangles, c a curve vertex and v
-  // interpolated on a mesh edge ending at c, is a chord that snapping the boundary crossings
-  // alone turned into a pinch (an interior mesh vertex next to the curve on both sides of a
-  // sharp turn). Snapping v onto c too removes it; v moves by less than one mesh edge.
-  for (;;)
+// The groups are the classes of the surviving triangles joined through shared edges; a vertex
+// lists each group it is in once.
+void TileGluing::group_triangles_by_edges(
+  std::unordered_map<int, std::vector<int>>& trianglesOfGroup,
+  std::unordered_map<int, std::vector<int>>& groupsOfVertex)
+{
+  const int nk = static_cast<int>(kept.size());
+  std::vector<int> group(nk);
+  std::iota(group.begin(), group.end(), 0);
+  std::unordered_map<std::uint64_t, std::vector<int>> trianglesOfEdge;
+  for (int t = 0; t < nk; ++t)
   {
-    clean();
-    std::unordered_map<std::uint64_t, int> uses;
-    for (std::size_t t = 0; t < kept.size(); ++t)
+    for (int k = 0; removed[t] == 0 && k < 3; ++k)
     {
-      for (int k = 0; removed[t] == 0 && k < 3; ++k)
+      const std::uint32_t a = kept[t][k], b = kept[t][(k + 1) % 3];
+      trianglesOfEdge[edge_key(a, b)].push_back(t);
+    }
+  }
+  for (const auto& [key, list] : trianglesOfEdge)
+  {
+    for (std::size_t i = 1; i < list.size(); ++i)
+    {
+      group[find_root(group, list[i])] = find_root(group, list[0]);
+    }
+  }
+  // Per group: triangles, and the groups each vertex is in.
+  for (int t = 0; t < nk; ++t)
+  {
+    if (removed[t])
+    {
+      continue;
+    }
+    const int g = find_root(group, t);
+    trianglesOfGroup[g].push_back(t);
+    for (int v : kept[t])
+    {
+      auto& list = groupsOfVertex[v];
+      if (std::find(list.begin(), list.end(), g) == list.end())
       {
-        const std::uint32_t a = kept[t][k], b = kept[t][(k + 1) % 3];
-        ++uses[edge_key(a, b)];
+        list.push_back(g);
       }
     }
-    int merged = 0, folds = 0;
-    std::unordered_set<std::uint64_t> overusedCurveEdges; // both ends on curves
-    for (const auto& [key, count] : uses)
+  }
+}
+
+// Bubble collapse (completes the pinch repair): snapping the boundary crossings at c, and then
+// a pinch vertex v, onto c contracts the whole boundary of a disc S of the contour (the part
+// of the contour cut off by the chord through v) into c, so S becomes a closed sphere that
+// touches the rest of the surface only at c. All of its vertices but c are interpolated
+// vertices on mesh edges ending at c. Snapping them onto c as well makes every triangle of S
+// degenerate: S disappears, which is the contraction of S into c, and nothing else changes.
+// A candidate is an edge-connected set of triangles that is closed, has Euler
+// characteristic 2, contains c, and whose other vertices are used by no other triangle and
+// all have curve end c; c must keep triangles outside it. Returns the vertices snapped.
+int TileGluing::collapse_bubbles()
+{
+  std::unordered_map<int, std::vector<int>> trianglesOfGroup;
+  std::unordered_map<int, std::vector<int>> groupsOfVertex;
+  group_triangles_by_edges(trianglesOfGroup, groupsOfVertex);
+  int snapped = 0;
+  std::vector<int> order;
+  for (const auto& [g, list] : trianglesOfGroup)
+  {
+    order.push_back(g);
+  }
+  std::sort(order.begin(), order.end()); // deterministic
+  for (int g : order)
+  {
+    const std::vector<int>& list = trianglesOfGroup[g];
+    // The pinch vertex: the one curve vertex, which other groups use too.
+    int c = -1;
+    bool ok = true;
+    // A bubble has one curve vertex: a group with two is rejected at once (the main surface
+    // is one large group, so this check comes before any per-group bookkeeping).
+    std::vector<int> others;
+    for (std::size_t i = 0; ok && i < list.size(); ++i)
     {
-      if (count < 3)
+      for (const int v : kept[list[i]])
       {
-        continue;
-      }
-      const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
-      if (curve[a] && curve[b])
-      {
-        overusedCurveEdges.insert(key);
-      }
-      for (const auto& [c, v] : { std::make_pair(a, b), std::make_pair(b, a) })
-      {
-        // v may have been snapped onto another curve vertex earlier in this pass: never merge
-        // two curve vertices.
-        if (curve[c] && !curve[v] && curveEnd[v] >= 0 && find_root(parent, curveEnd[v]) == c &&
-            !curve[find_root(parent, v)])
+        if (curve[v])
         {
-          unite(c, v);
-          ++merged;
+          ok = ok && (c < 0 || c == v);
+          c = v;
+        }
+        else
+        {
+          others.push_back(v);
         }
       }
     }
+    if (!ok || c < 0 || groupsOfVertex[c].size() < 2)
+    {
+      continue;
+    }
+    std::sort(others.begin(), others.end());
+    others.erase(std::unique(others.begin(), others.end()), others.end());
+    std::map<std::pair<int, int>, int> edgeUses;
+    for (int t : list)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const int v = kept[t][k], w = kept[t][(k + 1) % 3];
+        ++edgeUses[{ std::min(v, w), std::max(v, w) }];
+      }
+    }
+    for (const auto& [edge, n] : edgeUses)
+    {
+      ok = ok && n == 2; // closed
+    }
+    const int euler = static_cast<int>(others.size()) + 1 - static_cast<int>(edgeUses.size()) +
+                      static_cast<int>(list.size());
+    ok = ok && euler == 2;
+    for (int v : others)
+    {
+      ok = ok && groupsOfVertex[v].size() == 1 && curveEnd[v] >= 0 &&
+           find_root(parent, curveEnd[v]) == c;
+    }
+    if (!ok)
+    {
+      continue;
+    }
+    for (int v : others)
+    {
+      unite(c, v);
+      ++snapped;
+    }
+    auto& cGroups = groupsOfVertex[c];
+    cGroups.erase(std::find(cGroups.begin(), cGroups.end(), g));
+  }
+  return snapped;
+}
+
+// The last resort, when neither a pinch nor a bubble explains what is left: a curve edge
+// (a, b) in three or more triangles, where one cell's tile folds over the curve, its
+// triangles on both sides of the edge with their third vertex interpolated next to a or b
+// (found by the soak run: a cup cut by 9 oblique planes). Snapping those vertices onto
+// their curve end makes the fold's triangles degenerate; the ones that reach the curve
+// edge from elsewhere (third vertex on a curve or on an edge away from it) stay.
+// Returns the vertices snapped.
+int TileGluing::snap_folds_over_curve_edges(
+  const std::unordered_set<std::uint64_t>& overusedCurveEdges)
+{
+  int folds = 0;
+  for (std::size_t t = 0; !overusedCurveEdges.empty() && t < kept.size(); ++t)
+  {
+    for (int k = 0; removed[t] == 0 && k < 3; ++k)
+    {
+      const std::uint32_t a = kept[t][k], b = kept[t][(k + 1) % 3];
+      const int v = kept[t][(k + 2) % 3];
+      if (!overusedCurveEdges.count(edge_key(a, b)) || curve[v] || curveEnd[v] < 0)
+      {
+        continue;
+      }
+      const int end = find_root(parent, curveEnd[v]);
+      if ((end == static_cast<int>(a) || end == static_cast<int>(b)) &&
+          !curve[find_root(parent, v)])
+      {
+        unite(end, v);
+        ++report.foldsSnapped;
+        ++folds;
+      }
+    }
+  }
+  return folds;
+}
+
+// Each repair snaps vertices onto curve vertices, which makes more triangles degenerate or
+// folded, so passes 3-4 run again after every repair that snapped something. The repairs are
+// tried in order of preference: a bubble only when there is no pinch, a fold only when there
+// is neither.
+void TileGluing::repair_until_clean()
+{
+  for (;;)
+  {
+    remove_degenerate_and_folded_triangles();
+    std::unordered_set<std::uint64_t> overusedCurveEdges; // both ends on curves
+    int merged = snap_pinch_vertices(overusedCurveEdges);
+    int folds = 0;
     report.pinchesSnapped += merged;
     if (merged == 0)
     {
       merged = collapse_bubbles();
       report.bubblesCollapsed += merged;
     }
-    // The last resort, when neither a pinch nor a bubble explains what is left: a curve edge
-    // (a, b) in three or more triangles, where one cell's tile folds over the curve, its
-    // triangles on both sides of the edge with their third vertex interpolated next to a or b
-    // (found by the soak run: a cup cut by 9 oblique planes). Snapping those vertices onto
-    // their curve end makes the fold's triangles degenerate; the ones that reach the curve
-    // edge from elsewhere (third vertex on a curve or on an edge away from it) stay.
-    for (std::size_t t = 0; merged == 0 && !overusedCurveEdges.empty() && t < kept.size(); ++t)
+    if (merged == 0)
     {
-      for (int k = 0; removed[t] == 0 && k < 3; ++k)
-      {
-        const std::uint32_t a = kept[t][k], b = kept[t][(k + 1) % 3];
-        const int v = kept[t][(k + 2) % 3];
-        if (!overusedCurveEdges.count(edge_key(a, b)) || curve[v] || curveEnd[v] < 0)
-        {
-          continue;
-        }
-        const int end = find_root(parent, curveEnd[v]);
-        if ((end == static_cast<int>(a) || end == static_cast<int>(b)) && !curve[find_root(parent, v)])
-        {
-          unite(end, v);
-          ++report.foldsSnapped;
-          ++folds;
-        }
-      }
+      folds = snap_folds_over_curve_edges(overusedCurveEdges);
     }
     merged += folds;
     if (merged == 0)
@@ -401,8 +482,11 @@ void merge_tiles(const std::vector<Tile>& tiles, GluedSurface& glued, GlueReport
       break;
     }
   }
+}
 
-  // Pass 5: compact and check.
+void TileGluing::compact_surface(GluedSurface& glued) const
+{
+  const int nv = static_cast<int>(points.size());
   std::vector<int> newId(nv, -1);
   for (std::size_t t = 0; t < kept.size(); ++t)
   {
@@ -426,6 +510,23 @@ void merge_tiles(const std::vector<Tile>& tiles, GluedSurface& glued, GlueReport
     glued.triangleCell.push_back(keptCell[t]);
     glued.triangleContour.push_back(keptContour[t]);
   }
+}
+} // namespace
+
+void merge_tiles(const std::vector<Tile>& tiles, GluedSurface& glued, GlueReport& report)
+{
+  glued = GluedSurface();
+  report = GlueReport();
+
+  TileGluing gluing(report);
+  // Pass 1: merge snapped vertices by key.
+  gluing.merge_snapped_vertices(tiles);
+  // Pass 2: collapse zero-length edges.
+  gluing.collapse_zero_length_edges();
+  // Passes 3 and 4, with the pinch, bubble and fold repairs.
+  gluing.repair_until_clean();
+  // Pass 5: compact and check.
+  gluing.compact_surface(glued);
   SurfaceCheckOptions checks;
   checks.selfIntersections = false;
   report.check = check_surface(glued.surface, checks);
