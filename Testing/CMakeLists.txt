@@ -44,6 +44,16 @@ if(TOPORECON_WRAP_PYTHON)
     TIMEOUT 120)
 endif()
 
+# The house rules of Logic/ (stage order, no include cycles, no function over 150 lines), and a
+# made-up tree that breaks each rule once, so that the check cannot pass by finding nothing.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME Layout.Logic COMMAND "${Python3_EXECUTABLE}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/Layout/check_logic_layout.py" "${PROJECT_SOURCE_DIR}/Logic")
+  add_test(NAME Layout.CheckFindsEveryKindOfBreach COMMAND "${Python3_EXECUTABLE}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/Layout/check_logic_layout.py" --self-test)
+endif()
+
 add_subdirectory(Soak)
 option(TOPORECON_FUZZ "libFuzzer programs of the fuzz targets (clang only)" OFF)
 if(TOPORECON_FUZZ)

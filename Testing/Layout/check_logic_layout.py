@@ -11,6 +11,8 @@
   it.
 
 Usage: check_logic_layout.py LOGIC_DIR; exits 1 and lists every breach.
+       check_logic_layout.py --self-test; a made-up tree with one breach of each kind must
+       give exactly those breaches (so that the check itself cannot silently pass).
 """
 import os
 import re
@@ -88,7 +90,7 @@ def long_functions(path):
     return found
 
 
-def main(logic):
+def check(logic):
     problems = []
     files = {}  # path relative to Logic/ -> stage index (len(STAGES) for the top)
     for entry in sorted(os.listdir(logic)):
@@ -153,6 +155,57 @@ def main(logic):
         if node not in state:
             visit(node, [node])
 
+    return files, problems
+
+
+def self_test():
+    import tempfile
+    long_body = "".join("  x += %d;\n" % k for k in range(MAX_FUNCTION_LINES))
+    tree = {
+        "vtkFilter.h": '#include "surfacing/late.h"\n',
+        "core/early.h": '#include "surfacing/late.h"\n#include "vtkFilter.h"\n',
+        "surfacing/late.h": '#include "surfacing/loop.h"\n',
+        "surfacing/loop.h": '#include "surfacing/late.h"\n',
+        "surfacing/late.cxx": '#include "late.h"\nnamespace tcr\n{\nint long_pass(int x)\n{\n'
+                              + long_body + '  return x; // "}" in a comment\n}\n'
+                              'int short_pass(int x)\n{\n  return x;\n}\n}\n',
+        "fixtures/shape.cxx": "int long_fixture(int x)\n{\n" + long_body + "  return x;\n}\n",
+        "stray.cxx": "",
+        "notastage/x.h": "",
+    }
+    expected = [
+        "Logic/stray.cxx: a kernel outside the stage folders",
+        "Logic/notastage: a folder that is no stage",
+        "Logic/core/early.h (core) includes surfacing/late.h, a later stage",
+        "Logic/core/early.h (core) includes vtkFilter.h, a later stage",
+        'Logic/surfacing/late.cxx: includes "late.h" without its stage folder',
+        "Logic/surfacing/late.cxx:5: long_pass is %d lines (limit %d)"
+        % (MAX_FUNCTION_LINES + 3, MAX_FUNCTION_LINES),
+        "include cycle: surfacing/late.h -> surfacing/loop.h -> surfacing/late.h",
+    ]
+    with tempfile.TemporaryDirectory() as root:
+        for rel, text in tree.items():
+            os.makedirs(os.path.dirname(os.path.join(root, rel)), exist_ok=True)
+            with open(os.path.join(root, rel), "w", encoding="utf-8") as f:
+                f.write(text)
+        _, problems = check(root)
+    missing = [e for e in expected if e not in problems]
+    extra = [p for p in problems if p not in expected]
+    for m in missing:
+        print("not found:", m)
+    for e in extra:
+        print("found but not a breach:", e)
+    print("self-test: %d breaches expected, %d found, %d missing, %d extra"
+          % (len(expected), len(problems), len(missing), len(extra)))
+    return 1 if missing or extra else 0
+
+
+def main(argv):
+    if argv == ["--self-test"]:
+        return self_test()
+    if len(argv) != 1:
+        sys.exit(__doc__)
+    files, problems = check(argv[0])
     for p in problems:
         print(p)
     print("%d files, %d problems" % (len(files), len(problems)))
@@ -160,6 +213,4 @@ def main(logic):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    sys.exit(main(sys.argv[1]))
+    sys.exit(main(sys.argv[1:]))
