@@ -724,9 +724,15 @@ CellBoundary permute_boundary(const CellBoundary& b, const std::vector<int>& ord
 void restore_point_order(const std::vector<int>& order, TetGenOutput& out)
 {
   // Back to the caller's order: boundary point i of the output is input point order[i].
+  // An output without every boundary point (or with a negative index) is left as it is:
+  // copy_tetgen_mesh refuses it, and permuting it would write outside the point array.
   const int n = static_cast<int>(order.size());
+  if (out.points.size() < 3 * order.size())
+  {
+    return;
+  }
   std::vector<double> points(out.points);
-  for (int i = 0; i < n && 3 * i + 2 < static_cast<int>(out.points.size()); ++i)
+  for (int i = 0; i < n; ++i)
   {
     for (int k = 0; k < 3; ++k)
     {
@@ -736,7 +742,7 @@ void restore_point_order(const std::vector<int>& order, TetGenOutput& out)
   out.points = std::move(points);
   for (int& v : out.tets)
   {
-    v = v < n ? order[v] : v;
+    v = v >= 0 && v < n ? order[v] : v;
   }
 }
 
