@@ -125,12 +125,12 @@ std::string check_arrangement(const CrossSectionSet& set, const Arrangement& arr
       const Arc& next = ca.arcs[arcs[(i + 1) % arcs.size()]];
       if (a.curveIndices.back() != next.curveIndices.front() || a.vertex1 != next.vertex0)
       {
-        return pre + "the arcs of curve " + std::to_string(c) + " do not follow each other";
+        return pre + "the arcs of curve " + std::to_string(c + 1) + " do not follow each other";
       }
     }
     if (segments != n)
     {
-      return pre + "the arcs of curve " + std::to_string(c) + " cover " +
+      return pre + "the arcs of curve " + std::to_string(c + 1) + " cover " +
         std::to_string(segments) + " of its " + std::to_string(n) + " segments";
     }
   }

@@ -273,7 +273,7 @@ bool FaceRegionTracing::trace_open_regions(std::string& error)
       }
       if (next < 0)
       {
-        error = "face " + num(faceId) + " on plane " + num(face.plane) + ": arc " + num(ev.arc) +
+        error = "face " + num(faceId) + " on plane " + num(face.plane + 1) + ": arc " + num(ev.arc) +
           " has only one end on the face boundary";
         return false;
       }
@@ -281,7 +281,7 @@ bool FaceRegionTracing::trace_open_regions(std::string& error)
     }
     if (forwardCount > 0 && reversedCount > 0)
     {
-      error = "face " + num(faceId) + " on plane " + num(face.plane) +
+      error = "face " + num(faceId) + " on plane " + num(face.plane + 1) +
         ": a region is bounded by arcs that disagree on which side is inside (the curves on "
         "this plane are not consistently oriented)";
       return false;
@@ -383,8 +383,8 @@ bool FaceRegionTracing::nest_closed_arcs(std::string& error)
     fc.regions[host].holes.push_back(closedArcs[i]);
     if (fc.regions[host].inside == fc.regions[openRegions + i].inside)
     {
-      error = "face " + num(faceId) + " on plane " + num(face.plane) + ": curve " +
-        num(arcs[closedArcs[i]].curve) + " has the same label on both sides";
+      error = "face " + num(faceId) + " on plane " + num(face.plane + 1) + ": curve " +
+        num(arcs[closedArcs[i]].curve + 1) + " has the same label on both sides";
       return false;
     }
   }
@@ -545,16 +545,16 @@ bool CurveCutting::find_split_vertices(std::string& error)
       const int v = s[i] > 0 ? i : j;
       if (!on[v])
       {
-        error = "curve " + num(c) + " on plane " + num(A) + " crosses plane " + num(B) +
-          " between its vertices " + num(i) + " and " + num(j) +
+        error = "curve " + num(c + 1) + " on plane " + num(A + 1) + " crosses plane " + num(B + 1) +
+          " between its vertices " + num(i + 1) + " and " + num(j + 1) +
           " without a vertex on the planes' common line; run the validation with repair "
           "first";
         return false;
       }
       if (std::find(splitBy[v].begin(), splitBy[v].end(), B) != splitBy[v].end())
       {
-        error = "curve " + num(c) + " on plane " + num(A) + " touches the line where it meets "
-          "plane " + num(B) + " at its vertex " + num(v) +
+        error = "curve " + num(c + 1) + " on plane " + num(A + 1) + " touches the line where it meets "
+          "plane " + num(B + 1) + " at its vertex " + num(v + 1) +
           " from the negative side without crossing it; move the vertex off the line";
         return false;
       }
@@ -577,7 +577,7 @@ bool CurveCutting::merge_split_vertices(std::string& error)
   }
   if (splits.size() == 1)
   {
-    error = "curve " + num(c) + " on plane " + num(A) + " crosses other planes only once";
+    error = "curve " + num(c + 1) + " on plane " + num(A + 1) + " crosses other planes only once";
     return false;
   }
   ids.assign(n, -1);
@@ -662,8 +662,8 @@ bool CurveCutting::cut_arcs(const FacesBySigns& faceBySigns, std::string& error)
     auto it = faceBySigns[A].find(key);
     if (it == faceBySigns[A].end())
     {
-      error = "the arc of curve " + num(c) + " on plane " + num(A) + " starting at vertex " +
-        num(arc.first) + " lies in no face of the arrangement (is the curve inside the box?)";
+      error = "the arc of curve " + num(c + 1) + " on plane " + num(A + 1) +
+        " starting at vertex " + num(arc.first + 1) + " lies in no face of the arrangement (is the curve inside the box?)";
       return false;
     }
     arc.face = it->second;
@@ -686,7 +686,7 @@ bool cut_curve_into_arcs(const CrossSectionSet& set, const PlaneArrangement& pa,
   const int n = static_cast<int>(pts.size());
   if (A < 0 || A >= np || n < 3)
   {
-    error = "curve " + num(c) + " has no valid plane or fewer than 3 points";
+    error = "curve " + num(c + 1) + " has no valid plane or fewer than 3 points";
     return false;
   }
   CurveCutting cutting(pa, out, c, A, pts, n);

@@ -149,7 +149,7 @@ bool store_box_and_planes(const Eigen::Vector3d& boxMin, const Eigen::Vector3d& 
     const double len = planes[k].normal.norm();
     if (!(len > 0.0) || !std::isfinite(len) || !planes[k].origin.allFinite())
     {
-      error = "plane " + std::to_string(k) + " has no valid normal";
+      error = "plane " + std::to_string(k + 1) + " has no valid normal";
       return false;
     }
     out.planes[k].normal /= len;
@@ -311,7 +311,7 @@ bool PlaneCut::split_cell(std::vector<WorkCell>& cells, std::size_t c,
   WorkFace capNeg { k, true, {} };
   if (!chain_cycle(capEdges, capNeg.v))
   {
-    error = "plane " + std::to_string(k) +
+    error = "plane " + std::to_string(k + 1) +
       " cuts a cell in a degenerate way (its section is not one polygon); the tolerance " +
       std::to_string(options.tolerance) + " may be too large";
     return false;
@@ -395,7 +395,7 @@ bool match_faces(const std::vector<WorkCell>& cells, PlaneArrangement& out, std:
       ArrangementFace& face = out.faces[it->second];
       if (face.cells[slot] >= 0 || face.plane != f.plane || f.plane < 0)
       {
-        error = "face on plane " + std::to_string(f.plane) + " of cell " + std::to_string(c) +
+        error = "face on plane " + std::to_string(f.plane + 1) + " of cell " + std::to_string(c) +
           " is not shared consistently with one neighbouring cell";
         return false;
       }
@@ -415,7 +415,7 @@ bool link_neighbour_cells(PlaneArrangement& out, std::string& error)
     const ArrangementFace& f = out.faces[fi];
     if (f.plane >= 0 && (f.cells[0] < 0 || f.cells[1] < 0))
     {
-      error = "face " + std::to_string(fi) + " on plane " + std::to_string(f.plane) +
+      error = "face " + std::to_string(fi) + " on plane " + std::to_string(f.plane + 1) +
         " has a cell on one side only";
       return false;
     }

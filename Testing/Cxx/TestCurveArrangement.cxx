@@ -282,7 +282,10 @@ TEST(CurveArrangement, TouchingFromTheNegativeSideIsAnError)
   tcr::Arrangement a;
   std::string error;
   EXPECT_FALSE(tcr::build_arrangement(set, tcr::ArrangementOptions(), a, error));
-  EXPECT_NE(error.find("touches"), std::string::npos) << error;
+  // Planes, curves and vertices counted from 1, as the validation and the files count them.
+  EXPECT_NE(error.find("curve 1 on plane 1 touches the line where it meets plane 2 at its vertex 2"),
+    std::string::npos)
+    << error;
 }
 
 TEST(CurveArrangement, CrossingWithoutAVertexIsAnError)
@@ -297,7 +300,10 @@ TEST(CurveArrangement, CrossingWithoutAVertexIsAnError)
   tcr::Arrangement a;
   std::string error;
   EXPECT_FALSE(tcr::build_arrangement(set, tcr::ArrangementOptions(), a, error));
-  EXPECT_NE(error.find("without a vertex"), std::string::npos) << error;
+  EXPECT_NE(error.find("curve 1 on plane 1 crosses plane 2 between its vertices 1 and 2 without a "
+              "vertex"),
+    std::string::npos)
+    << error;
 }
 
 TEST(CurveArrangement, InconsistentLabelsAtACrossingAreReported)
