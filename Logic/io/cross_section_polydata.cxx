@@ -19,6 +19,7 @@
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkIntArray.h>
+#include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -64,17 +65,49 @@ public:
   std::string Errors;
   std::string Warnings;
 
-private:
-  static void Callback(vtkObject*, unsigned long event, void* client, void* data)
+  /// Adds a message of VTK's (an event's text or a log line) to the errors or the warnings.
+  void add(bool isError, const std::string& raw)
   {
-    auto* self = static_cast<MessageCatcher*>(client);
-    std::string text = data ? static_cast<const char*>(data) : "";
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+    const std::string text = vtk_message_text(raw);
+    std::string& target = isError ? this->Errors : this->Warnings;
+    if (!text.empty() && target.find(text) == std::string::npos)
+    {
+      target += (target.empty() ? "" : "; ") + text;
+    }
+  }
+
+  /// What a user can read of VTK's message: "ERROR: In ./IO/XML/vtkX.cxx, line 502\n
+  /// vtkXMLPolyDataReader (0x5653...): Cannot read ..." becomes "Cannot read ...", and the
+  /// pipeline's "Algorithm ... returned failure for request: <a dump>" becomes "the reader failed".
+  static std::string vtk_message_text(std::string text)
+  {
+    if (text.find("returned failure for request") != std::string::npos)
+    {
+      return "the reader failed";
+    }
+    if (text.rfind("ERROR: In ", 0) == 0 || text.rfind("Warning: In ", 0) == 0)
+    {
+      const std::size_t eol = text.find('\n');
+      text = eol == std::string::npos ? std::string() : text.substr(eol + 1);
+    }
+    const std::size_t address = text.find(" (0x");
+    const std::size_t colon = address == std::string::npos ? address : text.find("): ", address);
+    if (colon != std::string::npos && text.find(' ') == address)
+    {
+      text = text.substr(colon + 3);
+    }
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' ' || text.back() == '.'))
     {
       text.pop_back();
     }
-    std::string& target = event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings;
-    target += (target.empty() ? "" : "; ") + text;
+    return text;
+  }
+
+private:
+  static void Callback(vtkObject*, unsigned long event, void* client, void* data)
+  {
+    static_cast<MessageCatcher*>(client)->add(
+      event == vtkCommand::ErrorEvent, data ? static_cast<const char*>(data) : "");
   }
   vtkNew<vtkCallbackCommand> Command;
 };
@@ -746,6 +779,15 @@ int polydata_reader_main(const std::string& path)
   limit.rlim_max = 65;
   ::setrlimit(RLIMIT_CPU, &limit);
   MessageCatcher catcher;
+  // VTK logs an allocation it cannot make (a declared billion points) through vtkLogger, not
+  // as an error event: caught here too, and nothing is printed on the helper's stderr.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  vtkLogger::AddCallback(
+    "toporecon-reader",
+    [](void* client, const vtkLogger::Message& message) {
+      static_cast<MessageCatcher*>(client)->add(true, message.message);
+    },
+    &catcher, vtkLogger::VERBOSITY_ERROR);
   vtkSmartPointer<vtkPolyData> output;
   std::string error;
   std::string reply;

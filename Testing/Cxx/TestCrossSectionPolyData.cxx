@@ -255,6 +255,36 @@ TEST(CrossSectionPolyData, EntryPointErrors)
   EXPECT_NE(error.find("unknown file type '.obj'"), std::string::npos) << error;
 }
 
+// A file that declares a billion points: refused in bounded memory (the legacy reader runs in
+// the helper, under its address-space limit), with VTK's reason in words a user can read: no
+// source file and line, no object address, no pipeline dump.
+TEST(CrossSectionPolyData, ABillionDeclaredPointsGiveAReadableError)
+{
+  const std::string folder = tcr_test::temporary_folder();
+  const std::string vtk = tcr_test::write_text(folder + "/billion.vtk",
+    "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 1000000000 double\n"
+    "0 0 0 1 0 0 0 1 0\nLINES 1 5\n4 0 1 2 0\n");
+  const std::string vtp = tcr_test::write_text(folder + "/billion.vtp",
+    "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" "
+    "byte_order=\"LittleEndian\" header_type=\"UInt64\"><PolyData><Piece "
+    "NumberOfPoints=\"1000000000\" NumberOfLines=\"1\"><Points><DataArray type=\"Float64\" "
+    "NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0</DataArray></Points><Lines>"
+    "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1 2 0</DataArray>"
+    "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">4</DataArray></Lines>"
+    "</Piece></PolyData></VTKFile>\n");
+  for (const std::string& path : { vtk, vtp })
+  {
+    tcr::CrossSectionSet set;
+    std::string error;
+    EXPECT_FALSE(tcr::read_cross_sections({ path }, set, &error)) << path;
+    EXPECT_EQ(error.rfind(path + ": ", 0), 0u) << error;
+    for (const char* noise : { "ERROR: In", "(0x", "vtkInformation", ".cxx" })
+    {
+      EXPECT_EQ(error.find(noise), std::string::npos) << noise << " in: " << error;
+    }
+  }
+}
+
 TEST(CrossSectionPolyData, FailedWritesLeaveNoFile)
 {
   const std::string folder = tcr_test::temporary_folder();
