@@ -7,6 +7,9 @@ include(GoogleTest)
 set(TOPORECON_PAPER_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/cyclegrouping"
   CACHE PATH "Folder with the paper's .contour examples")
 
+# Per-test time limit; the sanitizer build (Utilities/setup.sh SANITIZE=1) raises it.
+set(TOPORECON_TEST_TIMEOUT 300 CACHE STRING "Seconds each GoogleTest test may take")
+
 # Each Testing/Cxx/Test*.cxx is one GoogleTest program named after its file.
 file(GLOB toporecon_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Cxx/Test*.cxx")
 foreach(source IN LISTS toporecon_test_sources)
@@ -32,7 +35,7 @@ foreach(source IN LISTS toporecon_test_sources)
   gtest_discover_tests(${name}
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
     DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 300)
+    PROPERTIES TIMEOUT ${TOPORECON_TEST_TIMEOUT})
 endforeach()
 
 # Python: the wrapped filters from Debian's python3 (the package `toporecon` in the build tree).

@@ -25,11 +25,17 @@ build="${BUILD_DIR:-$root/build}"
 sanitize_flags=()
 if [ "${SANITIZE:-0}" = 1 ]; then
   build="${BUILD_DIR:-$root/build-asan}"
+  # CGAL_NDEBUG: CGAL's preconditions stay off as in the Release build the sanitizers are to
+  # check (isotropic remeshing's "constraints short enough" fails in most fairings: an open
+  # issue 9 finding, Docs/Surfacing.md). allocator_may_return_null: an allocation that cannot
+  # be made fails as in a Release build (VTK reports it) instead of ASan aborting the process.
+  # Tests get 30 minutes each instead of 5 (ASan's slowdown; a crashing TetGen child's report).
   san="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
-  sanitize_flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g $san"
+  sanitize_flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g -DCGAL_NDEBUG $san"
     "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g $san" "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
-    "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined")
-  export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
+    "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined" -DTOPORECON_TEST_TIMEOUT=1800)
+  export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:allocator_may_return_null=1}"
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 fi
 

@@ -29,7 +29,7 @@ if(TARGET TopoReconCLI)
     TOPORECON_SLICER_CLI="$<TARGET_FILE:TopoReconCLI>"
     TOPORECON_CLI="$<TARGET_FILE:toporecon>")
   add_dependencies(TestTopoReconCLIModule TopoReconCLI toporecon)
-  gtest_discover_tests(TestTopoReconCLIModule DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(TestTopoReconCLIModule DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${TOPORECON_TEST_TIMEOUT})
 endif()
 
 add_executable(TestTopoReconParametersNode TestTopoReconParametersNode.cxx)
@@ -46,4 +46,4 @@ target_compile_definitions(TestTopoReconReconstructionLogic PRIVATE
   TOPORECON_CLI="$<TARGET_FILE:toporecon>"
   TOPORECON_PAPER_DATA_DIR="${TOPORECON_PAPER_DATA_DIR}")
 add_dependencies(TestTopoReconReconstructionLogic toporecon)
-gtest_discover_tests(TestTopoReconReconstructionLogic DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(TestTopoReconReconstructionLogic DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${TOPORECON_TEST_TIMEOUT})
