@@ -42,8 +42,23 @@ endforeach()
 if(TOPORECON_WRAP_PYTHON)
   add_test(NAME Python.Wrapping
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_python_wrapping.py")
+  set(python_test_environment
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/${TOPORECON_PYTHON_SITE}"
+    "TOPORECON_EXAMPLES=${PROJECT_SOURCE_DIR}/Resources/Examples")
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
+  if("${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}}" MATCHES "-fsanitize=[a-z,]*address")
+    # An uninstrumented python loading our instrumented module needs ASan's runtime first;
+    # the interpreter's own allocations at exit are not leaks of ours.
+    # (libstdc++ too, or ASan's exception interceptor finds no __cxa_throw to forward to).
+    execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libasan.so
+      OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libstdc++.so
+      OUTPUT_VARIABLE cxx_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND python_test_environment "LD_PRELOAD=${asan_runtime}:${cxx_runtime}"
+      "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:allocator_may_return_null=1")
+  endif()
   set_tests_properties(Python.Wrapping PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/${TOPORECON_PYTHON_SITE};TOPORECON_EXAMPLES=${PROJECT_SOURCE_DIR}/Resources/Examples"
+    ENVIRONMENT "${python_test_environment}"
     TIMEOUT 120)
 endif()
 

@@ -36,6 +36,8 @@ if [ "${SANITIZE:-0}" = 1 ]; then
     "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g $san" "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
     "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined" -DTOPORECON_TEST_TIMEOUT=1800)
   export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:allocator_may_return_null=1}"
+  # Third-party leaks only, each with its reason (Testing/Sanitizers/lsan.supp).
+  export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/Testing/Sanitizers/lsan.supp:print_suppressions=0}"
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 fi
 
