@@ -40,13 +40,19 @@ bool read_file_to_string(const std::string& path, std::string& text, std::string
     }
     return false;
   }
+  return read_stream_to_string(in, path, text, error);
+}
+
+bool read_stream_to_string(
+  std::istream& in, const std::string& source, std::string& text, std::string* error)
+{
   std::ostringstream s;
   s << in.rdbuf();
   if (in.bad())
   {
     if (error)
     {
-      *error = path + ": read error";
+      *error = source + ": read error";
     }
     return false;
   }

@@ -16,6 +16,11 @@ namespace tcr
 VTKTOPORECONLOGIC_EXPORT bool read_file_to_string(
   const std::string& path, std::string& text, std::string* error);
 
+/// Reads the rest of a stream into `text`; on a read error returns false with "source: read
+/// error" in `error`.
+VTKTOPORECONLOGIC_EXPORT bool read_stream_to_string(
+  std::istream& in, const std::string& source, std::string& text, std::string* error);
+
 /// Writes `path` through a temporary file in the same folder that is renamed over `path` only
 /// when `write` succeeded, so that a failure never leaves a half-written or missing file (an
 /// existing `path` stays as it was). `write` receives the temporary path and returns false with

@@ -23,7 +23,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <limits>
 #include <ostream>
 #include <sstream>
@@ -344,13 +343,9 @@ void build_curves(const TextTokens& tokens, int p, const RawPlane& raw, CrossSec
 bool read_contour_stream(std::istream& in, const std::string& source, CrossSectionSet& set,
   std::string* error, std::vector<std::string>* warnings)
 {
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad())
+  std::string text;
+  if (!read_stream_to_string(in, source, text, error))
   {
-    if (error)
-    {
-      *error = source + ": read error";
-    }
     return false;
   }
   CrossSectionSet result;

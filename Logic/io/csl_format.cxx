@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <charconv>
-#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -436,7 +435,11 @@ std::vector<int> hole_parents(const CrossSectionSet& set, const std::vector<int>
 bool read_csl_stream(std::istream& in, const std::string& source, CrossSectionSet& set,
   std::string* error, std::vector<std::string>* warnings)
 {
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text;
+  if (!read_stream_to_string(in, source, text, error))
+  {
+    return false;
+  }
   CrossSectionSet result;
   result.source = source;
   result.labelsExplicit = false;

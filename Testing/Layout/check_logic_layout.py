@@ -119,8 +119,6 @@ def check(logic):
                 continue  # generated export header
             if inc in files:
                 target = inc
-            elif "/" not in inc and inc.startswith("vtk") and inc in files:
-                target = inc
             else:
                 if "/" not in inc and os.path.exists(os.path.join(logic, os.path.dirname(rel),
                                                                   inc)) and "/" in rel:
@@ -138,7 +136,7 @@ def check(logic):
                 problems.append("Logic/%s:%d: %s is %d lines (limit %d)"
                                 % (rel, first, name, lines, MAX_FUNCTION_LINES))
 
-    # Include cycles: headers only matter, but a .cxx never is included, so the graph is fine.
+    # Include cycles (depth-first search; only headers are ever included, so only they close one).
     state = {}
 
     def visit(node, path):
