@@ -412,6 +412,7 @@ std::string reconstruction_report_json(const ReconstructionResult& r, const Reco
     { "remeshPassesLocallyUndone", f.remeshLocallyUndone },
     { "defectsRepaired", f.defectsRepaired }, { "verticesDamped", f.verticesDamped },
     { "verticesReverted", f.verticesReverted }, { "targetEdgeLength", f.targetEdgeLength },
+    { "curveVerticesInserted", f.curveVerticesInserted },
     { "rawDihedralMeanDegrees", f.inputQuality.dihedralMean },
     { "rawCurveEdgeDihedralMeanDegrees", f.inputQuality.curveDihedralMean },
     { "seconds", f.seconds }, { "remeshSeconds", f.remeshSeconds },

@@ -29,6 +29,7 @@ struct DiffusionSystem
   std::vector<Eigen::Triplet<double>> entries; // of Lf
   Eigen::VectorXd mass;
   Eigen::MatrixXd fixedLaplacian; // L xc
+  Eigen::MatrixXd curvatureTarget; // b (#V x 3) or empty
   double lengthSum = 0.0;
   long long lengths = 0;
   Eigen::SparseMatrix<double> A; // Mf + t Lf M^-1 Lf^T
@@ -111,9 +112,83 @@ void assemble_stiffness_and_mass(const TriangleSurface& surface,
   }
 }
 
+/// The target of the Laplacian at every vertex: the current mean-curvature normal (L x . n)
+/// n, its scalar part smoothed by one implicit heat step (M - s^2 L) k' = M k over the whole
+/// surface. Returns false (b unchanged) when the smoothing cannot be solved.
+bool smoothed_curvature_normals(const TriangleSurface& surface,
+  const DiffusionFlowOptions& options,
+  const Eigen::VectorXd& mass,
+  Eigen::MatrixXd& b)
+{
+  const int nv = static_cast<int>(surface.points.size());
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(surface.triangles.size() * 12);
+  Eigen::MatrixXd laplacian = Eigen::MatrixXd::Zero(nv, 3);
+  std::vector<Eigen::Vector3d> normals(nv, Eigen::Vector3d::Zero());
+  for (const std::array<int, 3>& tri : surface.triangles)
+  {
+    const Eigen::Vector3d* p[3] = { &surface.points[tri[0]], &surface.points[tri[1]],
+      &surface.points[tri[2]] };
+    const Eigen::Vector3d n = (*p[1] - *p[0]).cross(*p[2] - *p[0]);
+    for (int k = 0; k < 3; ++k)
+    {
+      normals[tri[k]] += n;
+      const Eigen::Vector3d u = *p[(k + 1) % 3] - *p[k];
+      const Eigen::Vector3d v = *p[(k + 2) % 3] - *p[k];
+      const double sine = u.cross(v).norm();
+      double cotangent = sine > 0.0 ? u.dot(v) / sine : options.maxCotangent;
+      cotangent = std::max(0.0, std::min(options.maxCotangent, cotangent));
+      const double w = 0.5 * cotangent;
+      const int i = tri[(k + 1) % 3];
+      const int j = tri[(k + 2) % 3];
+      laplacian.row(i) += w * (*p[(k + 2) % 3] - *p[(k + 1) % 3]).transpose();
+      laplacian.row(j) += w * (*p[(k + 1) % 3] - *p[(k + 2) % 3]).transpose();
+      // (M - s^2 L): L's off-diagonal +w, diagonal -sum w, so +s^2 w on the diagonal here.
+      entries.emplace_back(i, j, -w);
+      entries.emplace_back(j, i, -w);
+      entries.emplace_back(i, i, w);
+      entries.emplace_back(j, j, w);
+    }
+  }
+  Eigen::VectorXd curvature(nv); // (L x . n) / M: twice the mean curvature, signed
+  for (int v = 0; v < nv; ++v)
+  {
+    const double length = normals[v].norm();
+    normals[v] = length > 0.0 ? Eigen::Vector3d(normals[v] / length) : Eigen::Vector3d::Zero();
+    curvature[v] = laplacian.row(v).dot(normals[v].transpose()) / mass[v];
+  }
+  const double s2 = options.curvatureSmoothing * options.curvatureSmoothing;
+  for (Eigen::Triplet<double>& e : entries)
+  {
+    e = Eigen::Triplet<double>(e.row(), e.col(), s2 * e.value());
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    entries.emplace_back(v, v, mass[v]);
+  }
+  Eigen::SparseMatrix<double> A(nv, nv);
+  A.setFromTriplets(entries.begin(), entries.end());
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
+  solver.setTolerance(1e-8);
+  solver.setMaxIterations(options.maxIterations);
+  solver.compute(A);
+  const Eigen::VectorXd smoothed = solver.solveWithGuess(mass.cwiseProduct(curvature), curvature);
+  if (solver.info() == Eigen::NumericalIssue || !smoothed.allFinite())
+  {
+    return false;
+  }
+  b.resize(nv, 3);
+  for (int v = 0; v < nv; ++v)
+  {
+    b.row(v) = mass[v] * smoothed[v] * normals[v].transpose();
+  }
+  return true;
+}
+
 /// The system (Mf + t Lf M^-1 Lf^T) xf = Mf xf_old - t Lf M^-1 L xc for a step of length
 /// time, and its initial guess, the current positions.
 void build_free_system(const TriangleSurface& surface,
+  const DiffusionFlowOptions& options,
   double meanEdgeLength,
   double time,
   DiffusionSystem& system)
@@ -134,6 +209,11 @@ void build_free_system(const TriangleSurface& surface,
     }
   }
   const Eigen::VectorXd inverseMass = mass.cwiseInverse();
+  if (options.curvatureSmoothing > 0.0 &&
+    !smoothed_curvature_normals(surface, options, mass, system.curvatureTarget))
+  {
+    system.curvatureTarget.resize(0, 3);
+  }
 
   Eigen::SparseMatrix<double> Lf(n, nv);
   Lf.setFromTriplets(system.entries.begin(), system.entries.end());
@@ -151,7 +231,11 @@ void build_free_system(const TriangleSurface& surface,
       guess.row(unknown[v]) = surface.points[v].transpose();
     }
   }
-  rhs -= time * (Lf * (inverseMass.asDiagonal() * system.fixedLaplacian));
+  // With a curvature target b the step minimises |L x - b|^2_{M^-1} instead of |L x|^2_{M^-1}.
+  const Eigen::MatrixXd target = system.curvatureTarget.rows() == nv
+    ? Eigen::MatrixXd(system.fixedLaplacian - system.curvatureTarget)
+    : system.fixedLaplacian;
+  rhs -= time * (Lf * (inverseMass.asDiagonal() * target));
   system.A.swap(A);
   system.rhs.swap(rhs);
   system.guess.swap(guess);
@@ -293,7 +377,7 @@ bool surface_diffusion_step(const TriangleSurface& surface,
   {
     return true;
   }
-  build_free_system(surface, report.meanEdgeLength, report.time, system);
+  build_free_system(surface, options, report.meanEdgeLength, report.time, system);
 
   Eigen::MatrixXd x;
   const bool solved = solve_for_displacement(system, options, x, report);

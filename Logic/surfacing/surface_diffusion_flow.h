@@ -51,6 +51,13 @@ struct DiffusionFlowOptions
   // Solve by a sparse Cholesky factorisation (Eigen's SimplicialLDLT) instead: for long steps,
   // whose system conjugate gradients need thousands of iterations for.
   bool factorize = false;
+  // > 0: the step pulls the Laplacian towards the surface's own mean-curvature normals,
+  // smoothed over this length (heat diffusion of the scalar curvature, across the curves too),
+  // instead of towards 0. Towards 0 the long-time limit is a minimal surface: between two
+  // section curves it sags into a waist, and the two sides of a curve meet at a rounded crease.
+  // With a smooth curvature target the fixed points are surfaces of smoothly varying mean
+  // curvature (spheres, cylinders), as for surface-diffusion flow proper.
+  double curvatureSmoothing = 0.0;
 };
 
 struct DiffusionFlowReport

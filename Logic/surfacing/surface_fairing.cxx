@@ -27,6 +27,7 @@
 #include "surfacing/tangential_relaxation.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Surface_mesh.h>
 #if !defined(CGAL_EIGEN3_ENABLED)
@@ -100,12 +101,77 @@ struct WorkMesh
   }
 };
 
+// A curve edge joins two fixed vertices and separates two tiles: tiles meet only along the
+// curves, so a chord between two curve vertices inside one tile is not one (and stays free to
+// flip).
 void mark_constraints(WorkMesh& w)
 {
   for (Mesh::Edge_index e : w.mesh.edges())
   {
-    w.constrained[e] = w.fixed[w.mesh.vertex(e, 0)] && w.fixed[w.mesh.vertex(e, 1)];
+    const Mesh::Halfedge_index h = w.mesh.halfedge(e);
+    const Mesh::Face_index f = w.mesh.face(h), g = w.mesh.face(w.mesh.opposite(h));
+    w.constrained[e] = w.fixed[w.mesh.vertex(e, 0)] && w.fixed[w.mesh.vertex(e, 1)] &&
+      (f == Mesh::null_face() || g == Mesh::null_face() || w.patch[f] != w.patch[g]);
   }
+}
+
+// The face of `h` (a triangle with one edge split at target(h)) cut into two from that vertex
+// to its opposite corner; both halves keep the face's tile.
+void split_face_at(WorkMesh& w, Mesh::Halfedge_index from, Mesh::Halfedge_index to)
+{
+  const int tile = w.patch[w.mesh.face(from)];
+  const Mesh::Halfedge_index cut = CGAL::Euler::split_face(from, to, w.mesh);
+  w.patch[w.mesh.face(cut)] = tile;
+  w.patch[w.mesh.face(w.mesh.opposite(cut))] = tile;
+}
+
+// Splits every curve edge longer than `maxLength` into equal pieces, each new vertex on the
+// segment and fixed like the curve's own. isotropic_remeshing requires protected edges no
+// longer than 4/3 of its target; around longer ones its triangles are needles. Returns the
+// number of vertices inserted.
+int split_long_curve_edges(WorkMesh& w, double maxLength)
+{
+  mark_constraints(w);
+  std::vector<Mesh::Halfedge_index> longEdges;
+  for (Mesh::Edge_index e : w.mesh.edges())
+  {
+    if (w.constrained[e] &&
+      CGAL::squared_distance(w.mesh.point(w.mesh.vertex(e, 0)), w.mesh.point(w.mesh.vertex(e, 1))) >
+        maxLength * maxLength)
+    {
+      longEdges.push_back(w.mesh.halfedge(e));
+    }
+  }
+  int inserted = 0;
+  for (const Mesh::Halfedge_index h : longEdges)
+  {
+    const Point3 a = w.mesh.point(w.mesh.source(h));
+    const Point3 b = w.mesh.point(w.mesh.target(h));
+    const int pieces = static_cast<int>(std::ceil(std::sqrt(CGAL::squared_distance(a, b)) / maxLength));
+    for (int i = 1; i < pieces; ++i)
+    {
+      // split_edge leaves h running from the new vertex to b, so h is split again next.
+      const Mesh::Halfedge_index piece = CGAL::Euler::split_edge(h, w.mesh);
+      const VertexIndex v = w.mesh.target(piece);
+      const double t = static_cast<double>(i) / pieces;
+      w.mesh.point(v) = Point3(a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y()),
+        a.z() + t * (b.z() - a.z()));
+      w.fixed[v] = true;
+      w.fixedPoint[v] = w.mesh.point(v);
+      if (!w.mesh.is_border(piece))
+      {
+        split_face_at(w, piece, w.mesh.next(h));
+      }
+      const Mesh::Halfedge_index back = w.mesh.opposite(piece);
+      if (!w.mesh.is_border(back))
+      {
+        split_face_at(w, w.mesh.prev(back), w.mesh.next(back));
+      }
+      ++inserted;
+    }
+  }
+  mark_constraints(w);
+  return inserted;
 }
 
 void restore_fixed(WorkMesh& w)
@@ -596,6 +662,8 @@ private:
         DiffusionFlowOptions flow;
         flow.time = Options.diffusionTime;
         flow.lengthScale = Report.flowLengthScale;
+        flow.curvatureSmoothing = Options.curvatureSmoothing *
+          (Report.flowLengthScale > 0.0 ? Report.flowLengthScale : Report.targetEdgeLength);
         DiffusionFlowReport flowReport;
         return surface_diffusion_step(s, fixed, flow, next, flowReport, why);
       }
@@ -790,6 +858,10 @@ bool fair_surface(const GluedSurface& input,
   if (!(report.targetEdgeLength > 0.0))
   {
     report.targetEdgeLength = mean_length(w, false);
+  }
+  if (options.remesh)
+  {
+    report.curveVerticesInserted = split_long_curve_edges(w, 4.0 / 3.0 * report.targetEdgeLength);
   }
 
   if (options.presmoothingSteps > 0 && options.smoothing != FairingSmoothing::None)

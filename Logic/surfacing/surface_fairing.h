@@ -69,8 +69,18 @@ struct FairingOptions
   FairingSmoothing smoothing = FairingSmoothing::SurfaceDiffusion;
   int presmoothingSteps = 5; // Taubin pairs on the raw surface before the first refinement
   int smoothingSteps = 3;    // flow steps (or Taubin pairs) per iteration
-  double diffusionTime = 2.0; // surface-diffusion step, in units of h^4 (h: mean edge length,
-                              // or the curves' sampling when the mesh is coarsened)
+  double diffusionTime = 100.0; // surface-diffusion step, in units of h^4 (h: mean edge length,
+                                // or the curves' sampling when the mesh is coarsened)
+  // The flow steps pull the Laplacian towards the surface's own mean curvature smoothed over
+  // this many target lengths (DiffusionFlowOptions::curvatureSmoothing), not towards 0. Towards
+  // 0 a longer step only sags the tiles between the curves further (the limit is a minimal
+  // surface), so the steps had to stay short (2 h^4) and a rounded crease stayed at every curve
+  // (across curve edges 1.6-3.2 times the mean dihedral angle on the paper's examples). With
+  // the target, steps of 100 h^4 take it out (1.1-2.5 times) and the shapes come closer to the
+  // truth (Docs/Accuracy.md). 0: the flow before 16 December 2026 (then use diffusionTime 2).
+  // The shape step keeps the target 0: at its long scale the target inflated the oblique
+  // sphere's large cells (IoU 0.964 -> 0.95).
+  double curvatureSmoothing = 3.0;
   // Shape steps, before each iteration's flow steps (diffusion mode): one long step of the same
   // flow, of time (shapeLength x the surface's mean thickness 3 V / A)^4, moving the vertices
   // along their normals only. The short steps smooth at the mesh's scale; the random walk's
@@ -108,6 +118,7 @@ struct FairingReport
   int defectsRepaired = 0;      // defects made by steps and repaired locally
   int verticesDamped = 0;       // vertex moves shortened or undone by the repair (summed)
   int verticesReverted = 0;     // of those, moves undone fully
+  int curveVerticesInserted = 0; // on curve edges longer than 4/3 of the target (fixed)
   double targetEdgeLength = 0.0;
   double flowLengthScale = 0.0; // h of the flow's step (the curves' sampling; 0: mean edge)
   SurfaceReport input;          // check of the input

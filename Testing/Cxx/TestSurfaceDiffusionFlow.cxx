@@ -193,3 +193,43 @@ TEST(SurfaceDiffusionFlow, TheFactorisedSolveGivesTheConjugateGradientsStep)
     EXPECT_NEAR((iterated[v] - factorised[v]).norm(), 0.0, 1e-9) << "vertex " << v;
   }
 }
+
+namespace
+{
+// The farthest any vertex is from the unit sphere after one long step of the flow with the
+// equator fixed, with or without the curvature target.
+double long_step_off_the_sphere(double curvatureSmoothing)
+{
+  std::vector<int> ring;
+  const tcr::TriangleSurface s = tcr_test::uv_sphere(24, 48, 1.0, &ring);
+  std::vector<char> equator(s.points.size(), 0);
+  for (std::size_t v = 0; v < s.points.size(); ++v)
+  {
+    equator[v] = ring[v] == 12 ? 1 : 0;
+  }
+  tcr::DiffusionFlowOptions options;
+  options.lengthScale = 0.5; // t = 0.06 R^4, about 200 h^4: far past the facets' scale
+  options.factorize = true;
+  options.curvatureSmoothing = curvatureSmoothing;
+  std::vector<Eigen::Vector3d> moved;
+  tcr::DiffusionFlowReport report;
+  std::string error;
+  EXPECT_TRUE(tcr::surface_diffusion_step(s, equator, options, moved, report, error)) << error;
+  double off = 0.0;
+  for (const Eigen::Vector3d& p : moved)
+  {
+    off = std::max(off, std::abs(p.norm() - 1.0));
+  }
+  return off;
+}
+} // namespace
+
+TEST(SurfaceDiffusionFlow, WithTheCurvatureTargetALongStepKeepsASphereThroughItsEquator)
+{
+  // Towards L x = 0 the sphere flattens towards the minimal surface its equator spans (two
+  // discs): the poles sink. Towards its own, constant, curvature the sphere is a fixed point.
+  const double flattened = long_step_off_the_sphere(0.0);
+  const double kept = long_step_off_the_sphere(3.0 * 2.0 * M_PI / 48.0);
+  EXPECT_GT(flattened, 0.1) << "the poles should sink without the target";
+  EXPECT_LT(kept, 0.01) << "off the sphere by " << kept;
+}

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -193,6 +194,48 @@ std::set<std::array<double, 3>> fixed_points(const tcr::GluedSurface& g)
     }
   }
   return s;
+}
+
+// The curves after fairing: every input curve vertex bit for bit, and the vertices the
+// fairing inserted on long curve edges (report.curveVerticesInserted) on an input curve edge.
+void expect_curves_kept(const tcr::GluedSurface& in, const tcr::GluedSurface& out, int inserted)
+{
+  const std::set<std::array<double, 3>> before = fixed_points(in);
+  const std::set<std::array<double, 3>> after = fixed_points(out);
+  int added = 0;
+  for (const std::array<double, 3>& p : before)
+  {
+    EXPECT_EQ(after.count(p), 1u) << "curve vertex " << p[0] << " " << p[1] << " " << p[2];
+  }
+  std::vector<std::pair<Vec, Vec>> segments;
+  for (const std::array<int, 3>& t : in.surface.triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (in.curveVertex[a] && in.curveVertex[b] && a < b)
+      {
+        segments.emplace_back(in.surface.points[a], in.surface.points[b]);
+      }
+    }
+  }
+  for (const std::array<double, 3>& q : after)
+  {
+    if (before.count(q))
+    {
+      continue;
+    }
+    ++added;
+    const Vec p(q[0], q[1], q[2]);
+    double nearest = 1e300;
+    for (const auto& [a, b] : segments)
+    {
+      const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      nearest = std::min(nearest, (a + t * (b - a) - p).norm());
+    }
+    EXPECT_LT(nearest, 1e-12) << "an inserted curve vertex is off the input curves";
+  }
+  EXPECT_EQ(added, inserted);
 }
 
 void expect_improved(const tcr::GluedSurface& in,
@@ -543,19 +586,62 @@ TEST(SurfaceFairing, TheShapeStepLiftsASagBetweenTwoCurves)
   ASSERT_TRUE(tcr::fair_surface(in, options, lifted, report, error)) << error;
   EXPECT_EQ(report.shapeSteps, 3);
   EXPECT_EQ(report.output.problem(0), "");
-  EXPECT_EQ(fixed_points(lifted), fixed_points(in));
+  // The circles' edges shrink towards the poles: the equator's are longer than 4/3 of the
+  // target (the curves' mean edge) and are split for the remesher.
+  EXPECT_GT(report.curveVerticesInserted, 0);
+  expect_curves_kept(in, lifted, report.curveVerticesInserted);
+  // The flow before 16 December 2026: short steps towards L x = 0 and no shape step.
   options.shapeLength = 0.0;
+  options.curvatureSmoothing = 0.0;
+  options.diffusionTime = 2.0;
   tcr::FairingReport without;
   ASSERT_TRUE(tcr::fair_surface(in, options, kept, without, error)) << error;
   EXPECT_EQ(without.shapeSteps, 0);
   const double before = largest_radius_error(in.surface);
   const double shortSteps = largest_radius_error(kept.surface);
   const double withShape = largest_radius_error(lifted.surface);
-  std::cout << "[figures] sag " << before << ": short steps alone " << shortSteps
-            << ", with the shape step " << withShape << " (" << report.seconds << " s against "
+  std::cout << "[figures] sag " << before << ": short steps towards L x = 0 alone " << shortSteps
+            << ", the defaults " << withShape << " (" << report.seconds << " s against "
             << without.seconds << " s, " << lifted.surface.triangles.size() << " triangles)\n";
   EXPECT_GT(shortSteps, 0.5 * before) << "short steps alone keep most of the sag: " << shortSteps;
   EXPECT_LT(withShape, 0.25 * before) << "sag " << before << " -> " << withShape << " (short steps alone: " << shortSteps << ")";
+}
+
+// Every edge the remesher protects (curve edges) is at most 4/3 of its target after fairing:
+// CGAL's precondition, which Release builds do not check.
+TEST(SurfaceFairing, NoCurveEdgeIsLongerThanTheRemeshersBound)
+{
+  const tcr::GluedSurface in = sagging_sphere(36, 72, 6, 0.05);
+  tcr::GluedSurface out;
+  tcr::FairingReport report;
+  std::string error;
+  ASSERT_TRUE(tcr::fair_surface(in, tcr::FairingOptions(), out, report, error)) << error;
+  EXPECT_GT(report.curveVerticesInserted, 0);
+  expect_curves_kept(in, out, report.curveVerticesInserted);
+  // A curve edge joins two curve vertices and separates two tiles (bands of the sphere here);
+  // a chord inside a band is free to flip and is not protected.
+  std::map<std::pair<int, int>, std::vector<int>> edgeCells;
+  for (std::size_t f = 0; f < out.surface.triangles.size(); ++f)
+  {
+    const std::array<int, 3>& t = out.surface.triangles[f];
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = t[k], b = t[(k + 1) % 3];
+      edgeCells[{ std::min(a, b), std::max(a, b) }].push_back(out.triangleCell[f]);
+    }
+  }
+  int curveEdges = 0;
+  for (const auto& [edge, cells] : edgeCells)
+  {
+    if (out.curveVertex[edge.first] && out.curveVertex[edge.second] && cells.size() == 2 &&
+      cells[0] != cells[1])
+    {
+      ++curveEdges;
+      EXPECT_LE((out.surface.points[edge.first] - out.surface.points[edge.second]).norm(),
+        4.0 / 3.0 * report.targetEdgeLength * (1.0 + 1e-12));
+    }
+  }
+  EXPECT_GT(curveEdges, 0);
 }
 
 TEST(SurfaceFairing, ACancelBetweenPassesStopsWithAValidSurface)
