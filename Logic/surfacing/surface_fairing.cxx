@@ -660,7 +660,8 @@ private:
       case FairingSmoothing::SurfaceDiffusion:
       {
         DiffusionFlowOptions flow;
-        flow.time = Options.diffusionTime;
+        flow.time =
+          Report.flowLengthScale > 0.0 ? Options.denseCurvesDiffusionTime : Options.diffusionTime;
         flow.lengthScale = Report.flowLengthScale;
         flow.curvatureSmoothing = Options.curvatureSmoothing *
           (Report.flowLengthScale > 0.0 ? Report.flowLengthScale : Report.targetEdgeLength);

@@ -81,6 +81,11 @@ struct FairingOptions
   // The shape step keeps the target 0: at its long scale the target inflated the oblique
   // sphere's large cells (IoU 0.964 -> 0.95).
   double curvatureSmoothing = 3.0;
+  // The step on a coarsened mesh (curves denser than the requested density, as segmentation
+  // contours are): their edges run down to a thousandth of their mean, the triangles on them
+  // are needles, and steps of 10-100 h^4 folded the surface there (a torus cut by 8 parallel
+  // planes at the generator's default resolution: 257-509 folded edges against 72 at 2 h^4).
+  double denseCurvesDiffusionTime = 2.0;
   // Shape steps, before each iteration's flow steps (diffusion mode): one long step of the same
   // flow, of time (shapeLength x the surface's mean thickness 3 V / A)^4, moving the vertices
   // along their normals only. The short steps smooth at the mesh's scale; the random walk's

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 namespace
 {
 struct Case
@@ -69,3 +71,49 @@ INSTANTIATE_TEST_SUITE_P(Shapes, ReconstructionAccuracy,
     return name;
   });
 } // namespace
+
+namespace
+{
+// Edges whose two triangles face more than 90 degrees apart (a fold), and all edges.
+std::pair<int, int> folded_edges(const tcr::TriangleSurface& s)
+{
+  std::map<std::pair<int, int>, std::vector<Eigen::Vector3d>> normals;
+  for (const std::array<int, 3>& t : s.triangles)
+  {
+    const Eigen::Vector3d n =
+      (s.points[t[1]] - s.points[t[0]]).cross(s.points[t[2]] - s.points[t[0]]);
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = t[k], b = t[(k + 1) % 3];
+      normals[{ std::min(a, b), std::max(a, b) }].push_back(n);
+    }
+  }
+  int folded = 0;
+  for (const auto& [edge, n] : normals)
+  {
+    folded += n.size() == 2 && n[0].dot(n[1]) < 0.0 ? 1 : 0;
+  }
+  return { folded, static_cast<int>(normals.size()) };
+}
+} // namespace
+
+TEST(ReconstructionAccuracy, DenseCurvesAreFairedWithoutFolds)
+{
+  // The generator's default grid (0.5 % of the shape) gives marching-squares curves with edges
+  // down to a thousandth of their mean, as segmentation contours have; the mesh is coarsened
+  // and the triangles on those edges are needles. Long flow steps folded the surface there
+  // (0.9 % of the edges; 0.12 % with the short steps the fairing takes on such meshes).
+  const tcr::CrossSectionSet set = tcr_test::generated_sections("torus", "parallel:8", 0.005);
+  tcr::ReconstructionOptions options;
+  options.genus = 1;
+  tcr::ReconstructionResult result;
+  ASSERT_TRUE(tcr::reconstruct(set, options, tcr::IntensitySampler(), result)) << result.message;
+  EXPECT_EQ(result.check.genus, 1);
+  EXPECT_GT(result.fairing.flowLengthScale, 0.0) << "the mesh should be coarsened here";
+  EXPECT_EQ(result.fairing.iterationsReached, result.fairing.iterationsRequested);
+  const auto [folded, edges] = folded_edges(result.surface.surface);
+  std::printf("[figures] dense torus parallel:8: %d folded edges of %d, dihedral %.2f, curve "
+              "edges %.2f\n", folded, edges, result.fairing.outputQuality.dihedralMean,
+    result.fairing.outputQuality.curveDihedralMean);
+  EXPECT_LT(folded, 0.004 * edges);
+}
