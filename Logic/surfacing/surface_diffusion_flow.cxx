@@ -37,6 +37,15 @@ struct DiffusionSystem
   Eigen::MatrixXd guess; // the current positions of the free vertices
 };
 
+/// The cotangent weight (cot a) / 2 of the edge facing the corner whose sides are u and v,
+/// clamped to [0, maxCotangent / 2].
+double edge_weight(const Eigen::Vector3d& u, const Eigen::Vector3d& v, double maxCotangent)
+{
+  const double sine = u.cross(v).norm();
+  const double cotangent = sine > 0.0 ? u.dot(v) / sine : maxCotangent;
+  return 0.5 * std::max(0.0, std::min(maxCotangent, cotangent));
+}
+
 /// Numbers the unknowns, the free vertices, in vertex order; returns how many there are.
 int number_free_vertices(int nv, const std::vector<char>& fixed, std::vector<int>& unknown)
 {
@@ -90,11 +99,7 @@ void assemble_stiffness_and_mass(const TriangleSurface& surface,
       mass[tri[k]] += area2 / 6.0;
       // The angle at corner k faces the edge (k+1, k+2).
       const Eigen::Vector3d u = *p[(k + 1) % 3] - *p[k];
-      const Eigen::Vector3d v = *p[(k + 2) % 3] - *p[k];
-      const double sine = u.cross(v).norm();
-      double cotangent = sine > 0.0 ? u.dot(v) / sine : options.maxCotangent;
-      cotangent = std::max(0.0, std::min(options.maxCotangent, cotangent));
-      const double w = 0.5 * cotangent;
+      const double w = edge_weight(u, *p[(k + 2) % 3] - *p[k], options.maxCotangent);
       const int i = tri[(k + 1) % 3];
       const int j = tri[(k + 2) % 3];
       for (const auto [a, b] : { std::pair<int, int>(i, j), std::pair<int, int>(j, i) })
@@ -134,11 +139,7 @@ bool smoothed_curvature_normals(const TriangleSurface& surface,
     {
       normals[tri[k]] += n;
       const Eigen::Vector3d u = *p[(k + 1) % 3] - *p[k];
-      const Eigen::Vector3d v = *p[(k + 2) % 3] - *p[k];
-      const double sine = u.cross(v).norm();
-      double cotangent = sine > 0.0 ? u.dot(v) / sine : options.maxCotangent;
-      cotangent = std::max(0.0, std::min(options.maxCotangent, cotangent));
-      const double w = 0.5 * cotangent;
+      const double w = edge_weight(u, *p[(k + 2) % 3] - *p[k], options.maxCotangent);
       const int i = tri[(k + 1) % 3];
       const int j = tri[(k + 2) % 3];
       laplacian.row(i) += w * (*p[(k + 2) % 3] - *p[(k + 1) % 3]).transpose();

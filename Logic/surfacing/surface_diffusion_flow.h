@@ -14,7 +14,10 @@
 // curve reads the Laplacian *at* the curve vertex, which sums the neighbours on both sides of
 // the curve. So the flow bends the two sides towards one tangent plane through the fixed curve
 // (the discrete version of Delta x being continuous there), which no second-order smoothing
-// with frozen curve vertices can do.
+// with frozen curve vertices can do. Towards Delta x = 0 that is not enough: a minimal surface
+// (zero energy) sags between two curves and meets itself at an angle on them; with a smoothed
+// curvature target (curvatureSmoothing) the step fits Delta x to the surface's own mean
+// curvature normal instead, and the curvature carries across the curve.
 // Kernel header: no VTK, no CGAL (Eigen's conjugate gradients).
 #ifndef tcr_surface_diffusion_flow_h
 #define tcr_surface_diffusion_flow_h
