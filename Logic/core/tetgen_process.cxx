@@ -137,7 +137,7 @@ std::string format_seconds(double seconds)
 void limit_this_process(double cpuSeconds)
 {
   struct rlimit limit;
-#ifndef __SANITIZE_ADDRESS__
+#if !TCR_ADDRESS_SANITIZER
   limit.rlim_cur = limit.rlim_max = static_cast<rlim_t>(8) << 30;
   ::setrlimit(RLIMIT_AS, &limit);
 #endif

@@ -26,6 +26,20 @@
 #include <string>
 #include <vector>
 
+// 1 in an AddressSanitizer build, where the children get no address-space limit (ASan reserves
+// terabytes for its shadow memory). gcc defines __SANITIZE_ADDRESS__; clang 14 does not, it
+// only answers __has_feature(address_sanitizer).
+#if defined(__SANITIZE_ADDRESS__)
+#define TCR_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TCR_ADDRESS_SANITIZER 1
+#endif
+#endif
+#ifndef TCR_ADDRESS_SANITIZER
+#define TCR_ADDRESS_SANITIZER 0
+#endif
+
 namespace tcr
 {
 

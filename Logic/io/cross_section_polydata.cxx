@@ -772,7 +772,7 @@ int polydata_reader_main(const std::string& path)
   const auto size = std::filesystem::file_size(path, ec);
   struct rlimit limit;
   limit.rlim_cur = limit.rlim_max = (static_cast<rlim_t>(1) << 30) + 64 * static_cast<rlim_t>(ec ? 0 : size);
-#ifndef __SANITIZE_ADDRESS__
+#if !TCR_ADDRESS_SANITIZER
   ::setrlimit(RLIMIT_AS, &limit);
 #endif
   limit.rlim_cur = 60;
