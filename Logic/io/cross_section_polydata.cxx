@@ -30,6 +30,7 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdint>
@@ -260,6 +261,63 @@ std::string AppendedHeaders::raw_array_fault(const std::string& bytes, std::size
   return std::string();
 }
 
+// How many bytes a byte of the file can become: 1 uncompressed, else the compressor's ratio
+// limit (zlib: 1032 to 1; the others, LZ4 and LZMA, bounded generously).
+double inflation_limit(const char* compressor)
+{
+  if (!compressor || !*compressor)
+  {
+    return 1.0;
+  }
+  return std::string(compressor).find("ZLib") != std::string::npos ? 1100.0 : 20000.0;
+}
+
+// VTK 9.1 allocates what a piece or an array declares before it reads any data (found by
+// libFuzzer: a 229-byte file declaring 10^9 points made it allocate 12 GB). No file holds more
+// values than 8 a byte (Bit arrays) times its compressor's ratio limit. "" or the fault.
+std::string declared_size_fault(vtkXMLDataElement* e, const std::string& element,
+  double fileBytes, double inflation)
+{
+  const double capacity = 8.0 * fileBytes * inflation + 4096.0;
+  if (element == "Piece")
+  {
+    static const char* const counts[] = { "NumberOfPoints", "NumberOfVerts", "NumberOfLines",
+      "NumberOfStrips", "NumberOfPolys" };
+    for (const char* count : counts)
+    {
+      vtkIdType n = 0;
+      if (!e->GetAttribute(count))
+      {
+        continue;
+      }
+      if (!e->GetScalarAttribute(count, n) || n < 0)
+      {
+        return std::string("a piece with a bad ") + count;
+      }
+      // A point is 3 values; a cell at least its offset.
+      if ((std::string(count) == "NumberOfPoints" ? 3.0 : 1.0) * static_cast<double>(n) > capacity)
+      {
+        return std::string("a piece whose ") + count + " (" + std::to_string(n) +
+          ") is more than a file of " + std::to_string(static_cast<long long>(fileBytes)) +
+          " bytes can hold";
+      }
+    }
+  }
+  vtkIdType tuples = 0;
+  int components = 1;
+  if ((element == "DataArray" || element == "Array") && e->GetScalarAttribute("NumberOfTuples", tuples))
+  {
+    e->GetScalarAttribute("NumberOfComponents", components);
+    if (static_cast<double>(tuples) * std::max(1, components) > capacity)
+    {
+      return "a data array whose NumberOfTuples (" + std::to_string(tuples) +
+        ") is more than a file of " + std::to_string(static_cast<long long>(fileBytes)) +
+        " bytes can hold";
+    }
+  }
+  return std::string();
+}
+
 // The raw appended data's block headers, which VTK 9.1 trusts when it reads them (a corrupt
 // compressed-block header crashed it in vtkXMLDataParser::ReadBlock, found by the fuzz
 // replay): every appended array's header and blocks must lie inside the file and add up to
@@ -298,10 +356,7 @@ std::string appended_data_fault(const std::string& path, vtkXMLDataElement* root
   headers.compressed = compressor && *compressor;
   // VTK allocates the uncompressed size the header states before it inflates (a fuzzed header
   // made it take 2.3 GB): no compressor inflates beyond its ratio limit (zlib: 1032 to 1).
-  headers.ratio =
-    std::string(headers.compressed ? compressor : "").find("ZLib") != std::string::npos
-    ? 1100.0
-    : 20000.0;
+  headers.ratio = inflation_limit(headers.compressed ? compressor : nullptr);
   std::vector<vtkXMLDataElement*> stack = { root };
   while (!stack.empty())
   {
@@ -311,8 +366,12 @@ std::string appended_data_fault(const std::string& path, vtkXMLDataElement* root
     {
       stack.push_back(e->GetNestedElement(i));
     }
+    // VTK 9.1 reads an array from the appended data whenever it has an offset, whatever its
+    // format says (found by libFuzzer: an array whose format="appended" became
+    // formata="ppended" was passed over here, and VTK took its data as a header of 3.9 * 10^9
+    // blocks: 15.6 GB for a 4 kB file).
     const char* format = e->GetAttribute("format");
-    if (!format || std::string(format) != "appended")
+    if ((!format || std::string(format) != "appended") && !e->GetAttribute("offset"))
     {
       continue;
     }
@@ -354,6 +413,10 @@ std::string vtp_structure_fault(const std::string& path, MessageCatcher& catcher
   {
     return "not a VTK XML PolyData file (the root element is not <VTKFile type=\"PolyData\">)";
   }
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  const double fileBytes = ec ? 0.0 : static_cast<double>(size);
+  const double inflation = inflation_limit(root->GetAttribute("compressor"));
   static const char* const known[] = { "Int8", "Int16", "Int32", "Int64", "UInt8", "UInt16",
     "UInt32", "UInt64", "Float32", "Float64", "String", "Bit", "Char", "UChar", "Short",
     "UShort", "Int", "UInt", "Long", "ULong", "Float", "Double", "IdType" };
@@ -396,6 +459,11 @@ std::string vtp_structure_fault(const std::string& path, MessageCatcher& catcher
       {
         return "a data array with a bad component or tuple count";
       }
+    }
+    const std::string declared = declared_size_fault(e, element, fileBytes, inflation);
+    if (!declared.empty())
+    {
+      return declared;
     }
     for (int i = 0; i < e->GetNumberOfNestedElements(); ++i)
     {

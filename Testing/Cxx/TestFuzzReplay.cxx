@@ -75,3 +75,37 @@ TEST(FuzzFindings, AFieldArrayWithoutTuplesIsRefusedWithoutGigabytes)
   EXPECT_NE(error.find("a field-data array without NumberOfTuples"), std::string::npos) << error;
 }
 
+
+TEST(FuzzFindings, ABillionDeclaredPointsAreRefusedBeforeVtkAllocates)
+{
+  // libFuzzer's out-of-memory input (Testing/Fuzz/findings, the replay's own hostile seed):
+  // VTK 9.1 allocated 12 GB for the 10^9 points this 229-byte .vtp declares. Now refused
+  // before VTK reads it: no file holds more values than 8 a byte times its compression ratio.
+  const std::string path =
+    std::string(TOPORECON_TEST_FUZZ_FINDINGS) + "/vtp-billion-points-declared.vtp";
+  tcr::CrossSectionSet set;
+  std::string error;
+  EXPECT_FALSE(tcr::read_cross_sections({ path }, set, &error));
+  EXPECT_NE(error.find("a piece whose NumberOfPoints (1000000000) is more than a file of 229 "
+                       "bytes can hold"),
+    std::string::npos)
+    << error;
+}
+
+TEST(FuzzFindings, AnArrayWithAnOffsetIsCheckedAsAppendedWhateverItsFormat)
+{
+  // libFuzzer's out-of-memory input (Testing/Fuzz/findings): in this 4 kB .vtp a mutation
+  // turned format="appended" into formata="ppended". The appended-data check passed the array
+  // over, but VTK 9.1 reads any array with an offset from the appended data and took its bytes
+  // for a header of 3.9 * 10^9 blocks (15.6 GB in a Release build, 88 s). Now its header is
+  // checked like the others'.
+  const std::string path =
+    std::string(TOPORECON_TEST_FUZZ_FINDINGS) + "/vtp-offset-without-appended-format.vtp";
+  tcr::CrossSectionSet set;
+  std::string error;
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(tcr::read_cross_sections({ path }, set, &error));
+  EXPECT_NE(error.find("an appended array's compression header is corrupt"), std::string::npos)
+    << error;
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+}
