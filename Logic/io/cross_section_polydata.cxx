@@ -393,10 +393,10 @@ std::string appended_data_fault(const std::string& path, vtkXMLDataElement* root
 }
 
 // VTK 9.1's XML reader dereferences a null array when a DataArray names a type it does not
-// know (found by the fuzz replay: "Float44" in FieldData crashed the process), and trusts the
-// element structure. The file is parsed once more here, and what the reader would trip over is
-// an error instead: the root must be a PolyData VTKFile, every data array a known type with a
-// positive component count and a non-negative tuple count.
+// know (found by the fuzz replay: "Float44" in FieldData crashed the process) or none, and
+// trusts the element structure. The file is parsed once more here, and what the reader would
+// trip over is an error instead: the root must be a PolyData VTKFile, every data array a known
+// type with a positive component count and a non-negative tuple count, no larger than the file.
 std::string vtp_structure_fault(const std::string& path, MessageCatcher& catcher)
 {
   vtkNew<vtkXMLDataParser> parser;
@@ -427,16 +427,29 @@ std::string vtp_structure_fault(const std::string& path, MessageCatcher& catcher
     stack.pop_back();
     const std::string element = e->GetName() ? e->GetName() : "";
     vtkXMLDataElement* parent = e->GetParent();
+    const std::string parentName = parent && parent->GetName() ? parent->GetName() : "";
+    // VTK 9.1 takes every element inside these for an array, whatever its name (found by
+    // libFuzzer: a FieldData element misspelt "DataArryta", so without a type, crashed it in
+    // ReadXMLInformation as "Float44" did).
+    bool isArray = element == "DataArray" || element == "Array";
+    for (const char* holder :
+      { "FieldData", "PointData", "CellData", "Points", "Verts", "Lines", "Strips", "Polys" })
+    {
+      isArray = isArray || parentName == holder;
+    }
     // A field-data array without NumberOfTuples made VTK 9.1 allocate gigabytes (found by
     // libFuzzer: 2.3 GB for a 5 kB file).
-    if ((element == "DataArray" || element == "Array") && parent && parent->GetName() &&
-      std::string(parent->GetName()) == "FieldData" && !e->GetAttribute("NumberOfTuples"))
+    if (isArray && parentName == "FieldData" && !e->GetAttribute("NumberOfTuples"))
     {
       return "a field-data array without NumberOfTuples";
     }
-    if (element == "DataArray" || element == "Array")
+    if (isArray)
     {
       const char* arrayType = e->GetAttribute("type");
+      if (!arrayType)
+      {
+        return "a data array without a type (<" + element + "> in <" + parentName + ">)";
+      }
       bool ok = arrayType != nullptr;
       for (std::size_t k = 0; ok && k < sizeof(known) / sizeof(known[0]); ++k)
       {
@@ -460,7 +473,8 @@ std::string vtp_structure_fault(const std::string& path, MessageCatcher& catcher
         return "a data array with a bad component or tuple count";
       }
     }
-    const std::string declared = declared_size_fault(e, element, fileBytes, inflation);
+    const std::string declared =
+      declared_size_fault(e, isArray ? "DataArray" : element, fileBytes, inflation);
     if (!declared.empty())
     {
       return declared;

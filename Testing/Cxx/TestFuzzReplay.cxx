@@ -109,3 +109,20 @@ TEST(FuzzFindings, AnArrayWithAnOffsetIsCheckedAsAppendedWhateverItsFormat)
     << error;
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
 }
+
+TEST(FuzzFindings, AFieldDataElementOfAnyNameIsCheckedAsAnArray)
+{
+  // libFuzzer's SIGSEGV (minimised by hand to Testing/Fuzz/findings): VTK 9.1 takes every
+  // element inside FieldData for an array whatever its name, and dereferences the null array
+  // it makes for one without a type (vtkXMLReader::ReadXMLInformation). The check passed over
+  // "<DataArryta>"; now it checks every element there, and in PointData, CellData, Points and
+  // the cell sections.
+  const std::string path =
+    std::string(TOPORECON_TEST_FUZZ_FINDINGS) + "/vtp-field-element-misnamed-without-type.vtp";
+  tcr::CrossSectionSet set;
+  std::string error;
+  EXPECT_FALSE(tcr::read_cross_sections({ path }, set, &error));
+  EXPECT_NE(error.find("a data array without a type (<DataArryta> in <FieldData>)"),
+    std::string::npos)
+    << error;
+}
