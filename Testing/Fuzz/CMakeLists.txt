@@ -1,7 +1,7 @@
 # libFuzzer programs, one per fuzz target (Docs/Reliability.md). Only with clang and
-# -DTOPORECON_FUZZ=ON, in a build whose C++ flags instrument the library too, e.g.
-#   CC=clang CXX=clang++ cmake -S . -B ../build-fuzz -DTOPORECON_FUZZ=ON \
-#     -DCMAKE_CXX_FLAGS="-O1 -g -fsanitize=address,undefined,fuzzer-no-link"
+# -DTOPORECON_FUZZ=ON, in a build whose C++ flags instrument the library too; the full
+# configure, build and run commands are in Docs/Reliability.md. Debian's ITK 5.2 headers stop
+# clang ("Unsupported compiler"): that build force-includes itk_clang_compiler_detection.h.
 # The ordinary suite replays the same targets (Testing/Cxx/TestFuzzReplay.cxx).
 foreach(target Contour Csl Markups Vtp Vtk Arrangement)
   set(name "Fuzz${target}")
