@@ -126,3 +126,19 @@ TEST(FuzzFindings, AFieldDataElementOfAnyNameIsCheckedAsAnArray)
     std::string::npos)
     << error;
 }
+
+TEST(FuzzFindings, CellOffsetsBeyondTheConnectivityAreAnError)
+{
+  // libFuzzer's two inputs on which VTK 9.1's ReadCellArray sizes the connectivity by the
+  // offsets' last value (3 * 10^18 bytes, and 2.3 GB): open, VTK's. A Release build fails the
+  // first allocation and never touches the second; either way the read must end in an error.
+  for (const char* name : { "vtp-offsets-impossible-vtk-allocation.vtp",
+         "vtp-offsets-beyond-connectivity-vtk-allocation.vtp" })
+  {
+    const std::string path = std::string(TOPORECON_TEST_FUZZ_FINDINGS) + "/" + name;
+    tcr::CrossSectionSet set;
+    std::string error;
+    EXPECT_FALSE(tcr::read_cross_sections({ path }, set, &error)) << name;
+    EXPECT_FALSE(error.empty()) << name;
+  }
+}
