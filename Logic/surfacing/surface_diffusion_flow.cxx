@@ -29,6 +29,9 @@ struct DiffusionSystem
   std::vector<Eigen::Triplet<double>> entries; // of Lf
   Eigen::VectorXd mass;
   Eigen::MatrixXd fixedLaplacian; // L xc
+  // With a curvature target: L x of every vertex, and the triplets of s^2 (-L) for its heat step.
+  Eigen::MatrixXd laplacian;
+  std::vector<Eigen::Triplet<double>> heatEntries;
   Eigen::MatrixXd curvatureTarget; // b (#V x 3) or empty
   double lengthSum = 0.0;
   long long lengths = 0;
@@ -44,6 +47,26 @@ double edge_weight(const Eigen::Vector3d& u, const Eigen::Vector3d& v, double ma
   const double sine = u.cross(v).norm();
   const double cotangent = sine > 0.0 ? u.dot(v) / sine : maxCotangent;
   return 0.5 * std::max(0.0, std::min(maxCotangent, cotangent));
+}
+
+/// Area-weighted unit vertex normals (zero where every triangle around is degenerate).
+std::vector<Eigen::Vector3d> vertex_normals(const TriangleSurface& surface)
+{
+  std::vector<Eigen::Vector3d> normals(surface.points.size(), Eigen::Vector3d::Zero());
+  for (const std::array<int, 3>& tri : surface.triangles)
+  {
+    const Eigen::Vector3d n = (surface.points[tri[1]] - surface.points[tri[0]])
+                                .cross(surface.points[tri[2]] - surface.points[tri[0]]);
+    for (const int v : tri)
+    {
+      normals[v] += n;
+    }
+  }
+  for (Eigen::Vector3d& n : normals)
+  {
+    n = n.norm() > 0.0 ? n.normalized() : Eigen::Vector3d::Zero();
+  }
+  return normals;
 }
 
 /// Numbers the unknowns, the free vertices, in vertex order; returns how many there are.
@@ -63,7 +86,8 @@ int number_free_vertices(int nv, const std::vector<char>& fixed, std::vector<int
 }
 
 /// The operator of the current surface: the free rows of the cotangent stiffness, the lumped
-/// mass, the fixed vertices' part of L, and the edge lengths (for h).
+/// mass, the fixed vertices' part of L, and the edge lengths (for h); with a curvature target
+/// also L x and the heat step's matrix, from the same weights.
 void assemble_stiffness_and_mass(const TriangleSurface& surface,
   const DiffusionFlowOptions& options,
   DiffusionSystem& system)
@@ -82,6 +106,13 @@ void assemble_stiffness_and_mass(const TriangleSurface& surface,
   Eigen::MatrixXd& fixedLaplacian = system.fixedLaplacian;
   double& lengthSum = system.lengthSum;
   long long& lengths = system.lengths;
+  const bool target = options.curvatureSmoothing > 0.0;
+  const double s2 = options.curvatureSmoothing * options.curvatureSmoothing;
+  if (target)
+  {
+    system.laplacian = Eigen::MatrixXd::Zero(nv, 3);
+    system.heatEntries.reserve(surface.triangles.size() * 12);
+  }
   auto fixedPoint = [&](int v) -> Eigen::RowVector3d {
     if (unknown[v] >= 0)
     {
@@ -110,6 +141,13 @@ void assemble_stiffness_and_mass(const TriangleSurface& surface,
           entries.emplace_back(unknown[a], a, -w);
         }
         fixedLaplacian.row(a) += w * (fixedPoint(b) - fixedPoint(a));
+        if (target)
+        {
+          system.laplacian.row(a) += w * (surface.points[b] - surface.points[a]).transpose();
+          // (M - s^2 L): L's off-diagonal +w, diagonal -sum w.
+          system.heatEntries.emplace_back(a, b, s2 * -w);
+          system.heatEntries.emplace_back(a, a, s2 * w);
+        }
       }
       lengthSum += u.norm();
       ++lengths;
@@ -122,47 +160,18 @@ void assemble_stiffness_and_mass(const TriangleSurface& surface,
 /// surface. Returns false (b unchanged) when the smoothing cannot be solved.
 bool smoothed_curvature_normals(const TriangleSurface& surface,
   const DiffusionFlowOptions& options,
-  const Eigen::VectorXd& mass,
+  const DiffusionSystem& system,
   Eigen::MatrixXd& b)
 {
   const int nv = static_cast<int>(surface.points.size());
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(surface.triangles.size() * 12);
-  Eigen::MatrixXd laplacian = Eigen::MatrixXd::Zero(nv, 3);
-  std::vector<Eigen::Vector3d> normals(nv, Eigen::Vector3d::Zero());
-  for (const std::array<int, 3>& tri : surface.triangles)
-  {
-    const Eigen::Vector3d* p[3] = { &surface.points[tri[0]], &surface.points[tri[1]],
-      &surface.points[tri[2]] };
-    const Eigen::Vector3d n = (*p[1] - *p[0]).cross(*p[2] - *p[0]);
-    for (int k = 0; k < 3; ++k)
-    {
-      normals[tri[k]] += n;
-      const Eigen::Vector3d u = *p[(k + 1) % 3] - *p[k];
-      const double w = edge_weight(u, *p[(k + 2) % 3] - *p[k], options.maxCotangent);
-      const int i = tri[(k + 1) % 3];
-      const int j = tri[(k + 2) % 3];
-      laplacian.row(i) += w * (*p[(k + 2) % 3] - *p[(k + 1) % 3]).transpose();
-      laplacian.row(j) += w * (*p[(k + 1) % 3] - *p[(k + 2) % 3]).transpose();
-      // (M - s^2 L): L's off-diagonal +w, diagonal -sum w, so +s^2 w on the diagonal here.
-      entries.emplace_back(i, j, -w);
-      entries.emplace_back(j, i, -w);
-      entries.emplace_back(i, i, w);
-      entries.emplace_back(j, j, w);
-    }
-  }
+  const Eigen::VectorXd& mass = system.mass;
+  const std::vector<Eigen::Vector3d> normals = vertex_normals(surface);
   Eigen::VectorXd curvature(nv); // (L x . n) / M: twice the mean curvature, signed
   for (int v = 0; v < nv; ++v)
   {
-    const double length = normals[v].norm();
-    normals[v] = length > 0.0 ? Eigen::Vector3d(normals[v] / length) : Eigen::Vector3d::Zero();
-    curvature[v] = laplacian.row(v).dot(normals[v].transpose()) / mass[v];
+    curvature[v] = system.laplacian.row(v).dot(normals[v].transpose()) / mass[v];
   }
-  const double s2 = options.curvatureSmoothing * options.curvatureSmoothing;
-  for (Eigen::Triplet<double>& e : entries)
-  {
-    e = Eigen::Triplet<double>(e.row(), e.col(), s2 * e.value());
-  }
+  std::vector<Eigen::Triplet<double>> entries = system.heatEntries;
   for (int v = 0; v < nv; ++v)
   {
     entries.emplace_back(v, v, mass[v]);
@@ -211,7 +220,7 @@ void build_free_system(const TriangleSurface& surface,
   }
   const Eigen::VectorXd inverseMass = mass.cwiseInverse();
   if (options.curvatureSmoothing > 0.0 &&
-    !smoothed_curvature_normals(surface, options, mass, system.curvatureTarget))
+    !smoothed_curvature_normals(surface, options, system, system.curvatureTarget))
   {
     system.curvatureTarget.resize(0, 3);
   }
@@ -307,21 +316,9 @@ void move_free_vertices(const TriangleSurface& surface,
   DiffusionFlowReport& report)
 {
   const int nv = static_cast<int>(surface.points.size());
-  // Area-weighted vertex normals of the current surface, for a move along the normal only.
-  std::vector<Eigen::Vector3d> normals;
-  if (options.normalOnly)
-  {
-    normals.assign(nv, Eigen::Vector3d::Zero());
-    for (const std::array<int, 3>& tri : surface.triangles)
-    {
-      const Eigen::Vector3d n = (surface.points[tri[1]] - surface.points[tri[0]])
-                                  .cross(surface.points[tri[2]] - surface.points[tri[0]]);
-      for (const int v : tri)
-      {
-        normals[v] += n;
-      }
-    }
-  }
+  // The current surface's normals, for a move along the normal only.
+  const std::vector<Eigen::Vector3d> normals =
+    options.normalOnly ? vertex_normals(surface) : std::vector<Eigen::Vector3d>();
   for (int v = 0; v < nv; ++v)
   {
     if (unknown[v] >= 0)
@@ -330,8 +327,7 @@ void move_free_vertices(const TriangleSurface& surface,
       if (options.normalOnly)
       {
         // A vertex without a normal (only degenerate triangles around it) stays.
-        const Eigen::Vector3d n =
-          normals[v].norm() > 0.0 ? normals[v].normalized() : Eigen::Vector3d::Zero();
+        const Eigen::Vector3d& n = normals[v];
         moved[v] = surface.points[v] + n * n.dot(moved[v] - surface.points[v]);
       }
       report.largestMove = std::max(report.largestMove, (moved[v] - surface.points[v]).norm());
