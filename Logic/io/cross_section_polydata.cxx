@@ -274,45 +274,39 @@ double inflation_limit(const char* compressor)
 
 // VTK 9.1 allocates what a piece or an array declares before it reads any data (found by
 // libFuzzer: a 229-byte file declaring 10^9 points made it allocate 12 GB). No file holds more
-// values than 8 a byte (Bit arrays) times its compressor's ratio limit. "" or the fault.
-std::string declared_size_fault(vtkXMLDataElement* e, const std::string& element,
-  double fileBytes, double inflation)
+// values than 8 a byte (Bit arrays) times its compressor's ratio limit.
+double value_capacity(double fileBytes, double inflation)
 {
-  const double capacity = 8.0 * fileBytes * inflation + 4096.0;
-  if (element == "Piece")
+  return 8.0 * fileBytes * inflation + 4096.0;
+}
+
+std::string beyond_the_file(const std::string& what, long long declared, double fileBytes)
+{
+  return what + " (" + std::to_string(declared) + ") is more than a file of " +
+    std::to_string(static_cast<long long>(fileBytes)) + " bytes can hold";
+}
+
+// A Piece's declared point and cell counts against the file: "" or the fault.
+std::string piece_size_fault(vtkXMLDataElement* piece, double fileBytes, double inflation)
+{
+  static const char* const counts[] = { "NumberOfPoints", "NumberOfVerts", "NumberOfLines",
+    "NumberOfStrips", "NumberOfPolys" };
+  for (const char* count : counts)
   {
-    static const char* const counts[] = { "NumberOfPoints", "NumberOfVerts", "NumberOfLines",
-      "NumberOfStrips", "NumberOfPolys" };
-    for (const char* count : counts)
+    vtkIdType n = 0;
+    if (!piece->GetAttribute(count))
     {
-      vtkIdType n = 0;
-      if (!e->GetAttribute(count))
-      {
-        continue;
-      }
-      if (!e->GetScalarAttribute(count, n) || n < 0)
-      {
-        return std::string("a piece with a bad ") + count;
-      }
-      // A point is 3 values; a cell at least its offset.
-      if ((std::string(count) == "NumberOfPoints" ? 3.0 : 1.0) * static_cast<double>(n) > capacity)
-      {
-        return std::string("a piece whose ") + count + " (" + std::to_string(n) +
-          ") is more than a file of " + std::to_string(static_cast<long long>(fileBytes)) +
-          " bytes can hold";
-      }
+      continue;
     }
-  }
-  vtkIdType tuples = 0;
-  int components = 1;
-  if ((element == "DataArray" || element == "Array") && e->GetScalarAttribute("NumberOfTuples", tuples))
-  {
-    e->GetScalarAttribute("NumberOfComponents", components);
-    if (static_cast<double>(tuples) * std::max(1, components) > capacity)
+    if (!piece->GetScalarAttribute(count, n) || n < 0)
     {
-      return "a data array whose NumberOfTuples (" + std::to_string(tuples) +
-        ") is more than a file of " + std::to_string(static_cast<long long>(fileBytes)) +
-        " bytes can hold";
+      return std::string("a piece with a bad ") + count;
+    }
+    // A point is 3 values; a cell at least its offset.
+    if ((std::string(count) == "NumberOfPoints" ? 3.0 : 1.0) * static_cast<double>(n) >
+      value_capacity(fileBytes, inflation))
+    {
+      return beyond_the_file(std::string("a piece whose ") + count, n, fileBytes);
     }
   }
   return std::string();
@@ -450,18 +444,10 @@ std::string vtp_structure_fault(const std::string& path, MessageCatcher& catcher
       {
         return "a data array without a type (<" + element + "> in <" + parentName + ">)";
       }
-      bool ok = arrayType != nullptr;
-      for (std::size_t k = 0; ok && k < sizeof(known) / sizeof(known[0]); ++k)
+      if (std::none_of(std::begin(known), std::end(known),
+            [arrayType](const char* name) { return std::string(arrayType) == name; }))
       {
-        if (std::string(arrayType) == known[k])
-        {
-          break;
-        }
-        ok = k + 1 < sizeof(known) / sizeof(known[0]);
-      }
-      if (!ok)
-      {
-        return std::string("a data array of unknown type '") + (arrayType ? arrayType : "") + "'";
+        return std::string("a data array of unknown type '") + arrayType + "'";
       }
       int components = 1;
       vtkIdType tuples = 0;
@@ -472,12 +458,18 @@ std::string vtp_structure_fault(const std::string& path, MessageCatcher& catcher
       {
         return "a data array with a bad component or tuple count";
       }
+      if (static_cast<double>(tuples) * components > value_capacity(fileBytes, inflation))
+      {
+        return beyond_the_file("a data array whose NumberOfTuples", tuples, fileBytes);
+      }
     }
-    const std::string declared =
-      declared_size_fault(e, isArray ? "DataArray" : element, fileBytes, inflation);
-    if (!declared.empty())
+    else if (element == "Piece")
     {
-      return declared;
+      const std::string fault = piece_size_fault(e, fileBytes, inflation);
+      if (!fault.empty())
+      {
+        return fault;
+      }
     }
     for (int i = 0; i < e->GetNumberOfNestedElements(); ++i)
     {
