@@ -63,29 +63,33 @@ TEST_P(FuzzReplay, EveryInputReturnsAndTheValidSeedsAreRead)
 INSTANTIATE_TEST_SUITE_P(Targets, FuzzReplay, ::testing::ValuesIn(tcr_fuzz::all_targets()),
   [](const auto& info) { return std::string(tcr_fuzz::name(info.param)); });
 
+namespace
+{
+// Reads a finding (Testing/Fuzz/findings) and returns the error; the read must fail.
+std::string refusal_of(const std::string& name)
+{
+  const std::string path = std::string(TOPORECON_TEST_FUZZ_FINDINGS) + "/" + name;
+  tcr::CrossSectionSet set;
+  std::string error;
+  EXPECT_FALSE(tcr::read_cross_sections({ path }, set, &error)) << name;
+  return error;
+}
+} // namespace
+
 TEST(FuzzFindings, AFieldArrayWithoutTuplesIsRefusedWithoutGigabytes)
 {
   // libFuzzer's out-of-memory input (Testing/Fuzz/findings): VTK 9.1 allocated 2.3 GB for this
   // 5 kB .vtp, whose PlaneNormal field array lacks NumberOfTuples. Now refused before VTK reads.
-  const std::string path =
-    std::string(TOPORECON_TEST_FUZZ_FINDINGS) + "/vtp-field-array-without-tuples.vtp";
-  tcr::CrossSectionSet set;
-  std::string error;
-  EXPECT_FALSE(tcr::read_cross_sections({ path }, set, &error));
+  const std::string error = refusal_of("vtp-field-array-without-tuples.vtp");
   EXPECT_NE(error.find("a field-data array without NumberOfTuples"), std::string::npos) << error;
 }
-
 
 TEST(FuzzFindings, ABillionDeclaredPointsAreRefusedBeforeVtkAllocates)
 {
   // libFuzzer's out-of-memory input (Testing/Fuzz/findings, the replay's own hostile seed):
   // VTK 9.1 allocated 12 GB for the 10^9 points this 229-byte .vtp declares. Now refused
   // before VTK reads it: no file holds more values than 8 a byte times its compression ratio.
-  const std::string path =
-    std::string(TOPORECON_TEST_FUZZ_FINDINGS) + "/vtp-billion-points-declared.vtp";
-  tcr::CrossSectionSet set;
-  std::string error;
-  EXPECT_FALSE(tcr::read_cross_sections({ path }, set, &error));
+  const std::string error = refusal_of("vtp-billion-points-declared.vtp");
   EXPECT_NE(error.find("a piece whose NumberOfPoints (1000000000) is more than a file of 229 "
                        "bytes can hold"),
     std::string::npos)
@@ -99,12 +103,8 @@ TEST(FuzzFindings, AnArrayWithAnOffsetIsCheckedAsAppendedWhateverItsFormat)
   // over, but VTK 9.1 reads any array with an offset from the appended data and took its bytes
   // for a header of 3.9 * 10^9 blocks (15.6 GB in a Release build, 88 s). Now its header is
   // checked like the others'.
-  const std::string path =
-    std::string(TOPORECON_TEST_FUZZ_FINDINGS) + "/vtp-offset-without-appended-format.vtp";
-  tcr::CrossSectionSet set;
-  std::string error;
   const auto start = std::chrono::steady_clock::now();
-  EXPECT_FALSE(tcr::read_cross_sections({ path }, set, &error));
+  const std::string error = refusal_of("vtp-offset-without-appended-format.vtp");
   EXPECT_NE(error.find("an appended array's compression header is corrupt"), std::string::npos)
     << error;
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
@@ -117,11 +117,7 @@ TEST(FuzzFindings, AFieldDataElementOfAnyNameIsCheckedAsAnArray)
   // it makes for one without a type (vtkXMLReader::ReadXMLInformation). The check passed over
   // "<DataArryta>"; now it checks every element there, and in PointData, CellData, Points and
   // the cell sections.
-  const std::string path =
-    std::string(TOPORECON_TEST_FUZZ_FINDINGS) + "/vtp-field-element-misnamed-without-type.vtp";
-  tcr::CrossSectionSet set;
-  std::string error;
-  EXPECT_FALSE(tcr::read_cross_sections({ path }, set, &error));
+  const std::string error = refusal_of("vtp-field-element-misnamed-without-type.vtp");
   EXPECT_NE(error.find("a data array without a type (<DataArryta> in <FieldData>)"),
     std::string::npos)
     << error;
@@ -135,10 +131,6 @@ TEST(FuzzFindings, CellOffsetsBeyondTheConnectivityAreAnError)
   for (const char* name : { "vtp-offsets-impossible-vtk-allocation.vtp",
          "vtp-offsets-beyond-connectivity-vtk-allocation.vtp" })
   {
-    const std::string path = std::string(TOPORECON_TEST_FUZZ_FINDINGS) + "/" + name;
-    tcr::CrossSectionSet set;
-    std::string error;
-    EXPECT_FALSE(tcr::read_cross_sections({ path }, set, &error)) << name;
-    EXPECT_FALSE(error.empty()) << name;
+    EXPECT_FALSE(refusal_of(name).empty()) << name;
   }
 }
