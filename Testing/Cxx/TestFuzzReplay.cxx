@@ -12,6 +12,8 @@
 
 #include <chrono>
 
+#include <sys/resource.h>
+
 namespace
 {
 class FuzzReplay : public ::testing::TestWithParam<tcr_fuzz::Target>
@@ -74,6 +76,13 @@ std::string refusal_of(const std::string& name)
   EXPECT_FALSE(tcr::read_cross_sections({ path }, set, &error)) << name;
   return error;
 }
+
+double peak_resident_megabytes()
+{
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
 } // namespace
 
 TEST(FuzzFindings, AFieldArrayWithoutTuplesIsRefusedWithoutGigabytes)
@@ -102,12 +111,13 @@ TEST(FuzzFindings, AnArrayWithAnOffsetIsCheckedAsAppendedWhateverItsFormat)
   // turned format="appended" into formata="ppended". The appended-data check passed the array
   // over, but VTK 9.1 reads any array with an offset from the appended data and took its bytes
   // for a header of 3.9 * 10^9 blocks (15.6 GB in a Release build, 88 s). Now its header is
-  // checked like the others'.
-  const auto start = std::chrono::steady_clock::now();
+  // checked like the others'. The bound is on memory, not time: the process's peak resident
+  // size may not grow by more than 256 MB (the old read filled gigabytes).
+  const double before = peak_resident_megabytes();
   const std::string error = refusal_of("vtp-offset-without-appended-format.vtp");
   EXPECT_NE(error.find("an appended array's compression header is corrupt"), std::string::npos)
     << error;
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  EXPECT_LT(peak_resident_megabytes() - before, 256.0);
 }
 
 TEST(FuzzFindings, AFieldDataElementOfAnyNameIsCheckedAsAnArray)
