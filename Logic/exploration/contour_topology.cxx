@@ -8,8 +8,8 @@
 //    cut_arcs_at_euler_changes);
 // 5. genus per stretch: marching tetrahedra at its representative level, counted
 //    combinatorially (no geometry, so no round-off), the component bounded by exactly the arc's
-//    loops gives chi and b, and g = (2 - b - chi) / 2. Arcs sharing a level share one
-//    extraction (most arcs that span 0.5 do; measure_genus_per_level).
+//    loops gives chi and b, and g = (2 - b - chi) / 2. Only the components next to the
+//    stretch's first loop are walked (LoopComponents, measure_genus_per_level).
 #include "exploration/contour_topology.h"
 #include "core/union_find.h"
 
@@ -82,53 +82,101 @@ void tet_topology(const std::vector<std::array<int, 4>>& tets, TetTopology& topo
 {
   topology = TetTopology();
   tet_mesh_edges(tets, topology.edges);
-  auto edge_id = [&topology](int a, int b)
+  // The edges are sorted, so those of vertex a (as the smaller end) are one run; an id is a
+  // search in that short run.
+  int vertices = 0;
+  for (const auto& t : tets)
   {
-    const std::array<int, 2> key = { std::min(a, b), std::max(a, b) };
+    for (int v : t)
+    {
+      vertices = std::max(vertices, v + 1);
+    }
+  }
+  std::vector<int> edgeStart(static_cast<std::size_t>(vertices) + 1, 0);
+  for (const auto& e : topology.edges)
+  {
+    ++edgeStart[e[0] + 1];
+  }
+  for (int v = 0; v < vertices; ++v)
+  {
+    edgeStart[v + 1] += edgeStart[v];
+  }
+  auto edge_id = [&topology, &edgeStart](int a, int b)
+  {
+    if (b < a)
+    {
+      std::swap(a, b);
+    }
+    const auto first = topology.edges.begin() + edgeStart[a];
+    const auto last = topology.edges.begin() + edgeStart[a + 1];
     return static_cast<int>(
-      std::lower_bound(topology.edges.begin(), topology.edges.end(), key) -
-      topology.edges.begin());
+      std::lower_bound(first, last, std::array<int, 2>{ a, b }) - topology.edges.begin());
   };
   static const int pairs[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
   static const int opposite[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
   const std::size_t T = tets.size();
   topology.tetEdges.resize(T);
-  std::vector<std::array<int, 3>> allFaces;
-  allFaces.reserve(4 * T);
+  // Faces bucketed by their smallest vertex, each bucket sorted: the sorted unique list of all
+  // 4 T sorted triples, and a face's id found in its bucket.
+  std::vector<int> faceStart(static_cast<std::size_t>(vertices) + 1, 0);
+  std::vector<std::array<int, 3>> allFaces(4 * T);
   for (std::size_t t = 0; t < T; ++t)
   {
     for (int k = 0; k < 6; ++k)
     {
       topology.tetEdges[t][k] = edge_id(tets[t][pairs[k][0]], tets[t][pairs[k][1]]);
     }
-    for (const auto& o : opposite)
+    for (int k = 0; k < 4; ++k)
     {
-      std::array<int, 3> f = { tets[t][o[0]], tets[t][o[1]], tets[t][o[2]] };
+      std::array<int, 3> f = { tets[t][opposite[k][0]], tets[t][opposite[k][1]],
+        tets[t][opposite[k][2]] };
       std::sort(f.begin(), f.end());
-      allFaces.push_back(f);
+      allFaces[4 * t + k] = f;
+      ++faceStart[f[0] + 1];
     }
   }
-  std::vector<std::array<int, 3>> sorted = allFaces;
-  std::sort(sorted.begin(), sorted.end());
+  for (int v = 0; v < vertices; ++v)
+  {
+    faceStart[v + 1] += faceStart[v];
+  }
+  std::vector<std::array<int, 3>> sorted(allFaces.size());
+  {
+    std::vector<int> fill(faceStart.begin(), faceStart.end() - 1);
+    for (const auto& f : allFaces)
+    {
+      sorted[fill[f[0]]++] = f;
+    }
+  }
   topology.faces.clear();
   std::vector<int> multiplicity;
-  for (const auto& f : sorted)
+  std::vector<int> uniqueStart(static_cast<std::size_t>(vertices) + 1, 0);
+  for (int v = 0; v < vertices; ++v)
   {
-    if (topology.faces.empty() || topology.faces.back() != f)
+    const auto first = sorted.begin() + faceStart[v];
+    const auto last = sorted.begin() + faceStart[v + 1];
+    std::sort(first, last);
+    uniqueStart[v] = static_cast<int>(topology.faces.size());
+    for (auto it = first; it != last; ++it)
     {
-      topology.faces.push_back(f);
-      multiplicity.push_back(0);
+      if (it == first || *it != *(it - 1))
+      {
+        topology.faces.push_back(*it);
+        multiplicity.push_back(0);
+      }
+      ++multiplicity.back();
     }
-    ++multiplicity.back();
   }
+  uniqueStart[vertices] = static_cast<int>(topology.faces.size());
   topology.tetFaces.resize(T);
   for (std::size_t t = 0; t < T; ++t)
   {
     for (int k = 0; k < 4; ++k)
     {
-      topology.tetFaces[t][k] = static_cast<int>(
-        std::lower_bound(topology.faces.begin(), topology.faces.end(), allFaces[4 * t + k]) -
-        topology.faces.begin());
+      const std::array<int, 3>& f = allFaces[4 * t + k];
+      const auto first = topology.faces.begin() + uniqueStart[f[0]];
+      const auto last = topology.faces.begin() + uniqueStart[f[0] + 1];
+      topology.tetFaces[t][k] =
+        static_cast<int>(std::lower_bound(first, last, f) - topology.faces.begin());
     }
   }
   topology.faceEdges.resize(topology.faces.size());
@@ -592,7 +640,8 @@ struct VertexLinks
 // appends one ContourTopology per stretch (result.topologies, by arc, then along the arc), with
 // its loops, value range and representative level.
 void cut_arcs_at_euler_changes(const TetMesh& mesh, int nodes,
-  const std::vector<std::vector<int>>& arcLoops, CellContourTree& result)
+  const std::vector<std::vector<int>>& arcLoops, CellContourTree& result,
+  std::vector<int>& eulerChangeAtUpper)
 {
   VertexLinks links{ mesh, result, {}, {} };
   links.build(nodes);
@@ -602,15 +651,19 @@ void cut_arcs_at_euler_changes(const TetMesh& mesh, int nodes,
   for (int a = 0; a < A; ++a)
   {
     int start = tree.arcs[a].lower;
-    std::vector<int> cuts;
+    std::vector<int> cuts, changes;
     for (int n : tree.arcs[a].vertices)
     {
-      if (links.euler_change(n) != 0)
+      const int change = links.euler_change(n);
+      if (change != 0)
       {
         cuts.push_back(n);
+        changes.push_back(change);
       }
     }
     cuts.push_back(tree.arcs[a].upper);
+    changes.push_back(0); // the arc ends there
+    std::size_t c = 0;
     std::vector<int> loops = arcLoops[a];
     std::sort(loops.begin(), loops.end());
     for (int end : cuts)
@@ -624,56 +677,291 @@ void cut_arcs_at_euler_changes(const TetMesh& mesh, int nodes,
       t.high = value[end];
       t.level = representative_level(value, start, end);
       result.topologies.push_back(t);
+      eulerChangeAtUpper.push_back(changes[c++]);
       start = end;
     }
   }
 }
 
-// Pass 5: measures the genus of every stretch on the contour at its representative level that
-// is bounded by exactly its loops, extracting each distinct level once; a stretch with no such
-// contour, or an inconsistent one, keeps genus -1 and gets a warning.
-void measure_genus_per_level(const TetMesh& mesh, const TetTopology& topology,
-  CellContourTree& result)
+// The components of a level set that run next to one loop, found by walking the crossed
+// edges from that loop's boundary edges instead of extracting the whole level set: a stretch's
+// contour is a surface inside the cell, so the walk visits a small part of the mesh (dense
+// curves give hundreds of stretches per cell, and a full extraction each cost most of the
+// exploration). Counts as extract_level_set does, so the genus is the same.
+class LoopComponents
 {
-  std::map<std::pair<double, double>, std::vector<int>> topologiesOfLevel;
-  for (std::size_t i = 0; i < result.topologies.size(); ++i)
+public:
+  LoopComponents(const TetMesh& mesh, const TetTopology& topology, const CellContourTree& tree)
+    : Mesh(mesh)
+    , Topology(topology)
+    , Tree(tree)
   {
-    const SymbolicLevel& l = result.topologies[i].level;
-    topologiesOfLevel[{ l.value, l.tieBreak }].push_back(static_cast<int>(i));
-  }
-  LevelSet levelSet;
-  for (const auto& [key, indices] : topologiesOfLevel)
-  {
-    extract_level_set(mesh, topology, result.nodeOfVertex, result.nodeValue,
-      result.topologies[indices.front()].level, levelSet);
-    for (int i : indices)
+    const std::size_t E = topology.edges.size();
+    // Tetrahedra around each edge (compressed rows).
+    TetsOfEdgeStart.assign(E + 1, 0);
+    for (const auto& te : topology.tetEdges)
     {
-      ContourTopology& t = result.topologies[i];
-      const LevelSetComponent* match = nullptr;
-      for (const auto& c : levelSet.components)
+      for (int e : te)
       {
-        if (c.loops == t.loops)
-        {
-          match = &c;
-          break;
-        }
+        ++TetsOfEdgeStart[e + 1];
       }
-      if (!match || t.loops.empty())
+    }
+    for (std::size_t e = 0; e < E; ++e)
+    {
+      TetsOfEdgeStart[e + 1] += TetsOfEdgeStart[e];
+    }
+    TetsOfEdge.resize(TetsOfEdgeStart[E]);
+    std::vector<int> fill(TetsOfEdgeStart.begin(), TetsOfEdgeStart.end() - 1);
+    for (std::size_t t = 0; t < topology.tetEdges.size(); ++t)
+    {
+      for (int e : topology.tetEdges[t])
       {
-        result.warnings.push_back("arc " + std::to_string(t.arc) +
-          ": no contour at its representative level is bounded by exactly its loops");
+        TetsOfEdge[fill[e]++] = static_cast<int>(t);
+      }
+    }
+    // Boundary edges at a curve vertex of each loop, in edge order: every component that
+    // crosses the loop's strip crosses one of them (that is how extract_level_set finds loops).
+    for (std::size_t e = 0; e < E; ++e)
+    {
+      if (!topology.boundaryEdge[e])
+      {
         continue;
       }
-      t.euler = match->euler();
-      t.boundaryCurves = match->boundaryCurves;
-      t.genus = match->genus();
-      if (t.boundaryCurves != static_cast<int>(t.loops.size()) || t.genus < 0)
+      for (int v : topology.edges[e])
       {
-        result.warnings.push_back("arc " + std::to_string(t.arc) + ": contour with " +
-          std::to_string(t.boundaryCurves) + " boundary curves for " +
-          std::to_string(t.loops.size()) + " loops, chi " + std::to_string(t.euler));
-        t.genus = -1;
+        const int loop = mesh.seed[v] == 1 ? mesh.curveLoop[v] : -1;
+        if (loop >= 0)
+        {
+          if (static_cast<int>(EdgesOfLoop.size()) <= loop)
+          {
+            EdgesOfLoop.resize(loop + 1);
+          }
+          if (EdgesOfLoop[loop].empty() || EdgesOfLoop[loop].back() != static_cast<int>(e))
+          {
+            EdgesOfLoop[loop].push_back(static_cast<int>(e));
+          }
+        }
       }
+    }
+    EdgeStamp.assign(E, 0);
+    Parent.assign(E, 0);
+    TetStamp.assign(topology.tetEdges.size(), 0);
+    FaceStamp.assign(topology.faces.size(), 0);
+  }
+
+  /// The first component (in extract_level_set's order: by its smallest crossed edge) at
+  /// `level` that crosses the strip of loops.front() and is bounded by exactly `loops`; false
+  /// when there is none.
+  bool find(const SymbolicLevel& level, const std::vector<int>& loops, LevelSetComponent& found)
+  {
+    const int first = loops.empty() ? -1 : loops.front();
+    if (first < 0 || first >= static_cast<int>(EdgesOfLoop.size()))
+    {
+      return false;
+    }
+    ++Stamp;
+    Level = level;
+    std::vector<std::pair<int, LevelSetComponent>> components; // (smallest edge, component)
+    for (int e : EdgesOfLoop[first])
+    {
+      if (EdgeStamp[e] != Stamp && crossed(e))
+      {
+        LevelSetComponent c;
+        const int smallest = walk(e, c);
+        components.emplace_back(smallest, std::move(c));
+      }
+    }
+    std::sort(components.begin(), components.end(),
+      [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (auto& [smallest, c] : components)
+    {
+      if (c.loops == loops)
+      {
+        found = std::move(c);
+        return true;
+      }
+    }
+    return false;
+  }
+
+private:
+  bool side(int v) const
+  {
+    const int n = Tree.nodeOfVertex[v];
+    const double x = Tree.nodeValue[n];
+    return x > Level.value || (x == Level.value && n > Level.tieBreak);
+  }
+  bool crossed(int e) const
+  {
+    return side(Topology.edges[e][0]) != side(Topology.edges[e][1]);
+  }
+  void mark(int e)
+  {
+    EdgeStamp[e] = Stamp;
+    Parent[e] = e;
+  }
+
+  // The component through crossed edge `start`: counts, boundary cycles and loops. Returns its
+  // smallest edge.
+  int walk(int start, LevelSetComponent& c)
+  {
+    std::vector<int> queue{ start };
+    std::vector<int> boundaryEdges;
+    mark(start);
+    int smallest = start;
+    for (std::size_t q = 0; q < queue.size(); ++q)
+    {
+      const int e = queue[q];
+      ++c.vertices;
+      smallest = std::min(smallest, e);
+      if (Topology.boundaryEdge[e])
+      {
+        boundaryEdges.push_back(e);
+      }
+      for (int k = TetsOfEdgeStart[e]; k < TetsOfEdgeStart[e + 1]; ++k)
+      {
+        const int t = TetsOfEdge[k];
+        if (TetStamp[t] == Stamp)
+        {
+          continue;
+        }
+        TetStamp[t] = Stamp;
+        ++c.faces;
+        for (int f : Topology.tetFaces[t])
+        {
+          if (FaceStamp[f] != Stamp)
+          {
+            FaceStamp[f] = Stamp;
+            face(f, c, queue);
+          }
+        }
+      }
+    }
+    for (int e : boundaryEdges)
+    {
+      if (find_root(Parent, e) == e)
+      {
+        ++c.boundaryCurves;
+      }
+      for (int v : Topology.edges[e])
+      {
+        if (Mesh.seed[v] == 1 && Mesh.curveLoop[v] >= 0)
+        {
+          c.loops.push_back(Mesh.curveLoop[v]);
+        }
+      }
+    }
+    std::sort(c.loops.begin(), c.loops.end());
+    c.loops.erase(std::unique(c.loops.begin(), c.loops.end()), c.loops.end());
+    return smallest;
+  }
+
+  // A face of a visited tetrahedron: one edge of the contour when crossed; its crossed edges
+  // join the walk, and on the boundary they join one boundary cycle.
+  void face(int f, LevelSetComponent& c, std::vector<int>& queue)
+  {
+    int a = -1, b = -1;
+    for (int e : Topology.faceEdges[f])
+    {
+      if (crossed(e))
+      {
+        (a < 0 ? a : b) = e;
+        if (EdgeStamp[e] != Stamp)
+        {
+          mark(e);
+          queue.push_back(e);
+        }
+      }
+    }
+    if (a < 0)
+    {
+      return;
+    }
+    ++c.edges;
+    if (Topology.boundaryFace[f] && b >= 0)
+    {
+      unite(Parent, a, b);
+    }
+  }
+
+  const TetMesh& Mesh;
+  const TetTopology& Topology;
+  const CellContourTree& Tree;
+  std::vector<int> TetsOfEdgeStart, TetsOfEdge;
+  std::vector<std::vector<int>> EdgesOfLoop;
+  std::vector<int> EdgeStamp, TetStamp, FaceStamp, Parent;
+  int Stamp = 0;
+  SymbolicLevel Level;
+};
+
+// Pass 5: measures the genus of every stretch on the contour at its representative level that
+// is bounded by exactly its loops; a stretch with no such contour, or an inconsistent one,
+// keeps genus -1 and gets a warning. Along an arc the contour is one surface whose loops and
+// boundary curves stay (no boundary vertex lies inside an arc) and whose Euler characteristic
+// changes only at the cuts, by their link's change: so only an arc's first measurable stretch
+// is walked (LoopComponents) and the next ones add the change at their lower cut.
+void measure_genus_per_level(const TetMesh& mesh, const TetTopology& topology,
+  const std::vector<int>& eulerChangeAtUpper, CellContourTree& result)
+{
+  struct Measured
+  {
+    bool found = false;
+    int euler = 0;
+    int boundaryCurves = 0;
+  };
+  const std::size_t count = result.topologies.size();
+  std::vector<Measured> measured(count);
+  LoopComponents components(mesh, topology, result);
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const ContourTopology& t = result.topologies[i];
+    if (t.loops.empty())
+    {
+      continue;
+    }
+    if (i > 0 && measured[i - 1].found && result.topologies[i - 1].arc == t.arc)
+    {
+      measured[i] = measured[i - 1];
+      measured[i].euler += eulerChangeAtUpper[i - 1];
+      continue;
+    }
+    LevelSetComponent match;
+    if (components.find(t.level, t.loops, match))
+    {
+      measured[i].found = true;
+      measured[i].euler = match.euler();
+      measured[i].boundaryCurves = match.boundaryCurves;
+    }
+  }
+  // The warnings in level order, as they have always been listed.
+  std::vector<int> order(count);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    const SymbolicLevel& x = result.topologies[a].level;
+    const SymbolicLevel& y = result.topologies[b].level;
+    return std::make_pair(x.value, x.tieBreak) < std::make_pair(y.value, y.tieBreak);
+  });
+  for (const int i : order)
+  {
+    ContourTopology& t = result.topologies[i];
+    if (!measured[i].found)
+    {
+      result.warnings.push_back("arc " + std::to_string(t.arc) +
+        ": no contour at its representative level is bounded by exactly its loops");
+      continue;
+    }
+    LevelSetComponent match;
+    match.boundaryCurves = measured[i].boundaryCurves;
+    match.faces = measured[i].euler; // chi alone decides the genus
+    t.euler = match.euler();
+    t.boundaryCurves = match.boundaryCurves;
+    t.genus = match.genus();
+    if (t.boundaryCurves != static_cast<int>(t.loops.size()) || t.genus < 0)
+    {
+      result.warnings.push_back("arc " + std::to_string(t.arc) + ": contour with " +
+        std::to_string(t.boundaryCurves) + " boundary curves for " +
+        std::to_string(t.loops.size()) + " loops, chi " + std::to_string(t.euler));
+      t.genus = -1;
     }
   }
 }
@@ -729,10 +1017,11 @@ bool cell_contour_tree(const TetMesh& mesh, const TetTopology& topology,
   }
 
   // 4. Cut arcs where the contour's Euler characteristic changes.
-  cut_arcs_at_euler_changes(mesh, nodes, arcLoops, result);
+  std::vector<int> eulerChangeAtUpper;
+  cut_arcs_at_euler_changes(mesh, nodes, arcLoops, result, eulerChangeAtUpper);
 
   // 5. Genus of each stretch at its representative level, one extraction per distinct level.
-  measure_genus_per_level(mesh, topology, result);
+  measure_genus_per_level(mesh, topology, eulerChangeAtUpper, result);
   return true;
 }
 

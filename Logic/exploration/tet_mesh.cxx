@@ -1,5 +1,6 @@
 // Edge graph and vertex weights of a tetrahedral mesh. Edges are found by sorting the six
-// (min, max) keys of every tetrahedron: no hashing, so the order is deterministic.
+// (min, max) keys of every tetrahedron, bucketed by the smaller vertex: no hashing, so the
+// order is deterministic.
 #include "exploration/tet_mesh.h"
 
 #include <algorithm>
@@ -11,20 +12,55 @@ namespace tcr
 void tet_mesh_edges(
   const std::vector<std::array<int, 4>>& tets, std::vector<std::array<int, 2>>& edges)
 {
+  // Bucketed by the smaller vertex, then each short bucket sorted: the same sorted, unique list
+  // as one sort of all 6 T pairs, in a fraction of the time on the large cell meshes.
   static const int pairs[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
   edges.clear();
-  edges.reserve(tets.size() * 6);
+  int vertices = 0;
+  for (const auto& t : tets)
+  {
+    for (int v : t)
+    {
+      vertices = std::max(vertices, v + 1);
+    }
+  }
+  std::vector<int> start(static_cast<std::size_t>(vertices) + 1, 0);
+  for (const auto& t : tets)
+  {
+    for (const auto& p : pairs)
+    {
+      ++start[std::min(t[p[0]], t[p[1]]) + 1];
+    }
+  }
+  for (int v = 0; v < vertices; ++v)
+  {
+    start[v + 1] += start[v];
+  }
+  std::vector<int> other(start.back());
+  std::vector<int> fill(start.begin(), start.end() - 1);
   for (const auto& t : tets)
   {
     for (const auto& p : pairs)
     {
       const int a = t[p[0]];
       const int b = t[p[1]];
-      edges.push_back({ std::min(a, b), std::max(a, b) });
+      other[fill[std::min(a, b)]++] = std::max(a, b);
     }
   }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  edges.reserve(other.size() / 4);
+  for (int a = 0; a < vertices; ++a)
+  {
+    const auto first = other.begin() + start[a];
+    const auto last = other.begin() + start[a + 1];
+    std::sort(first, last);
+    for (auto it = first; it != last; ++it)
+    {
+      if (it == first || *it != *(it - 1))
+      {
+        edges.push_back({ a, *it });
+      }
+    }
+  }
 }
 
 double tet_volume(const std::array<double, 3>& a, const std::array<double, 3>& b,

@@ -323,3 +323,62 @@ TEST(TileCandidates, InteriorValuesOfExactlyZeroOrOneKeepTheRegionsExtremal)
   EXPECT_FALSE(tcr::cell_contour_tree(e.mesh, f, tree, message));
   EXPECT_NE(message.find("not finite"), std::string::npos) << message;
 }
+
+// The genus of every stretch is measured by walking one contour per arc and carrying its Euler
+// characteristic across the cuts; here a noisy indicator makes arcs with many cuts, and every
+// stretch must agree with a full marching-tetrahedra extraction at its own level.
+TEST(TileCandidates, EveryStretchsGenusIsThatOfItsOwnContour)
+{
+  const tcr::CellBoundary b = tcr::box_cell_boundary({ 0, 0, 0 }, { 3, 1, 0.6 }, 24,
+    { { 4, 0.55, 0.5, 0.3 }, { 4, 1.3, 0.5, 0.3 }, { 4, 2.55, 0.5, 0.16 }, { 5, 0.55, 0.5, 0.3 },
+      { 5, 1.3, 0.5, 0.3 }, { 5, 2.55, 0.5, 0.16 } });
+  ExplorationOptions options;
+  CellExploration e;
+  tcr::explore_cell(b, options, {}, e);
+  ASSERT_TRUE(e.ok) << e.error;
+  std::vector<double> f = e.probability;
+  std::uint64_t state = 12345;
+  for (std::size_t v = 0; v < f.size(); ++v)
+  {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    const double noise = static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5;
+    if (e.mesh.seed[v] < 0)
+    {
+      f[v] = std::min(0.99, std::max(0.01, f[v] + 0.08 * noise));
+    }
+  }
+  tcr::CellContourTree tree;
+  std::string message;
+  ASSERT_TRUE(tcr::cell_contour_tree(e.mesh, f, tree, message)) << message;
+  tcr::TetTopology topology;
+  tcr::tet_topology(e.mesh.tets, topology);
+  int carried = 0, measured = 0;
+  for (std::size_t i = 0; i < tree.topologies.size(); ++i)
+  {
+    const tcr::ContourTopology& t = tree.topologies[i];
+    carried += i > 0 && tree.topologies[i - 1].arc == t.arc ? 1 : 0;
+    tcr::LevelSet levelSet;
+    tcr::extract_level_set(
+      e.mesh, topology, tree.nodeOfVertex, tree.nodeValue, t.level, levelSet);
+    const tcr::LevelSetComponent* match = nullptr;
+    for (const auto& c : levelSet.components)
+    {
+      if (!match && c.loops == t.loops)
+      {
+        match = &c;
+      }
+    }
+    if (!match || t.loops.empty())
+    {
+      EXPECT_EQ(t.genus, -1) << "stretch " << i;
+      continue;
+    }
+    ++measured;
+    EXPECT_EQ(t.euler, match->euler()) << "stretch " << i;
+    EXPECT_EQ(t.boundaryCurves, match->boundaryCurves) << "stretch " << i;
+    EXPECT_EQ(t.genus, t.boundaryCurves == static_cast<int>(t.loops.size()) ? match->genus() : -1)
+      << "stretch " << i;
+  }
+  EXPECT_GE(carried, 20) << tree.topologies.size() << " stretches";
+  EXPECT_GE(measured, 20);
+}
