@@ -159,6 +159,18 @@ bool answer(const std::vector<std::array<double, 3>>& points,
     write_all(fd, result.tets.data(), result.tets.size() * sizeof(int));
 }
 
+// The file this code was loaded from: the library's path, or the executable's when it is
+// compiled into one (the helper itself).
+std::string loaded_from()
+{
+  Dl_info info;
+  if (::dladdr(reinterpret_cast<void*>(&tetgen_helper_main), &info) && info.dli_fname)
+  {
+    return info.dli_fname;
+  }
+  return std::string();
+}
+
 std::string find_helper()
 {
   const char* env = std::getenv("TOPORECON_HELPER");
@@ -167,10 +179,9 @@ std::string find_helper()
     return (*env && ::access(env, X_OK) == 0) ? std::string(env) : std::string();
   }
   std::vector<std::string> folders;
-  Dl_info info;
-  if (::dladdr(reinterpret_cast<void*>(&tetgen_helper_main), &info) && info.dli_fname)
+  const std::string library = loaded_from();
+  if (!library.empty())
   {
-    std::string library = info.dli_fname;
     const std::size_t slash = library.rfind('/');
     const std::string folder = slash == std::string::npos ? "." : library.substr(0, slash);
     folders.push_back(folder);
@@ -346,6 +357,17 @@ std::string run_tetgen(const std::vector<std::array<double, 3>>& points,
 const std::string& helper_path()
 {
   static const std::string path = find_helper();
+  return path;
+}
+
+const std::string& logic_library_path()
+{
+  static const std::string path = [] {
+    const std::string file = loaded_from();
+    const std::size_t slash = file.rfind('/');
+    const std::string name = slash == std::string::npos ? file : file.substr(slash + 1);
+    return name.find(".so") != std::string::npos ? file : std::string();
+  }();
   return path;
 }
 

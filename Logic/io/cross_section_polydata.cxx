@@ -922,10 +922,11 @@ vtkSmartPointer<vtkPolyData> read_polydata_file(const std::string& path, std::st
     // VTK 9.1's legacy reader crashes on some corrupt binary files (found by the fuzz replay,
     // in vtkPolyDataReader::ReadMeshSimple): it reads them in the helper process, and what
     // comes back is VTK's own binary output of what it read, which reads safely here.
-    if (!helper_path().empty())
+    if (!helper_path().empty() && !logic_library_path().empty())
     {
       std::string bytes;
-      const std::string failure = run_helper_command({ "--read-polydata", path }, 120.0, bytes);
+      const std::string failure =
+        run_helper_command({ "--read-polydata", logic_library_path(), path }, 120.0, bytes);
       if (!failure.empty())
       {
         set_error(error, path + ": VTK's legacy reader " + failure +
@@ -1013,3 +1014,9 @@ bool write_polydata_file(vtkPolyData* polydata, const std::string& path, std::st
 }
 
 } // namespace tcr
+
+int tcr_polydata_reader_main(const char* path)
+{
+  return tcr::polydata_reader_main(path ? path : "");
+}
+

@@ -76,4 +76,9 @@ VTKTOPORECONLOGIC_EXPORT bool write_polydata_file(
 
 } // namespace tcr
 
+/// polydata_reader_main under a plain name, for the helper, which loads this library at run
+/// time (dlopen) for that mode only: its TetGen mode, started once per cell, links TetGen alone.
+extern "C" VTKTOPORECONLOGIC_EXPORT int tcr_polydata_reader_main(const char* path);
+
+
 #endif
