@@ -1,5 +1,6 @@
 // Local repair of a fairing step, see intersection_repair.h.
 #include "surfacing/intersection_repair.h"
+#include "surfacing/intersection_tester.h"
 
 #include <algorithm>
 #include <cmath>
@@ -27,12 +28,16 @@ Eigen::Vector3d triangle_normal(const std::array<int, 3>& t, const std::vector<E
   return (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]);
 }
 
-// The squashed triangles and the intersecting pairs of `after` (one exact test).
+// The squashed triangles and the intersecting pairs of `after`: all of them on the first test,
+// then only what the round's moved triangles can have changed.
 Defects test_step(const std::vector<std::array<int, 3>>& triangles,
   const std::vector<Eigen::Vector3d>& before,
   const std::vector<Eigen::Vector3d>& after,
   double meanArea,
-  const IntersectionRepairOptions& options)
+  const IntersectionRepairOptions& options,
+  IntersectionTester& tester,
+  const std::vector<int>* moved,
+  const TrianglePairs& previous)
 {
   Defects d;
   for (std::size_t t = 0; t < triangles.size(); ++t)
@@ -48,23 +53,43 @@ Defects test_step(const std::vector<std::array<int, 3>>& triangles,
       d.squashed.push_back(static_cast<int>(t));
     }
   }
-  TriangleSurface moved;
-  moved.points = after;
-  moved.triangles = triangles;
-  d.checked = self_intersecting_pairs(moved, d.pairList);
+  d.checked = moved ? tester.set_points(after) : tester.build(after, triangles);
+  if (d.checked)
+  {
+    if (moved)
+    {
+      tester.pairs_after_move(*moved, previous, d.pairList);
+    }
+    else
+    {
+      tester.all_pairs(d.pairList);
+    }
+  }
   d.pairs = static_cast<int>(d.pairList.size());
   return d;
 }
 
-// Fills d.triangles and d.count with the defects `before` did not have; `allowedPairs` are
-// before's intersecting pairs (sorted).
-void classify(Defects& d, const std::vector<std::pair<int, int>>& allowedPairs)
+// Fills d.triangles and d.count with the defects `before` did not have: a pair is allowed when
+// its two triangles intersected before the step too (tested on `before`, among the pairs'
+// triangles only).
+void classify(Defects& d, const IntersectionTester* before)
 {
+  TrianglePairs allowed;
+  if (before && !d.pairList.empty())
+  {
+    std::vector<int> range;
+    for (const std::pair<int, int>& pair : d.pairList)
+    {
+      range.push_back(pair.first);
+      range.push_back(pair.second);
+    }
+    before->pairs_within(range, allowed);
+  }
   std::vector<int> found = d.squashed;
   d.count = static_cast<int>(d.squashed.size());
   for (const std::pair<int, int>& pair : d.pairList)
   {
-    if (!std::binary_search(allowedPairs.begin(), allowedPairs.end(), pair))
+    if (!std::binary_search(allowed.begin(), allowed.end(), pair))
     {
       found.push_back(pair.first);
       found.push_back(pair.second);
@@ -93,21 +118,17 @@ void repair_step_defects(const std::vector<std::array<int, 3>>& triangles,
   const double meanArea = triangles.empty() ? 0.0 : areaSum / static_cast<double>(triangles.size());
 
   // Cheap exit first: most steps make no defect at all, and then before's pairs are not needed.
-  Defects defects = test_step(triangles, before, after, meanArea, options);
-  classify(defects, {});
+  IntersectionTester tester;
+  Defects defects = test_step(triangles, before, after, meanArea, options, tester, nullptr, {});
+  classify(defects, nullptr);
   report.checked = defects.checked;
   report.pairsAfter = defects.pairs;
   if (defects.triangles.empty())
   {
     return;
   }
-  std::vector<std::pair<int, int>> allowed;
-  {
-    TriangleSurface old;
-    old.points = before;
-    old.triangles = triangles;
-    self_intersecting_pairs(old, allowed);
-  }
+  IntersectionTester old;
+  const IntersectionTester* allowed = old.build(before, triangles) ? &old : nullptr;
   classify(defects, allowed); // `after` is unchanged: its pairs are known already
   report.defects = defects.count;
   report.pairsAfter = defects.pairs;
@@ -124,6 +145,14 @@ void repair_step_defects(const std::vector<std::array<int, 3>>& triangles,
     {
       neighbours[t[k]].push_back(t[(k + 1) % 3]);
       neighbours[t[k]].push_back(t[(k + 2) % 3]);
+    }
+  }
+  std::vector<std::vector<int>> trianglesOf(nv);
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    for (const int v : triangles[t])
+    {
+      trianglesOf[v].push_back(static_cast<int>(t));
     }
   }
   const std::vector<Eigen::Vector3d> stepped = after;
@@ -148,13 +177,22 @@ void repair_step_defects(const std::vector<std::array<int, 3>>& triangles,
     // Damping rounds halve the region's moves; after them, the region goes back fully. A vertex
     // that already went back stays back, so every full round adds a vertex or ends the defects.
     const bool full = round >= options.dampingRounds;
+    std::vector<int> moved;
     for (int v : region)
     {
       keep[v] = full ? 0.0 : std::min(keep[v], std::ldexp(1.0, -(round + 1)));
-      after[v] = before[v] + keep[v] * (stepped[v] - before[v]);
+      const Eigen::Vector3d p = before[v] + keep[v] * (stepped[v] - before[v]);
+      if (p != after[v])
+      {
+        after[v] = p;
+        moved.insert(moved.end(), trianglesOf[v].begin(), trianglesOf[v].end());
+      }
     }
+    std::sort(moved.begin(), moved.end());
+    moved.erase(std::unique(moved.begin(), moved.end()), moved.end());
     ++round;
-    defects = test_step(triangles, before, after, meanArea, options);
+    const TrianglePairs previous = std::move(defects.pairList);
+    defects = test_step(triangles, before, after, meanArea, options, tester, &moved, previous);
     classify(defects, allowed);
     if (!defects.checked)
     {
@@ -174,7 +212,19 @@ void repair_step_defects(const std::vector<std::array<int, 3>>& triangles,
     }
   }
   report.rounds = round;
-  report.pairsAfter = undoneAll ? static_cast<int>(allowed.size()) : defects.pairs;
+  if (undoneAll)
+  {
+    TrianglePairs pairs;
+    if (allowed)
+    {
+      allowed->all_pairs(pairs);
+    }
+    report.pairsAfter = static_cast<int>(pairs.size());
+  }
+  else
+  {
+    report.pairsAfter = defects.pairs;
+  }
   for (std::size_t v = 0; v < nv; ++v)
   {
     if (keep[v] < 1.0 && stepped[v] != before[v])

@@ -3,6 +3,7 @@
 // cycle (interior) or one path (on a boundary). Geometry (self-intersections, distances of the
 // curve vertices) goes through CGAL with exact predicates.
 #include "surfacing/surface_checks.h"
+#include "surfacing/intersection_tester.h"
 #include "core/union_find.h"
 
 #include <CGAL/AABB_traits.h>
@@ -154,45 +155,12 @@ bool self_intersecting_pairs(
   const TriangleSurface& surface, std::vector<std::pair<int, int>>& pairs)
 {
   pairs.clear();
-  using Mesh = CGAL::Surface_mesh<Point3>;
-  Mesh mesh;
-  const int nv = static_cast<int>(surface.points.size());
-  std::vector<Mesh::Vertex_index> ids(nv);
-  for (int v = 0; v < nv; ++v)
+  IntersectionTester tester;
+  if (!tester.build(surface.points, surface.triangles))
   {
-    const Eigen::Vector3d& p = surface.points[v];
-    if (!p.allFinite())
-    {
-      return false;
-    }
-    ids[v] = mesh.add_vertex(Point3(p.x(), p.y(), p.z()));
+    return false;
   }
-  for (const std::array<int, 3>& tri : surface.triangles)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      if (tri[k] < 0 || tri[k] >= nv)
-      {
-        return false;
-      }
-    }
-    if (mesh.add_face(ids[tri[0]], ids[tri[1]], ids[tri[2]]) == Mesh::null_face())
-    {
-      return false;
-    }
-  }
-  // Faces are numbered in the order they were added, so a face index is a triangle index.
-  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> found;
-  CGAL::Polygon_mesh_processing::self_intersections<CGAL::Sequential_tag>(
-    mesh, std::back_inserter(found));
-  pairs.reserve(found.size());
-  for (const auto& [f, g] : found)
-  {
-    const int a = static_cast<int>(f.idx());
-    const int b = static_cast<int>(g.idx());
-    pairs.emplace_back(std::min(a, b), std::max(a, b));
-  }
-  std::sort(pairs.begin(), pairs.end());
+  tester.all_pairs(pairs);
   return true;
 }
 

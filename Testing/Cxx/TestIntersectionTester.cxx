@@ -1,0 +1,131 @@
+// The repeated self-intersection test (intersection_tester.h): after random moves of a few
+// vertices of two close sheets, the pairs found by re-testing only the moved triangles equal a
+// full test of the moved surface; a test within a range finds exactly the full test's pairs
+// inside it; a mesh with a non-finite point or a bad index is refused.
+#include "surfacing/intersection_tester.h"
+#include "surfacing/surface_checks.h"
+#include "surface_test_meshes.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+
+namespace
+{
+// Two 9 x 9 sheets 0.1 apart, so that moves of +-0.3 make and remove crossings.
+tcr::TriangleSurface close_sheets()
+{
+  tcr::TriangleSurface a = tcr_test::flat_grid(9);
+  const int n = static_cast<int>(a.points.size());
+  const tcr::TriangleSurface b = a;
+  for (const Eigen::Vector3d& p : b.points)
+  {
+    a.points.push_back(p + Eigen::Vector3d(0, 0, 0.1));
+  }
+  for (const auto& t : b.triangles)
+  {
+    a.triangles.push_back({ t[0] + n, t[1] + n, t[2] + n });
+  }
+  return a;
+}
+
+struct Random
+{
+  std::uint64_t state = 2026;
+  double uniform()
+  {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  }
+};
+
+tcr::TrianglePairs full_test(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 3>>& triangles)
+{
+  tcr::TrianglePairs pairs;
+  EXPECT_TRUE(tcr::self_intersecting_pairs(tcr::TriangleSurface{ points, triangles }, pairs));
+  return pairs;
+}
+} // namespace
+
+TEST(IntersectionTester, ReTestingTheMovedTrianglesEqualsAFullTest)
+{
+  const tcr::TriangleSurface s = close_sheets();
+  tcr::IntersectionTester tester;
+  ASSERT_TRUE(tester.build(s.points, s.triangles));
+  std::vector<std::vector<int>> trianglesOf(s.points.size());
+  for (std::size_t t = 0; t < s.triangles.size(); ++t)
+  {
+    for (const int v : s.triangles[t])
+    {
+      trianglesOf[v].push_back(static_cast<int>(t));
+    }
+  }
+  std::vector<Eigen::Vector3d> points = s.points;
+  tcr::TrianglePairs pairs;
+  tester.all_pairs(pairs);
+  EXPECT_TRUE(pairs.empty());
+  Random random;
+  int crossings = 0;
+  for (int trial = 0; trial < 40; ++trial)
+  {
+    std::vector<int> moved;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int v = static_cast<int>(random.uniform() * static_cast<double>(points.size()));
+      points[v].z() += 0.6 * (random.uniform() - 0.5);
+      moved.insert(moved.end(), trianglesOf[v].begin(), trianglesOf[v].end());
+    }
+    ASSERT_TRUE(tester.set_points(points));
+    tcr::TrianglePairs next;
+    tester.pairs_after_move(moved, pairs, next);
+    const tcr::TrianglePairs expected = full_test(points, s.triangles);
+    EXPECT_EQ(next, expected) << "trial " << trial;
+    crossings += expected.empty() ? 0 : 1;
+    pairs = next;
+  }
+  EXPECT_GE(crossings, 10) << "the moves must make crossings for the test to mean anything";
+}
+
+TEST(IntersectionTester, ARangeFindsTheFullTestsPairsInsideIt)
+{
+  tcr::TriangleSurface s = close_sheets();
+  s.points[81 + 4 * 9 + 4].z() = -0.3; // the upper sheet's centre through the lower one
+  tcr::IntersectionTester tester;
+  ASSERT_TRUE(tester.build(s.points, s.triangles));
+  tcr::TrianglePairs all;
+  tester.all_pairs(all);
+  ASSERT_FALSE(all.empty());
+  EXPECT_EQ(all, full_test(s.points, s.triangles));
+  std::vector<int> range;
+  for (int t = 0; t < static_cast<int>(s.triangles.size()); t += 2)
+  {
+    range.push_back(t);
+  }
+  tcr::TrianglePairs within;
+  tester.pairs_within(range, within);
+  tcr::TrianglePairs expected;
+  for (const auto& pair : all)
+  {
+    if (pair.first % 2 == 0 && pair.second % 2 == 0)
+    {
+      expected.push_back(pair);
+    }
+  }
+  EXPECT_EQ(within, expected);
+  EXPECT_LT(within.size(), all.size());
+}
+
+TEST(IntersectionTester, RefusesNonFinitePointsAndBadIndices)
+{
+  tcr::TriangleSurface s = close_sheets();
+  tcr::IntersectionTester tester;
+  ASSERT_TRUE(tester.build(s.points, s.triangles));
+  std::vector<Eigen::Vector3d> points = s.points;
+  points[3].x() = std::nan("");
+  EXPECT_FALSE(tester.set_points(points));
+  EXPECT_FALSE(tester.set_points({ Eigen::Vector3d::Zero() }));
+  EXPECT_FALSE(tester.build(points, s.triangles));
+  s.triangles[5][1] = static_cast<int>(s.points.size());
+  EXPECT_FALSE(tester.build(s.points, s.triangles));
+}
