@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <vtkSMPTools.h>
+
 #include <chrono>
 
 namespace tcr
@@ -254,22 +256,39 @@ bool PipelineRun::surface()
 {
   Clock::time_point start = Clock::now();
   p.stage(0.70, 0.05);
+  // Cells are extracted side by side, each into its own slot, and gathered in cell order (the
+  // first failing cell's message), so the result does not depend on the thread count.
+  std::vector<Tile> cellTiles(result.cells);
+  std::vector<std::string> cellErrors(result.cells);
+  std::vector<char> extracted(result.cells, 0);
+  vtkSMPTools::For(0, result.cells, 1,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType c = begin; c < end; ++c)
+      {
+        const int k = result.selection.chosen[c];
+        if (k >= 0) // else a loop-less cell: the empty tile
+        {
+          extracted[c] = extract_tile(exploration.cells[c], exploration.cells[c].candidates[k],
+                           static_cast<int>(c), options.extraction, cellTiles[c], cellErrors[c])
+            ? 1
+            : 0;
+        }
+      }
+    });
   std::vector<Tile> tiles;
   std::string error;
   for (int c = 0; c < result.cells; ++c)
   {
-    const int k = result.selection.chosen[c];
-    if (k < 0)
+    if (result.selection.chosen[c] < 0)
     {
-      continue; // a loop-less cell: the empty tile
+      continue;
     }
-    Tile tile;
-    if (!extract_tile(exploration.cells[c], exploration.cells[c].candidates[k], c,
-          options.extraction, tile, error))
+    if (!extracted[c])
     {
-      return finish(ReconstructionStatus::Failed, "surfacing: " + error);
+      return finish(ReconstructionStatus::Failed, "surfacing: " + cellErrors[c]);
     }
-    tiles.push_back(std::move(tile));
+    tiles.push_back(std::move(cellTiles[c]));
   }
   GlueReport glueReport;
   if (!glue_tiles(tiles, glued, glueReport, error))
