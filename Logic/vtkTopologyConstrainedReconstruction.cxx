@@ -102,9 +102,13 @@ int vtkTopologyConstrainedReconstruction::RequestData(
   tcr::ReconstructionResult result;
   try
   {
+    if (this->CancelFlag)
+    {
+      options.cancelRequested = [flag = this->CancelFlag]() { return flag->load(); };
+    }
     tcr::reconstruct(set, options, intensity, result, [this](double fraction) {
       this->UpdateProgress(fraction);
-      return !this->GetAbortExecute();
+      return !this->GetAbortExecute() && !(this->CancelFlag && this->CancelFlag->load());
     });
   }
   catch (const std::exception& e)

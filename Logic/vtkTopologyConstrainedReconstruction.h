@@ -41,6 +41,8 @@
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkTopoReconLogicModule.h"
 
+#include <atomic>
+
 #include <string>
 
 class VTKTOPORECONLOGIC_EXPORT vtkTopologyConstrainedReconstruction : public vtkPolyDataAlgorithm
@@ -117,6 +119,13 @@ public:
   /// The genus of the last output (-1 when there is none).
   vtkGetMacro(AchievedGenus, int);
 
+#ifndef __VTK_WRAP__
+  /// A flag another thread sets to cancel (C++ only; not owned, null for none). The worker
+  /// threads read it before each cell, so a cancel does not wait for the next progress event as
+  /// AbortExecute does.
+  void SetCancelFlag(const std::atomic<bool>* flag) { this->CancelFlag = flag; }
+#endif
+
 protected:
   vtkTopologyConstrainedReconstruction();
   ~vtkTopologyConstrainedReconstruction() override = default;
@@ -136,6 +145,7 @@ protected:
   int AchievedGenus = -1;
   std::string Report;
   std::string LastError;
+  const std::atomic<bool>* CancelFlag = nullptr;
 
 private:
   vtkTopologyConstrainedReconstruction(const vtkTopologyConstrainedReconstruction&) = delete;

@@ -160,6 +160,7 @@ void TopoReconViewerWindow::apply()
   Options.fairing.iterations = Panel->smoothingIterations();
   Options.beamWidth = Panel->beamWidth();
   CancelRequested = false;
+  Options.cancelRequested = [this]() { return CancelRequested.load(); }; // between cells too
   Result = std::make_unique<tcr::ReconstructionResult>();
   Panel->setRunning(true);
   // The worker owns copies of its inputs; it talks to the window only through queued calls.

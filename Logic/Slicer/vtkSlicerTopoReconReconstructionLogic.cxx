@@ -219,6 +219,8 @@ bool vtkSlicerTopoReconReconstructionLogic::Apply(vtkMRMLTopoReconParametersNode
     }
   });
   filter->AddObserver(vtkCommand::ProgressEvent, progress);
+  filter->SetCancelFlag(&this->CancelRequested); // read between cells too
+
   filter->Update();
 
   const std::string report = filter->GetReport();

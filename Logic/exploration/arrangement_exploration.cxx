@@ -7,6 +7,7 @@
 
 #include "exploration/cell_boundary.h"
 
+#include <atomic>
 #include <vtkSMPTools.h>
 
 #include <nlohmann/json.hpp>
@@ -67,6 +68,7 @@ bool explore_arrangement(const Arrangement& arrangement,
   result.cells.resize(nCells);
   const std::size_t batch =
     std::max<std::size_t>(1, 2 * static_cast<std::size_t>(vtkSMPTools::GetEstimatedNumberOfThreads()));
+  std::atomic<bool> stop{ false };
   for (std::size_t first = 0; first < work.size(); first += batch)
   {
     const std::size_t last = std::min(work.size(), first + batch);
@@ -75,6 +77,11 @@ bool explore_arrangement(const Arrangement& arrangement,
         for (vtkIdType i = begin; i < end; ++i)
         {
           const int c = work[i];
+          if (stop.load() || (options.cancelRequested && options.cancelRequested()))
+          {
+            stop = true; // the cells left in this batch are not explored
+            continue;
+          }
           // An exception must not leave a worker thread (it would end the host program): it
           // becomes this cell's error, reported by the calling thread below.
           try
@@ -93,7 +100,7 @@ bool explore_arrangement(const Arrangement& arrangement,
           }
         }
       });
-    if (progress && !progress(static_cast<double>(last) / work.size()))
+    if (stop.load() || (progress && !progress(static_cast<double>(last) / work.size())))
     {
       error = "cancelled";
       return false;

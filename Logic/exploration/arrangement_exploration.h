@@ -26,6 +26,9 @@ struct ArrangementExplorationOptions
 {
   TriangulationOptions triangulation;
   ExplorationOptions exploration;
+  // Polled by the worker threads before each cell, so that a cancel does not wait for a batch
+  // of cells to end: must be thread safe (read an atomic flag). Empty: only `progress` cancels.
+  std::function<bool()> cancelRequested;
 };
 
 struct ArrangementExploration

@@ -206,10 +206,16 @@ bool PipelineRun::explore()
   p.stage(0.05, 0.60);
   ArrangementExplorationOptions exploreOptions = options.exploration;
   exploreOptions.exploration.randomWalk.beta = intensity ? options.beta : 0.0;
+  if (options.cancelRequested)
+  {
+    exploreOptions.cancelRequested = options.cancelRequested;
+  }
   std::string error;
   if (!explore_arrangement(arrangement, exploreOptions, intensity, exploration, error, std::ref(p)))
   {
-    return p.cancelled ? cancelled() : finish(ReconstructionStatus::Failed, "exploration: " + error);
+    const bool polled = options.cancelRequested && options.cancelRequested();
+    return p.cancelled || polled ? cancelled()
+                                 : finish(ReconstructionStatus::Failed, "exploration: " + error);
   }
   timed("explore", start);
   for (const std::string& w : exploration.warnings)

@@ -38,6 +38,9 @@ struct ReconstructionOptions
   TileExtractionOptions extraction;
   FairingOptions fairing; // iterations = 0 keeps the raw glued tiles
   bool checkSelfIntersections = true;
+  // Polled from worker threads (exploration: before each cell); must be thread safe (read an
+  // atomic). A cancel through `progress` alone waits for the next progress report.
+  std::function<bool()> cancelRequested;
 };
 
 enum class ReconstructionStatus

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 namespace
 {
 struct Explored
@@ -101,6 +103,34 @@ TEST(ArrangementExploration, CancelStopsBetweenBatches)
     tcr::IntensitySampler(), exploration, error, [&](double) { return ++calls < 1; }));
   EXPECT_EQ(error, "cancelled");
   EXPECT_EQ(calls, 1);
+}
+
+TEST(ArrangementExploration, ACancelFlagStopsInsideABatch)
+{
+  // The flag is polled by the workers before each cell: once it is set, no further cell starts,
+  // even in the middle of a batch, and the run ends "cancelled" before any progress report.
+  tcr::CrossSectionSet set = tcr_test::generated_sections("torus", "orthogonal");
+  ASSERT_TRUE(tcr::validate_cross_sections(set).ok());
+  tcr::Arrangement arrangement;
+  std::string error;
+  ASSERT_TRUE(tcr::build_arrangement(set, tcr::ArrangementOptions(), arrangement, error));
+  tcr::ArrangementExplorationOptions options;
+  std::atomic<int> polls{ 0 };
+  options.cancelRequested = [&polls]() { return ++polls > 1; }; // one cell, then cancel
+  tcr::ArrangementExploration exploration;
+  int reports = 0;
+  EXPECT_FALSE(tcr::explore_arrangement(arrangement, options, tcr::IntensitySampler(), exploration,
+    error, [&](double) { return ++reports > 0; }));
+  EXPECT_EQ(error, "cancelled");
+  EXPECT_EQ(reports, 0);
+  int explored = 0, withLoops = 0;
+  for (std::size_t c = 0; c < exploration.cells.size(); ++c)
+  {
+    explored += exploration.cells[c].mesh.tets.empty() ? 0 : 1;
+    withLoops += exploration.boundaries[c].loopCount > 0 ? 1 : 0;
+  }
+  EXPECT_LE(explored, 2) << "at most the cells already started (one per thread)";
+  EXPECT_GT(withLoops, 4) << "the cells a batch would have explored";
 }
 
 // The paper's examples with the genus their authors asked for (data README).
