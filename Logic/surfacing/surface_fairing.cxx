@@ -663,6 +663,7 @@ private:
         flow.time =
           Report.flowLengthScale > 0.0 ? Options.denseCurvesDiffusionTime : Options.diffusionTime;
         flow.lengthScale = Report.flowLengthScale;
+        flow.factorize = flow.time >= Options.factorizeFromTime;
         flow.curvatureSmoothing = Options.curvatureSmoothing *
           (Report.flowLengthScale > 0.0 ? Report.flowLengthScale : Report.targetEdgeLength);
         DiffusionFlowReport flowReport;

@@ -86,6 +86,12 @@ struct FairingOptions
   // are needles, and steps of 10-100 h^4 folded the surface there (a torus cut by 8 parallel
   // planes at the generator's default resolution: 257-509 folded edges against 72 at 2 h^4).
   double denseCurvesDiffusionTime = 2.0;
+  // Steps of at least this many h^4 are solved by a sparse LDLT factorisation (one for the
+  // three coordinates) instead of conjugate gradients, whose iterations grow with the step's
+  // condition number (t / h^4): the 100 h^4 steps took 2x as long by CG on the paper's mug and
+  // knot, for the same surface within 0.01 degrees of dihedral angle. The short steps keep CG
+  // (faster at 2 h^4, Docs/Surfacing.md).
+  double factorizeFromTime = 10.0;
   // Shape steps, before each iteration's flow steps (diffusion mode): one long step of the same
   // flow, of time (shapeLength x the surface's mean thickness 3 V / A)^4, moving the vertices
   // along their normals only. The short steps smooth at the mesh's scale; the random walk's
