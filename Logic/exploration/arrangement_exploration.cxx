@@ -2,17 +2,18 @@
 // (or all inside), the indicator is constant, and the only tile is the empty one, which the
 // selection takes for a cell without candidates. That skips most of the box's margin cells.
 // The rest run in batches of a few cells per thread so that progress and cancel are seen from
-// the calling thread between batches (STYLE.md: no VTK events from workers).
+// the calling thread between batches (STYLE.md: no VTK events from workers); a thread-safe
+// cancel flag, when given, is also read by the workers before each cell.
 #include "exploration/arrangement_exploration.h"
 
 #include "exploration/cell_boundary.h"
 
-#include <atomic>
 #include <vtkSMPTools.h>
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 
 namespace tcr
