@@ -438,6 +438,7 @@ std::string reconstruction_report_json(const ReconstructionResult& r, const Reco
     { "defectsRepaired", f.defectsRepaired }, { "verticesDamped", f.verticesDamped },
     { "verticesReverted", f.verticesReverted }, { "targetEdgeLength", f.targetEdgeLength },
     { "curveVerticesInserted", f.curveVerticesInserted },
+    { "needleCurves", f.needleCurves },
     { "rawDihedralMeanDegrees", f.inputQuality.dihedralMean },
     { "rawCurveEdgeDihedralMeanDegrees", f.inputQuality.curveDihedralMean },
     { "seconds", f.seconds }, { "remeshSeconds", f.remeshSeconds },

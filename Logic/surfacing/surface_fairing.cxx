@@ -262,6 +262,24 @@ double mean_length(const WorkMesh& w, bool constrainedOnly)
   return n > 0 ? sum / n : 0.0;
 }
 
+// Whether more than 1 % of the curve edges are shorter than a tenth of `meanLength` (their
+// mean): marching-squares contours, on whose tiny edges long flow steps fold the surface.
+bool has_needle_edges(const WorkMesh& w, double meanLength)
+{
+  int edges = 0, needles = 0;
+  for (Mesh::Edge_index e : w.mesh.edges())
+  {
+    if (w.constrained[e])
+    {
+      ++edges;
+      const double length = std::sqrt(
+        CGAL::squared_distance(w.mesh.point(w.mesh.vertex(e, 0)), w.mesh.point(w.mesh.vertex(e, 1))));
+      needles += length < 0.1 * meanLength ? 1 : 0;
+    }
+  }
+  return needles > 0.01 * edges;
+}
+
 // One Taubin lambda|mu pair (umbrella weights) on the arrays.
 std::vector<Eigen::Vector3d> taubin_pair(
   const TriangleSurface& s, const std::vector<char>& fixed, double lambda, double mu)
@@ -660,8 +678,7 @@ private:
       case FairingSmoothing::SurfaceDiffusion:
       {
         DiffusionFlowOptions flow;
-        flow.time =
-          Report.flowLengthScale > 0.0 ? Options.denseCurvesDiffusionTime : Options.diffusionTime;
+        flow.time = Report.needleCurves ? Options.denseCurvesDiffusionTime : Options.diffusionTime;
         flow.lengthScale = Report.flowLengthScale;
         flow.factorize = flow.time >= Options.factorizeFromTime;
         flow.curvatureSmoothing = Options.curvatureSmoothing *
@@ -855,6 +872,7 @@ bool fair_surface(const GluedSurface& input,
       // The flow keeps smoothing at the curves' scale: on a coarser mesh a step in units of
       // its own edge length would smooth the shape itself away (thin parts became spikes).
       report.flowLengthScale = curves;
+      report.needleCurves = has_needle_edges(w, curves);
     }
   }
   if (!(report.targetEdgeLength > 0.0))

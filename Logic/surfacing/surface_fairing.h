@@ -81,10 +81,12 @@ struct FairingOptions
   // The shape step keeps the target 0: at its long scale the target inflated the oblique
   // sphere's large cells (IoU 0.964 -> 0.95).
   double curvatureSmoothing = 3.0;
-  // The step on a coarsened mesh (curves denser than the requested density, as segmentation
-  // contours are): their edges run down to a thousandth of their mean, the triangles on them
-  // are needles, and steps of 10-100 h^4 folded the surface there (a torus cut by 8 parallel
-  // planes at the generator's default resolution: 257-509 folded edges against 72 at 2 h^4).
+  // The step on a coarsened mesh whose curves have needle edges (FairingReport::needleCurves:
+  // marching-squares contours, whose edges run down to a thousandth of their mean): the
+  // triangles on them are needles, and steps of 10-100 h^4 folded the surface there (a torus
+  // cut by 8 parallel planes at the generator's default resolution: 257-509 folded edges
+  // against 72 at 2 h^4). Evenly sampled dense curves (the paper's chicks) take diffusionTime:
+  // across their curve edges 3.0 -> 2.2 and 2.6 -> 1.9 times the mean dihedral angle.
   double denseCurvesDiffusionTime = 2.0;
   // Steps of at least this many h^4 are solved by a sparse LDLT factorisation (one for the
   // three coordinates) instead of conjugate gradients, whose iterations grow with the step's
@@ -132,6 +134,9 @@ struct FairingReport
   int curveVerticesInserted = 0; // on curve edges longer than 4/3 of the target (fixed)
   double targetEdgeLength = 0.0;
   double flowLengthScale = 0.0; // h of the flow's step (the curves' sampling; 0: mean edge)
+  // Coarsened curves with more than 1 % of their edges under a tenth of the mean (marching-squares
+  // contours): the flow keeps short steps there (denseCurvesDiffusionTime).
+  bool needleCurves = false;
   SurfaceReport input;          // check of the input
   SurfaceReport output;         // check of the result
   SurfaceQuality inputQuality;  // dihedral angles of the input (curve edges apart)
