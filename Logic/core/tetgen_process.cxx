@@ -366,7 +366,8 @@ const std::string& logic_library_path()
     const std::string file = loaded_from();
     const std::size_t slash = file.rfind('/');
     const std::string name = slash == std::string::npos ? file : file.substr(slash + 1);
-    return name.find(".so") != std::string::npos ? file : std::string();
+    const bool shared = name.find(".so") != std::string::npos || name.find(".dylib") != std::string::npos;
+    return shared ? file : std::string();
   }();
   return path;
 }
