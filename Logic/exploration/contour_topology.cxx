@@ -785,15 +785,10 @@ public:
   }
 
 private:
-  bool side(int v) const
-  {
-    const int n = Tree.nodeOfVertex[v];
-    const double x = Tree.nodeValue[n];
-    return x > Level.value || (x == Level.value && n > Level.tieBreak);
-  }
   bool crossed(int e) const
   {
-    return side(Topology.edges[e][0]) != side(Topology.edges[e][1]);
+    return above(Tree.nodeOfVertex, Tree.nodeValue, Topology.edges[e][0], Level) !=
+      above(Tree.nodeOfVertex, Tree.nodeValue, Topology.edges[e][1], Level);
   }
   void mark(int e)
   {
