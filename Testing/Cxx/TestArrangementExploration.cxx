@@ -22,12 +22,18 @@ struct Explored
   tcr::ArrangementExploration exploration;
 };
 
-void explore(tcr::CrossSectionSet set, Explored& e)
+void arrange(tcr::CrossSectionSet set, tcr::Arrangement& arrangement)
 {
   const tcr::ValidationReport report = tcr::validate_cross_sections(set);
   ASSERT_TRUE(report.ok()) << report.first_error();
   std::string error;
-  ASSERT_TRUE(tcr::build_arrangement(set, tcr::ArrangementOptions(), e.arrangement, error)) << error;
+  ASSERT_TRUE(tcr::build_arrangement(set, tcr::ArrangementOptions(), arrangement, error)) << error;
+}
+
+void explore(tcr::CrossSectionSet set, Explored& e)
+{
+  ASSERT_NO_FATAL_FAILURE(arrange(std::move(set), e.arrangement));
+  std::string error;
   ASSERT_TRUE(tcr::explore_arrangement(e.arrangement, tcr::ArrangementExplorationOptions(),
     tcr::IntensitySampler(), e.exploration, error))
     << error;
@@ -92,11 +98,9 @@ TEST(ArrangementExploration, ParallelTorusSlicesOfferBothGenera)
 
 TEST(ArrangementExploration, CancelStopsBetweenBatches)
 {
-  tcr::CrossSectionSet set = tcr_test::generated_sections("torus", "orthogonal");
-  ASSERT_TRUE(tcr::validate_cross_sections(set).ok());
   tcr::Arrangement arrangement;
+  ASSERT_NO_FATAL_FAILURE(arrange(tcr_test::generated_sections("torus", "orthogonal"), arrangement));
   std::string error;
-  ASSERT_TRUE(tcr::build_arrangement(set, tcr::ArrangementOptions(), arrangement, error));
   tcr::ArrangementExploration exploration;
   int calls = 0;
   EXPECT_FALSE(tcr::explore_arrangement(arrangement, tcr::ArrangementExplorationOptions(),
@@ -109,11 +113,9 @@ TEST(ArrangementExploration, ACancelFlagStopsInsideABatch)
 {
   // The flag is polled by the workers before each cell: once it is set, no further cell starts,
   // even in the middle of a batch, and the run ends "cancelled" before any progress report.
-  tcr::CrossSectionSet set = tcr_test::generated_sections("torus", "orthogonal");
-  ASSERT_TRUE(tcr::validate_cross_sections(set).ok());
   tcr::Arrangement arrangement;
+  ASSERT_NO_FATAL_FAILURE(arrange(tcr_test::generated_sections("torus", "orthogonal"), arrangement));
   std::string error;
-  ASSERT_TRUE(tcr::build_arrangement(set, tcr::ArrangementOptions(), arrangement, error));
   tcr::ArrangementExplorationOptions options;
   std::atomic<int> polls{ 0 };
   options.cancelRequested = [&polls]() { return ++polls > 1; }; // one cell, then cancel

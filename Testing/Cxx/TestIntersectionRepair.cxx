@@ -6,29 +6,9 @@
 
 #include <gtest/gtest.h>
 
-namespace
-{
-// Two parallel 9 x 9 sheets, z = 0 and z = 1 (the second's vertices follow the first's).
-tcr::TriangleSurface two_sheets()
-{
-  tcr::TriangleSurface a = tcr_test::flat_grid(9);
-  const int n = static_cast<int>(a.points.size());
-  const tcr::TriangleSurface b = a;
-  for (const Eigen::Vector3d& p : b.points)
-  {
-    a.points.push_back(p + Eigen::Vector3d(0, 0, 1));
-  }
-  for (const auto& t : b.triangles)
-  {
-    a.triangles.push_back({ t[0] + n, t[1] + n, t[2] + n });
-  }
-  return a;
-}
-} // namespace
-
 TEST(IntersectionRepair, APiercingVertexGoesBackAndAFarMoveStays)
 {
-  const tcr::TriangleSurface s = two_sheets();
+  const tcr::TriangleSurface s = tcr_test::two_sheets(1.0);
   const int centre = 81 + 4 * 9 + 4; // the upper sheet's centre
   const int corner = 81 + 80;        // the upper sheet's far corner
   std::vector<Eigen::Vector3d> after = s.points;
@@ -50,7 +30,7 @@ TEST(IntersectionRepair, APiercingVertexGoesBackAndAFarMoveStays)
 
 TEST(IntersectionRepair, AStepWithoutDefectsIsUntouched)
 {
-  const tcr::TriangleSurface s = two_sheets();
+  const tcr::TriangleSurface s = tcr_test::two_sheets(1.0);
   std::vector<Eigen::Vector3d> after = s.points;
   for (std::size_t v = 81; v < after.size(); ++v)
   {
@@ -66,7 +46,7 @@ TEST(IntersectionRepair, AStepWithoutDefectsIsUntouched)
 
 TEST(IntersectionRepair, IntersectionsThatWereThereBeforeAreAllowed)
 {
-  tcr::TriangleSurface s = two_sheets();
+  tcr::TriangleSurface s = tcr_test::two_sheets(1.0);
   const int centre = 81 + 4 * 9 + 4;
   s.points[centre].z() = -0.5; // the surface already pierces itself
   std::vector<Eigen::Vector3d> after = s.points;

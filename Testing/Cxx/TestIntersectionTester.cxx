@@ -12,22 +12,8 @@
 
 namespace
 {
-// Two 9 x 9 sheets 0.1 apart, so that moves of +-0.3 make and remove crossings.
-tcr::TriangleSurface close_sheets()
-{
-  tcr::TriangleSurface a = tcr_test::flat_grid(9);
-  const int n = static_cast<int>(a.points.size());
-  const tcr::TriangleSurface b = a;
-  for (const Eigen::Vector3d& p : b.points)
-  {
-    a.points.push_back(p + Eigen::Vector3d(0, 0, 0.1));
-  }
-  for (const auto& t : b.triangles)
-  {
-    a.triangles.push_back({ t[0] + n, t[1] + n, t[2] + n });
-  }
-  return a;
-}
+// The sheets are 0.1 apart, so that moves of +-0.3 make and remove crossings.
+const double Gap = 0.1;
 
 struct Random
 {
@@ -50,7 +36,7 @@ tcr::TrianglePairs full_test(const std::vector<Eigen::Vector3d>& points,
 
 TEST(IntersectionTester, ReTestingTheMovedTrianglesEqualsAFullTest)
 {
-  const tcr::TriangleSurface s = close_sheets();
+  const tcr::TriangleSurface s = tcr_test::two_sheets(Gap);
   tcr::IntersectionTester tester;
   ASSERT_TRUE(tester.build(s.points, s.triangles));
   std::vector<std::vector<int>> trianglesOf(s.points.size());
@@ -89,7 +75,7 @@ TEST(IntersectionTester, ReTestingTheMovedTrianglesEqualsAFullTest)
 
 TEST(IntersectionTester, ARangeFindsTheFullTestsPairsInsideIt)
 {
-  tcr::TriangleSurface s = close_sheets();
+  tcr::TriangleSurface s = tcr_test::two_sheets(Gap);
   s.points[81 + 4 * 9 + 4].z() = -0.3; // the upper sheet's centre through the lower one
   tcr::IntersectionTester tester;
   ASSERT_TRUE(tester.build(s.points, s.triangles));
@@ -118,7 +104,7 @@ TEST(IntersectionTester, ARangeFindsTheFullTestsPairsInsideIt)
 
 TEST(IntersectionTester, RefusesNonFinitePointsAndBadIndices)
 {
-  tcr::TriangleSurface s = close_sheets();
+  tcr::TriangleSurface s = tcr_test::two_sheets(Gap);
   tcr::IntersectionTester tester;
   ASSERT_TRUE(tester.build(s.points, s.triangles));
   std::vector<Eigen::Vector3d> points = s.points;

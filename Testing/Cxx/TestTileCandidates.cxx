@@ -137,6 +137,15 @@ void check_by_flood_fill(const CellExploration& e, const ExplorationOptions& opt
   }
 }
 
+// A 3 x 1 box of the given height: discs 0, 1, 2 on the bottom, 3, 4, 5 above them on the top;
+// pair (2, 5) small and apart.
+tcr::CellBoundary figure_five_box(double height)
+{
+  return tcr::box_cell_boundary({ 0, 0, 0 }, { 3, 1, height }, 24,
+    { { 4, 0.55, 0.5, 0.3 }, { 4, 1.3, 0.5, 0.3 }, { 4, 2.55, 0.5, 0.16 }, { 5, 0.55, 0.5, 0.3 },
+      { 5, 1.3, 0.5, 0.3 }, { 5, 2.55, 0.5, 0.16 } });
+}
+
 tcr::CellBoundary two_disc_box(double height, double radius, int n)
 {
   return tcr::box_cell_boundary({ 0, 0, 0 }, { 1, 1, height }, n,
@@ -169,10 +178,7 @@ TEST(TileCandidates, TwoParallelDiscsGiveTwoCapsAndOneTube)
 
 TEST(TileCandidates, FigureFiveLikeCellHasTheThreeTubeTilingSet)
 {
-  // Discs 0, 1, 2 on the bottom, 3, 4, 5 above them on the top; pair (2, 5) small and apart.
-  const tcr::CellBoundary b = tcr::box_cell_boundary({ 0, 0, 0 }, { 3, 1, 0.35 }, 24,
-    { { 4, 0.55, 0.5, 0.3 }, { 4, 1.3, 0.5, 0.3 }, { 4, 2.55, 0.5, 0.16 }, { 5, 0.55, 0.5, 0.3 },
-      { 5, 1.3, 0.5, 0.3 }, { 5, 2.55, 0.5, 0.16 } });
+  const tcr::CellBoundary b = figure_five_box(0.35);
   ExplorationOptions options;
   CellExploration e;
   tcr::explore_cell(b, options, {}, e);
@@ -329,9 +335,7 @@ TEST(TileCandidates, InteriorValuesOfExactlyZeroOrOneKeepTheRegionsExtremal)
 // stretch must agree with a full marching-tetrahedra extraction at its own level.
 TEST(TileCandidates, EveryStretchsGenusIsThatOfItsOwnContour)
 {
-  const tcr::CellBoundary b = tcr::box_cell_boundary({ 0, 0, 0 }, { 3, 1, 0.6 }, 24,
-    { { 4, 0.55, 0.5, 0.3 }, { 4, 1.3, 0.5, 0.3 }, { 4, 2.55, 0.5, 0.16 }, { 5, 0.55, 0.5, 0.3 },
-      { 5, 1.3, 0.5, 0.3 }, { 5, 2.55, 0.5, 0.16 } });
+  const tcr::CellBoundary b = figure_five_box(0.6);
   ExplorationOptions options;
   CellExploration e;
   tcr::explore_cell(b, options, {}, e);

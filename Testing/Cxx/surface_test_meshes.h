@@ -1,5 +1,5 @@
 // Small triangle surfaces with known geometry for the surfacing kernels' tests: a flat grid, a
-// latitude-longitude sphere, a creased lens (two spherical caps meeting at an angle along a
+// latitude-longitude sphere, two parallel sheets, a creased lens (two spherical caps meeting at an angle along a
 // circle) and a cube.
 #ifndef toporecon_surface_test_meshes_h
 #define toporecon_surface_test_meshes_h
@@ -37,6 +37,24 @@ inline tcr::TriangleSurface flat_grid(int n, std::vector<char>* boundary = nullp
     }
   }
   return s;
+}
+
+/// Two parallel 9 x 9 flat grids, z = 0 and z = gap (the second's vertices, 81 on, follow the
+/// first's): sheets whose vertices can be pushed through each other.
+inline tcr::TriangleSurface two_sheets(double gap)
+{
+  tcr::TriangleSurface a = flat_grid(9);
+  const int n = static_cast<int>(a.points.size());
+  const tcr::TriangleSurface b = a;
+  for (const Eigen::Vector3d& p : b.points)
+  {
+    a.points.push_back(p + Eigen::Vector3d(0, 0, gap));
+  }
+  for (const auto& t : b.triangles)
+  {
+    a.triangles.push_back({ t[0] + n, t[1] + n, t[2] + n });
+  }
+  return a;
 }
 
 /// A closed surface of revolution about z through the profile (r(theta), z(theta)), theta from
