@@ -316,6 +316,8 @@ bool extract_tile(const CellExploration& exploration,
   tile.cell = cell;
   for (std::size_t k = 0; k < candidate.contours.size(); ++k)
   {
+    const TilingContour& contour = candidate.contours[k];
+    tile.contourEuler.push_back(2 - 2 * contour.genus - static_cast<int>(contour.loops.size()));
     if (!extract_contour(exploration.mesh,
           topology,
           exploration.contourTree,

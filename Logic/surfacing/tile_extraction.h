@@ -72,6 +72,9 @@ struct Tile
   // Crossed boundary edges with no end or both ends on a curve: not snapped (should be 0 on an
   // arrangement cell; the glue step then cannot match them with the neighbour).
   int unsnappedBoundaryCrossings = 0;
+  // Per contour (CellCandidate::contours): 2 - 2 genus - loops, the Euler characteristic the
+  // selection counted; the glue step checks pinched vertices against it.
+  std::vector<int> contourEuler;
 };
 
 /// The key under which a tile vertex is merged with the other cells' vertices: its exact

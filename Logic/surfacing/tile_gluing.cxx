@@ -9,14 +9,17 @@
 //  3-4. repair_until_clean: remove_degenerate_and_folded_triangles on the current contraction,
 //     then the repairs snap_pinch_vertices, collapse_bubbles and snap_folds_over_curve_edges,
 //     until none of them snaps a vertex
+//     then resolve_pinched_vertices: a neck or a gap for each fan snapping pressed onto a vertex
 //  5. compact_surface, then check_surface
 #include "surfacing/tile_gluing.h"
 
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <numeric>
+#include <set>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -105,6 +108,20 @@ struct TileGluing
   int snap_folds_over_curve_edges(const std::unordered_set<std::uint64_t>& overusedCurveEdges);
   /// Passes 3-4 and the repairs, until the repairs have nothing left to snap.
   void repair_until_clean();
+  /// Pinched vertices: a fan that snapping pressed onto a vertex gets the neck or the
+  /// separation its contour had (by the candidates' Euler characteristics). Returns changes.
+  int resolve_pinched_vertices(const std::map<std::pair<int, int>, int>& expectedEuler);
+  bool resolve_pinch_at(int c,
+    const std::vector<int>& star,
+    std::unordered_set<std::uint64_t>& edges,
+    const std::map<std::pair<int, int>, int>& expectedEuler);
+  /// Euler characteristic of the surviving triangles of one cell's contour.
+  int contour_euler(int cell, int contour) const;
+  bool bridge_fans(int c,
+    const std::vector<int>& own,
+    const std::vector<int>& others,
+    std::unordered_set<std::uint64_t>& edges);
+  void split_fan(int c, const std::vector<int>& own);
   /// Pass 5: the surviving triangles on the vertices they use, in order.
   void compact_surface(GluedSurface& glued) const;
 };
@@ -484,6 +501,253 @@ void TileGluing::repair_until_clean()
   }
 }
 
+// Pinched vertices, after the snapping repairs: a vertex c whose triangles form two or more
+// fans (discs touching only at c, every edge in two triangles). Snapping pressed a sheet of a
+// contour onto c that, unsnapped, passed next to it: apart from the sheet through c, or joined
+// to it by a thin neck. The contour's Euler characteristic tells which, as the selection
+// counted the unsnapped contour: one more than the candidate's means a pinched neck, and the
+// fan gets a bridge of two triangles to that contour's other fan at c (Euler - 1); one less
+// means the sheets were apart, and the fan gets an apex of its own at its ring's centroid
+// (Euler + 1). Only a fan of one contour whose ring has no curve vertex changes, so no curve
+// moves. Found by the soak run (genus 3, 9 oblique planes: a cone of one cell's tile pressed
+// onto a crossing point). One change per vertex and pass, until a pass changes nothing.
+int TileGluing::resolve_pinched_vertices(const std::map<std::pair<int, int>, int>& expectedEuler)
+{
+  int changes = 0;
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    std::vector<std::vector<int>> star(points.size());
+    std::unordered_set<std::uint64_t> edges;
+    for (std::size_t t = 0; t < kept.size(); ++t)
+    {
+      for (int k = 0; removed[t] == 0 && k < 3; ++k)
+      {
+        star[kept[t][k]].push_back(static_cast<int>(t));
+        edges.insert(edge_key(kept[t][k], kept[t][(k + 1) % 3]));
+      }
+    }
+    const int nv = static_cast<int>(star.size());
+    for (int c = 0; c < nv; ++c)
+    {
+      if (star[c].size() >= 6 && resolve_pinch_at(c, star[c], edges, expectedEuler))
+      {
+        ++changes;
+        changed = true;
+      }
+    }
+  }
+  return changes;
+}
+
+int TileGluing::contour_euler(int cell, int contour) const
+{
+  std::unordered_set<int> vertices;
+  std::unordered_set<std::uint64_t> edges;
+  int faces = 0;
+  for (std::size_t t = 0; t < kept.size(); ++t)
+  {
+    if (removed[t] || keptCell[t] != cell || keptContour[t] != contour)
+    {
+      continue;
+    }
+    ++faces;
+    for (int k = 0; k < 3; ++k)
+    {
+      vertices.insert(kept[t][k]);
+      edges.insert(edge_key(kept[t][k], kept[t][(k + 1) % 3]));
+    }
+  }
+  return static_cast<int>(vertices.size()) - static_cast<int>(edges.size()) + faces;
+}
+
+bool TileGluing::resolve_pinch_at(int c,
+  const std::vector<int>& list,
+  std::unordered_set<std::uint64_t>& edges,
+  const std::map<std::pair<int, int>, int>& expectedEuler)
+{
+  // Fans: the star's triangles joined through the edges (c, w) they share.
+  std::vector<int> fan(list.size());
+  std::iota(fan.begin(), fan.end(), 0);
+  std::map<int, std::vector<int>> spokes; // w -> star positions of the triangles on (c, w)
+  for (std::size_t i = 0; i < list.size(); ++i)
+  {
+    for (const int w : kept[list[i]])
+    {
+      if (w != c)
+      {
+        spokes[w].push_back(static_cast<int>(i));
+      }
+    }
+  }
+  for (const auto& [w, at] : spokes)
+  {
+    if (at.size() != 2)
+    {
+      return false; // an over-used edge: not a pinch between discs
+    }
+    fan[find_root(fan, at[1])] = find_root(fan, at[0]);
+  }
+  std::map<int, bool> movable; // fan root -> its ring has no curve vertex
+  for (std::size_t i = 0; i < list.size(); ++i)
+  {
+    movable.emplace(find_root(fan, static_cast<int>(i)), true);
+  }
+  if (movable.size() < 2)
+  {
+    return false;
+  }
+  for (const auto& [w, at] : spokes)
+  {
+    movable[find_root(fan, at[0])] &= !curve[w];
+  }
+  for (const auto& [root, ringFree] : movable)
+  {
+    // The fan's contour, when it has one.
+    std::pair<int, int> piece{ -1, -1 };
+    bool one = ringFree;
+    std::vector<int> own, others; // triangles of this fan; of the other fans, same contour
+    for (std::size_t i = 0; ringFree && i < list.size(); ++i)
+    {
+      const int t = list[i];
+      const std::pair<int, int> of{ keptCell[t], keptContour[t] };
+      if (find_root(fan, static_cast<int>(i)) == root)
+      {
+        one = one && (piece.first < 0 || piece == of);
+        piece = of;
+        own.push_back(t);
+      }
+    }
+    const auto expected = expectedEuler.find(piece);
+    if (!one || expected == expectedEuler.end())
+    {
+      continue;
+    }
+    for (std::size_t i = 0; i < list.size(); ++i)
+    {
+      const int t = list[i];
+      if (find_root(fan, static_cast<int>(i)) != root && keptCell[t] == piece.first &&
+          keptContour[t] == piece.second)
+      {
+        others.push_back(t);
+      }
+    }
+    const int excess = contour_euler(piece.first, piece.second) - expected->second;
+    if (excess == 1 && bridge_fans(c, own, others, edges))
+    {
+      ++report.pinchesBridged;
+      return true;
+    }
+    if (excess == -1)
+    {
+      split_fan(c, own);
+      ++report.pinchesSplit;
+      return true;
+    }
+  }
+  return false;
+}
+
+// (c, a, b) for triangle t, rotated so that c comes first (orientation kept).
+std::array<int, 3> rotated_to(const std::array<int, 3>& t, int c)
+{
+  const int k = t[0] == c ? 0 : (t[1] == c ? 1 : 2);
+  return { t[k], t[(k + 1) % 3], t[(k + 2) % 3] };
+}
+
+// Joins a fan to another at c by a neck: T_A = (c, a1, a2) of the other fan and T_B = (c, b1,
+// b2) of this one become (a2, c, b1) and (b2, c, a1), and the quadrilateral a1 a2 b1 b2 left
+// between them gets two triangles, so the link of c is one cycle. The pair with the shortest
+// new edges, none of which may exist already.
+bool TileGluing::bridge_fans(int c,
+  const std::vector<int>& own,
+  const std::vector<int>& others,
+  std::unordered_set<std::uint64_t>& edges)
+{
+  double best = std::numeric_limits<double>::infinity();
+  std::array<std::array<int, 3>, 4> bestTriangles{};
+  std::array<int, 2> bestPair{ -1, -1 };
+  for (const int ta : others)
+  {
+    const auto [c1, a1, a2] = rotated_to(kept[ta], c);
+    for (const int tb : own)
+    {
+      const auto [c2, b1, b2] = rotated_to(kept[tb], c);
+      if (edges.count(edge_key(a2, b1)) || edges.count(edge_key(a1, b2)))
+      {
+        continue;
+      }
+      const double sides = (points[a2] - points[b1]).norm() + (points[a1] - points[b2]).norm();
+      // The quadrilateral's shorter diagonal that is not an edge yet.
+      for (const bool first : { true, false })
+      {
+        const int u = first ? a1 : a2, v = first ? b1 : b2;
+        const double length = sides + (points[u] - points[v]).norm();
+        if (edges.count(edge_key(u, v)) || !(length < best))
+        {
+          continue;
+        }
+        best = length;
+        bestPair = { ta, tb };
+        bestTriangles = { std::array<int, 3>{ a2, c, b1 }, std::array<int, 3>{ b2, c, a1 },
+          first ? std::array<int, 3>{ a1, a2, b1 } : std::array<int, 3>{ a1, a2, b2 },
+          first ? std::array<int, 3>{ a1, b1, b2 } : std::array<int, 3>{ a2, b1, b2 } };
+      }
+    }
+  }
+  if (bestPair[0] < 0)
+  {
+    return false;
+  }
+  kept[bestPair[0]] = bestTriangles[0];
+  kept[bestPair[1]] = bestTriangles[1];
+  for (int k = 2; k < 4; ++k)
+  {
+    kept.push_back(bestTriangles[k]);
+    keptCell.push_back(keptCell[bestPair[0]]);
+    keptContour.push_back(keptContour[bestPair[0]]);
+    removed.push_back(0);
+  }
+  for (const auto& t : bestTriangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      edges.insert(edge_key(t[k], t[(k + 1) % 3]));
+    }
+  }
+  return true;
+}
+
+// Gives a fan an apex of its own at the centroid of its ring: the same triangles, c replaced.
+void TileGluing::split_fan(int c, const std::vector<int>& own)
+{
+  std::set<int> ring;
+  for (const int t : own)
+  {
+    for (const int w : kept[t])
+    {
+      if (w != c)
+      {
+        ring.insert(w);
+      }
+    }
+  }
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const int w : ring)
+  {
+    centroid += points[w];
+  }
+  const int apex = static_cast<int>(points.size());
+  points.push_back(centroid / static_cast<double>(ring.size()));
+  curve.push_back(0);
+  curveEnd.push_back(-1);
+  parent.push_back(apex);
+  for (const int t : own)
+  {
+    std::replace(kept[t].begin(), kept[t].end(), c, apex);
+  }
+}
+
 void TileGluing::compact_surface(GluedSurface& glued) const
 {
   const int nv = static_cast<int>(points.size());
@@ -525,6 +789,15 @@ void merge_tiles(const std::vector<Tile>& tiles, GluedSurface& glued, GlueReport
   gluing.collapse_zero_length_edges();
   // Passes 3 and 4, with the pinch, bubble and fold repairs.
   gluing.repair_until_clean();
+  std::map<std::pair<int, int>, int> expectedEuler; // (cell, contour) -> as selected
+  for (const Tile& tile : tiles)
+  {
+    for (std::size_t k = 0; k < tile.contourEuler.size(); ++k)
+    {
+      expectedEuler[{ tile.cell, static_cast<int>(k) }] = tile.contourEuler[k];
+    }
+  }
+  gluing.resolve_pinched_vertices(expectedEuler);
   // Pass 5: compact and check.
   gluing.compact_surface(glued);
   SurfaceCheckOptions checks;

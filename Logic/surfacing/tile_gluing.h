@@ -31,6 +31,14 @@
 //     mesh edge ending at c) is snapped onto c as well, so all its triangles are degenerate and
 //     go. That is the contraction of S into c: no other triangle changes, so the rest stays
 //     closed, oriented and of the same topology, and c stays on it. Then passes 3-4 run again.
+//     Pinched vertices, after those repairs: a vertex whose triangles form two or more fans
+//     (discs touching only there). Snapping pressed onto it a sheet of one cell's contour
+//     that, unsnapped, passed next to it, joined to the sheet through it by a neck or apart
+//     from it. The contour's Euler characteristic against the one the selection counted
+//     (Tile::contourEuler) says which: one more, and the fan is bridged to that contour's
+//     other fan there by two triangles (the neck); one less, and the fan gets its own apex at
+//     its ring's centroid (the gap). Only fans of one contour with no curve vertex on their
+//     ring change, so no curve vertex moves.
 //  5. Unused vertices are removed, and the result is checked (check_surface without the
 //     geometric tests): closed, manifold, consistently oriented. Anything else is an error.
 // Kernel header: no VTK, no CGAL.
@@ -67,6 +75,8 @@ struct GlueReport
   int pinchesSnapped = 0;             // pass 4: interpolated vertices snapped to undo a pinch
   int bubblesCollapsed = 0;           // pass 4: vertices of closed bubbles at a curve vertex snapped
   int foldsSnapped = 0;               // pass 4: interpolated vertices snapped to undo a fold over a curve edge
+  int pinchesBridged = 0;             // pass 4: fans pressed onto a vertex joined to its other fan (a neck)
+  int pinchesSplit = 0;               // pass 4: fans pressed onto a vertex given an apex of their own
   int unsnappedBoundaryCrossings = 0; // summed over the tiles (should be 0)
   SurfaceReport check;                // of the result (no self-intersection test)
 };

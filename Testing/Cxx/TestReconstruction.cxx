@@ -124,11 +124,13 @@ TEST(Reconstruction, RawTilesWithoutSmoothingAlsoPass)
 
 TEST(Reconstruction, TheSoakRunsFailuresNowReconstruct)
 {
-  // Two generated cases of the soak run (seed 2026, Docs/Robustness.md), through a .contour
-  // file as the soak runs them: a genus-3 shape on 7 oblique planes where a curve touched a
-  // crossing line at a vertex ("exploration: cell 7: no tiling set of contour topologies"),
-  // and a cup on 9 oblique planes where one cell's tile folded over a curve edge ("gluing the
-  // tiles: ... 1 edges in three or more triangles").
+  // Generated cases of the soak runs (seeds 2026 and 2028, Docs/Robustness.md), through a
+  // .contour file as the soak runs them: a genus-3 shape on 7 oblique planes where a curve
+  // touched a crossing line at a vertex ("exploration: cell 7: no tiling set of contour
+  // topologies"), a cup on 9 oblique planes where one cell's tile folded over a curve edge
+  // ("gluing the tiles: ... 1 edges in three or more triangles"), and a genus-3 shape on 9
+  // oblique planes where snapping pressed a neck of one cell's contour onto a crossing point
+  // ("... 1 vertices whose triangles are not one disc").
   struct Soak
   {
     const char* shape;
@@ -137,7 +139,8 @@ TEST(Reconstruction, TheSoakRunsFailuresNowReconstruct)
     int genus;
   };
   for (const Soak& c : { Soak{ "genus3", "oblique:7:62865", 0.0104455, 3 },
-         Soak{ "cup", "oblique:9:40472", 0.00858238, 1 } })
+         Soak{ "cup", "oblique:9:40472", 0.00858238, 1 },
+         Soak{ "genus3", "oblique:9:32286", 0.00454939, 3 } })
   {
     const std::string path = tcr_test::temporary_folder() + "/case.contour";
     std::string error;

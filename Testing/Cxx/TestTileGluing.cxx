@@ -2,7 +2,8 @@
 // a sphere; three stacked cells (cap, tube, cap) glue into a sphere; a missing tile leaves the
 // surface open and is an error with the reason; degenerate triangles, folded pairs and
 // zero-length edges of a hand-made soup are removed with the surface kept closed; a pinch and a
-// fold over a curve edge are snapped away.
+// fold over a curve edge are snapped away; a fan pressed onto a vertex gets the neck or the
+// gap its contour's Euler characteristic asks for.
 #include "exploration/cell_mesh.h"
 #include "surfacing/surface_checks.h"
 #include "exploration/tile_candidates.h"
@@ -12,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 namespace
@@ -285,5 +287,76 @@ TEST(TileGluing, APinchThatCutsOffABubbleAtACurveVertexIsCollapsed)
     {
       EXPECT_EQ(glued.surface.points[v], Eigen::Vector3d(0.405870559, -0.0369456966, 0.224277993));
     }
+  }
+}
+
+namespace
+{
+// A tube closed by two cones whose apexes are one curve vertex c (0): a sphere with two points
+// made one, as snapping leaves a contour it pressed onto c. Top ring 1-4 on the curve, bottom
+// ring 5-8 interpolated: the bottom fan is the one pressed onto c.
+tcr::Tile pinched_sphere_tile(int expectedEuler)
+{
+  std::vector<std::array<double, 3>> points = { { 0, 0, 0 } };
+  for (const double z : { 1.0, -1.0 })
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      points.push_back({ std::cos(i * M_PI / 2), std::sin(i * M_PI / 2), z });
+    }
+  }
+  std::vector<std::array<int, 3>> triangles;
+  for (int i = 0; i < 4; ++i)
+  {
+    const int r = 1 + i, rn = 1 + (i + 1) % 4, s = 5 + i, sn = 5 + (i + 1) % 4;
+    triangles.push_back({ 0, r, rn });  // top cone
+    triangles.push_back({ r, s, sn });  // tube
+    triangles.push_back({ r, sn, rn });
+    triangles.push_back({ 0, sn, s });  // bottom cone, apex pressed onto c
+  }
+  tcr::Tile tile = soup_tile(3, points, { -1, -1, -1, -1, -1, 0, 1, 2, 3 },
+    { 0, 1, 2, 3, 4, -1, -1, -1, -1 }, std::vector<int>(9, -1), triangles);
+  tile.contourEuler = { expectedEuler };
+  return tile;
+}
+} // namespace
+
+TEST(TileGluing, AFanPressedOntoAVertexGetsTheNeckOrTheGapItsContourHad)
+{
+  // Euler characteristic 1 as glued: a torus pinched across its tube (the contour the
+  // selection counted had Euler 0) or a sphere pressed onto itself (Euler 2).
+  {
+    tcr::GluedSurface glued;
+    tcr::GlueReport report;
+    tcr::merge_tiles({ pinched_sphere_tile(0) }, glued, report);
+    EXPECT_EQ(report.pinchesBridged, 1);
+    EXPECT_EQ(report.pinchesSplit, 0);
+    EXPECT_EQ(report.check.problem(1), "");
+    EXPECT_EQ(report.check.genus, 1);
+    EXPECT_EQ(glued.surface.points.size(), 9u); // no vertex added, c kept
+    EXPECT_EQ(glued.surface.triangles.size(), 18u);
+  }
+  {
+    tcr::GluedSurface glued;
+    tcr::GlueReport report;
+    tcr::merge_tiles({ pinched_sphere_tile(2) }, glued, report);
+    EXPECT_EQ(report.pinchesBridged, 0);
+    EXPECT_EQ(report.pinchesSplit, 1);
+    EXPECT_EQ(report.check.problem(0), "");
+    EXPECT_EQ(report.check.genus, 0);
+    ASSERT_EQ(glued.surface.points.size(), 10u); // the bottom cone's own apex
+    // The curve vertices are where they were; the new apex is the bottom ring's centre.
+    EXPECT_EQ(std::count(glued.curveVertex.begin(), glued.curveVertex.end(), 1), 5);
+    const auto apex = std::find_if(glued.surface.points.begin(), glued.surface.points.end(),
+      [](const Eigen::Vector3d& p) { return p.z() == -1 && std::abs(p.x()) < 1e-12; });
+    EXPECT_NE(apex, glued.surface.points.end());
+  }
+  // Neither one more nor one less than the contour: not a pinch snapping made; left as it is.
+  {
+    tcr::GluedSurface glued;
+    tcr::GlueReport report;
+    tcr::merge_tiles({ pinched_sphere_tile(1) }, glued, report);
+    EXPECT_EQ(report.pinchesBridged + report.pinchesSplit, 0);
+    EXPECT_EQ(report.check.nonManifoldVertices, 1);
   }
 }

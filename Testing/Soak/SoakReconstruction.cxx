@@ -443,7 +443,7 @@ int main(int argc, char** argv)
     seconds.push_back(o.seconds);
     maxMegabytes = std::max(maxMegabytes, o.megabytes);
     char line[512];
-    std::snprintf(line, sizeof(line), "case %d: %s genus %d (shape %d) %s res %.4f: %d curves %d vertices: %s %.1f s %.0f MB",
+    std::snprintf(line, sizeof(line), "case %d: %s genus %d (shape %d) %s res %.6g: %d curves %d vertices: %s %.1f s %.0f MB",
       i, c.shape.c_str(), c.genus, c.shapeGenus, c.planes.c_str(), c.resolution, c.curves,
       c.vertices, o.kind.c_str(), o.seconds, o.megabytes);
     std::cout << line << (o.kind == "ok" ? "" : ": " + o.message) << std::endl;
