@@ -746,9 +746,53 @@ void restore_point_order(const std::vector<int>& order, TetGenOutput& out)
   }
 }
 
+// A rotation of the boundary about its centroid, for a retry in another frame (attempt k >= 1;
+// fixed angles, so deterministic). Rotations keep volumes and radius-edge ratios, so the
+// switches stay valid.
+struct Frame
+{
+  Point centroid{ 0, 0, 0 };
+  std::array<Point, 3> rows{}; // the rotation's rows
+
+  Point to(const Point& p) const
+  {
+    const Point d = sub(p, centroid);
+    return { dot(rows[0], d), dot(rows[1], d), dot(rows[2], d) };
+  }
+  Point from(const Point& q) const
+  {
+    Point p = centroid;
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] += rows[r][k] * q[r];
+      }
+    }
+    return p;
+  }
+};
+
+Frame rotated_frame(const CellBoundary& b, int k)
+{
+  Frame f;
+  for (const Point& p : b.points)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      f.centroid[i] += p[i] / static_cast<double>(b.points.size());
+    }
+  }
+  // Rotation about z by a, then about x by c.
+  const double a = 0.3 * k, c = 0.2 * k;
+  const double ca = std::cos(a), sa = std::sin(a), cc = std::cos(c), sc = std::sin(c);
+  f.rows = { Point{ ca, -sa, 0.0 }, Point{ cc * sa, cc * ca, -sc }, Point{ sc * sa, sc * ca, cc } };
+  return f;
+}
+
 // Runs TetGen on the refined boundary, isolated or under the mutex, retrying a hang or a crash
-// with other point orders. `failure` is the last attempt's failure ("" on success) and
-// `failures` lists them all.
+// with other point orders, and a crash that every order met in rotated frames. `failure` is
+// the last attempt's failure ("" on success) and `failures` lists them all.
 void run_tetgen_attempts(const CellBoundary& b, const CellMeshOptions& options,
   CellMeshReport& report, TetGenOutput& out, std::string& failure, std::string& failures)
 {
@@ -760,35 +804,70 @@ void run_tetgen_attempts(const CellBoundary& b, const CellMeshOptions& options,
   const int attempts = options.isolate ? std::max(1, options.attempts) : 1;
   const double cpuSeconds = std::ceil(std::max(1.0, options.timeoutSeconds / attempts));
   const double wallSeconds = std::max(60.0, 10.0 * cpuSeconds);
+  const auto run = [&](const CellBoundary& input)
+  {
+    out = TetGenOutput();
+    ++report.attempts;
+    if (options.isolate)
+    {
+      return run_tetgen_isolated(
+        input.points, input.triangles, report.switches, cpuSeconds, wallSeconds, out);
+    }
+    std::lock_guard<std::mutex> lock(tetgen_mutex());
+    return run_tetgen(input.points, input.triangles, report.switches, out);
+  };
+  const auto crashed = [](const std::string& why)
+  { return why.rfind("TetGen crashed", 0) == 0 || why.rfind("TetGen child", 0) == 0; };
   for (int attempt = 0; attempt < attempts; ++attempt)
   {
     const std::vector<int> order = attempt_point_order(b.points.size(), attempt);
-    const CellBoundary permuted = permute_boundary(b, order);
-    out = TetGenOutput();
-    if (options.isolate)
-    {
-      failure = run_tetgen_isolated(
-        permuted.points, permuted.triangles, report.switches, cpuSeconds, wallSeconds, out);
-    }
-    else
-    {
-      std::lock_guard<std::mutex> lock(tetgen_mutex());
-      failure = run_tetgen(permuted.points, permuted.triangles, report.switches, out);
-    }
-    report.attempts = attempt + 1;
+    failure = run(permute_boundary(b, order));
     if (failure.empty())
     {
       restore_point_order(order, out);
-      break;
+      return;
     }
     failures += (failures.empty() ? "" : "; ") + failure;
     // Only a hang or a crash depends on the point order; TetGen's own errors do not.
-    const bool orderDependent = failure.find("of CPU time") != std::string::npos ||
-      failure.rfind("TetGen crashed", 0) == 0 || failure.rfind("TetGen child", 0) == 0;
-    if (!orderDependent)
+    if (failure.find("of CPU time") == std::string::npos && !crashed(failure))
     {
-      break;
+      return;
     }
+  }
+  // TetGen 1.5.0's assertion in finddirection ("nonconvex", the soak run: a thin wedge cell of
+  // 16 points, every order and every switch) depends on the coordinates' rounding, not on the
+  // order: the same cell meshes in a rotated frame. The boundary points are then put back bit
+  // for bit, the Steiner points rotated back.
+  for (int k = 1; k <= 2 && options.isolate && crashed(failure); ++k)
+  {
+    const Frame frame = rotated_frame(b, k);
+    CellBoundary rotated = b;
+    for (Point& p : rotated.points)
+    {
+      p = frame.to(p);
+    }
+    failure = run(rotated);
+    for (std::size_t i = 0; failure.empty() && i < b.points.size(); ++i)
+    {
+      if (3 * i + 2 >= out.points.size() ||
+        Point{ out.points[3 * i], out.points[3 * i + 1], out.points[3 * i + 2] } != rotated.points[i])
+      {
+        failure = "TetGen moved boundary point " + std::to_string(i);
+      }
+    }
+    if (failure.empty())
+    {
+      ++report.rotatedFrames;
+      const std::size_t n = b.points.size();
+      for (std::size_t i = 0; 3 * i + 2 < out.points.size(); ++i)
+      {
+        const Point p = i < n ? b.points[i]
+                              : frame.from({ out.points[3 * i], out.points[3 * i + 1], out.points[3 * i + 2] });
+        std::copy(p.begin(), p.end(), out.points.begin() + 3 * static_cast<std::ptrdiff_t>(i));
+      }
+      return;
+    }
+    failures += "; " + failure + " (rotated frame)";
   }
 }
 
@@ -919,7 +998,7 @@ bool tetrahedralize_cell(const CellBoundary& input, const CellMeshOptions& optio
   if (!failure.empty())
   {
     error = cell + ": " + failures + " (switches -" + report.switches + ", " +
-      std::to_string(report.attempts) + " attempt(s) with different point orders)";
+      std::to_string(report.attempts) + " attempt(s) with different point orders and frames)";
     return false;
   }
   const std::size_t V = out.points.size() / 3;

@@ -62,6 +62,7 @@ struct CellMeshReport
   int steinerPoints = 0;          // interior points added by TetGen
   int inconsistentEdgesSplit = 0;
   int attempts = 0;               // TetGen runs made (more than 1: earlier runs hung or crashed)
+  int rotatedFrames = 0;          // 1: meshed in a rotated frame after every order crashed
   double cellVolume = 0.0;
 };
 

@@ -130,7 +130,8 @@ TEST(Reconstruction, TheSoakRunsFailuresNowReconstruct)
   // topologies"), a cup on 9 oblique planes where one cell's tile folded over a curve edge
   // ("gluing the tiles: ... 1 edges in three or more triangles"), and a genus-3 shape on 9
   // oblique planes where snapping pressed a neck of one cell's contour onto a crossing point
-  // ("... 1 vertices whose triangles are not one disc").
+  // ("... 1 vertices whose triangles are not one disc"), and a trefoil on 9 oblique planes
+  // with a cell TetGen aborted on in every point order ("cell 91: TetGen crashed (signal 6)").
   struct Soak
   {
     const char* shape;
@@ -140,7 +141,8 @@ TEST(Reconstruction, TheSoakRunsFailuresNowReconstruct)
   };
   for (const Soak& c : { Soak{ "genus3", "oblique:7:62865", 0.0104455, 3 },
          Soak{ "cup", "oblique:9:40472", 0.00858238, 1 },
-         Soak{ "genus3", "oblique:9:32286", 0.00454939, 3 } })
+         Soak{ "genus3", "oblique:9:32286", 0.00454939, 3 },
+         Soak{ "trefoil", "oblique:9:97686", 0.00650563, 1 } })
   {
     const std::string path = tcr_test::temporary_folder() + "/case.contour";
     std::string error;
