@@ -428,6 +428,8 @@ std::string reconstruction_report_json(const ReconstructionResult& r, const Reco
   j["quality"] = { { "dihedralMeanDegrees", q.dihedralMean },
     { "dihedralP95Degrees", q.dihedralP95 }, { "curveEdgeDihedralMeanDegrees", q.curveDihedralMean },
     { "otherEdgeDihedralMeanDegrees", q.otherDihedralMean }, { "curveEdges", q.curveEdges },
+    { "curveEdgeLocalRatio", q.curveLocalRatio },
+    { "curveEdgeNeighbourDihedralMeanDegrees", q.curveNeighbourDihedralMean },
     { "minTriangleAngleDegrees", q.minAngle } };
   j["fairing"] = { { "ran", r.fairingRan }, { "mode", to_string(o.fairing.smoothing) },
     { "iterationsRequested", f.iterationsRequested }, { "iterationsReached", f.iterationsReached },

@@ -4,12 +4,90 @@
 #include "surfacing/surface_quality.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <unordered_map>
 
 namespace tcr
 {
+namespace
+{
+struct EdgeAngle
+{
+  double angle = 0.0;
+  Eigen::Vector3d midpoint;
+  Eigen::Vector3d direction; // unit
+  bool curve = false;
+};
+
+// The local crease ratio of surface_quality.h: each curve edge against the non-curve edges
+// within `radius` that run within 20 degrees of it. A grid of cells of size `radius` over the
+// midpoints; cells in a std::map and edges in their input order, so the sums are the same on
+// every run.
+void local_crease_ratio(const std::vector<EdgeAngle>& edges, double radius, SurfaceQuality& q)
+{
+  if (!(radius > 0.0))
+  {
+    return;
+  }
+  using Cell = std::array<long long, 3>;
+  const auto cell_of = [radius](const Eigen::Vector3d& p)
+  {
+    return Cell{ static_cast<long long>(std::floor(p.x() / radius)),
+      static_cast<long long>(std::floor(p.y() / radius)),
+      static_cast<long long>(std::floor(p.z() / radius)) };
+  };
+  std::map<Cell, std::vector<int>> grid;
+  for (std::size_t i = 0; i < edges.size(); ++i)
+  {
+    if (!edges[i].curve)
+    {
+      grid[cell_of(edges[i].midpoint)].push_back(static_cast<int>(i));
+    }
+  }
+  const double parallel = std::cos(20.0 * M_PI / 180.0);
+  double curveSum = 0.0, neighbourSum = 0.0;
+  for (const EdgeAngle& e : edges)
+  {
+    if (!e.curve)
+    {
+      continue;
+    }
+    const Cell c = cell_of(e.midpoint);
+    double sum = 0.0;
+    int count = 0;
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy)
+        for (long long dz = -1; dz <= 1; ++dz)
+        {
+          const auto found = grid.find({ c[0] + dx, c[1] + dy, c[2] + dz });
+          for (std::size_t k = 0; found != grid.end() && k < found->second.size(); ++k)
+          {
+            const EdgeAngle& f = edges[found->second[k]];
+            if ((f.midpoint - e.midpoint).squaredNorm() < radius * radius &&
+              std::abs(f.direction.dot(e.direction)) > parallel)
+            {
+              sum += f.angle;
+              ++count;
+            }
+          }
+        }
+    if (count > 0)
+    {
+      curveSum += e.angle;
+      neighbourSum += sum / count;
+      ++q.curveEdgesCompared;
+    }
+  }
+  if (q.curveEdgesCompared > 0)
+  {
+    q.curveNeighbourDihedralMean = neighbourSum / q.curveEdgesCompared;
+    q.curveLocalRatio = neighbourSum > 0.0 ? curveSum / neighbourSum : 0.0;
+  }
+}
+} // namespace
 
 SurfaceQuality measure_surface_quality(
   const TriangleSurface& surface, const std::vector<char>& curveVertex)
@@ -80,6 +158,8 @@ SurfaceQuality measure_surface_quality(
 
   std::vector<double> angles;
   angles.reserve(edges.size());
+  std::vector<EdgeAngle> records;
+  records.reserve(edges.size());
   double curveSum = 0.0;
   double otherSum = 0.0;
   for (const auto& [key, use] : edges)
@@ -97,6 +177,13 @@ SurfaceQuality measure_surface_quality(
       b < static_cast<int>(curveVertex.size()) && curveVertex[a] && curveVertex[b];
     (curve ? curveSum : otherSum) += angle;
     q.curveEdges += curve ? 1 : 0;
+    const Eigen::Vector3d& pa = surface.points[a];
+    const Eigen::Vector3d& pb = surface.points[b];
+    const double length = (pb - pa).norm();
+    if (length > 0.0)
+    {
+      records.push_back({ angle, 0.5 * (pa + pb), (pb - pa) / length, curve });
+    }
   }
   q.edges = static_cast<int>(angles.size());
   if (q.edges == 0)
@@ -117,6 +204,10 @@ SurfaceQuality measure_surface_quality(
   q.otherDihedralMean = q.edges > q.curveEdges ? otherSum / (q.edges - q.curveEdges) : 0.0;
   q.minAngle = minAngle;
   q.meanEdgeLength = lengthCount > 0 ? lengthSum / static_cast<double>(lengthCount) : 0.0;
+  if (q.curveEdges > 0)
+  {
+    local_crease_ratio(records, 3.0 * q.meanEdgeLength, q);
+  }
   return q;
 }
 

@@ -3,6 +3,13 @@
 // interior edges and over the curve edges alone. A crease along the curves shows as a
 // curve-edge mean well above the overall mean; a faceted (unfaired) surface as a high overall
 // mean. These are the figures `toporecon reconstruct --report` gives under "quality".
+//
+// The curve-edge mean also grows where the surface is curved more across the curves than
+// along them, with no crease at all: a torus cut by planes normal to its axis, with every
+// vertex moved exactly onto it, has 1.8 times the mean across its curve edges, as its tube
+// bends most across them. The local crease ratio compares each curve edge with the edges
+// near it that run the same way (within 20 degrees, midpoints within 3 mean edge lengths,
+// not on a curve): 1 where the curve leaves no mark, above 1 on a crease.
 // Kernel header: no VTK, no CGAL.
 #ifndef tcr_surface_quality_h
 #define tcr_surface_quality_h
@@ -24,6 +31,10 @@ struct SurfaceQuality
   double dihedralMax = 0.0;   // degrees
   double curveDihedralMean = 0.0; // degrees, over `curveEdges` (0 when there are none)
   double otherDihedralMean = 0.0; // degrees, over the edges that are not curve edges
+  // Curve edges against the parallel edges near them (see above); 0 when no curve edge has any.
+  double curveNeighbourDihedralMean = 0.0; // degrees, of those neighbours (mean of the means)
+  double curveLocalRatio = 0.0;            // curve-edge mean / curveNeighbourDihedralMean
+  int curveEdgesCompared = 0;              // curve edges with at least one such neighbour
   double minAngle = 0.0;      // degrees, the smallest triangle angle
   double meanEdgeLength = 0.0;
 };

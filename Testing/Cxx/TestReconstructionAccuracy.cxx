@@ -50,11 +50,12 @@ TEST_P(ReconstructionAccuracy, SmoothAndCloseToTheShape)
   EXPECT_LT(a.hausdorff, 0.2 * diagonal);
   EXPECT_GT(a.volumeOverlap, 0.6);
   EXPECT_LT(a.normalDeviationDegrees, 25.0);
-  std::printf("[figures] %s %s: dihedral %.2f (raw %.2f), curve edges %.2f (raw %.2f), mean "
-              "distance %.4f, Hausdorff %.4f of the diagonal, IoU %.3f, normals %.1f deg\n",
+  std::printf("[figures] %s %s: dihedral %.2f (raw %.2f), curve edges %.2f (raw %.2f), local "
+              "ratio %.2f (raw %.2f), mean distance %.4f, Hausdorff %.4f of the diagonal, IoU "
+              "%.3f, normals %.1f deg\n",
     c.shape, c.planes, q.dihedralMean, f.inputQuality.dihedralMean, q.curveDihedralMean,
-    f.inputQuality.curveDihedralMean, a.meanDistance / diagonal, a.hausdorff / diagonal,
-    a.volumeOverlap, a.normalDeviationDegrees);
+    f.inputQuality.curveDihedralMean, q.curveLocalRatio, f.inputQuality.curveLocalRatio,
+    a.meanDistance / diagonal, a.hausdorff / diagonal, a.volumeOverlap, a.normalDeviationDegrees);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, ReconstructionAccuracy,

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 TEST(SurfaceQuality, CubeEdgesAreRightAnglesAndFaceDiagonalsFlat)
 {
   const tcr::TriangleSurface cube = tcr_test::unit_cube();
@@ -46,4 +48,44 @@ TEST(SurfaceQuality, ACreaseShowsAlongTheCurveOnly)
   // between the two normals) is twice that.
   EXPECT_NEAR(q.curveDihedralMean, 2.0 * std::atan(2.0) * 180.0 / M_PI, 0.5);
   EXPECT_LT(q.otherDihedralMean, 0.2 * q.curveDihedralMean);
+  // Against the edges that run along the equator next to it, the crease stands out as well.
+  EXPECT_EQ(q.curveEdgesCompared, 48);
+  EXPECT_GT(q.curveLocalRatio, 4.0);
+}
+
+TEST(SurfaceQuality, ATorusBentMostAcrossItsCurvesHasNoLocalCrease)
+{
+  // An exact torus (ring radius 3, tube radius 1) on a grid of 96 x 32 vertices; the curves
+  // are 4 of its rings around the axis, as planes normal to the axis cut them. The tube bends
+  // across those rings 3-4 times as much as the ring bends along them, so the curve edges'
+  // mean is well above the overall mean although nothing marks the curves: the local ratio,
+  // against the ring edges next to them, is 1.
+  const int nu = 96, nv = 32;
+  tcr::TriangleSurface torus;
+  std::vector<char> curve;
+  for (int j = 0; j < nv; ++j)
+  {
+    for (int i = 0; i < nu; ++i)
+    {
+      const double u = 2.0 * M_PI * i / nu, v = 2.0 * M_PI * j / nv;
+      torus.points.emplace_back((3.0 + std::cos(v)) * std::cos(u), (3.0 + std::cos(v)) * std::sin(u),
+        std::sin(v));
+      curve.push_back(j % 8 == 2 ? 1 : 0);
+    }
+  }
+  for (int j = 0; j < nv; ++j)
+  {
+    for (int i = 0; i < nu; ++i)
+    {
+      const int a = j * nu + i, b = j * nu + (i + 1) % nu;
+      const int c = ((j + 1) % nv) * nu + (i + 1) % nu, d = ((j + 1) % nv) * nu + i;
+      torus.triangles.push_back({ a, b, c });
+      torus.triangles.push_back({ a, c, d });
+    }
+  }
+  const tcr::SurfaceQuality q = tcr::measure_surface_quality(torus, curve);
+  EXPECT_EQ(q.curveEdges, 4 * nu);
+  EXPECT_EQ(q.curveEdgesCompared, 4 * nu);
+  EXPECT_GT(q.curveDihedralMean, 1.4 * q.dihedralMean);
+  EXPECT_NEAR(q.curveLocalRatio, 1.0, 0.1);
 }
