@@ -440,6 +440,8 @@ std::string reconstruction_report_json(const ReconstructionResult& r, const Reco
     { "defectsRepaired", f.defectsRepaired }, { "verticesDamped", f.verticesDamped },
     { "verticesReverted", f.verticesReverted }, { "targetEdgeLength", f.targetEdgeLength },
     { "curveVerticesInserted", f.curveVerticesInserted },
+    { "foldsBeforeUnfolding", f.foldsBeforeUnfolding }, { "foldsAfterUnfolding", f.foldsAfterUnfolding },
+    { "unfoldRounds", f.unfoldRounds },
     { "needleCurves", f.needleCurves },
     { "rawDihedralMeanDegrees", f.inputQuality.dihedralMean },
     { "rawCurveEdgeDihedralMeanDegrees", f.inputQuality.curveDihedralMean },

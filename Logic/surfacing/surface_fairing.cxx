@@ -624,7 +624,121 @@ public:
     return ok || stop(iteration, why);
   }
 
+  // The folds of FairingOptions::unfoldRounds: rounds of umbrella steps of the free vertices of
+  // folded triangles, each repaired like any move and kept only when it leaves fewer folds.
+  void unfold()
+  {
+    const Clock::time_point start = Clock::now();
+    TriangleSurface surface = to_surface(W);
+    std::vector<int> foldVertices;
+    int folds = folded_edges(surface, foldVertices);
+    Report.foldsBeforeUnfolding = folds;
+    for (int round = 0; folds > 0 && round < Options.unfoldRounds; ++round)
+    {
+      // Each vertex of a folded triangle to the centroid of its neighbours.
+      std::vector<Eigen::Vector3d> proposal = surface.points;
+      std::vector<Eigen::Vector3d> sum(surface.points.size(), Eigen::Vector3d::Zero());
+      std::vector<int> count(surface.points.size(), 0);
+      for (const auto& t : surface.triangles)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          sum[t[k]] += surface.points[t[(k + 1) % 3]] + surface.points[t[(k + 2) % 3]];
+          count[t[k]] += 2;
+        }
+      }
+      // The fold's vertices and their neighbours: a fin's tip alone would only move along it.
+      std::vector<char> patch(surface.points.size(), 0);
+      for (const int v : foldVertices)
+      {
+        patch[v] = 1;
+      }
+      for (const auto& t : surface.triangles)
+      {
+        if (patch[t[0]] == 1 || patch[t[1]] == 1 || patch[t[2]] == 1)
+        {
+          for (const int v : t)
+          {
+            patch[v] = patch[v] == 1 ? 1 : 2;
+          }
+        }
+      }
+      for (std::size_t v = 0; v < patch.size(); ++v)
+      {
+        if (patch[v])
+        {
+          proposal[v] = sum[v] / std::max(1, count[v]);
+        }
+      }
+      const int pairs = Pairs;
+      apply(surface, std::move(proposal));
+      TriangleSurface moved = to_surface(W);
+      std::vector<int> next;
+      const int after = folded_edges(moved, next);
+      if (after >= folds)
+      {
+        set_points(W, surface.points); // this round did not help: back to before it
+        Pairs = pairs;
+        break;
+      }
+      ++Report.unfoldRounds;
+      folds = after;
+      surface = std::move(moved);
+      foldVertices = std::move(next);
+    }
+    Report.foldsAfterUnfolding = folds;
+    Report.smoothSeconds += seconds_since(start);
+  }
+
 private:
+  // Edges whose two triangles meet at more than Options.foldAngle; `vertices` gets the vertices
+  // of those triangles (each once, increasing).
+  int folded_edges(const TriangleSurface& s, std::vector<int>& vertices) const
+  {
+    const double cosine = std::cos(Options.foldAngle * M_PI / 180.0);
+    std::vector<Eigen::Vector3d> normal(s.triangles.size());
+    for (std::size_t t = 0; t < s.triangles.size(); ++t)
+    {
+      const auto& tri = s.triangles[t];
+      normal[t] = (s.points[tri[1]] - s.points[tri[0]]).cross(s.points[tri[2]] - s.points[tri[0]]);
+      const double n = normal[t].norm();
+      normal[t] = n > 0.0 ? Eigen::Vector3d(normal[t] / n) : Eigen::Vector3d::Zero();
+    }
+    std::map<std::pair<int, int>, int> firstOf; // edge -> its first triangle
+    std::vector<char> marked(s.points.size(), 0);
+    int folds = 0;
+    for (std::size_t t = 0; t < s.triangles.size(); ++t)
+    {
+      const auto& tri = s.triangles[t];
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::pair<int, int> e(std::min(tri[k], tri[(k + 1) % 3]), std::max(tri[k], tri[(k + 1) % 3]));
+        const auto found = firstOf.emplace(e, static_cast<int>(t));
+        if (found.second || normal[t].dot(normal[found.first->second]) >= cosine)
+        {
+          continue;
+        }
+        ++folds;
+        for (const auto* f : { &tri, &s.triangles[found.first->second] })
+        {
+          for (const int v : *f)
+          {
+            marked[v] = 1;
+          }
+        }
+      }
+    }
+    vertices.clear();
+    for (std::size_t v = 0; v < marked.size(); ++v)
+    {
+      if (marked[v])
+      {
+        vertices.push_back(static_cast<int>(v));
+      }
+    }
+    return folds;
+  }
+
   int shape_steps() const
   {
     return Options.smoothing == FairingSmoothing::SurfaceDiffusion && Options.shapeLength > 0.0
@@ -914,6 +1028,10 @@ bool fair_surface(const GluedSurface& input,
     {
       break;
     }
+  }
+  if (report.iterationsReached == options.iterations && !report.stopped && options.unfoldRounds > 0)
+  {
+    fairing.unfold();
   }
   output = to_glued(w, tiles);
   report.output = check_surface(output.surface, checks);

@@ -108,6 +108,12 @@ struct FairingOptions
   double taubinMu = -0.53; // |mu| > lambda: pass band k_PB = 1/lambda + 1/mu ~ 0.11
   double flowTime = 0.05;  // smooth_shape time step, in units of target length^2
   IntersectionRepairOptions repair;
+  // After the iterations: folds (edges whose two triangles meet at more than foldAngle degrees,
+  // fins where the raw tiles spiked and the intersection repair sent the flow's moves back)
+  // get umbrella steps of their free vertices, repaired like any move, for at most this many
+  // rounds and while the number of folds falls. 0 switches it off.
+  int unfoldRounds = 8;
+  double foldAngle = 120.0;
   bool checkSelfIntersections = true; // the local repair's intersection test and the checks
   // Called after each refinement pass and each iteration's moves with the fraction done; false
   // stops the fairing there (report.stopped, stopReason "cancelled"), the surface as it is
@@ -137,6 +143,9 @@ struct FairingReport
   // Coarsened curves with more than 1 % of their edges under a tenth of the mean (marching-squares
   // contours): the flow keeps short steps there (denseCurvesDiffusionTime).
   bool needleCurves = false;
+  int foldsBeforeUnfolding = 0; // folded edges (FairingOptions::foldAngle) after the iterations
+  int foldsAfterUnfolding = 0;  // and after the unfolding rounds
+  int unfoldRounds = 0;         // rounds kept
   SurfaceReport input;          // check of the input
   SurfaceReport output;         // check of the result
   SurfaceQuality inputQuality;  // dihedral angles of the input (curve edges apart)

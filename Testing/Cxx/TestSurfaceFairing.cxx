@@ -665,3 +665,48 @@ TEST(SurfaceFairing, ACancelBetweenPassesStopsWithAValidSurface)
   EXPECT_EQ(report.output.problem(0), "") << "a cancelled fairing still returns a valid surface";
   EXPECT_EQ(fixed_points(out), fixed_points(in));
 }
+
+TEST(SurfaceFairing, AFinLeftAfterTheIterationsIsUnfolded)
+{
+  // A smooth sphere with one vertex pushed sideways over its neighbour, a little outwards: the
+  // triangles in front of it flip over and meet their neighbours at nearly 180 degrees (a fin,
+  // as the raw tiles make them). No smoothing, so that only the unfolding can take it out.
+  tcr::GluedSurface in = jagged_sphere(16, 32, 0.0);
+  const int tip = 1 + 4 * 32 + 3; // on ring 5, away from the fixed equator
+  const Eigen::Vector3d p = in.surface.points[tip];
+  const Eigen::Vector3d along = Eigen::Vector3d(-p.y(), p.x(), 0.0).normalized();
+  in.surface.points[tip] = 1.03 * p + 0.3 * along; // two segments (0.16 each) along its ring
+  ASSERT_EQ(tcr::check_surface(in.surface).problem(0), "");
+  tcr::FairingOptions options;
+  options.iterations = 1;
+  options.remesh = false;
+  options.smoothing = tcr::FairingSmoothing::None;
+  for (const int rounds : { 0, 8 })
+  {
+    options.unfoldRounds = rounds;
+    tcr::GluedSurface out;
+    tcr::FairingReport report;
+    std::string error;
+    ASSERT_TRUE(tcr::fair_surface(in, options, out, report, error)) << error;
+    EXPECT_EQ(report.output.problem(0), "");
+    EXPECT_EQ(out.surface.triangles, in.surface.triangles);
+    if (rounds == 0)
+    {
+      EXPECT_EQ(report.foldsBeforeUnfolding, 0); // not measured
+      EXPECT_GT(report.outputQuality.dihedralMax, 150.0);
+      continue;
+    }
+    EXPECT_GE(report.foldsBeforeUnfolding, 2); // edges of the flipped triangles
+    EXPECT_EQ(report.foldsAfterUnfolding, 0);
+    EXPECT_GE(report.unfoldRounds, 1);
+    EXPECT_LT(report.outputQuality.dihedralMax, 120.0);
+    EXPECT_LT(out.surface.points[tip].norm(), 1.5);
+    for (std::size_t v = 0; v < in.curveVertex.size(); ++v)
+    {
+      if (in.curveVertex[v])
+      {
+        EXPECT_EQ(out.surface.points[v], in.surface.points[v]) << "curve vertex " << v;
+      }
+    }
+  }
+}
