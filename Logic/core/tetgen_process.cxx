@@ -23,6 +23,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/mman.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
@@ -208,7 +209,7 @@ std::string find_helper()
 // Starts the helper with its standard input on one end of a socket pair (the request) and its
 // standard output on a pipe (the response). Returns the pid, or -1.
 pid_t spawn_helper(const std::string& helper, const std::vector<std::string>& args,
-  int& requestFd, int& responseFd)
+  int& requestFd, int& responseFd, int errorFd = -1)
 {
   int request[2], response[2];
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, request) != 0)
@@ -225,6 +226,10 @@ pid_t spawn_helper(const std::string& helper, const std::vector<std::string>& ar
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, request[1], 0);
   posix_spawn_file_actions_adddup2(&actions, response[1], 1);
+  if (errorFd >= 0)
+  {
+    posix_spawn_file_actions_adddup2(&actions, errorFd, 2);
+  }
   // Nothing else of this process reaches the helper (descriptors opened without O_CLOEXEC by
   // other libraries included), so a sibling's pipe reports end-of-file as soon as it ends.
   posix_spawn_file_actions_addclosefrom_np(&actions, 3);
@@ -248,6 +253,55 @@ pid_t spawn_helper(const std::string& helper, const std::vector<std::string>& ar
   requestFd = request[0];
   responseFd = response[0];
   return pid;
+}
+
+// The helper's standard error in memory (a memfd), so that what TetGen prints when it fails
+// (the assertion of a crash) goes into that attempt's failure message, which the user sees
+// only if no later attempt meshes the cell. -1 (the terminal, as before) when the file cannot
+// be made or TOPORECON_HELPER_STDERR is set (to see a sanitizer's whole report).
+int helper_error_capture()
+{
+  return std::getenv("TOPORECON_HELPER_STDERR") ? -1
+                                                : ::memfd_create("toporecon-helper-stderr", MFD_CLOEXEC);
+}
+
+// The most telling line of what the helper printed: an assertion or error line, else the first
+// non-empty one, without the program's prefix and the source file's directories; at most 300
+// characters. Empty when it printed nothing.
+std::string captured_error_line(int fd)
+{
+  std::string text(65536, '\0');
+  const ssize_t n = fd >= 0 ? ::pread(fd, text.data(), text.size(), 0) : -1;
+  text.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
+  std::string chosen;
+  for (std::size_t at = 0; at < text.size();)
+  {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    const std::string line = text.substr(at, end - at);
+    at = end + 1;
+    const bool telling = line.find("Assertion") != std::string::npos ||
+      line.find("rror") != std::string::npos;
+    if ((chosen.empty() && line.find_first_not_of(" \t\r") != std::string::npos) || telling)
+    {
+      chosen = line;
+    }
+    if (telling)
+    {
+      break;
+    }
+  }
+  const std::string prefix = "toporecon-helper: ";
+  if (chosen.rfind(prefix, 0) == 0)
+  {
+    chosen.erase(0, prefix.size());
+  }
+  const std::size_t colon = chosen.find(':');
+  const std::size_t slash = colon == std::string::npos ? std::string::npos : chosen.rfind('/', colon);
+  if (slash != std::string::npos)
+  {
+    chosen.erase(0, slash + 1);
+  }
+  return chosen.substr(0, 300);
 }
 
 // A fork()ed copy as the child, for programs without the helper. pipe() + fork() under one
@@ -380,9 +434,21 @@ std::string run_tetgen_isolated(const std::vector<std::array<double, 3>>& points
   int requestFd = -1, responseFd = -1;
   pid_t pid = -1;
   bool sent = true;
+  struct Capture
+  {
+    int fd = -1;
+    ~Capture()
+    {
+      if (fd >= 0)
+      {
+        ::close(fd);
+      }
+    }
+  } capture;
   if (!helper.empty())
   {
-    pid = spawn_helper(helper, {}, requestFd, responseFd);
+    capture.fd = helper_error_capture();
+    pid = spawn_helper(helper, {}, requestFd, responseFd, capture.fd);
     if (pid < 0)
     {
       return "could not start the TetGen helper " + helper;
@@ -436,7 +502,9 @@ std::string run_tetgen_isolated(const std::vector<std::array<double, 3>>& points
     }
     if (WIFSIGNALED(status) && !(timedOut && WTERMSIG(status) == SIGKILL))
     {
-      return "TetGen crashed (signal " + std::to_string(WTERMSIG(status)) + ")";
+      const std::string said = captured_error_line(capture.fd);
+      return "TetGen crashed (signal " + std::to_string(WTERMSIG(status)) +
+        (said.empty() ? "" : ": " + said) + ")";
     }
     if (timedOut)
     {

@@ -3,6 +3,7 @@
 // must be gone, and bad input must be refused with a message naming the cell before TetGen sees
 // it; a runaway TetGen must be stopped by the time limit, and a cell TetGen crashes on in
 // every point order is meshed in a rotated frame.
+#include "core/tetgen_process.h"
 #include "exploration/cell_mesh.h"
 #include "exploration/tet_mesh.h"
 
@@ -275,4 +276,10 @@ TEST(CellMesh, ACellTetGenCrashesOnInEveryOrderIsMeshedInARotatedFrame)
     volume += det / 6.0;
   }
   EXPECT_NEAR(volume, report.cellVolume, 1e-9 * report.cellVolume);
+  // In its own frame, the failure names TetGen's assertion (what the helper printed is kept
+  // for the message, not shown on the terminal, as a later attempt may mesh the cell).
+  tcr::TetGenOutput out;
+  const std::string failure = tcr::run_tetgen_isolated(b.points, b.triangles, "pYzQ", 10, 60, out);
+  EXPECT_EQ(failure.rfind("TetGen crashed (signal 6: tetgen.cxx:", 0), 0u) << failure;
+  EXPECT_NE(failure.find("Assertion `nonconvex' failed"), std::string::npos) << failure;
 }
