@@ -746,6 +746,21 @@ void restore_point_order(const std::vector<int>& order, TetGenOutput& out)
   }
 }
 
+// The first of `points` that TetGen's output does not have at the same index, bit for bit
+// (-Y keeps the boundary points first and unmoved), or -1.
+int first_moved_point(const TetGenOutput& out, const std::vector<Point>& points)
+{
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    if (3 * i + 2 >= out.points.size() ||
+      Point{ out.points[3 * i], out.points[3 * i + 1], out.points[3 * i + 2] } != points[i])
+    {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
 // A rotation of the boundary about its centroid, for a retry in another frame (attempt k >= 1;
 // fixed angles, so deterministic). Rotations keep volumes and radius-edge ratios, so the
 // switches stay valid.
@@ -836,9 +851,11 @@ void run_tetgen_attempts(const CellBoundary& b, const CellMeshOptions& options,
   }
   // TetGen 1.5.0's assertion in finddirection ("nonconvex", the soak run: a thin wedge cell of
   // 16 points, every order and every switch) depends on the coordinates' rounding, not on the
-  // order: the same cell meshes in a rotated frame. The boundary points are then put back bit
-  // for bit, the Steiner points rotated back.
-  for (int k = 1; k <= 2 && options.isolate && crashed(failure); ++k)
+  // order: the same cell meshes in a rotated frame. So when the orders end in a crash, two
+  // rotated frames are tried (each with one more share of the CPU time). The boundary points
+  // are then put back bit for bit, the Steiner points rotated back.
+  const bool retryInFrames = options.isolate && crashed(failure);
+  for (int k = 1; k <= 2 && retryInFrames && !failure.empty(); ++k)
   {
     const Frame frame = rotated_frame(b, k);
     CellBoundary rotated = b;
@@ -847,13 +864,10 @@ void run_tetgen_attempts(const CellBoundary& b, const CellMeshOptions& options,
       p = frame.to(p);
     }
     failure = run(rotated);
-    for (std::size_t i = 0; failure.empty() && i < b.points.size(); ++i)
+    const int moved = failure.empty() ? first_moved_point(out, rotated.points) : -1;
+    if (moved >= 0)
     {
-      if (3 * i + 2 >= out.points.size() ||
-        Point{ out.points[3 * i], out.points[3 * i + 1], out.points[3 * i + 2] } != rotated.points[i])
-      {
-        failure = "TetGen moved boundary point " + std::to_string(i);
-      }
+      failure = "TetGen moved boundary point " + std::to_string(moved);
     }
     if (failure.empty())
     {
@@ -883,15 +897,16 @@ bool copy_tetgen_mesh(const TetGenOutput& out, const CellBoundary& b, const std:
       " boundary points";
     return false;
   }
+  const int moved = first_moved_point(out, b.points);
+  if (moved >= 0)
+  {
+    error = cell + ": TetGen moved boundary point " + std::to_string(moved);
+    return false;
+  }
   mesh.points.resize(V);
   for (std::size_t i = 0; i < V; ++i)
   {
     mesh.points[i] = { out.points[3 * i], out.points[3 * i + 1], out.points[3 * i + 2] };
-    if (i < n && mesh.points[i] != b.points[i])
-    {
-      error = cell + ": TetGen moved boundary point " + std::to_string(i);
-      return false;
-    }
   }
   mesh.tets.resize(out.tets.size() / 4);
   for (std::size_t t = 0; t < mesh.tets.size(); ++t)

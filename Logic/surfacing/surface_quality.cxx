@@ -16,6 +16,7 @@ namespace
 {
 struct EdgeAngle
 {
+  std::uint64_t key = 0; // the edge's, for an order that does not depend on the hash table
   double angle = 0.0;
   Eigen::Vector3d midpoint;
   Eigen::Vector3d direction; // unit
@@ -24,8 +25,8 @@ struct EdgeAngle
 
 // The local crease ratio of surface_quality.h: each curve edge against the non-curve edges
 // within `radius` that run within 20 degrees of it. A grid of cells of size `radius` over the
-// midpoints; cells in a std::map and edges in their input order, so the sums are the same on
-// every run.
+// midpoints; cells in a std::map and edges sorted by key, so the sums do not depend on the
+// hash table's order.
 void local_crease_ratio(const std::vector<EdgeAngle>& edges, double radius, SurfaceQuality& q)
 {
   if (!(radius > 0.0))
@@ -182,7 +183,7 @@ SurfaceQuality measure_surface_quality(
     const double length = (pb - pa).norm();
     if (length > 0.0)
     {
-      records.push_back({ angle, 0.5 * (pa + pb), (pb - pa) / length, curve });
+      records.push_back({ key, angle, 0.5 * (pa + pb), (pb - pa) / length, curve });
     }
   }
   q.edges = static_cast<int>(angles.size());
@@ -206,6 +207,8 @@ SurfaceQuality measure_surface_quality(
   q.meanEdgeLength = lengthCount > 0 ? lengthSum / static_cast<double>(lengthCount) : 0.0;
   if (q.curveEdges > 0)
   {
+    std::sort(records.begin(), records.end(),
+      [](const EdgeAngle& x, const EdgeAngle& y) { return x.key < y.key; });
     local_crease_ratio(records, 3.0 * q.meanEdgeLength, q);
   }
   return q;

@@ -31,7 +31,8 @@ struct SurfaceQuality
   double dihedralMax = 0.0;   // degrees
   double curveDihedralMean = 0.0; // degrees, over `curveEdges` (0 when there are none)
   double otherDihedralMean = 0.0; // degrees, over the edges that are not curve edges
-  // Curve edges against the parallel edges near them (see above); 0 when no curve edge has any.
+  // Curve edges against the parallel edges near them (see above); 0 when no curve edge has any
+  // or when all of those are flat (a crease on a faceted surface: see the dihedral mean).
   double curveNeighbourDihedralMean = 0.0; // degrees, of those neighbours (mean of the means)
   double curveLocalRatio = 0.0;            // curve-edge mean / curveNeighbourDihedralMean
   int curveEdgesCompared = 0;              // curve edges with at least one such neighbour

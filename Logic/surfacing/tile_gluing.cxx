@@ -115,6 +115,8 @@ struct TileGluing
     const std::vector<int>& star,
     std::unordered_set<std::uint64_t>& edges,
     const std::map<std::pair<int, int>, int>& expectedEuler);
+  /// Euler characteristic of some triangles of `kept`; `closed`: every edge in two of them.
+  int euler_of(const std::vector<int>& list, bool* closed = nullptr) const;
   /// Euler characteristic of the surviving triangles of one cell's contour.
   int contour_euler(int cell, int contour) const;
   bool bridge_fans(int c,
@@ -401,22 +403,8 @@ int TileGluing::collapse_bubbles()
     }
     std::sort(others.begin(), others.end());
     others.erase(std::unique(others.begin(), others.end()), others.end());
-    std::map<std::pair<int, int>, int> edgeUses;
-    for (int t : list)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        const int v = kept[t][k], w = kept[t][(k + 1) % 3];
-        ++edgeUses[{ std::min(v, w), std::max(v, w) }];
-      }
-    }
-    for (const auto& [edge, n] : edgeUses)
-    {
-      ok = ok && n == 2; // closed
-    }
-    const int euler = static_cast<int>(others.size()) + 1 - static_cast<int>(edgeUses.size()) +
-                      static_cast<int>(list.size());
-    ok = ok && euler == 2;
+    bool closed = false;
+    ok = ok && euler_of(list, &closed) == 2 && closed;
     for (int v : others)
     {
       ok = ok && groupsOfVertex[v].size() == 1 && curveEnd[v] >= 0 &&
@@ -510,7 +498,7 @@ void TileGluing::repair_until_clean()
 // means the sheets were apart, and the fan gets an apex of its own at its ring's centroid
 // (Euler + 1). Only a fan of one contour whose ring has no curve vertex changes, so no curve
 // moves. Found by the soak run (genus 3, 9 oblique planes: a cone of one cell's tile pressed
-// onto a crossing point). One change per vertex and pass, until a pass changes nothing.
+// onto a crossing point). One change per pass, until a pass changes nothing.
 int TileGluing::resolve_pinched_vertices(const std::map<std::pair<int, int>, int>& expectedEuler)
 {
   int changes = 0;
@@ -534,31 +522,44 @@ int TileGluing::resolve_pinched_vertices(const std::map<std::pair<int, int>, int
       {
         ++changes;
         changed = true;
+        break; // the stars are stale now: the next pass starts afresh (pinches are rare)
       }
     }
   }
   return changes;
 }
 
-int TileGluing::contour_euler(int cell, int contour) const
+int TileGluing::euler_of(const std::vector<int>& list, bool* closed) const
 {
-  std::unordered_set<int> vertices;
-  std::unordered_set<std::uint64_t> edges;
-  int faces = 0;
-  for (std::size_t t = 0; t < kept.size(); ++t)
+  std::set<int> vertices;
+  std::map<std::uint64_t, int> edgeUses;
+  for (const int t : list)
   {
-    if (removed[t] || keptCell[t] != cell || keptContour[t] != contour)
-    {
-      continue;
-    }
-    ++faces;
     for (int k = 0; k < 3; ++k)
     {
       vertices.insert(kept[t][k]);
-      edges.insert(edge_key(kept[t][k], kept[t][(k + 1) % 3]));
+      ++edgeUses[edge_key(kept[t][k], kept[t][(k + 1) % 3])];
     }
   }
-  return static_cast<int>(vertices.size()) - static_cast<int>(edges.size()) + faces;
+  if (closed)
+  {
+    *closed = std::all_of(edgeUses.begin(), edgeUses.end(), [](const auto& e) { return e.second == 2; });
+  }
+  return static_cast<int>(vertices.size()) - static_cast<int>(edgeUses.size()) +
+    static_cast<int>(list.size());
+}
+
+int TileGluing::contour_euler(int cell, int contour) const
+{
+  std::vector<int> list;
+  for (std::size_t t = 0; t < kept.size(); ++t)
+  {
+    if (!removed[t] && keptCell[t] == cell && keptContour[t] == contour)
+    {
+      list.push_back(static_cast<int>(t));
+    }
+  }
+  return euler_of(list);
 }
 
 bool TileGluing::resolve_pinch_at(int c,
@@ -638,7 +639,7 @@ bool TileGluing::resolve_pinch_at(int c,
       ++report.pinchesBridged;
       return true;
     }
-    if (excess == -1)
+    if (excess == -1 && !others.empty()) // c stays on the contour, so the split adds 1
     {
       split_fan(c, own);
       ++report.pinchesSplit;

@@ -700,7 +700,7 @@ TEST(SurfaceFairing, AFinLeftAfterTheIterationsIsUnfolded)
     EXPECT_EQ(report.foldsAfterUnfolding, 0);
     EXPECT_GE(report.unfoldRounds, 1);
     EXPECT_LT(report.outputQuality.dihedralMax, 120.0);
-    EXPECT_LT(out.surface.points[tip].norm(), 1.5);
+    EXPECT_LT((out.surface.points[tip] - p).norm(), 0.1); // was 0.3 away, across its neighbour
     for (std::size_t v = 0; v < in.curveVertex.size(); ++v)
     {
       if (in.curveVertex[v])
