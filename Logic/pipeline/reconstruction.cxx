@@ -227,6 +227,8 @@ bool PipelineRun::explore()
     result.candidatesPerCell.push_back(static_cast<int>(e.candidates.size()));
     result.exploredCells += e.mesh.tets.empty() ? 0 : 1;
     result.tetrahedra += static_cast<long long>(e.mesh.tets.size());
+    result.tetgenRetries += std::max(0, e.meshReport.attempts - 1);
+    result.cellsInRotatedFrame += e.meshReport.rotatedFrames;
   }
   return true;
 }
@@ -296,8 +298,7 @@ bool PipelineRun::surface()
     }
     tiles.push_back(std::move(cellTiles[c]));
   }
-  GlueReport glueReport;
-  if (!glue_tiles(tiles, glued, glueReport, error))
+  if (!glue_tiles(tiles, glued, result.glue, error))
   {
     return finish(ReconstructionStatus::Failed, "gluing the tiles: " + error);
   }
@@ -462,6 +463,14 @@ std::string reconstruction_report_json(const ReconstructionResult& r, const Reco
   j["cells"] = r.cells;
   j["exploredCells"] = r.exploredCells;
   j["tetrahedra"] = r.tetrahedra;
+  j["tetgenRetries"] = r.tetgenRetries;
+  j["cellsInRotatedFrame"] = r.cellsInRotatedFrame;
+  const GlueReport& g = r.glue;
+  j["gluing"] = { { "mergedSnappedVertices", g.mergedSnappedVertices },
+    { "degenerateTrianglesRemoved", g.degenerateTrianglesRemoved },
+    { "foldedPairsRemoved", g.foldedPairsRemoved }, { "pinchesSnapped", g.pinchesSnapped },
+    { "bubblesCollapsed", g.bubblesCollapsed }, { "foldsSnapped", g.foldsSnapped },
+    { "pinchesBridged", g.pinchesBridged }, { "pinchesSplit", g.pinchesSplit } };
   j["candidatesPerCell"] = r.candidatesPerCell;
   j["chosenPerCell"] = r.selection.chosen;
   j["selection"] = { { "peakStates", r.selection.report.peakStates },

@@ -74,6 +74,9 @@ struct ReconstructionResult
   int cells = 0;
   int exploredCells = 0;
   long long tetrahedra = 0;
+  int tetgenRetries = 0;        // TetGen runs after a cell's first (hangs or crashes retried)
+  int cellsInRotatedFrame = 0;  // cells meshed in a rotated frame after their crashes
+  GlueReport glue;              // what the gluing merged and repaired
   std::vector<StageTime> times; // in stage order
   double totalSeconds = 0.0;
 };

@@ -138,11 +138,13 @@ TEST(Reconstruction, TheSoakRunsFailuresNowReconstruct)
     const char* planes;
     double resolution;
     int genus;
+    int pinches = 0; // the pressed fans the gluing gives their neck or gap back
+    int rotated = 0; // the cells meshed in a rotated frame
   };
   for (const Soak& c : { Soak{ "genus3", "oblique:7:62865", 0.0104455, 3 },
          Soak{ "cup", "oblique:9:40472", 0.00858238, 1 },
-         Soak{ "genus3", "oblique:9:32286", 0.00454939, 3 },
-         Soak{ "trefoil", "oblique:9:97686", 0.00650563, 1 } })
+         Soak{ "genus3", "oblique:9:32286", 0.00454939, 3, 1, 0 },
+         Soak{ "trefoil", "oblique:9:97686", 0.00650563, 1, 0, 1 } })
   {
     const std::string path = tcr_test::temporary_folder() + "/case.contour";
     std::string error;
@@ -156,5 +158,8 @@ TEST(Reconstruction, TheSoakRunsFailuresNowReconstruct)
     tcr::reconstruct(set, options, tcr::IntensitySampler(), r);
     SCOPED_TRACE(std::string(c.shape) + " " + c.planes);
     expect_valid(r, c.genus);
+    // The case still meets the fault it was kept for (the generator's curves could drift).
+    EXPECT_EQ(r.glue.pinchesBridged + r.glue.pinchesSplit, c.pinches);
+    EXPECT_EQ(r.cellsInRotatedFrame, c.rotated);
   }
 }
