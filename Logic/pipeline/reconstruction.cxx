@@ -442,7 +442,7 @@ std::string reconstruction_report_json(const ReconstructionResult& r, const Reco
     { "verticesReverted", f.verticesReverted }, { "targetEdgeLength", f.targetEdgeLength },
     { "curveVerticesInserted", f.curveVerticesInserted },
     { "foldsBeforeUnfolding", f.foldsBeforeUnfolding }, { "foldsAfterUnfolding", f.foldsAfterUnfolding },
-    { "unfoldRounds", f.unfoldRounds },
+    { "unfoldRounds", f.unfoldRounds }, { "unfoldSeconds", f.unfoldSeconds },
     { "needleCurves", f.needleCurves },
     { "rawDihedralMeanDegrees", f.inputQuality.dihedralMean },
     { "rawCurveEdgeDihedralMeanDegrees", f.inputQuality.curveDihedralMean },

@@ -687,7 +687,7 @@ public:
       foldVertices = std::move(next);
     }
     Report.foldsAfterUnfolding = folds;
-    Report.smoothSeconds += seconds_since(start);
+    Report.unfoldSeconds = seconds_since(start); // its repairs are in repairSeconds too
   }
 
 private:

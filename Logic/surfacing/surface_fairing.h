@@ -155,6 +155,7 @@ struct FairingReport
   double remeshSeconds = 0.0; // refinement passes and their checks
   double smoothSeconds = 0.0; // relaxation and smoothing proposals
   double repairSeconds = 0.0; // local repair (intersection tests)
+  double unfoldSeconds = 0.0; // the unfolding rounds, their repairs included
 };
 
 /// Refines and fairs a glued surface with its curve vertices fixed.
