@@ -635,6 +635,10 @@ public:
     Report.foldsBeforeUnfolding = folds;
     for (int round = 0; folds > 0 && round < Options.unfoldRounds; ++round)
     {
+      if (Options.progress && !Options.progress(1.0))
+      {
+        break; // cancelled: what the rounds so far did is kept (each is a checked move)
+      }
       // Each vertex of a folded triangle to the centroid of its neighbours.
       std::vector<Eigen::Vector3d> proposal = surface.points;
       std::vector<Eigen::Vector3d> sum(surface.points.size(), Eigen::Vector3d::Zero());
