@@ -113,16 +113,12 @@ struct TileGluing
   int resolve_pinched_vertices(const std::map<std::pair<int, int>, int>& expectedEuler);
   bool resolve_pinch_at(int c,
     const std::vector<int>& star,
-    std::unordered_set<std::uint64_t>& edges,
     const std::map<std::pair<int, int>, int>& expectedEuler);
   /// Euler characteristic of some triangles of `kept`; `closed`: every edge in two of them.
   int euler_of(const std::vector<int>& list, bool* closed = nullptr) const;
   /// Euler characteristic of the surviving triangles of one cell's contour.
   int contour_euler(int cell, int contour) const;
-  bool bridge_fans(int c,
-    const std::vector<int>& own,
-    const std::vector<int>& others,
-    std::unordered_set<std::uint64_t>& edges);
+  bool bridge_fans(int c, const std::vector<int>& own, const std::vector<int>& others);
   void split_fan(int c, const std::vector<int>& own);
   /// Pass 5: the surviving triangles on the vertices they use, in order.
   void compact_surface(GluedSurface& glued) const;
@@ -506,19 +502,17 @@ int TileGluing::resolve_pinched_vertices(const std::map<std::pair<int, int>, int
   {
     changed = false;
     std::vector<std::vector<int>> star(points.size());
-    std::unordered_set<std::uint64_t> edges;
     for (std::size_t t = 0; t < kept.size(); ++t)
     {
       for (int k = 0; removed[t] == 0 && k < 3; ++k)
       {
         star[kept[t][k]].push_back(static_cast<int>(t));
-        edges.insert(edge_key(kept[t][k], kept[t][(k + 1) % 3]));
       }
     }
     const int nv = static_cast<int>(star.size());
     for (int c = 0; c < nv; ++c)
     {
-      if (star[c].size() >= 6 && resolve_pinch_at(c, star[c], edges, expectedEuler))
+      if (star[c].size() >= 6 && resolve_pinch_at(c, star[c], expectedEuler))
       {
         ++changes;
         changed = true;
@@ -564,7 +558,6 @@ int TileGluing::contour_euler(int cell, int contour) const
 
 bool TileGluing::resolve_pinch_at(int c,
   const std::vector<int>& list,
-  std::unordered_set<std::uint64_t>& edges,
   const std::map<std::pair<int, int>, int>& expectedEuler)
 {
   // Fans: the star's triangles joined through the edges (c, w) they share.
@@ -604,11 +597,15 @@ bool TileGluing::resolve_pinch_at(int c,
   }
   for (const auto& [root, ringFree] : movable)
   {
+    if (!ringFree)
+    {
+      continue;
+    }
     // The fan's contour, when it has one.
     std::pair<int, int> piece{ -1, -1 };
-    bool one = ringFree;
+    bool one = true;
     std::vector<int> own, others; // triangles of this fan; of the other fans, same contour
-    for (std::size_t i = 0; ringFree && i < list.size(); ++i)
+    for (std::size_t i = 0; i < list.size(); ++i)
     {
       const int t = list[i];
       const std::pair<int, int> of{ keptCell[t], keptContour[t] };
@@ -634,7 +631,7 @@ bool TileGluing::resolve_pinch_at(int c,
       }
     }
     const int excess = contour_euler(piece.first, piece.second) - expected->second;
-    if (excess == 1 && bridge_fans(c, own, others, edges))
+    if (excess == 1 && bridge_fans(c, own, others))
     {
       ++report.pinchesBridged;
       return true;
@@ -660,11 +657,17 @@ std::array<int, 3> rotated_to(const std::array<int, 3>& t, int c)
 // b2) of this one become (a2, c, b1) and (b2, c, a1), and the quadrilateral a1 a2 b1 b2 left
 // between them gets two triangles, so the link of c is one cycle. The pair with the shortest
 // new edges, none of which may exist already.
-bool TileGluing::bridge_fans(int c,
-  const std::vector<int>& own,
-  const std::vector<int>& others,
-  std::unordered_set<std::uint64_t>& edges)
+bool TileGluing::bridge_fans(int c, const std::vector<int>& own, const std::vector<int>& others)
 {
+  // The surface's edges, made here only: bridges are rare, and the pass starts afresh after one.
+  std::unordered_set<std::uint64_t> edges;
+  for (std::size_t t = 0; t < kept.size(); ++t)
+  {
+    for (int k = 0; removed[t] == 0 && k < 3; ++k)
+    {
+      edges.insert(edge_key(kept[t][k], kept[t][(k + 1) % 3]));
+    }
+  }
   double best = std::numeric_limits<double>::infinity();
   std::array<std::array<int, 3>, 4> bestTriangles{};
   std::array<int, 2> bestPair{ -1, -1 };
@@ -708,13 +711,6 @@ bool TileGluing::bridge_fans(int c,
     keptCell.push_back(keptCell[bestPair[0]]);
     keptContour.push_back(keptContour[bestPair[0]]);
     removed.push_back(0);
-  }
-  for (const auto& t : bestTriangles)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      edges.insert(edge_key(t[k], t[(k + 1) % 3]));
-    }
   }
   return true;
 }

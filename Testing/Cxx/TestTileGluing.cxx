@@ -325,10 +325,15 @@ TEST(TileGluing, AFanPressedOntoAVertexGetsTheNeckOrTheGapItsContourHad)
 {
   // Euler characteristic 1 as glued: a torus pinched across its tube (the contour the
   // selection counted had Euler 0) or a sphere pressed onto itself (Euler 2).
+  const auto glue = [](const tcr::Tile& tile, tcr::GluedSurface& glued)
+  {
+    tcr::GlueReport report;
+    tcr::merge_tiles({ tile }, glued, report);
+    return report;
+  };
   {
     tcr::GluedSurface glued;
-    tcr::GlueReport report;
-    tcr::merge_tiles({ pinched_sphere_tile(0) }, glued, report);
+    const tcr::GlueReport report = glue(pinched_sphere_tile(0), glued);
     EXPECT_EQ(report.pinchesBridged, 1);
     EXPECT_EQ(report.pinchesSplit, 0);
     EXPECT_EQ(report.check.problem(1), "");
@@ -338,8 +343,7 @@ TEST(TileGluing, AFanPressedOntoAVertexGetsTheNeckOrTheGapItsContourHad)
   }
   {
     tcr::GluedSurface glued;
-    tcr::GlueReport report;
-    tcr::merge_tiles({ pinched_sphere_tile(2) }, glued, report);
+    const tcr::GlueReport report = glue(pinched_sphere_tile(2), glued);
     EXPECT_EQ(report.pinchesBridged, 0);
     EXPECT_EQ(report.pinchesSplit, 1);
     EXPECT_EQ(report.check.problem(0), "");
@@ -354,8 +358,7 @@ TEST(TileGluing, AFanPressedOntoAVertexGetsTheNeckOrTheGapItsContourHad)
   // Neither one more nor one less than the contour: not a pinch snapping made; left as it is.
   {
     tcr::GluedSurface glued;
-    tcr::GlueReport report;
-    tcr::merge_tiles({ pinched_sphere_tile(1) }, glued, report);
+    const tcr::GlueReport report = glue(pinched_sphere_tile(1), glued);
     EXPECT_EQ(report.pinchesBridged + report.pinchesSplit, 0);
     EXPECT_EQ(report.check.nonManifoldVertices, 1);
   }
