@@ -95,6 +95,7 @@ int vtkTopologyConstrainedReconstruction::RequestData(
   options.beamWidth = this->BeamWidth;
   options.validation.crossingTolerance = this->CrossingTolerance;
   options.exploration.triangulation.density = this->MeshDensity;
+  options.exploration.triangulation.curveSimplification = this->CurveSimplification;
   options.exploration.exploration.mesh.maxVolumeFraction = this->TetVolumeFraction;
   options.fairing.iterations = this->SmoothingIterations;
 
@@ -149,6 +150,7 @@ void vtkTopologyConstrainedReconstruction::PrintSelf(ostream& os, vtkIndent inde
   os << indent << "Label: " << this->Label << "\n";
   os << indent << "Beta: " << this->Beta << "\n";
   os << indent << "MeshDensity: " << this->MeshDensity << "\n";
+  os << indent << "CurveSimplification: " << this->CurveSimplification << "\n";
   os << indent << "TetVolumeFraction: " << this->TetVolumeFraction << "\n";
   os << indent << "BeamWidth: " << this->BeamWidth << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";

@@ -84,6 +84,14 @@ public:
   ///@}
 
   ///@{
+  /// Curves sampled finer than an eighth of the face edge are meshed simplified to within this
+  /// many face edges (every input point is still a vertex of the output); 0 meshes them as
+  /// they are. Default 0.1.
+  vtkSetClampMacro(CurveSimplification, double, 0.0, 0.5);
+  vtkGetMacro(CurveSimplification, double);
+  ///@}
+
+  ///@{
   /// Largest tetrahedron as a fraction of its cell's volume (TetGen -a). Default 5e-4.
   vtkSetClampMacro(TetVolumeFraction, double, 1e-7, 1.0);
   vtkGetMacro(TetVolumeFraction, double);
@@ -138,6 +146,7 @@ protected:
   int Label = 0;
   double Beta = 100.0;
   double MeshDensity = 0.04;
+  double CurveSimplification = 0.1;
   double TetVolumeFraction = 5e-4;
   int BeamWidth = 0;
   int SmoothingIterations = 3;

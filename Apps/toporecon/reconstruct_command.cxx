@@ -38,6 +38,10 @@ const char* const kReconstructUsage =
   "  --mesh-density D     face triangulation edge length relative to the bounding-box\n"
   "                       diagonal (default 0.04); smaller is finer and slower\n"
   "  --tet-volume F       largest tetrahedron as a fraction of its cell (default 5e-4)\n"
+  "  --curve-simplification T\n"
+  "                       curves sampled finer than an eighth of the mesh edge are meshed\n"
+  "                       simplified to within T mesh edges (default 0.1; 0: as they are);\n"
+  "                       every curve point is still a vertex of the output\n"
   "  --smoothing N        refinement and fairing iterations (default 3; 0 keeps the raw tiles)\n"
   "  --fairing MODE       diffusion (default: surface-diffusion flow, smooth across the\n"
   "                       curves), taubin, fair (CGAL C1 patch), flow (mean curvature), none\n"
@@ -238,7 +242,8 @@ int reconstruct_each_label(const Args& args, const tcr::CrossSectionSet& set,
 int reconstruct_command(const std::vector<std::string>& argv)
 {
   const Args args(argv,
-    { "genus", "output", "volume", "beta", "mesh-density", "tet-volume", "smoothing", "beam",
+    { "genus", "output", "volume", "beta", "mesh-density", "tet-volume", "curve-simplification",
+      "smoothing", "beam",
       "fairing",
       "report", "plane-tolerance", "crossing-tolerance" },
     { "quiet" });
@@ -264,6 +269,8 @@ int reconstruct_command(const std::vector<std::string>& argv)
     args.get_double("mesh-density", options.exploration.triangulation.density);
   options.exploration.exploration.mesh.maxVolumeFraction =
     args.get_double("tet-volume", options.exploration.exploration.mesh.maxVolumeFraction);
+  options.exploration.triangulation.curveSimplification = args.get_double(
+    "curve-simplification", options.exploration.triangulation.curveSimplification);
   options.fairing.iterations = args.get_int("smoothing", options.fairing.iterations);
   options.beamWidth = args.get_int("beam", 0);
   const std::string fairing = args.get("fairing", "diffusion");
@@ -284,10 +291,12 @@ int reconstruct_command(const std::vector<std::string>& argv)
   }
   if (!(options.exploration.triangulation.density > 0 && options.exploration.triangulation.density < 1) ||
     !(options.exploration.exploration.mesh.maxVolumeFraction > 0) || options.fairing.iterations < 0 ||
+    !(options.exploration.triangulation.curveSimplification >= 0 &&
+      options.exploration.triangulation.curveSimplification <= 0.5) ||
     options.beamWidth < 0 || options.beta < 0)
   {
-    throw UsageError("--mesh-density in (0, 1), --tet-volume > 0, --smoothing >= 0, --beam >= 0 "
-                     "and --beta >= 0 are required");
+    throw UsageError("--mesh-density in (0, 1), --tet-volume > 0, --curve-simplification in "
+                     "[0, 0.5], --smoothing >= 0, --beam >= 0 and --beta >= 0 are required");
   }
 
   std::vector<std::string> readerWarnings;

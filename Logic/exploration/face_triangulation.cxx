@@ -102,6 +102,50 @@ std::int64_t key(int a, int b)
   return (static_cast<std::int64_t>(a) << 32) | static_cast<std::uint32_t>(b);
 }
 
+// Douglas-Peucker on p[i0..i1], whose ends are kept: a run is split at its point farthest from
+// the chord while that is farther than tol, at its middle point while the chord is longer than
+// maxLength, and (keepOne) at its farthest point once even when the run is flat.
+void simplify_run(const std::vector<Eigen::Vector3d>& p, int i0, int i1, double tol,
+  double maxLength, bool keepOne, std::vector<char>& keep)
+{
+  std::vector<std::pair<int, int>> runs{ { i0, i1 } };
+  while (!runs.empty())
+  {
+    const auto [a, b] = runs.back();
+    runs.pop_back();
+    if (b - a < 2)
+    {
+      continue;
+    }
+    int farthest = a + 1;
+    double best = -1.0, t = 0.0;
+    for (int i = a + 1; i < b; ++i)
+    {
+      const double d = segment_distance(p[i], p[a], p[b], t);
+      if (d > best)
+      {
+        best = d;
+        farthest = i;
+      }
+    }
+    int split = -1;
+    if (best > tol || (keepOne && a == i0 && b == i1))
+    {
+      split = farthest;
+    }
+    else if ((p[b] - p[a]).norm() > maxLength)
+    {
+      split = (a + b) / 2;
+    }
+    if (split > a && split < b)
+    {
+      keep[split] = 1;
+      runs.push_back({ a, split });
+      runs.push_back({ split, b });
+    }
+  }
+}
+
 // A point of an edge's subdivision before ids are final.
 struct EdgeHit
 {
@@ -239,29 +283,221 @@ struct FaceTriangulator
     ft.boundaryCount = B;
   }
 
-  // Arcs as chains of local ids, segments along a polygon side replaced by its boundary points.
+  // Arcs as chains of local ids, segments along a polygon side replaced by its boundary points;
+  // dense arcs simplified first (the header's pass 2).
   bool add_arc_constraints()
   {
-    for (int arc : ca.faces[f].arcs)
+    const std::vector<int>& arcs = ca.faces[f].arcs;
+    std::vector<std::vector<char>> keep(arcs.size());
+    for (std::size_t k = 0; k < arcs.size(); ++k)
+    {
+      keep[k] = simplification_mask(arcs[k]);
+    }
+    undo_crossing_simplifications(arcs, keep);
+    for (std::size_t k = 0; k < arcs.size(); ++k)
     {
       std::vector<int> chain;
-      if (!chain_arc_points(arc, chain))
+      if (!chain_arc_points(arcs[k], keep[k], chain))
       {
         return false;
       }
-      constrain_arc_chain(arc, chain);
+      constrain_arc_chain(arcs[k], chain);
     }
     return true;
   }
 
-  // One arc's points as local ids: boundary points where the arc meets an edge, new points
-  // elsewhere, repeated points dropped (closed arcs come back to their first point).
-  bool chain_arc_points(int arc, std::vector<int>& chain)
+  // Which points of a dense arc stay: its ends and the points on the face's edges, and between
+  // them what simplify_run keeps (segments within curveSimplification x h of the curve and no
+  // longer than simplifiedSegmentLength x h). A run between two edge points keeps one point inside (a chord
+  // between them could lie along the polygon), a closed arc at least four.
+  std::vector<char> simplification_mask(int arc) const
   {
     const Arc& A = ca.arcs[arc];
     const std::vector<int>& gid = s.arcPointIds[arc];
+    const int n = static_cast<int>(A.points.size());
+    std::vector<char> keep(n, 1);
+    const double tol = s.options->curveSimplification * s.h;
+    if (!(tol > 0.0) || n < 4)
+    {
+      return keep;
+    }
+    double length = 0.0;
+    for (int i = 0; i + 1 < n; ++i)
+    {
+      length += (A.points[i + 1] - A.points[i]).norm();
+    }
+    if (!(length < s.options->denseCurveSpacing * s.h * (n - 1)))
+    {
+      return keep;
+    }
+    std::fill(keep.begin(), keep.end(), 0);
+    std::vector<int> anchors;
+    for (int i = 0; i < n; ++i)
+    {
+      if (gid[i] >= 0 || i == 0 || i == n - 1)
+      {
+        keep[i] = 1;
+        anchors.push_back(i);
+      }
+    }
+    if (A.closed() && anchors.size() < 3)
+    {
+      int farthest = 0;
+      for (int i = 1; i < n; ++i)
+      {
+        farthest = (A.points[i] - A.points[0]).squaredNorm() >
+            (A.points[farthest] - A.points[0]).squaredNorm()
+          ? i
+          : farthest;
+      }
+      keep[farthest] = 1;
+      anchors.insert(std::upper_bound(anchors.begin(), anchors.end(), farthest), farthest);
+    }
+    for (std::size_t k = 0; k + 1 < anchors.size(); ++k)
+    {
+      const bool keepOne = A.closed() || (gid[anchors[k]] >= 0 && gid[anchors[k + 1]] >= 0);
+      simplify_run(A.points, anchors[k], anchors[k + 1], tol,
+        s.options->simplifiedSegmentLength * s.h, keepOne, keep);
+    }
+    return keep;
+  }
+
+  // The kept points of one arc in 2D, and for each segment whether it leaves points out.
+  void kept_polyline(int arc, const std::vector<char>& keep, std::vector<K::Point_2>& line,
+    std::vector<char>& skips) const
+  {
+    const Arc& A = ca.arcs[arc];
+    line.clear();
+    skips.clear();
+    bool skipped = false;
     for (std::size_t i = 0; i < A.points.size(); ++i)
     {
+      if (!keep[i])
+      {
+        skipped = true;
+        continue;
+      }
+      if (!line.empty())
+      {
+        skips.push_back(skipped ? 1 : 0);
+      }
+      line.push_back(to2d(A.points[i]));
+      skipped = false;
+    }
+  }
+
+  // A simplified arc that crosses another arc or itself, or turns round (a closed arc whose
+  // signed area changes sign), keeps all its points; repeated until none does, since an arc
+  // given back its points can meet another arc's simplification.
+  void undo_crossing_simplifications(const std::vector<int>& arcs, std::vector<std::vector<char>>& keep)
+  {
+    const std::size_t A = arcs.size();
+    std::vector<std::vector<K::Point_2>> line(A);
+    std::vector<std::vector<char>> skips(A);
+    auto whole = [&](std::size_t k) {
+      std::fill(keep[k].begin(), keep[k].end(), 1);
+      kept_polyline(arcs[k], keep[k], line[k], skips[k]);
+      ++ft.simplificationsUndone;
+    };
+    for (std::size_t k = 0; k < A; ++k)
+    {
+      kept_polyline(arcs[k], keep[k], line[k], skips[k]);
+      if (ca.arcs[arcs[k]].closed() && std::find(skips[k].begin(), skips[k].end(), 1) != skips[k].end())
+      {
+        std::vector<K::Point_2> full;
+        for (const Eigen::Vector3d& p : ca.arcs[arcs[k]].points)
+        {
+          full.push_back(to2d(p));
+        }
+        if ((signed_area(full) > 0.0) != (signed_area(line[k]) > 0.0))
+        {
+          whole(k);
+        }
+      }
+    }
+    for (bool changed = true; changed;)
+    {
+      changed = false;
+      for (std::size_t k = 0; k < A && !changed; ++k)
+      {
+        for (std::size_t i = 0; i < skips[k].size() && !changed; ++i)
+        {
+          if (skips[k][i] && crosses_any(line, k, i))
+          {
+            whole(k);
+            changed = true;
+          }
+        }
+      }
+    }
+  }
+
+  static double signed_area(const std::vector<K::Point_2>& p)
+  {
+    double area2 = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+      const K::Point_2& a = p[i];
+      const K::Point_2& b = p[(i + 1) % p.size()];
+      area2 += a.x() * b.y() - a.y() * b.x();
+    }
+    return area2;
+  }
+
+  // Whether segment i of arc k meets any segment of the other arcs, or a segment of its own arc
+  // other than its neighbours (exact predicates; a shared end point is not a meeting).
+  static bool crosses_any(const std::vector<std::vector<K::Point_2>>& line, std::size_t k, std::size_t i)
+  {
+    const K::Segment_2 seg(line[k][i], line[k][i + 1]);
+    const CGAL::Bbox_2 box = seg.bbox();
+    for (std::size_t m = 0; m < line.size(); ++m)
+    {
+      for (std::size_t j = 0; j + 1 < line[m].size(); ++j)
+      {
+        if (m == k && (j + 1 >= i && j <= i + 1))
+        {
+          continue; // itself and its neighbours, which share an end
+        }
+        const K::Segment_2 other(line[m][j], line[m][j + 1]);
+        if (!CGAL::do_overlap(box, other.bbox()) || !CGAL::do_intersect(seg, other))
+        {
+          continue;
+        }
+        const bool sharedEnd = seg.source() == other.source() || seg.source() == other.target() ||
+          seg.target() == other.source() || seg.target() == other.target();
+        if (!sharedEnd || CGAL::collinear(seg.source(), seg.target(), other.source()) ||
+          CGAL::collinear(seg.source(), seg.target(), other.target()))
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  // One arc's kept points as local ids: boundary points where the arc meets an edge, new points
+  // elsewhere, repeated points dropped (closed arcs come back to their first point). The points
+  // left out go into ft.simplified with the segment standing for them.
+  bool chain_arc_points(int arc, const std::vector<char>& keep, std::vector<int>& chain)
+  {
+    const Arc& A = ca.arcs[arc];
+    const std::vector<int>& gid = s.arcPointIds[arc];
+    std::vector<std::vector<Eigen::Vector3d>> before; // before[j]: left out before chain[j]
+    std::vector<Eigen::Vector3d> pending;
+    auto leave_out = [&](const Eigen::Vector3d& p) {
+      const Eigen::Vector3d& last = pending.empty() ? ft.points[chain.back()] : pending.back();
+      if ((p - last).norm() > s.tol)
+      {
+        pending.push_back(p);
+      }
+    };
+    for (std::size_t i = 0; i < A.points.size(); ++i)
+    {
+      if (!keep[i] && !chain.empty())
+      {
+        leave_out(A.points[i]);
+        continue;
+      }
       int id = -1;
       if (gid[i] >= 0)
       {
@@ -284,6 +520,8 @@ struct FaceTriangulator
             ft.pointIds.pop_back();
           }
           chain.pop_back();
+          pending.insert(pending.begin(), before.back().begin(), before.back().end());
+          before.pop_back();
         }
       }
       else if (!chain.empty() && (ft.points[chain.back()] - A.points[i]).norm() <= s.tol)
@@ -297,6 +535,8 @@ struct FaceTriangulator
       if (chain.empty() || chain.back() != id)
       {
         chain.push_back(id);
+        before.push_back(std::move(pending));
+        pending.clear();
       }
     }
     if (A.closed())
@@ -305,6 +545,8 @@ struct FaceTriangulator
         chain.size() > 1 && (ft.points[chain.back()] - ft.points[chain.front()]).norm() <= s.tol)
       {
         chain.pop_back();
+        pending.insert(pending.begin(), before.back().begin(), before.back().end());
+        before.pop_back();
       }
       if (chain.size() < 3)
       {
@@ -312,8 +554,28 @@ struct FaceTriangulator
         return false;
       }
       chain.push_back(chain.front());
+      before.push_back(std::move(pending));
+      pending.clear();
     }
+    record_simplified(chain, before);
     return true;
+  }
+
+  void record_simplified(const std::vector<int>& chain, std::vector<std::vector<Eigen::Vector3d>>& before)
+  {
+    for (std::size_t j = 1; j < chain.size(); ++j)
+    {
+      std::vector<Eigen::Vector3d>& left = before[j];
+      const Eigen::Vector3d& b = ft.points[chain[j]];
+      while (!left.empty() && (left.back() - b).norm() <= s.tol)
+      {
+        left.pop_back();
+      }
+      if (!left.empty())
+      {
+        ft.simplified.push_back({ ft.points[chain[j - 1]], b, std::move(left) });
+      }
+    }
   }
 
   // The constrained segments of one arc's chain: along a polygon side, the side's own pieces
@@ -1074,6 +1336,15 @@ bool triangulate_arrangement(const Arrangement& arrangement,
   }
   number_face_points(out);
   merge_seeds(out);
+  for (FaceTriangulation& ft : out.faces)
+  {
+    for (const SimplifiedCurveSegment& segment : ft.simplified)
+    {
+      out.droppedCurvePoints += static_cast<int>(segment.dropped.size());
+      out.simplified.push_back(segment);
+    }
+    out.simplificationsUndone += ft.simplificationsUndone;
+  }
   return true;
 }
 

@@ -16,6 +16,14 @@
 //     three curve corners their centroid, so that the random walk's seeds of 1 are joined only
 //     through inside regions. Triangles are labelled inside or outside by the side of the arcs
 //     they touch, flooded across non-constrained edges.
+//     Dense arcs (TriangulationOptions::denseCurveSpacing) are simplified first: their points
+//     are thinned to segments within curveSimplification x h of the curve and no longer than
+//     simplifiedSegmentLength x h, crossing and edge points kept, so that the face (and the
+//     cell meshes behind it) follows h and not the curves' sampling. A simplification that would cross another arc, itself or
+//     turn a closed arc round is not made (the arc keeps every point). The points left out are
+//     recorded with the segment that stands for them (SimplifiedCurveSegment): the glued surface
+//     gets them back as vertices (curve_point_reinsertion.h), so the output still interpolates
+//     every curve point.
 //  3. Global ids: polygon vertices keep PlaneArrangement's ids; crossing vertices, edge points,
 //     arc points and Steiner points follow, in that order, face by face (deterministic for any
 //     thread count).
@@ -49,6 +57,26 @@ struct TriangulationOptions
   bool subdivideArcs = true;
   // Triangulate the faces with vtkSMPTools::For (results are identical either way).
   bool parallel = true;
+  // Arcs whose mean segment is shorter than denseCurveSpacing x h are simplified to segments
+  // within curveSimplification x h of the curve (0: never). Curves as a segmentation gives them
+  // (hundreds of points) otherwise make every face, cell mesh and raw tile as fine as their
+  // sampling; the paper's examples (mean segment 0.18-0.43 h) are untouched.
+  // Segments no longer than simplifiedSegmentLength x h: the glued surface gets the left-out
+  // points back in fans from the far corner of the segment's triangles, and the fairing's crease
+  // across the curves is what it is on the exact curves only where those fans are short (a
+  // dense trefoil: local crease ratio 1.19 at 0.5 h, 1.29 at h, 1.07 exact).
+  double curveSimplification = 0.1;
+  double denseCurveSpacing = 0.125;
+  double simplifiedSegmentLength = 0.5;
+};
+
+/// A segment of a simplified arc and the curve points it stands for, in order from a to b.
+/// a and b are the kept points, bit for bit (the tiles' snapped vertices are copies of them).
+struct SimplifiedCurveSegment
+{
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> dropped;
 };
 
 /// One face's triangulation. Local points 0..#P-1: the polygon with its edge subdivisions first
@@ -66,6 +94,8 @@ struct FaceTriangulation
   std::vector<int> constrainedEdgeArc;              // #C: the arc of each
   std::vector<int> seed;                            // #P: 1 on an arc or in an inside region
   int steinerPoints = 0;                            // points added inside the face
+  std::vector<SimplifiedCurveSegment> simplified;   // segments standing for left-out points
+  int simplificationsUndone = 0;                    // dense arcs kept whole (a crossing)
 };
 
 /// An edge of the plane arrangement and its subdivision (global point ids from v0 to v1).
@@ -85,6 +115,10 @@ struct ArrangementTriangulation
   std::vector<EdgeSubdivision> edges;      // every edge once
   std::vector<std::vector<int>> faceEdges; // #faces: edge index of polygon side j (v[j], v[j+1])
   std::vector<FaceTriangulation> faces;    // #faces of the plane arrangement
+  // Every face's simplified segments, in face order, and the curve points they left out.
+  std::vector<SimplifiedCurveSegment> simplified;
+  int droppedCurvePoints = 0;
+  int simplificationsUndone = 0;
 };
 
 /// Triangulates every face of an arrangement, sharing edge subdivisions between faces.

@@ -116,6 +116,7 @@ struct PipelineRun
   Arrangement arrangement;
   ArrangementExploration exploration;
   GluedSurface glued;
+  bool exactCurves = false; // the fallback run: dense curves meshed as they are
 
   bool finish(ReconstructionStatus status, const std::string& message)
   {
@@ -205,13 +206,22 @@ bool PipelineRun::explore()
   Clock::time_point start = Clock::now();
   p.stage(0.05, 0.60);
   ArrangementExplorationOptions exploreOptions = options.exploration;
+  if (exactCurves)
+  {
+    exploreOptions.triangulation.curveSimplification = 0.0;
+  }
+  result.candidatesPerCell.clear();
+  result.exploredCells = 0;
+  result.tetrahedra = 0;
   exploreOptions.exploration.randomWalk.beta = intensity ? options.beta : 0.0;
   if (options.cancelRequested)
   {
     exploreOptions.cancelRequested = options.cancelRequested;
   }
   std::string error;
-  if (!explore_arrangement(arrangement, exploreOptions, intensity, exploration, error, std::ref(p)))
+  const bool explored = explore_arrangement(arrangement, exploreOptions, intensity, exploration, error, std::ref(p));
+  result.curvePointsSimplified = exploration.triangulation.droppedCurvePoints;
+  if (!explored)
   {
     const bool polled = options.cancelRequested && options.cancelRequested();
     return p.cancelled || polled ? cancelled()
@@ -302,6 +312,10 @@ bool PipelineRun::surface()
   {
     return finish(ReconstructionStatus::Failed, "gluing the tiles: " + error);
   }
+  if (!reinsert_curve_points(exploration.triangulation.simplified, glued, result.reinsertion, error))
+  {
+    return finish(ReconstructionStatus::Failed, "putting back the simplified curves' points: " + error);
+  }
   timed("surface", start);
   if (!p(1.0))
   {
@@ -326,6 +340,12 @@ bool PipelineRun::fair()
       0.25 * options.exploration.triangulation.density * result.validation.diagonal;
   }
   fairing.progress = std::ref(p); // a cancel reaches the fairing between its passes
+  if (result.reinsertion.pointsInserted > 0)
+  {
+    // The raw tiles of simplified curves are much coarser than the target (surface_fairing.h).
+    fairing.firstPassRemeshIterations = std::max(fairing.firstPassRemeshIterations, 2);
+    fairing.firstPassTargetScale = std::max(fairing.firstPassTargetScale, 2.0);
+  }
   std::string error;
   if (fair_surface(glued, fairing, result.surface, result.fairing, error))
   {
@@ -388,8 +408,37 @@ bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& option
   result = ReconstructionResult();
   PipelineRun run{ set, options, intensity, result, Progress{ progress }, Clock::now(), {}, {},
     {} };
-  return run.validate() && run.arrange() && run.explore() && run.select() && run.surface() &&
-    run.fair() && run.check();
+  if (!run.validate() || !run.arrange())
+  {
+    return false;
+  }
+  if (run.explore() && run.select() && run.surface() && run.fair() && run.check())
+  {
+    return true;
+  }
+  // A run on simplified dense curves that failed inside (not a refusal: an unreachable genus is
+  // the curves', not the simplification's) is run again on the exact curves, the pipeline as it
+  // was before simplification.
+  if (result.status != ReconstructionStatus::Failed || result.curvePointsSimplified == 0)
+  {
+    return false;
+  }
+  const std::string why = result.message;
+  const std::vector<std::string> warnings = result.warnings;
+  const std::vector<StageTime> times = result.times;
+  const ValidationReport validation = result.validation;
+  const int cells = result.cells;
+  result = ReconstructionResult();
+  result.validation = validation;
+  result.cells = cells;
+  result.warnings = warnings;
+  result.times = times;
+  result.simplificationFallback = why;
+  result.warnings.push_back("the run on simplified dense curves failed (" + why +
+    "); the exact curves were meshed instead");
+  run.exactCurves = true;
+  run.glued = GluedSurface();
+  return run.explore() && run.select() && run.surface() && run.fair() && run.check();
 }
 } // namespace
 
@@ -465,6 +514,9 @@ std::string reconstruction_report_json(const ReconstructionResult& r, const Reco
   j["tetrahedra"] = r.tetrahedra;
   j["tetgenRetries"] = r.tetgenRetries;
   j["cellsInRotatedFrame"] = r.cellsInRotatedFrame;
+  j["curveSimplification"] = { { "pointsLeftOut", r.curvePointsSimplified },
+    { "segments", r.reinsertion.segments }, { "pointsPutBack", r.reinsertion.pointsInserted },
+    { "centroidFans", r.reinsertion.centroidFans }, { "fallback", r.simplificationFallback } };
   const GlueReport& g = r.glue;
   j["gluing"] = { { "mergedSnappedVertices", g.mergedSnappedVertices },
     { "degenerateTrianglesRemoved", g.degenerateTrianglesRemoved },

@@ -12,6 +12,7 @@
 
 #include "exploration/arrangement_exploration.h"
 #include "arrangement/cross_section_arrangement.h"
+#include "surfacing/curve_point_reinsertion.h"
 #include "surfacing/surface_checks.h"
 #include "surfacing/surface_fairing.h"
 #include "surfacing/tile_extraction.h"
@@ -77,6 +78,11 @@ struct ReconstructionResult
   int tetgenRetries = 0;        // TetGen runs after a cell's first (hangs or crashes retried)
   int cellsInRotatedFrame = 0;  // cells meshed in a rotated frame after their crashes
   GlueReport glue;              // what the gluing merged and repaired
+  // Dense curves meshed simplified (face_triangulation.h) and their points put back; when that
+  // run failed, the exact curves were meshed instead and simplificationFallback says why.
+  int curvePointsSimplified = 0;
+  CurveReinsertionReport reinsertion;
+  std::string simplificationFallback;
   std::vector<StageTime> times; // in stage order
   double totalSeconds = 0.0;
 };

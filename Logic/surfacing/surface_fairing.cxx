@@ -362,7 +362,7 @@ public:
   // The remesher works on the faces not set in `excluded`; the border of that range is held
   // like a curve (its edges protected, its vertices constrained), so faces outside it keep
   // their shape. Returns the result as arrays.
-  TriangleSurface remesh_range(const std::vector<char>& excluded)
+  TriangleSurface remesh_range(const std::vector<char>& excluded, int iterations, double target)
   {
     Mesh::Property_map<VertexIndex, bool> locked =
       W.mesh.add_property_map<VertexIndex, bool>("v:locked", false).first;
@@ -389,9 +389,9 @@ public:
       }
     }
     PMP::isotropic_remeshing(range,
-      Report.targetEdgeLength,
+      target,
       W.mesh,
-      PMP::parameters::number_of_iterations(1)
+      PMP::parameters::number_of_iterations(iterations)
         .vertex_is_constrained_map(locked)
         .edge_is_constrained_map(W.constrained)
         .protect_constraints(true)
@@ -422,7 +422,9 @@ public:
         W = kept;
         exclude_near(before, trouble, 2.0 * Report.targetEdgeLength, excluded);
       }
-      const TriangleSurface after = remesh_range(excluded);
+      const TriangleSurface after =
+        remesh_range(excluded, iteration == 0 ? std::max(1, Options.firstPassRemeshIterations) : 1,
+          Report.targetEdgeLength * (iteration == 0 ? std::max(1.0, Options.firstPassTargetScale) : 1.0));
       SurfaceCheckOptions checks;
       checks.selfIntersections = false; // tested below, pair by pair
       fault = topology_fault(check_surface(after, checks), Input);

@@ -55,6 +55,14 @@ VTKTOPORECONLOGIC_EXPORT const char* to_string(FairingSmoothing smoothing);
 struct FairingOptions
 {
   int iterations = 3; // refinement + fairing rounds; 0 returns the input
+  // The first refinement pass: its remeshing iterations and its edge length as a multiple of
+  // the target. Where the raw surface is much coarser than the target (tiles of simplified dense
+  // curves, their put-back points in fans), a pass at the target splits every edge and leaves
+  // two and a half times the triangles it ends with, slivers among them, whose first flow
+  // step then costs most of the fairing; a first pass at twice the target lands near the final
+  // count (the pipeline sets 2 and 2 there, Docs/Robustness.md).
+  int firstPassRemeshIterations = 1;
+  double firstPassTargetScale = 1.0;
   // Target edge length of the refinement; <= 0: the mean length L of the edges joining two
   // curve vertices (the curves' sampling), or the mean edge length when there are none. Where
   // the curves are denser than preferredEdgeLength (> 0), L is coarsened towards it, by at

@@ -146,9 +146,13 @@ std::array<int, 3> canonical(std::array<int, 3> t)
 }
 
 // Every invariant of the face triangulations and the cell boundaries.
+// `simplified`: dense arcs may stand for their points (TriangulationOptions::
+// curveSimplification), so arcs are shorter and inside areas differ by at most that tolerance
+// along the arcs.
 void check_all(const tcr::Arrangement& a,
   const tcr::ArrangementTriangulation& tri,
-  bool strictSeeds = true)
+  bool strictSeeds = true,
+  double simplified = 0.0)
 {
   const tcr::PlaneArrangement& pa = a.cells;
   const double diag = (pa.boxMax - pa.boxMin).norm();
@@ -215,10 +219,20 @@ void check_all(const tcr::Arrangement& a,
       EXPECT_EQ(ft.seed[c[0]], 1);
       EXPECT_EQ(ft.seed[c[1]], 1);
     }
+    double faceArcLength = 0.0;
     for (int arc : a.curves.faces[f].arcs)
     {
       const double length = a.curves.arcs[arc].length();
-      EXPECT_NEAR(arcLength[arc], length, 1e-8 * diag) << "face " << f << " arc " << arc;
+      faceArcLength += length;
+      if (simplified > 0.0)
+      {
+        EXPECT_LE(arcLength[arc], length + 1e-8 * diag) << "face " << f << " arc " << arc;
+        EXPECT_GE(arcLength[arc], 0.9 * length) << "face " << f << " arc " << arc;
+      }
+      else
+      {
+        EXPECT_NEAR(arcLength[arc], length, 1e-8 * diag) << "face " << f << " arc " << arc;
+      }
     }
     // Labels against the regions.
     double regionInside = 0.0;
@@ -226,7 +240,8 @@ void check_all(const tcr::Arrangement& a,
     {
       regionInside += r.inside ? region_area(a, static_cast<int>(f), r) : 0.0;
     }
-    EXPECT_NEAR(insideArea, regionInside, 1e-8 * diag * diag) << "face " << f;
+    EXPECT_NEAR(insideArea, regionInside, 1e-8 * diag * diag + simplified * tri.h * faceArcLength)
+      << "face " << f;
   }
 
   // Cell boundaries.
@@ -299,7 +314,8 @@ void check_all(const tcr::Arrangement& a,
       {
         expected += a.curves.arcs[arc].length();
       }
-      EXPECT_NEAR(length, expected, 1e-8 * diag) << "cell " << c << " loop " << l;
+      EXPECT_NEAR(length, expected, 1e-8 * diag + (simplified > 0.0 ? 0.1 * expected : 0.0))
+        << "cell " << c << " loop " << l;
     }
     for (std::size_t v = 0; v < b.points.size(); ++v)
     {
@@ -544,6 +560,116 @@ TEST(FaceTriangulation, CoarseAndFineDensity)
     counts[i++] = tri.points.size();
   }
   EXPECT_GT(counts[1], 20 * counts[0]);
+}
+
+// The coordinates of every face's points.
+std::set<std::array<double, 3>> face_points(const tcr::ArrangementTriangulation& tri)
+{
+  std::set<std::array<double, 3>> points;
+  for (const tcr::FaceTriangulation& ft : tri.faces)
+  {
+    for (const Eigen::Vector3d& p : ft.points)
+    {
+      points.insert({ p.x(), p.y(), p.z() });
+    }
+  }
+  return points;
+}
+
+// Every point of every arc is a face point or a point a simplified segment stands for, bit for
+// bit; each left-out point lies within the tolerance of its segment, in order along it, and the
+// segments are no longer than h.
+void check_simplified_segments(const tcr::Arrangement& a, const tcr::ArrangementTriangulation& tri,
+  double tolerance)
+{
+  const std::set<std::array<double, 3>> facePoints = face_points(tri);
+  std::set<std::array<double, 3>> leftOut;
+  int dropped = 0;
+  for (const tcr::SimplifiedCurveSegment& segment : tri.simplified)
+  {
+    EXPECT_TRUE(facePoints.count({ segment.a.x(), segment.a.y(), segment.a.z() }));
+    EXPECT_TRUE(facePoints.count({ segment.b.x(), segment.b.y(), segment.b.z() }));
+    EXPECT_LE((segment.b - segment.a).norm(), 0.5 * tri.h * (1 + 1e-9));
+    const Eigen::Vector3d e = (segment.b - segment.a).normalized();
+    double last = 0.0;
+    for (const Eigen::Vector3d& p : segment.dropped)
+    {
+      const double t = (p - segment.a).dot(e);
+      EXPECT_GT(t, last);
+      last = t;
+      EXPECT_LE((p - segment.a - t * e).norm(), tolerance * tri.h * (1 + 1e-9));
+      leftOut.insert({ p.x(), p.y(), p.z() });
+      ++dropped;
+    }
+  }
+  EXPECT_EQ(dropped, tri.droppedCurvePoints);
+  for (const tcr::Arc& arc : a.curves.arcs)
+  {
+    for (const Eigen::Vector3d& p : arc.points)
+    {
+      const std::array<double, 3> key{ p.x(), p.y(), p.z() };
+      EXPECT_TRUE(facePoints.count(key) || leftOut.count(key)) << "arc point lost";
+    }
+  }
+}
+
+TEST(FaceTriangulation, DenseArcsAreMeshedSimplifiedAndTheirPointsKept)
+{
+  // Two orthogonal circles of 800 points (a segment is 0.04 h): open arcs between crossing
+  // points, simplified to segments within 0.1 h of the curve and at most h / 2 long.
+  tcr::CrossSectionSet set;
+  add_circle(set, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 1.0, 800, 0.1);
+  add_circle(set, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), 1.0, 800, 0.3);
+  const tcr::Arrangement a = arrange(set);
+  tcr::TriangulationOptions exact;
+  exact.curveSimplification = 0.0;
+  const tcr::ArrangementTriangulation whole = triangulate(a, exact);
+  EXPECT_TRUE(whole.simplified.empty());
+  EXPECT_EQ(whole.droppedCurvePoints, 0);
+  const tcr::ArrangementTriangulation tri = triangulate(a);
+  check_all(a, tri, true, 0.1);
+  check_simplified_segments(a, tri, 0.1);
+  EXPECT_GT(tri.droppedCurvePoints, 1300);
+  EXPECT_EQ(tri.simplificationsUndone, 0);
+  auto arc_segments = [](const tcr::ArrangementTriangulation& t) {
+    std::size_t n = 0;
+    for (const tcr::FaceTriangulation& ft : t.faces)
+    {
+      n += ft.constrainedEdges.size();
+    }
+    return n;
+  };
+  EXPECT_LT(arc_segments(tri), arc_segments(whole) / 5);
+  EXPECT_LT(tri.points.size(), whole.points.size());
+  // Curves sampled as the paper's are (a segment of 0.25 h) are left as they are.
+  tcr::CrossSectionSet coarse;
+  add_circle(coarse, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 1.0, 160, 0.1);
+  const tcr::Arrangement b = arrange(coarse);
+  EXPECT_EQ(triangulate(b).droppedCurvePoints, 0);
+}
+
+TEST(FaceTriangulation, ASimplificationThatWouldCrossAnotherArcIsNotMade)
+{
+  // A dense ring whose hole is 0.0005 inside it: a chord of the outer circle (up to h / 2 = 0.1
+  // long) cuts up to 0.00125 in, across the hole, so the outer circle keeps all its points (the
+  // hole's chords cut inwards, away from it); a dense circle beside them is simplified as usual.
+  tcr::CrossSectionSet set;
+  add_circle(set, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 1.0, 800, 0.1);
+  add_circle(set, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 0.9995, 800, 0.2, 0, true);
+  add_circle(set, Eigen::Vector3d(2.5, 0, 0), Eigen::Vector3d::UnitZ(), 0.5, 400, 0.1, 0);
+  const tcr::Arrangement a = arrange(set);
+  const tcr::ArrangementTriangulation tri = triangulate(a);
+  check_all(a, tri, true, 0.1);
+  check_simplified_segments(a, tri, 0.1);
+  EXPECT_GE(tri.simplificationsUndone, 1);
+  const std::set<std::array<double, 3>> facePoints = face_points(tri);
+  int outerKept = 0;
+  for (const Eigen::Vector3d& p : set.curves[0].points)
+  {
+    outerKept += facePoints.count({ p.x(), p.y(), p.z() }) ? 1 : 0;
+  }
+  EXPECT_EQ(outerKept, 800);
+  EXPECT_GT(tri.droppedCurvePoints, 1000); // the hole's and the third circle's
 }
 
 TEST(FaceTriangulation, NearlyParallelPlanesAndObliquePlanes)

@@ -11,6 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <set>
+
 namespace
 {
 
@@ -122,6 +125,55 @@ TEST(Reconstruction, RawTilesWithoutSmoothingAlsoPass)
   expect_valid(r, 1);
 }
 
+TEST(Reconstruction, DenseCurvesAreMeshedSimplifiedAndEveryPointIsOnTheOutput)
+{
+  // A torus cut by three orthogonal planes at 0.4 % of its diagonal (about 250 points per
+  // curve, as a segmentation gives): the cells follow --mesh-density, not the curves, and the
+  // output still runs through every input point.
+  const tcr::CrossSectionSet set = tcr_test::generated_sections("torus", "orthogonal:1", 0.004);
+  long long exactTetrahedra = 0;
+  for (const bool simplify : { false, true })
+  {
+    tcr::ReconstructionOptions options;
+    options.genus = 1;
+    if (!simplify)
+    {
+      options.exploration.triangulation.curveSimplification = 0.0;
+    }
+    tcr::ReconstructionResult r;
+    tcr::reconstruct(set, options, tcr::IntensitySampler(), r);
+    expect_valid(r, 1);
+    EXPECT_TRUE(r.simplificationFallback.empty()) << r.simplificationFallback;
+    EXPECT_EQ(r.reinsertion.pointsInserted, r.curvePointsSimplified);
+    EXPECT_EQ(r.fairing.iterationsReached, r.fairing.iterationsRequested);
+    EXPECT_LT(r.fairing.outputQuality.dihedralMean, 10.0);
+    EXPECT_LT(r.fairing.outputQuality.curveLocalRatio, 1.5);
+    if (!simplify)
+    {
+      EXPECT_EQ(r.curvePointsSimplified, 0);
+      exactTetrahedra = r.tetrahedra;
+      continue;
+    }
+    EXPECT_GT(r.curvePointsSimplified, 1000);
+    EXPECT_LT(2 * r.tetrahedra, exactTetrahedra);
+    // Every input point is a vertex of the output, bit for bit.
+    std::set<std::array<double, 3>> vertices;
+    for (const Eigen::Vector3d& p : r.surface.surface.points)
+    {
+      vertices.insert({ p.x(), p.y(), p.z() });
+    }
+    int missing = 0;
+    for (const tcr::Curve& c : set.curves)
+    {
+      for (const Eigen::Vector3d& p : c.points)
+      {
+        missing += vertices.count({ p.x(), p.y(), p.z() }) ? 0 : 1;
+      }
+    }
+    EXPECT_EQ(missing, 0);
+  }
+}
+
 TEST(Reconstruction, TheSoakRunsFailuresNowReconstruct)
 {
   // Generated cases of the soak runs (seeds 2026 and 2028, Docs/Robustness.md), through a
@@ -154,6 +206,9 @@ TEST(Reconstruction, TheSoakRunsFailuresNowReconstruct)
     ASSERT_TRUE(tcr::read_cross_sections({ path }, set, &error)) << error;
     tcr::ReconstructionOptions options;
     options.genus = c.genus;
+    // On the curves as they are, as the soak met them: simplified dense curves give other cell
+    // meshes, which need not meet the fault.
+    options.exploration.triangulation.curveSimplification = 0.0;
     tcr::ReconstructionResult r;
     tcr::reconstruct(set, options, tcr::IntensitySampler(), r);
     SCOPED_TRACE(std::string(c.shape) + " " + c.planes);
