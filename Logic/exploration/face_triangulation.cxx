@@ -41,6 +41,7 @@
 #include <CGAL/Delaunay_mesh_size_criteria_2.h>
 #include <CGAL/Delaunay_mesher_no_edge_refinement_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
@@ -308,8 +309,9 @@ struct FaceTriangulator
 
   // Which points of a dense arc stay: its ends and the points on the face's edges, and between
   // them what simplify_run keeps (segments within curveSimplification x h of the curve and no
-  // longer than simplifiedSegmentLength x h). A run between two edge points keeps one point inside (a chord
-  // between them could lie along the polygon), a closed arc at least four.
+  // longer than simplifiedSegmentLength x h). Every run keeps at least one point inside: between
+  // two edge points (an open arc's ends are crossing points, on the edges) a chord could lie
+  // along the polygon, and a closed arc keeps at least four points.
   std::vector<char> simplification_mask(int arc) const
   {
     const Arc& A = ca.arcs[arc];
@@ -356,53 +358,75 @@ struct FaceTriangulator
     for (std::size_t k = 0; k + 1 < anchors.size(); ++k)
     {
       const bool keepOne = A.closed() || (gid[anchors[k]] >= 0 && gid[anchors[k + 1]] >= 0);
+      // Longer than h, constrain_arc_chain would split the segment and it would not be one
+      // edge of the glued surface.
       simplify_run(A.points, anchors[k], anchors[k + 1], tol,
-        s.options->simplifiedSegmentLength * s.h, keepOne, keep);
+        std::clamp(s.options->simplifiedSegmentLength, 0.0, 1.0) * s.h, keepOne, keep);
     }
     return keep;
   }
 
-  // The kept points of one arc in 2D, and for each segment whether it leaves points out.
+  // The kept points of one arc in 2D as the triangulation will see them (points on the face's
+  // edges at their edge point), closed arcs closed, and for each segment the run of arc points
+  // it stands for (first, last; last == first + 1 when it leaves nothing out).
   void kept_polyline(int arc, const std::vector<char>& keep, std::vector<K::Point_2>& line,
-    std::vector<char>& skips) const
+    std::vector<std::array<int, 2>>& runs) const
   {
     const Arc& A = ca.arcs[arc];
+    const std::vector<int>& gid = s.arcPointIds[arc];
     line.clear();
-    skips.clear();
-    bool skipped = false;
-    for (std::size_t i = 0; i < A.points.size(); ++i)
+    runs.clear();
+    int last = -1;
+    for (int i = 0; i < static_cast<int>(A.points.size()); ++i)
     {
       if (!keep[i])
       {
-        skipped = true;
         continue;
       }
-      if (!line.empty())
+      if (last >= 0)
       {
-        skips.push_back(skipped ? 1 : 0);
+        runs.push_back({ last, i });
       }
-      line.push_back(to2d(A.points[i]));
-      skipped = false;
+      line.push_back(to2d(gid[i] >= 0 ? out.points[gid[i]] : A.points[i]));
+      last = i;
+    }
+    if (A.closed() && line.size() > 1)
+    {
+      if ((A.points[last] - A.points[0]).norm() <= s.tol)
+      {
+        line.back() = line.front(); // the arc repeats its first point (as chain_arc_points does)
+      }
+      else
+      {
+        runs.push_back({ last, last + 1 }); // back to the first point, which is kept
+        line.push_back(line.front());
+      }
     }
   }
 
-  // A simplified arc that crosses another arc or itself, or turns round (a closed arc whose
-  // signed area changes sign), keeps all its points; repeated until none does, since an arc
-  // given back its points can meet another arc's simplification.
+  // A simplified arc keeps all its points when one of its segments crosses another arc or
+  // itself, when another arc lies in the pocket between the segment and the points it leaves
+  // out (it would change sides without crossing anything), or when a closed arc turns round
+  // (its signed area changes sign). Repeated until none does, since an arc given back its
+  // points can meet another arc's simplification.
   void undo_crossing_simplifications(const std::vector<int>& arcs, std::vector<std::vector<char>>& keep)
   {
     const std::size_t A = arcs.size();
     std::vector<std::vector<K::Point_2>> line(A);
-    std::vector<std::vector<char>> skips(A);
+    std::vector<std::vector<std::array<int, 2>>> runs(A);
     auto whole = [&](std::size_t k) {
       std::fill(keep[k].begin(), keep[k].end(), 1);
-      kept_polyline(arcs[k], keep[k], line[k], skips[k]);
+      kept_polyline(arcs[k], keep[k], line[k], runs[k]);
       ++ft.simplificationsUndone;
+    };
+    auto simplified = [&](std::size_t k) {
+      return std::any_of(runs[k].begin(), runs[k].end(),
+        [](const std::array<int, 2>& r) { return r[1] > r[0] + 1; });
     };
     for (std::size_t k = 0; k < A; ++k)
     {
-      kept_polyline(arcs[k], keep[k], line[k], skips[k]);
-      if (ca.arcs[arcs[k]].closed() && std::find(skips[k].begin(), skips[k].end(), 1) != skips[k].end())
+      kept_polyline(arcs[k], keep[k], line[k], runs[k]);
+      if (ca.arcs[arcs[k]].closed() && simplified(k))
       {
         std::vector<K::Point_2> full;
         for (const Eigen::Vector3d& p : ca.arcs[arcs[k]].points)
@@ -420,9 +444,10 @@ struct FaceTriangulator
       changed = false;
       for (std::size_t k = 0; k < A && !changed; ++k)
       {
-        for (std::size_t i = 0; i < skips[k].size() && !changed; ++i)
+        for (std::size_t i = 0; i < runs[k].size() && !changed; ++i)
         {
-          if (skips[k][i] && crosses_any(line, k, i))
+          if (runs[k][i][1] > runs[k][i][0] + 1 &&
+            (crosses_any(line, k, i) || pocket_holds_an_arc(arcs, line, k, runs[k][i])))
           {
             whole(k);
             changed = true;
@@ -430,6 +455,31 @@ struct FaceTriangulator
         }
       }
     }
+  }
+
+  // Whether a point of another arc lies inside the polygon of a simplified segment and the arc
+  // points it leaves out. An arc that reaches in without lying inside crosses the segment,
+  // which crosses_any finds; one wholly inside has all its points there, so its first will do.
+  bool pocket_holds_an_arc(const std::vector<int>& arcs,
+    const std::vector<std::vector<K::Point_2>>& line, std::size_t k, const std::array<int, 2>& run) const
+  {
+    const Arc& arc = ca.arcs[arcs[k]];
+    std::vector<K::Point_2> pocket;
+    for (int i = run[0]; i <= run[1]; ++i)
+    {
+      pocket.push_back(to2d(arc.points[i % arc.points.size()]));
+    }
+    const CGAL::Bbox_2 box = CGAL::bbox_2(pocket.begin(), pocket.end());
+    for (std::size_t m = 0; m < line.size(); ++m)
+    {
+      if (m != k && !line[m].empty() && CGAL::do_overlap(box, line[m].front().bbox()) &&
+        CGAL::bounded_side_2(pocket.begin(), pocket.end(), line[m].front(), K()) ==
+          CGAL::ON_BOUNDED_SIDE)
+      {
+        return true;
+      }
+    }
+    return false;
   }
 
   static double signed_area(const std::vector<K::Point_2>& p)
@@ -463,10 +513,21 @@ struct FaceTriangulator
         {
           continue;
         }
-        const bool sharedEnd = seg.source() == other.source() || seg.source() == other.target() ||
-          seg.target() == other.source() || seg.target() == other.target();
-        if (!sharedEnd || CGAL::collinear(seg.source(), seg.target(), other.source()) ||
-          CGAL::collinear(seg.source(), seg.target(), other.target()))
+        // Segments that share an end meet only there unless they overlap: collinear and leaving
+        // the shared point the same way.
+        const K::Point_2* shared = nullptr;
+        const K::Point_2 *mine = nullptr, *theirs = nullptr;
+        for (const auto& [p, q] : { std::pair(0, 0), std::pair(0, 1), std::pair(1, 0), std::pair(1, 1) })
+        {
+          if (!shared && seg.vertex(p) == other.vertex(q))
+          {
+            shared = &seg.vertex(p);
+            mine = &seg.vertex(1 - p);
+            theirs = &other.vertex(1 - q);
+          }
+        }
+        if (!shared || (CGAL::collinear(*shared, *mine, *theirs) &&
+                         CGAL::angle(*mine, *shared, *theirs) == CGAL::ACUTE))
         {
           return true;
         }

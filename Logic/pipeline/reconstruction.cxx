@@ -102,6 +102,32 @@ bool reconstruct(CrossSectionSet set, const ReconstructionOptions& options,
 
 namespace
 {
+// Whether a curve of `set` may have been simplified by the face triangulation
+// (TriangulationOptions::denseCurveSpacing). The triangulation decides arc by arc, in the
+// arrangement's box, so a curve counts up to twice the spacing: a needless exact run only
+// repeats a failure.
+bool has_dense_curves(const CrossSectionSet& set, const TriangulationOptions& options, double diagonal)
+{
+  if (!(options.curveSimplification > 0.0))
+  {
+    return false;
+  }
+  const double h = options.density * diagonal;
+  for (const Curve& c : set.curves)
+  {
+    double length = 0.0;
+    for (std::size_t i = 0; i < c.points.size(); ++i)
+    {
+      length += (c.points[(i + 1) % c.points.size()] - c.points[i]).norm();
+    }
+    if (c.points.size() >= 4 && length < 2.0 * options.denseCurveSpacing * h * c.points.size())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 // One run of the pipeline: the inputs, the result being filled and what one stage hands the
 // next. Each stage returns true to go on; a stage that stops the run has called finish(),
 // whose status says why (the last stage's finish(Success) returns true).
@@ -412,20 +438,23 @@ bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& option
   {
     return false;
   }
+  // What the stages after the arrangement add is dropped if the exact curves are run again.
+  const std::vector<std::string> warnings = result.warnings;
+  const std::vector<StageTime> times = result.times;
   if (run.explore() && run.select() && run.surface() && run.fair() && run.check())
   {
     return true;
   }
   // A run on simplified dense curves that failed inside (not a refusal: an unreachable genus is
   // the curves', not the simplification's) is run again on the exact curves, the pipeline as it
-  // was before simplification.
-  if (result.status != ReconstructionStatus::Failed || result.curvePointsSimplified == 0)
+  // was before simplification. Whether any curve was dense is asked of the set, since a face
+  // that failed leaves no triangulation to count on.
+  if (result.status != ReconstructionStatus::Failed ||
+    !has_dense_curves(set, options.exploration.triangulation, result.validation.diagonal))
   {
     return false;
   }
   const std::string why = result.message;
-  const std::vector<std::string> warnings = result.warnings;
-  const std::vector<StageTime> times = result.times;
   const ValidationReport validation = result.validation;
   const int cells = result.cells;
   result = ReconstructionResult();

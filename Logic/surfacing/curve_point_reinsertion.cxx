@@ -87,6 +87,7 @@ bool reinsert_curve_points(const std::vector<SimplifiedCurveSegment>& segments,
   out.surface.triangles.clear();
   out.triangleCell.clear();
   out.triangleContour.clear();
+  int flipped = -1; // the first triangle a fan of which turns over
   for (std::size_t t = 0; t < s.triangles.size(); ++t)
   {
     const std::array<int, 3>& tri = s.triangles[t];
@@ -103,7 +104,13 @@ bool reinsert_curve_points(const std::vector<SimplifiedCurveSegment>& segments,
         splitSide = k;
       }
     }
+    const Eigen::Vector3d normal = (s.points[tri[1]] - s.points[tri[0]]).cross(s.points[tri[2]] - s.points[tri[0]]);
     auto add = [&](int a, int b, int c) {
+      const Eigen::Vector3d& pa = out.surface.points[a];
+      if (!((out.surface.points[b] - pa).cross(out.surface.points[c] - pa).dot(normal) > 0.0))
+      {
+        flipped = flipped < 0 ? static_cast<int>(t) : flipped;
+      }
       out.surface.triangles.push_back({ a, b, c });
       out.triangleCell.push_back(t < glued.triangleCell.size() ? glued.triangleCell[t] : -1);
       out.triangleContour.push_back(t < glued.triangleContour.size() ? glued.triangleContour[t] : -1);
@@ -144,6 +151,13 @@ bool reinsert_curve_points(const std::vector<SimplifiedCurveSegment>& segments,
       }
       ++report.centroidFans;
     }
+  }
+  if (flipped >= 0)
+  {
+    // The curve bulges past the far corner (a flat tile triangle whose corners are all on the
+    // curves): a fan triangle would face the other way, and its corners are fixed.
+    error = "triangle " + std::to_string(flipped) + " cannot take its curve points back without turning over";
+    return false;
   }
   out.curveVertex.resize(out.surface.points.size(), 0);
   glued = std::move(out);

@@ -148,3 +148,28 @@ TEST(CurvePointReinsertion, ASegmentThatIsNotAnEdgeLeavesTheSurfaceAsItWas)
   EXPECT_TRUE(tcr::reinsert_curve_points({}, g, report, error));
   EXPECT_EQ(g.surface.triangles, before.surface.triangles);
 }
+
+TEST(CurvePointReinsertion, AFanThatWouldTurnOverIsRefused)
+{
+  // A flat tile triangle on three curve vertices, and a left-out point of its side 0-1 beyond
+  // its far corner 2: the fan from 2 would have a triangle facing the other way.
+  tcr::GluedSurface g;
+  g.surface.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  g.surface.triangles = { { 0, 2, 1 }, { 0, 1, 3 }, { 1, 2, 3 }, { 0, 3, 2 } };
+  g.triangleCell = { 0, 1, 2, 3 };
+  g.triangleContour = { 0, 0, 0, 0 };
+  g.curveVertex = { 1, 1, 1, 1 };
+  const tcr::GluedSurface before = g;
+  tcr::SimplifiedCurveSegment s01;
+  s01.a = g.surface.points[0];
+  s01.b = g.surface.points[1];
+  s01.dropped = { { 0.5, 0.8, 0 } };
+  tcr::CurveReinsertionReport report;
+  std::string error;
+  EXPECT_FALSE(tcr::reinsert_curve_points({ s01 }, g, report, error));
+  EXPECT_NE(error.find("turning over"), std::string::npos) << error;
+  EXPECT_EQ(g.surface.triangles, before.surface.triangles);
+  // Just inside, it is taken.
+  s01.dropped = { { 0.5, 0.4, 0 } };
+  EXPECT_TRUE(tcr::reinsert_curve_points({ s01 }, g, report, error)) << error;
+}

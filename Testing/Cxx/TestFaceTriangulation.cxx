@@ -672,6 +672,46 @@ TEST(FaceTriangulation, ASimplificationThatWouldCrossAnotherArcIsNotMade)
   EXPECT_GT(tri.droppedCurvePoints, 1000); // the hole's and the third circle's
 }
 
+TEST(FaceTriangulation, AnArcInTheStripASimplificationCutsOffKeepsItsSide)
+{
+  // A tiny hole in the strip between a dense circle and one of its simplified chords: it would
+  // end up outside the simplified circle without any segment crossing, so the circle keeps its
+  // points and the labels stay right.
+  tcr::CrossSectionSet set;
+  add_circle(set, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 1.0, 800, 0.1);
+  double gap = 0.0;
+  Eigen::Vector3d middle = Eigen::Vector3d::Zero();
+  {
+    tcr::CrossSectionSet alone = set;
+    const tcr::ArrangementTriangulation t = triangulate(arrange(alone));
+    for (const tcr::SimplifiedCurveSegment& segment : t.simplified)
+    {
+      const Eigen::Vector3d e = (segment.b - segment.a).normalized();
+      for (const Eigen::Vector3d& p : segment.dropped)
+      {
+        const Eigen::Vector3d foot = segment.a + (p - segment.a).dot(e) * e;
+        if ((p - foot).norm() > gap)
+        {
+          gap = (p - foot).norm();
+          middle = 0.5 * (p + foot);
+        }
+      }
+    }
+  }
+  ASSERT_GT(gap, 0.0);
+  add_circle(set, middle, Eigen::Vector3d::UnitZ(), 0.25 * gap, 8, 0.0, 0, true);
+  const tcr::Arrangement a = arrange(set);
+  const tcr::ArrangementTriangulation tri = triangulate(a);
+  check_all(a, tri, true, 0.1);
+  check_simplified_segments(a, tri, 0.1);
+  EXPECT_GE(tri.simplificationsUndone, 1);
+  const std::set<std::array<double, 3>> facePoints = face_points(tri);
+  for (const Eigen::Vector3d& p : set.curves[0].points)
+  {
+    EXPECT_TRUE(facePoints.count({ p.x(), p.y(), p.z() }));
+  }
+}
+
 TEST(FaceTriangulation, NearlyParallelPlanesAndObliquePlanes)
 {
   {
