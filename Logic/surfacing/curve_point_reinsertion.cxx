@@ -106,8 +106,11 @@ bool reinsert_curve_points(const std::vector<SimplifiedCurveSegment>& segments,
     }
     const Eigen::Vector3d normal = (s.points[tri[1]] - s.points[tri[0]]).cross(s.points[tri[2]] - s.points[tri[0]]);
     auto add = [&](int a, int b, int c) {
+      // Only a fan triangle on three curve vertices must not turn over: the fairing moves any
+      // other (the raw tiles' slivers along the curves often turn a little and come right).
       const Eigen::Vector3d& pa = out.surface.points[a];
-      if (!((out.surface.points[b] - pa).cross(out.surface.points[c] - pa).dot(normal) > 0.0))
+      if (out.curveVertex[a] && out.curveVertex[b] && out.curveVertex[c] &&
+        !((out.surface.points[b] - pa).cross(out.surface.points[c] - pa).dot(normal) > 0.0))
       {
         flipped = flipped < 0 ? static_cast<int>(t) : flipped;
       }
@@ -154,8 +157,8 @@ bool reinsert_curve_points(const std::vector<SimplifiedCurveSegment>& segments,
   }
   if (flipped >= 0)
   {
-    // The curve bulges past the far corner (a flat tile triangle whose corners are all on the
-    // curves): a fan triangle would face the other way, and its corners are fixed.
+    // The curve bulges past the far corner of a flat tile triangle whose corners are all on
+    // the curves: a fan triangle would face the other way, and its corners are fixed.
     error = "triangle " + std::to_string(flipped) + " cannot take its curve points back without turning over";
     return false;
   }

@@ -34,8 +34,9 @@ struct CurveReinsertionReport
 /// @param[in,out] glued  the glued surface; on failure unchanged
 /// @param[out] report  what was inserted
 /// @param[out] error  a segment whose ends are not surface vertices or that is not an edge of
-///   two triangles, or a fan triangle that would face the other way than the triangle it is
-///   cut from (the caller then meshes the exact curves)
+///   two triangles, or a fan triangle on three curve vertices (which the fairing cannot move)
+///   that would face the other way than the triangle it is cut from (the caller then meshes
+///   the exact curves)
 /// @return false on such a segment or triangle
 VTKTOPORECONLOGIC_EXPORT bool reinsert_curve_points(const std::vector<SimplifiedCurveSegment>& segments,
   GluedSurface& glued,
