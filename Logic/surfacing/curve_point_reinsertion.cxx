@@ -16,7 +16,8 @@ std::int64_t directed(int a, int b)
   return (static_cast<std::int64_t>(a) << 32) | static_cast<std::uint32_t>(b);
 }
 
-std::array<double, 3> coordinates(const Eigen::Vector3d& p)
+// The gluing's merge key: the tiles' curve vertices are copies of the face points.
+TileVertexKey key_of(const Eigen::Vector3d& p)
 {
   return { p.x(), p.y(), p.z() };
 }
@@ -34,13 +35,12 @@ bool reinsert_curve_points(const std::vector<SimplifiedCurveSegment>& segments,
     return true;
   }
   const TriangleSurface& s = glued.surface;
-  // The tiles' curve vertices are copies of the face points, so exact coordinates find them.
-  std::map<std::array<double, 3>, int> curveVertexAt;
+  std::map<TileVertexKey, int> curveVertexAt;
   for (std::size_t v = 0; v < s.points.size(); ++v)
   {
     if (v < glued.curveVertex.size() && glued.curveVertex[v])
     {
-      curveVertexAt.emplace(coordinates(s.points[v]), static_cast<int>(v));
+      curveVertexAt.emplace(key_of(s.points[v]), static_cast<int>(v));
     }
   }
   std::unordered_map<std::int64_t, int> edgeTriangles; // directed edge -> how many triangles
@@ -56,8 +56,8 @@ bool reinsert_curve_points(const std::vector<SimplifiedCurveSegment>& segments,
   for (std::size_t i = 0; i < segments.size(); ++i)
   {
     const SimplifiedCurveSegment& segment = segments[i];
-    const auto a = curveVertexAt.find(coordinates(segment.a));
-    const auto b = curveVertexAt.find(coordinates(segment.b));
+    const auto a = curveVertexAt.find(key_of(segment.a));
+    const auto b = curveVertexAt.find(key_of(segment.b));
     if (a == curveVertexAt.end() || b == curveVertexAt.end())
     {
       error = "simplified curve segment " + std::to_string(i) + ": an end is not a surface vertex";
@@ -104,6 +104,16 @@ bool reinsert_curve_points(const std::vector<SimplifiedCurveSegment>& segments,
         splitSide = k;
       }
     }
+    auto keep_tags = [&]() {
+      out.triangleCell.push_back(t < glued.triangleCell.size() ? glued.triangleCell[t] : -1);
+      out.triangleContour.push_back(t < glued.triangleContour.size() ? glued.triangleContour[t] : -1);
+    };
+    if (splitSides == 0)
+    {
+      out.surface.triangles.push_back(tri);
+      keep_tags();
+      continue;
+    }
     const Eigen::Vector3d normal = (s.points[tri[1]] - s.points[tri[0]]).cross(s.points[tri[2]] - s.points[tri[0]]);
     auto add = [&](int a, int b, int c) {
       // Only a fan triangle on three curve vertices must not turn over: the fairing moves any
@@ -115,27 +125,16 @@ bool reinsert_curve_points(const std::vector<SimplifiedCurveSegment>& segments,
         flipped = flipped < 0 ? static_cast<int>(t) : flipped;
       }
       out.surface.triangles.push_back({ a, b, c });
-      out.triangleCell.push_back(t < glued.triangleCell.size() ? glued.triangleCell[t] : -1);
-      out.triangleContour.push_back(t < glued.triangleContour.size() ? glued.triangleContour[t] : -1);
+      keep_tags();
     };
     const int n = static_cast<int>(polygon.size());
-    if (splitSides == 0)
+    if (splitSides == 1)
     {
-      add(tri[0], tri[1], tri[2]);
-    }
-    else if (splitSides == 1)
-    {
-      // Rotate so that the split side runs from polygon[0]; fan from the opposite corner.
-      const int apex = tri[(splitSide + 2) % 3];
-      std::vector<int> side;
-      const auto start = std::find(polygon.begin(), polygon.end(), tri[splitSide]);
-      for (int k = 0; k < n; ++k)
-      {
-        side.push_back(polygon[(std::distance(polygon.begin(), start) + k) % n]);
-      }
+      // The split side first, then the opposite corner, which is the fan's apex.
+      std::rotate(polygon.begin(), std::find(polygon.begin(), polygon.end(), tri[splitSide]), polygon.end());
       for (int k = 0; k + 2 < n; ++k)
       {
-        add(side[k], side[k + 1], apex);
+        add(polygon[k], polygon[k + 1], polygon[n - 1]);
       }
     }
     else

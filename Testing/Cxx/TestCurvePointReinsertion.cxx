@@ -32,6 +32,19 @@ tcr::GluedSurface octahedron()
   return g;
 }
 
+// A tetrahedron on four curve vertices, its triangle t in cell t; triangle 0 (0, 2, 1) lies in
+// the plane z = 0.
+tcr::GluedSurface tetrahedron()
+{
+  tcr::GluedSurface g;
+  g.surface.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  g.surface.triangles = { { 0, 2, 1 }, { 0, 1, 3 }, { 1, 2, 3 }, { 0, 3, 2 } };
+  g.triangleCell = { 0, 1, 2, 3 };
+  g.triangleContour = { 0, 0, 0, 0 };
+  g.curveVertex = { 1, 1, 1, 1 };
+  return g;
+}
+
 // Points on the unit circle strictly between the equator's corners k and k + 1.
 tcr::SimplifiedCurveSegment quarter(const tcr::GluedSurface& g, int k, int n)
 {
@@ -96,12 +109,7 @@ TEST(CurvePointReinsertion, PointsGoBackAlongTheirSegmentAsCurveVertices)
 TEST(CurvePointReinsertion, ATriangleWithTwoSplitSidesIsFannedFromItsCentroid)
 {
   // A tetrahedron on four curve vertices; sides 0-1 and 1-2 of triangle (0, 1, 2) are split.
-  tcr::GluedSurface g;
-  g.surface.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
-  g.surface.triangles = { { 0, 2, 1 }, { 0, 1, 3 }, { 1, 2, 3 }, { 0, 3, 2 } };
-  g.triangleCell = { 0, 1, 2, 3 };
-  g.triangleContour = { 0, 0, 0, 0 };
-  g.curveVertex = { 1, 1, 1, 1 };
+  tcr::GluedSurface g = tetrahedron();
   tcr::SimplifiedCurveSegment s01, s12;
   s01.a = g.surface.points[0];
   s01.b = g.surface.points[1];
@@ -153,12 +161,7 @@ TEST(CurvePointReinsertion, AFanThatWouldTurnOverIsRefused)
 {
   // A flat tile triangle on three curve vertices, and a left-out point of its side 0-1 beyond
   // its far corner 2: the fan from 2 would have a triangle facing the other way.
-  tcr::GluedSurface g;
-  g.surface.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
-  g.surface.triangles = { { 0, 2, 1 }, { 0, 1, 3 }, { 1, 2, 3 }, { 0, 3, 2 } };
-  g.triangleCell = { 0, 1, 2, 3 };
-  g.triangleContour = { 0, 0, 0, 0 };
-  g.curveVertex = { 1, 1, 1, 1 };
+  tcr::GluedSurface g = tetrahedron();
   const tcr::GluedSurface before = g;
   tcr::SimplifiedCurveSegment s01;
   s01.a = g.surface.points[0];
