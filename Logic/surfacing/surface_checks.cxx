@@ -43,48 +43,111 @@ struct EdgeUse
 
 
 // Whether the link of a vertex (the opposite edges of its triangles) is a single cycle or a
-// single simple path.
-bool link_is_disc(const std::vector<std::array<int, 2>>& link)
+// single simple path. Links are small (a vertex has a handful of triangles), so the distinct
+// link vertices are found by linear scans in buffers the caller keeps, with no allocation per
+// vertex: on a 130 k-triangle surface the hashed version was most of the check's time.
+struct LinkTest
 {
-  std::unordered_map<int, std::vector<int>> adjacency;
-  for (const auto& e : link)
+  std::vector<int> vertex; // distinct link vertices
+  std::vector<int> degree; // their number of link edges
+  std::vector<int> parent; // union-find over the link vertices, for connectedness
+
+  int index_of(int v)
   {
-    adjacency[e[0]].push_back(e[1]);
-    adjacency[e[1]].push_back(e[0]);
+    for (std::size_t i = 0; i < vertex.size(); ++i)
+    {
+      if (vertex[i] == v)
+      {
+        return static_cast<int>(i);
+      }
+    }
+    vertex.push_back(v);
+    degree.push_back(0);
+    parent.push_back(static_cast<int>(parent.size()));
+    return static_cast<int>(vertex.size()) - 1;
   }
-  int ends = 0;
-  for (const auto& [v, nbrs] : adjacency)
+
+  bool is_disc(const std::vector<std::array<int, 2>>& link)
   {
-    if (nbrs.size() > 2)
+    vertex.clear();
+    degree.clear();
+    parent.clear();
+    for (const auto& e : link)
+    {
+      const int a = index_of(e[0]);
+      const int b = index_of(e[1]);
+      ++degree[a];
+      ++degree[b];
+      parent[find_root(parent, a)] = find_root(parent, b);
+    }
+    int ends = 0;
+    for (const int d : degree)
+    {
+      if (d > 2)
+      {
+        return false;
+      }
+      ends += d == 1 ? 1 : 0;
+    }
+    if (ends != 0 && ends != 2)
     {
       return false;
     }
-    ends += nbrs.size() == 1 ? 1 : 0;
-  }
-  if (ends != 0 && ends != 2)
-  {
-    return false;
-  }
-  // Connected: walk from one vertex.
-  std::unordered_map<int, bool> seen;
-  std::vector<int> stack{ adjacency.begin()->first };
-  seen[stack.back()] = true;
-  std::size_t reached = 1;
-  while (!stack.empty())
-  {
-    const int v = stack.back();
-    stack.pop_back();
-    for (int w : adjacency[v])
+    // Every vertex of degree <= 2 with 0 or 2 ends: one cycle or one path exactly when connected.
+    int roots = 0;
+    for (std::size_t i = 0; i < parent.size(); ++i)
     {
-      if (!seen[w])
-      {
-        seen[w] = true;
-        ++reached;
-        stack.push_back(w);
-      }
+      roots += find_root(parent, static_cast<int>(i)) == static_cast<int>(i) ? 1 : 0;
+    }
+    return roots == 1;
+  }
+};
+
+// Fills r.vertices (those some usable triangle uses) and r.nonManifoldVertices.
+void count_vertices(const TriangleSurface& surface, const std::vector<char>& usable, SurfaceReport& r)
+{
+  const int nv = static_cast<int>(surface.points.size());
+  const int nf = static_cast<int>(surface.triangles.size());
+  // Triangles around each vertex, as offsets into one array (counted first).
+  std::vector<int> first(static_cast<std::size_t>(nv) + 1, 0);
+  for (int t = 0; t < nf; ++t)
+  {
+    for (int k = 0; usable[t] && k < 3; ++k)
+    {
+      ++first[surface.triangles[t][k] + 1];
     }
   }
-  return reached == adjacency.size();
+  for (int v = 0; v < nv; ++v)
+  {
+    first[v + 1] += first[v];
+  }
+  std::vector<int> around(first[nv]);
+  std::vector<int> next(first.begin(), first.end() - 1);
+  for (int t = 0; t < nf; ++t)
+  {
+    for (int k = 0; usable[t] && k < 3; ++k)
+    {
+      around[next[surface.triangles[t][k]]++] = t;
+    }
+  }
+  LinkTest linkTest;
+  std::vector<std::array<int, 2>> link;
+  for (int v = 0; v < nv; ++v)
+  {
+    if (first[v] == first[v + 1])
+    {
+      continue;
+    }
+    ++r.vertices;
+    link.clear();
+    for (int i = first[v]; i < first[v + 1]; ++i)
+    {
+      const std::array<int, 3>& tri = surface.triangles[around[i]];
+      const int k = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
+      link.push_back({ tri[(k + 1) % 3], tri[(k + 2) % 3] });
+    }
+    r.nonManifoldVertices += linkTest.is_disc(link) ? 0 : 1;
+  }
 }
 
 std::string fmt(const char* format, int a, int b = 0)
@@ -173,7 +236,7 @@ SurfaceReport check_surface(const TriangleSurface& surface, const SurfaceCheckOp
 
   std::unordered_map<std::uint64_t, EdgeUse> edges;
   edges.reserve(static_cast<std::size_t>(nf) * 2);
-  std::vector<std::vector<int>> vertexTriangles(nv);
+  std::vector<char> usable(nf, 0); // triangles with three distinct valid corners
   for (int t = 0; t < nf; ++t)
   {
     const std::array<int, 3>& tri = surface.triangles[t];
@@ -203,8 +266,8 @@ SurfaceReport check_surface(const TriangleSurface& surface, const SurfaceCheckOp
       {
         e.firstTriangle = t;
       }
-      vertexTriangles[a].push_back(t);
     }
+    usable[t] = 1;
   }
   r.edges = static_cast<int>(edges.size());
   for (const auto& [key, e] : edges)
@@ -214,23 +277,7 @@ SurfaceReport check_surface(const TriangleSurface& surface, const SurfaceCheckOp
     r.inconsistentEdges += e.count == 2 && e.forward != 1 ? 1 : 0;
   }
 
-  // Vertices: manifold links, and the count of used ones.
-  for (int v = 0; v < nv; ++v)
-  {
-    if (vertexTriangles[v].empty())
-    {
-      continue;
-    }
-    ++r.vertices;
-    std::vector<std::array<int, 2>> link;
-    for (int t : vertexTriangles[v])
-    {
-      const std::array<int, 3>& tri = surface.triangles[t];
-      const int k = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
-      link.push_back({ tri[(k + 1) % 3], tri[(k + 2) % 3] });
-    }
-    r.nonManifoldVertices += link_is_disc(link) ? 0 : 1;
-  }
+  count_vertices(surface, usable, r);
 
   // Components through shared edges.
   std::vector<int> parent(nf);

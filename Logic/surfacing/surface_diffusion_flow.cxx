@@ -1,17 +1,15 @@
 // The semi-implicit surface-diffusion step (see surface_diffusion_flow.h). Assembly is serial
-// and in triangle order, and each coordinate's conjugate gradients run serially (no OpenMP;
-// the three coordinates side by side), so the same surface gives the same matrix and the same
+// and in triangle order, and the conjugate gradients sum in fixed blocks of rows
+// (core/conjugate_gradients.h), so the same surface gives the same matrix and the same
 // solution bit for bit, whatever the thread count.
 //
 // surface_diffusion_step runs the passes: number_free_vertices, assemble_stiffness_and_mass,
 // build_free_system, solve_for_displacement, move_free_vertices.
 #include "surfacing/surface_diffusion_flow.h"
+#include "core/conjugate_gradients.h"
 
 #include <Eigen/Sparse>
-#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
-
-#include <vtkSMPTools.h>
 
 #include <algorithm>
 #include <cmath>
@@ -178,19 +176,17 @@ bool smoothed_curvature_normals(const TriangleSurface& surface,
   }
   Eigen::SparseMatrix<double> A(nv, nv);
   A.setFromTriplets(entries.begin(), entries.end());
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
-  solver.setTolerance(1e-8);
-  solver.setMaxIterations(options.maxIterations);
-  solver.compute(A);
-  const Eigen::VectorXd smoothed = solver.solveWithGuess(mass.cwiseProduct(curvature), curvature);
-  if (solver.info() == Eigen::NumericalIssue || !smoothed.allFinite())
+  Eigen::MatrixXd smoothed = curvature; // the guess
+  ConjugateGradientsReport cg;
+  if (!solve_conjugate_gradients(A, mass.cwiseProduct(curvature), 1e-8, options.maxIterations,
+        smoothed, cg))
   {
     return false;
   }
   b.resize(nv, 3);
   for (int v = 0; v < nv; ++v)
   {
-    b.row(v) = mass[v] * smoothed[v] * normals[v].transpose();
+    b.row(v) = mass[v] * smoothed(v, 0) * normals[v].transpose();
   }
   return true;
 }
@@ -208,7 +204,8 @@ void build_free_system(const TriangleSurface& surface,
   const std::vector<int>& unknown = system.unknown;
   Eigen::VectorXd& mass = system.mass;
   // A vertex of zero mass (only degenerate triangles around it) gets the mass of a regular
-  // vertex, so that M^-1 exists; its row then only pulls it towards its neighbours.
+  // vertex, so that M^-1 exists; its row then only pulls it towards its neighbours. One of
+  // almost no mass gets at least options.minimumMass of it (surface_diffusion_flow.h).
   // Scaled by the mesh's edge length, not the step's (a shape step's is far longer).
   const double regularMass = std::sqrt(3.0) / 4.0 * meanEdgeLength * meanEdgeLength * 2.0;
   for (int v = 0; v < nv; ++v)
@@ -217,6 +214,7 @@ void build_free_system(const TriangleSurface& surface,
     {
       mass[v] = regularMass;
     }
+    mass[v] = std::max(mass[v], options.minimumMass * regularMass);
   }
   const Eigen::VectorXd inverseMass = mass.cwiseInverse();
   if (options.curvatureSmoothing > 0.0 &&
@@ -280,28 +278,16 @@ bool solve_for_displacement(const DiffusionSystem& system,
   }
   else if (residual.norm() > 0.0)
   {
-    // The three coordinates are three independent systems: solved side by side, each exactly
-    // as Eigen solves the columns of one right-hand side in turn, so the result does not depend
-    // on the number of threads.
-    int iterations[3] = { 0, 0, 0 };
-    bool ok[3] = { true, true, true };
-    vtkSMPTools::For(0, 3, 1,
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType c = begin; c < end; ++c)
-        {
-          Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
-          solver.setTolerance(options.tolerance);
-          solver.setMaxIterations(options.maxIterations);
-          solver.compute(A);
-          const Eigen::VectorXd d = solver.solve(residual.col(c));
-          x.col(c) += d;
-          iterations[c] = static_cast<int>(solver.iterations());
-          ok[c] = solver.info() != Eigen::NumericalIssue;
-        }
-      });
-    report.solverIterations = std::max({ iterations[0], iterations[1], iterations[2] });
-    solved = ok[0] && ok[1] && ok[2];
+    // The three coordinates side by side: one pass over the matrix serves all three, and the
+    // result does not depend on the number of threads (core/conjugate_gradients.h).
+    Eigen::MatrixXd d;
+    ConjugateGradientsReport cg;
+    solved = solve_conjugate_gradients(A, residual, options.tolerance, options.maxIterations, d, cg);
+    report.solverIterations = cg.iterations;
+    if (solved)
+    {
+      x += d;
+    }
   }
   return solved;
 }

@@ -46,6 +46,14 @@ struct DiffusionFlowOptions
   // Cotangent weights are clamped to [0, maxCotangent]: an obtuse or sliver triangle would
   // otherwise give negative or huge weights (the operator stays symmetric positive either way).
   double maxCotangent = 20.0;
+  // The smallest lumped mass a free vertex's row is given, as a fraction of a regular
+  // vertex's (an equilateral fan at the mean edge length). The flow's tangential moves crush
+  // a few triangles within an iteration (on a dense 128 k-triangle surface the smallest mass
+  // fell from 1e-2 to 1e-7 of a regular one in three steps), and through M^-1 their vertices'
+  // rows then dominate the bi-Laplacian: the conjugate gradients went from 228 to 1,311 and
+  // from 125 to 1,908 iterations. A floor at 0.1 (under 1 % of the vertices there) halves the
+  // iterations, with the same dihedral angles and crease (Docs/Surfacing.md).
+  double minimumMass = 0.1;
   // Conjugate-gradient stopping rule: residual relative to that of the current positions (the
   // step is solved for as a displacement), and an iteration cap (a step that reaches the cap
   // is still taken: the iterate is a partial step from the current positions).
