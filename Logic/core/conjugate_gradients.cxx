@@ -14,6 +14,9 @@ namespace tcr
 namespace
 {
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+// The matrix by rows, so that a row of the product is a row of the storage (A p exactly, not
+// A^T p: the flow's L M^-1 L^T is symmetric only to rounding).
+using RowSparse = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 
 // Rows are processed in blocks of this many; the block, not the thread, is the unit of every
 // partial sum, which is what makes the sums independent of the thread count.
@@ -60,11 +63,10 @@ struct Blocks
   }
 };
 
-// y = A p over rows [begin, end) (A symmetric: row i is column i of the compressed storage),
-// with the partial sums of p . y per column into `dots`. K columns known at compile time keep
+// y = A p over rows [begin, end), with the partial sums of p . y per column into `dots`. K columns known at compile time keep
 // the row's sums in registers (through y they would be reloaded at every entry).
 template <int K>
-void multiply_rows_fixed(const Eigen::SparseMatrix<double>& A, const RowMatrix& p, RowMatrix& y,
+void multiply_rows_fixed(const RowSparse& A, const RowMatrix& p, RowMatrix& y,
   int begin, int end, double* dots)
 {
   const int* outer = A.outerIndexPtr();
@@ -102,14 +104,14 @@ void multiply_rows_fixed(const Eigen::SparseMatrix<double>& A, const RowMatrix& 
 template <int K>
 struct Solver
 {
-  const Eigen::SparseMatrix<double>& A;
+  const RowSparse& A;
   const Eigen::VectorXd& inverseDiagonal;
   int n;
   RowMatrix X, R, P, T; // iterate, residual, search direction, A P
   Blocks blocks;
   double alpha[K] = {}, beta[K] = {};
 
-  Solver(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& d)
+  Solver(const RowSparse& a, const Eigen::VectorXd& d)
     : A(a)
     , inverseDiagonal(d)
     , n(static_cast<int>(a.rows()))
@@ -214,6 +216,10 @@ struct Solver
       rhsNorm2[c] = total(c);
       residualNorm2[c] = total(K + c);
       absNew[c] = total(2 * K + c);
+      if (!std::isfinite(rhsNorm2[c]) || !std::isfinite(residualNorm2[c]) || !std::isfinite(absNew[c]))
+      {
+        return false; // a NaN or an infinity in A, b or the guess: nothing to iterate on
+      }
       threshold[c] = std::max(tolerance * tolerance * rhsNorm2[c], std::numeric_limits<double>::min());
       if (rhsNorm2[c] == 0.0)
       {
@@ -245,12 +251,12 @@ struct Solver
           continue;
         }
         residualNorm2[c] = total(K + c);
-        if (!std::isfinite(residualNorm2[c]))
+        const double absOld = absNew[c];
+        absNew[c] = total(2 * K + c);
+        if (!std::isfinite(residualNorm2[c]) || !std::isfinite(absNew[c]) || !std::isfinite(alpha[c]))
         {
           return false;
         }
-        const double absOld = absNew[c];
-        absNew[c] = total(2 * K + c);
         active[c] = !(residualNorm2[c] < threshold[c]);
         beta[c] = active[c] && absOld != 0.0 ? absNew[c] / absOld : 0.0;
       }
@@ -315,25 +321,21 @@ bool solve_conjugate_gradients(const Eigen::SparseMatrix<double>& matrix,
   {
     return true;
   }
-  Eigen::SparseMatrix<double> compressedCopy;
-  const Eigen::SparseMatrix<double>* a = &matrix;
-  if (!matrix.isCompressed())
+  if (rhs.rows() != n || matrix.cols() != n)
   {
-    compressedCopy = matrix;
-    compressedCopy.makeCompressed();
-    a = &compressedCopy;
+    return false;
   }
-  const Eigen::SparseMatrix<double>& A = *a;
+  const RowSparse A = matrix; // compressed, by rows (one O(nnz) copy against hundreds of products)
 
   // Jacobi preconditioner, 1 where the diagonal is 0 (as Eigen's DiagonalPreconditioner).
   Eigen::VectorXd inverseDiagonal = Eigen::VectorXd::Ones(n);
-  for (int j = 0; j < n; ++j)
+  for (int i = 0; i < n; ++i)
   {
-    for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it)
+    for (RowSparse::InnerIterator it(A, i); it; ++it)
     {
-      if (it.row() == j && it.value() != 0.0)
+      if (it.col() == i && it.value() != 0.0)
       {
-        inverseDiagonal[j] = 1.0 / it.value();
+        inverseDiagonal[i] = 1.0 / it.value();
       }
     }
   }

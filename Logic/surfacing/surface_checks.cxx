@@ -52,8 +52,14 @@ struct LinkTest
   std::vector<int> degree; // their number of link edges
   std::vector<int> parent; // union-find over the link vertices, for connectedness
 
+  std::vector<int> sorted; // the link's vertices in order, for links too long to scan
+
   int index_of(int v)
   {
+    if (!sorted.empty())
+    {
+      return static_cast<int>(std::lower_bound(sorted.begin(), sorted.end(), v) - sorted.begin());
+    }
     for (std::size_t i = 0; i < vertex.size(); ++i)
     {
       if (vertex[i] == v)
@@ -72,6 +78,22 @@ struct LinkTest
     vertex.clear();
     degree.clear();
     parent.clear();
+    sorted.clear();
+    if (link.size() > 32)
+    {
+      // A high-valence fan (a degenerate surface can have one): index by binary search.
+      for (const auto& e : link)
+      {
+        sorted.push_back(e[0]);
+        sorted.push_back(e[1]);
+      }
+      std::sort(sorted.begin(), sorted.end());
+      sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+      vertex = sorted;
+      degree.assign(sorted.size(), 0);
+      parent.resize(sorted.size());
+      std::iota(parent.begin(), parent.end(), 0);
+    }
     for (const auto& e : link)
     {
       const int a = index_of(e[0]);

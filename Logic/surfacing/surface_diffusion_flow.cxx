@@ -17,6 +17,37 @@
 namespace tcr
 {
 
+struct DiffusionFactorisation::Impl
+{
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  bool analysed = false;
+  std::vector<int> outer, inner; // the analysed pattern (compressed storage)
+
+  bool has_pattern_of(const Eigen::SparseMatrix<double>& A) const
+  {
+    return analysed && A.isCompressed() && A.cols() + 1 == static_cast<Eigen::Index>(outer.size()) &&
+      A.nonZeros() == static_cast<Eigen::Index>(inner.size()) &&
+      std::equal(outer.begin(), outer.end(), A.outerIndexPtr()) &&
+      std::equal(inner.begin(), inner.end(), A.innerIndexPtr());
+  }
+
+  void remember_pattern(const Eigen::SparseMatrix<double>& A, bool ok)
+  {
+    analysed = ok && A.isCompressed();
+    outer.assign(A.outerIndexPtr(), A.outerIndexPtr() + (analysed ? A.cols() + 1 : 0));
+    inner.assign(A.innerIndexPtr(), A.innerIndexPtr() + (analysed ? A.nonZeros() : 0));
+  }
+
+  void forget_pattern() { remember_pattern(Eigen::SparseMatrix<double>(), false); }
+};
+
+DiffusionFactorisation::DiffusionFactorisation()
+  : impl(std::make_unique<Impl>())
+{
+}
+
+DiffusionFactorisation::~DiffusionFactorisation() = default;
+
 namespace
 {
 // The linear system of one step, for the free vertices, and what assembling it measures.
@@ -254,7 +285,8 @@ void build_free_system(const TriangleSurface& surface,
 bool solve_for_displacement(const DiffusionSystem& system,
   const DiffusionFlowOptions& options,
   Eigen::MatrixXd& x,
-  DiffusionFlowReport& report)
+  DiffusionFlowReport& report,
+  DiffusionFactorisation* reuse)
 {
   const Eigen::SparseMatrix<double>& A = system.A;
   // Conjugate gradients for the displacement d = x' - x, A d = rhs - A x: the matrix is
@@ -268,12 +300,26 @@ bool solve_for_displacement(const DiffusionSystem& system,
   bool solved = true;
   if (options.factorize)
   {
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
-    solved = solver.info() == Eigen::Success;
+    DiffusionFactorisation local;
+    DiffusionFactorisation& kept = reuse ? *reuse : local;
+    DiffusionFactorisation::Impl& f = *kept.impl;
+    if (!f.has_pattern_of(A))
+    {
+      f.solver.analyzePattern(A);
+      f.remember_pattern(A, f.solver.info() == Eigen::Success);
+      ++kept.analyses;
+    }
+    f.solver.factorize(A);
+    ++kept.factorisations;
+    solved = f.solver.info() == Eigen::Success;
     if (solved && residual.norm() > 0.0)
     {
-      x += solver.solve(residual);
-      solved = solver.info() == Eigen::Success;
+      x += f.solver.solve(residual);
+      solved = f.solver.info() == Eigen::Success;
+    }
+    if (!solved)
+    {
+      f.forget_pattern(); // a failed factorisation starts again from its analysis
     }
   }
   else if (residual.norm() > 0.0)
@@ -327,7 +373,8 @@ bool surface_diffusion_step(const TriangleSurface& surface,
   const DiffusionFlowOptions& options,
   std::vector<Eigen::Vector3d>& moved,
   DiffusionFlowReport& report,
-  std::string& error)
+  std::string& error,
+  DiffusionFactorisation* reuse)
 {
   report = DiffusionFlowReport();
   error.clear();
@@ -363,7 +410,7 @@ bool surface_diffusion_step(const TriangleSurface& surface,
   build_free_system(surface, options, report.meanEdgeLength, report.time, system);
 
   Eigen::MatrixXd x;
-  const bool solved = solve_for_displacement(system, options, x, report);
+  const bool solved = solve_for_displacement(system, options, x, report, reuse);
   if (!x.allFinite() || !solved)
   {
     error = "the flow's linear system could not be solved";

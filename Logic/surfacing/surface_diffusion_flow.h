@@ -25,6 +25,7 @@
 #include "surfacing/surface_checks.h"
 #include "vtkTopoReconLogicModule.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -51,8 +52,9 @@ struct DiffusionFlowOptions
   // a few triangles within an iteration (on a dense 128 k-triangle surface the smallest mass
   // fell from 1e-2 to 1e-7 of a regular one in three steps), and through M^-1 their vertices'
   // rows then dominate the bi-Laplacian: the conjugate gradients went from 228 to 1,311 and
-  // from 125 to 1,908 iterations. A floor at 0.1 (under 1 % of the vertices there) halves the
-  // iterations, with the same dihedral angles and crease (Docs/Surfacing.md).
+  // from 125 to 1,908 iterations. With a floor at 0.1 (under 1 % of the vertices there) the
+  // longest solves took 352 and 387, with the same dihedral angles and crease; the paper's
+  // examples gave the same bytes (Docs/Surfacing.md).
   double minimumMass = 0.1;
   // Conjugate-gradient stopping rule: residual relative to that of the current positions (the
   // step is solved for as a displacement), and an iteration cap (a step that reaches the cap
@@ -80,6 +82,24 @@ struct DiffusionFlowReport
   int solverIterations = 0;
 };
 
+/// What a factorised step can keep for the next one on the same mesh: the symbolic part of the
+/// sparse Cholesky factorisation (the fill-reducing ordering and the elimination tree). A step
+/// whose matrix has the same sparsity pattern (the same free vertices and triangles: the three
+/// flow steps and the shape step of one fairing iteration) then only factors the numbers again,
+/// with the same result bit for bit as a fresh factorisation.
+class VTKTOPORECONLOGIC_EXPORT DiffusionFactorisation
+{
+public:
+  DiffusionFactorisation();
+  ~DiffusionFactorisation();
+  DiffusionFactorisation(const DiffusionFactorisation&) = delete;
+  DiffusionFactorisation& operator=(const DiffusionFactorisation&) = delete;
+  int analyses = 0; // symbolic analyses done (the rest of the factorisations reused one)
+  int factorisations = 0;
+  struct Impl;
+  std::unique_ptr<Impl> impl;
+};
+
 /// One implicit step of surface-diffusion flow.
 /// @param[in] surface  a triangle surface (closed or with a fixed boundary); points #V
 /// @param[in] fixed  #V flags: 1 keeps the vertex where it is (the section curves)
@@ -88,13 +108,16 @@ struct DiffusionFlowReport
 /// @param[out] report  sizes and the step taken
 /// @param[out] error  why the step could not be taken (the system is not positive definite,
 ///   a coordinate is not finite); `moved` is then the input
+/// @param[in,out] reuse  optional: a factorised step keeps its symbolic analysis there, and
+///   reuses the one it finds when the pattern matches
 /// @return true when the step was taken
 VTKTOPORECONLOGIC_EXPORT bool surface_diffusion_step(const TriangleSurface& surface,
   const std::vector<char>& fixed,
   const DiffusionFlowOptions& options,
   std::vector<Eigen::Vector3d>& moved,
   DiffusionFlowReport& report,
-  std::string& error);
+  std::string& error,
+  DiffusionFactorisation* reuse = nullptr);
 
 } // namespace tcr
 

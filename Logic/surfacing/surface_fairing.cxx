@@ -782,7 +782,7 @@ private:
     flow.normalOnly = true;
     flow.factorize = true;
     DiffusionFlowReport flowReport;
-    taken = surface_diffusion_step(s, fixed, flow, next, flowReport, why);
+    taken = surface_diffusion_step(s, fixed, flow, next, flowReport, why, &Factorisation);
     return taken;
   }
 
@@ -804,7 +804,7 @@ private:
         flow.curvatureSmoothing = Options.curvatureSmoothing *
           (Report.flowLengthScale > 0.0 ? Report.flowLengthScale : Report.targetEdgeLength);
         DiffusionFlowReport flowReport;
-        return surface_diffusion_step(s, fixed, flow, next, flowReport, why);
+        return surface_diffusion_step(s, fixed, flow, next, flowReport, why, &Factorisation);
       }
       case FairingSmoothing::Taubin:
         next = taubin_pair(s, fixed, Options.taubinLambda, Options.taubinMu);
@@ -847,6 +847,9 @@ private:
   const FairingOptions& Options;
   FairingReport& Report;
   const SurfaceReport& Input;
+  // The factorised steps of one mesh (an iteration's shape and flow steps) share their
+  // symbolic analysis; a refinement pass changes the pattern, and the next step analyses again.
+  DiffusionFactorisation Factorisation;
 
   // Repairs what the proposal broke, keeps the rest. A vertex the repair sent back is as free
   // as any other in the next step: a lasting penalty kept the raw surface's crumple in place

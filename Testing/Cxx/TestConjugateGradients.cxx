@@ -1,7 +1,8 @@
 // The fairing's conjugate gradients (core/conjugate_gradients.h): the solution of a system
 // whose answer is known (a factorisation's), each column on its own, a zero right-hand side, a
-// guess that is already the answer, the same bytes on one thread as on two, and a refusal of a
-// system that cannot be solved.
+// guess that is already the answer, the same bytes on one thread as on two and whatever the
+// allocator hands back, A's own system when A is symmetric only to rounding, an uncompressed
+// matrix, and refusals of what cannot be solved (NaN, infinity).
 #include "core/conjugate_gradients.h"
 
 #include <Eigen/SparseCholesky>
@@ -101,11 +102,12 @@ TEST(ConjugateGradients, EachColumnIsItsOwnSystem)
   Eigen::MatrixXd b = random_columns(n, 3, 2);
   b.col(1).setZero();
   tcr::ConjugateGradientsReport together, alone, pair;
-  const Eigen::MatrixXd x = solve(A, b, 1e-9, together);
+  // A guess that is not zero for the zero column too: its answer is 0 all the same.
+  const Eigen::MatrixXd x = solve(A, b, 1e-9, together, random_columns(n, 3, 12));
   const Eigen::MatrixXd x0 = solve(A, b.col(0), 1e-9, alone);
   const Eigen::MatrixXd x02 = solve(A, Eigen::MatrixXd(b.leftCols(1)).replicate(1, 2), 1e-9, pair);
   EXPECT_TRUE(together.converged && alone.converged && pair.converged);
-  EXPECT_LT((x.col(0) - x0.col(0)).norm(), 1e-12 * x0.norm()); // the same iteration
+  EXPECT_LT((x.col(0) - x0.col(0)).norm(), 1e-6 * x0.norm()); // another guess: to the tolerance
   EXPECT_LT((x02.col(1) - x0.col(0)).norm(), 1e-12 * x0.norm());
   EXPECT_EQ(x.col(1).norm(), 0.0);
   EXPECT_GT(x.col(2).norm(), 0.0);
@@ -151,6 +153,60 @@ TEST(ConjugateGradients, ASystemThatBlowsUpIsRefused)
   EXPECT_EQ(x.norm(), 0.0);
 }
 
+TEST(ConjugateGradients, ANaNInTheMatrixOrTheRightHandSideIsRefused)
+{
+  const Eigen::SparseMatrix<double> A = grid_bilaplacian(10, 1.0);
+  const int n = static_cast<int>(A.rows());
+  for (const int k : { 1, 3 })
+  {
+    Eigen::MatrixXd b = random_columns(n, k, 8);
+    b.col(k - 1).setConstant(std::numeric_limits<double>::quiet_NaN()); // every column's NaN
+    Eigen::MatrixXd x;
+    tcr::ConjugateGradientsReport report;
+    EXPECT_FALSE(tcr::solve_conjugate_gradients(A, b, 1e-6, 100, x, report)) << k;
+    Eigen::SparseMatrix<double> bad = A;
+    bad.coeffRef(3, 3) = std::numeric_limits<double>::quiet_NaN();
+    x.resize(0, 0);
+    EXPECT_FALSE(tcr::solve_conjugate_gradients(bad, random_columns(n, k, 9), 1e-6, 100, x, report)) << k;
+  }
+}
+
+TEST(ConjugateGradients, AMatrixSymmetricOnlyToRoundingGetsItsOwnSystemSolved)
+{
+  // The flow's L M^-1 L^T differs from its transpose in the last bits; here by far more, so
+  // that solving the transpose's system would show: the answer must be A's own.
+  Eigen::SparseMatrix<double> A = grid_bilaplacian(20, 1.0);
+  for (int k = 0; k < A.outerSize(); ++k)
+  {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, k); it; ++it)
+    {
+      if (it.row() < it.col())
+      {
+        it.valueRef() *= 1.0 + 1e-4;
+      }
+    }
+  }
+  const Eigen::MatrixXd b = random_columns(static_cast<int>(A.rows()), 3, 10);
+  tcr::ConjugateGradientsReport report;
+  const Eigen::MatrixXd x = solve(A, b, 1e-12, report);
+  EXPECT_LT((A * x - b).norm(), 1e-9 * b.norm());
+  EXPECT_GT((Eigen::SparseMatrix<double>(A.transpose()) * x - b).norm(), 1e-6 * b.norm());
+}
+
+TEST(ConjugateGradients, AnUncompressedMatrixIsSolvedAsItsCompressedCopy)
+{
+  const Eigen::SparseMatrix<double> A = grid_bilaplacian(15, 2.0);
+  Eigen::SparseMatrix<double> loose = A;
+  loose.uncompress();
+  loose.reserve(Eigen::VectorXi::Constant(loose.cols(), 2)); // room left in every column
+  ASSERT_FALSE(loose.isCompressed());
+  const Eigen::MatrixXd b = random_columns(static_cast<int>(A.rows()), 3, 11);
+  tcr::ConjugateGradientsReport r1, r2;
+  const Eigen::MatrixXd x1 = solve(A, b, 1e-8, r1);
+  const Eigen::MatrixXd x2 = solve(loose, b, 1e-8, r2);
+  EXPECT_EQ(x1, x2);
+}
+
 TEST(ConjugateGradients, AnIterationCapIsNotAFailure)
 {
   const Eigen::SparseMatrix<double> A = grid_bilaplacian(40, 50.0);
@@ -173,6 +229,10 @@ TEST(ConjugateGradients, StorageThatHeldNaNsBeforeDoesNotLeakIn)
   const Eigen::SparseMatrix<double> A = grid_bilaplacian(60, 3.0);
   const int n = static_cast<int>(A.rows());
   const Eigen::MatrixXd b = random_columns(n, 3, 7);
+  Eigen::MatrixXd reference, reference1;
+  tcr::ConjugateGradientsReport first;
+  ASSERT_TRUE(tcr::solve_conjugate_gradients(A, b, 1e-6, 2000, reference, first));
+  ASSERT_TRUE(tcr::solve_conjugate_gradients(A, b.col(0), 1e-6, 2000, reference1, first));
   for (int round = 0; round < 20; ++round)
   {
     {
@@ -185,8 +245,9 @@ TEST(ConjugateGradients, StorageThatHeldNaNsBeforeDoesNotLeakIn)
     Eigen::MatrixXd x;
     tcr::ConjugateGradientsReport report;
     ASSERT_TRUE(tcr::solve_conjugate_gradients(A, b, 1e-6, 2000, x, report)) << "round " << round;
-    ASSERT_TRUE(x.allFinite());
+    ASSERT_EQ(x, reference) << "round " << round; // the same bytes, not merely finite ones
     Eigen::MatrixXd x1;
     ASSERT_TRUE(tcr::solve_conjugate_gradients(A, b.col(0), 1e-6, 2000, x1, report)) << "round " << round;
+    ASSERT_EQ(x1, reference1) << "round " << round;
   }
 }

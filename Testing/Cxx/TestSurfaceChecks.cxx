@@ -136,6 +136,63 @@ TEST(SurfaceChecks, TwoTetrahedraSharingAVertexAreNotManifold)
   EXPECT_FALSE(r.manifold());
 }
 
+namespace
+{
+// A double cone over an n-gon (apexes 0 and 1 of valence n): a closed sphere.
+tcr::TriangleSurface bipyramid(int n, const Eigen::Vector3d& offset = Eigen::Vector3d::Zero())
+{
+  tcr::TriangleSurface s;
+  s.points = { offset + Eigen::Vector3d(0, 0, 1), offset + Eigen::Vector3d(0, 0, -1) };
+  for (int i = 0; i < n; ++i)
+  {
+    s.points.push_back(offset + Eigen::Vector3d(std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n), 0));
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    const int a = 2 + i, b = 2 + (i + 1) % n;
+    s.triangles.push_back({ 0, a, b });
+    s.triangles.push_back({ 1, b, a });
+  }
+  return s;
+}
+} // namespace
+
+TEST(SurfaceChecks, HighValenceVerticesAreJudgedAsSmallOnes)
+{
+  // Links longer than the linear scan's limit (32 edges) take the sorted path: the same answers.
+  for (const int n : { 6, 40, 200 })
+  {
+    const tcr::SurfaceReport sphere = tcr::check_surface(bipyramid(n));
+    EXPECT_TRUE(sphere.closed() && sphere.manifold() && sphere.oriented()) << n;
+    EXPECT_EQ(sphere.genus, 0) << n;
+    // Two of them pinched at an apex: the apex's link is two cycles.
+    tcr::TriangleSurface pinched = bipyramid(n);
+    append(pinched, bipyramid(n, Eigen::Vector3d(0, 0, 2)));
+    const int glued = n + 2 + 1; // the second one's lower apex onto the first one's upper apex
+    for (auto& tri : pinched.triangles)
+    {
+      for (int& v : tri)
+      {
+        v = v == glued ? 0 : v;
+      }
+    }
+    const tcr::SurfaceReport r = tcr::check_surface(pinched);
+    EXPECT_EQ(r.nonManifoldVertices, 1) << n;
+    EXPECT_EQ(r.nonManifoldEdges, 0) << n;
+    // An open fan: the apex's link is one path, the rim edges are boundary.
+    tcr::TriangleSurface fan = bipyramid(n);
+    fan.triangles.erase(fan.triangles.begin() + 1, fan.triangles.end());
+    for (int i = 1; i < n; ++i)
+    {
+      fan.triangles.push_back({ 0, 2 + i, 2 + (i + 1) % n });
+    }
+    fan.triangles.pop_back(); // open the fan
+    const tcr::SurfaceReport open = tcr::check_surface(fan);
+    EXPECT_EQ(open.nonManifoldVertices, 0) << n;
+    EXPECT_GT(open.boundaryEdges, 0) << n;
+  }
+}
+
 TEST(SurfaceChecks, DegenerateTriangles)
 {
   tcr::TriangleSurface s = tetrahedron();

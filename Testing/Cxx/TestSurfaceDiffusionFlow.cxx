@@ -194,6 +194,48 @@ TEST(SurfaceDiffusionFlow, TheFactorisedSolveGivesTheConjugateGradientsStep)
   }
 }
 
+TEST(SurfaceDiffusionFlow, AFactorisationKeptForTheNextStepGivesTheSameBytes)
+{
+  // Three factorised steps chained on one mesh, with and without the kept analysis: the same
+  // positions bit for bit, one analysis for the three; another mesh is analysed afresh.
+  std::vector<char> fixed;
+  const tcr::TriangleSurface s = wiggled_sphere(fixed);
+  tcr::DiffusionFlowOptions options;
+  options.time = 100.0;
+  options.factorize = true;
+  options.curvatureSmoothing = 0.1;
+  tcr::DiffusionFactorisation kept;
+  tcr::TriangleSurface fresh = s, reused = s;
+  for (int step = 0; step < 3; ++step)
+  {
+    std::vector<Eigen::Vector3d> a, b;
+    tcr::DiffusionFlowReport report;
+    std::string error;
+    ASSERT_TRUE(tcr::surface_diffusion_step(fresh, fixed, options, a, report, error)) << error;
+    ASSERT_TRUE(tcr::surface_diffusion_step(reused, fixed, options, b, report, error, &kept)) << error;
+    fresh.points = a;
+    reused.points = b;
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t v = 0; v < a.size(); ++v)
+    {
+      ASSERT_EQ(a[v], b[v]) << "step " << step << ", vertex " << v;
+    }
+    EXPECT_NE(a, s.points); // the steps move the surface
+  }
+  EXPECT_EQ(kept.analyses, 1);
+  EXPECT_EQ(kept.factorisations, 3);
+  std::vector<char> sphereFixed;
+  const tcr::TriangleSurface other = tcr_test::uv_sphere(8, 16);
+  sphereFixed.assign(other.points.size(), 0);
+  sphereFixed[0] = 1;
+  std::vector<Eigen::Vector3d> moved;
+  tcr::DiffusionFlowReport report;
+  std::string error;
+  ASSERT_TRUE(tcr::surface_diffusion_step(other, sphereFixed, options, moved, report, error, &kept)) << error;
+  EXPECT_EQ(kept.analyses, 2);
+  EXPECT_EQ(kept.factorisations, 4);
+}
+
 namespace
 {
 // The farthest any vertex is from the unit sphere after one long step of the flow with the

@@ -389,8 +389,12 @@ int main(int argc, char** argv)
     }
     if (settings.list)
     {
+      // The resolution to the last bit, so that a test can slice the case again exactly.
+      std::ostringstream resolution;
+      resolution.precision(17);
+      resolution << c.resolution;
       std::cout << "case " << i << ": " << c.shape << " genus " << c.genus << " (shape "
-                << c.shapeGenus << ") " << c.planes << " res " << c.resolution << ": " << c.file
+                << c.shapeGenus << ") " << c.planes << " res " << resolution.str() << ": " << c.file
                 << "\n";
       continue;
     }
