@@ -174,6 +174,41 @@ TEST(Reconstruction, DenseCurvesAreMeshedSimplifiedAndEveryPointIsOnTheOutput)
   }
 }
 
+TEST(Reconstruction, ARunOnSimplifiedCurvesThatFailsIsRunAgainOnTheExactCurves)
+{
+  // Soak case 224 of seed 2030 (Docs/Robustness.md), sliced again to the last bit (the soak's
+  // --list prints its resolution so): a sphere on 7 tilted parallel and 4 oblique planes at
+  // ~560 points a curve, where TetGen gives no points for one cell of the simplified curves
+  // ("cell 39: TetGen returned 0 points for 335 boundary points"). The pipeline runs the exact
+  // curves instead, says so, and the surface is as valid as any.
+  // Through a .contour file, as the soak ran it (the case is sensitive to the last bits).
+  const std::string path = tcr_test::temporary_folder() + "/case224.contour";
+  std::string error;
+  ASSERT_TRUE(tcr::write_cross_sections(tcr_test::generated_sections("sphere",
+    "parallel:7:0.068,0.967,-0.244+oblique:4:50195", 0.002930827813939729), path, &error)) << error;
+  tcr::CrossSectionSet set;
+  ASSERT_TRUE(tcr::read_cross_sections({ path }, set, &error)) << error;
+  tcr::ReconstructionOptions options;
+  options.genus = 0;
+  tcr::ReconstructionResult r;
+  tcr::reconstruct(set, options, tcr::IntensitySampler(), r);
+  expect_valid(r, 0);
+  ASSERT_FALSE(r.simplificationFallback.empty()) << "the case no longer fails simplified: keep "
+                                                    "the fallback tested with another one";
+  EXPECT_NE(r.simplificationFallback.find("TetGen"), std::string::npos) << r.simplificationFallback;
+  EXPECT_EQ(r.curvePointsSimplified, 0); // the run that counts is the exact one
+  EXPECT_EQ(r.reinsertion.pointsInserted, 0);
+  bool told = false;
+  for (const std::string& w : r.warnings)
+  {
+    told = told || w.find("the exact curves were meshed instead") != std::string::npos;
+  }
+  EXPECT_TRUE(told);
+  EXPECT_EQ(r.fairing.iterationsReached, r.fairing.iterationsRequested);
+  const std::string report = tcr::reconstruction_report_json(r, options);
+  EXPECT_NE(report.find("\"fallback\": \"exploration: cell"), std::string::npos);
+}
+
 TEST(Reconstruction, TheSoakRunsFailuresNowReconstruct)
 {
   // Generated cases of the soak runs (seeds 2026 and 2028, Docs/Robustness.md), through a
