@@ -833,18 +833,35 @@ void run_tetgen_attempts(const CellBoundary& b, const CellMeshOptions& options,
   };
   const auto crashed = [](const std::string& why)
   { return why.rfind("TetGen crashed", 0) == 0 || why.rfind("TetGen child", 0) == 0; };
+  // TetGen 1.5.0 can also "succeed" with nothing: on a convex cell of 6 planes, 335 points, a
+  // closed, consistently oriented, non-intersecting boundary (soak seed 2030, case 224), its
+  // exterior removal met "an open face" and took every tetrahedron; the same boundary with the
+  // points in another order, or in a rotated frame, gave 991. So an empty mesh is an attempt
+  // that failed on the order, and is retried as a hang or a crash is.
+  const std::string empty = "TetGen returned no tetrahedra";
+  const auto emptied = [&](const std::string& why) { return why.rfind(empty, 0) == 0; };
+  const auto check_not_empty = [&](const CellBoundary& input)
+  {
+    if (failure.empty() && (out.tets.empty() || out.points.size() < 3 * input.points.size()))
+    {
+      failure = empty + " (" + std::to_string(out.points.size() / 3) + " points for " +
+        std::to_string(input.points.size()) + " boundary points)";
+    }
+  };
   for (int attempt = 0; attempt < attempts; ++attempt)
   {
     const std::vector<int> order = attempt_point_order(b.points.size(), attempt);
     failure = run(permute_boundary(b, order));
+    check_not_empty(b);
     if (failure.empty())
     {
       restore_point_order(order, out);
       return;
     }
     failures += (failures.empty() ? "" : "; ") + failure;
-    // Only a hang or a crash depends on the point order; TetGen's own errors do not.
-    if (failure.find("of CPU time") == std::string::npos && !crashed(failure))
+    // Only a hang, a crash or an empty mesh depends on the point order; TetGen's own errors
+    // do not.
+    if (failure.find("of CPU time") == std::string::npos && !crashed(failure) && !emptied(failure))
     {
       return;
     }
@@ -854,7 +871,7 @@ void run_tetgen_attempts(const CellBoundary& b, const CellMeshOptions& options,
   // order: the same cell meshes in a rotated frame. So when the orders end in a crash, two
   // rotated frames are tried (each with one more share of the CPU time). The boundary points
   // are then put back bit for bit, the Steiner points rotated back.
-  const bool retryInFrames = options.isolate && crashed(failure);
+  const bool retryInFrames = options.isolate && (crashed(failure) || emptied(failure));
   for (int k = 1; k <= 2 && retryInFrames && !failure.empty(); ++k)
   {
     const Frame frame = rotated_frame(b, k);
@@ -864,6 +881,7 @@ void run_tetgen_attempts(const CellBoundary& b, const CellMeshOptions& options,
       p = frame.to(p);
     }
     failure = run(rotated);
+    check_not_empty(rotated);
     const int moved = failure.empty() ? first_moved_point(out, rotated.points) : -1;
     if (moved >= 0)
     {

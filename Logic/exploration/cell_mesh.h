@@ -48,7 +48,9 @@ struct CellMeshOptions
   // CPU time in the child, not wall time, so that the load does not decide which attempt
   // answers; each share is rounded up to whole seconds (RLIMIT_CPU). Wall time is limited
   // only as a safety net (10 times a share, at least 60 s), and running out of it is an error.
-  // When the orders end in a crash, two more runs in rotated frames get one share each.
+  // An empty mesh (TetGen's exterior removal took every tetrahedron) is retried in other orders
+  // too. When the orders end in a crash or an empty mesh, two more runs in rotated frames get
+  // one share each. In-process runs (isolate false) make one attempt.
   double timeoutSeconds = 30.0;
   int attempts = 3;
   // Largest distance of a vertex from its face's plane, relative to the bounding-box diagonal.

@@ -75,7 +75,7 @@ struct ReconstructionResult
   int cells = 0;
   int exploredCells = 0;
   long long tetrahedra = 0;
-  int tetgenRetries = 0;        // TetGen runs after a cell's first (hangs or crashes retried)
+  int tetgenRetries = 0;        // TetGen runs after a cell's first (hangs, crashes, empty meshes)
   int cellsInRotatedFrame = 0;  // cells meshed in a rotated frame after their crashes
   GlueReport glue;              // what the gluing merged and repaired
   // Dense curves meshed simplified (face_triangulation.h) and their points put back; when that

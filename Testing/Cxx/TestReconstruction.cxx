@@ -177,11 +177,11 @@ TEST(Reconstruction, DenseCurvesAreMeshedSimplifiedAndEveryPointIsOnTheOutput)
 TEST(Reconstruction, ARunOnSimplifiedCurvesThatFailsIsRunAgainOnTheExactCurves)
 {
   // Soak case 224 of seed 2030 (Docs/Robustness.md), sliced again to the last bit (the soak's
-  // --list prints its resolution so): a sphere on 7 tilted parallel and 4 oblique planes at
-  // ~560 points a curve, where TetGen gives no points for one cell of the simplified curves
-  // ("cell 39: TetGen returned 0 points for 335 boundary points"). The pipeline runs the exact
-  // curves instead, says so, and the surface is as valid as any.
-  // Through a .contour file, as the soak ran it (the case is sensitive to the last bits).
+  // --list prints its resolution so) and passed through a .contour file as the soak did (read
+  // from memory, its cells differ in the last bits and mesh at once): a sphere on 7 tilted
+  // parallel and 4 oblique planes at ~560 points a curve. On the simplified curves TetGen's
+  // first run on cell 39 ends with no tetrahedra ("an open face" in its exterior removal, on a
+  // clean convex boundary); another point order meshes it.
   const std::string path = tcr_test::temporary_folder() + "/case224.contour";
   std::string error;
   ASSERT_TRUE(tcr::write_cross_sections(tcr_test::generated_sections("sphere",
@@ -190,12 +190,26 @@ TEST(Reconstruction, ARunOnSimplifiedCurvesThatFailsIsRunAgainOnTheExactCurves)
   ASSERT_TRUE(tcr::read_cross_sections({ path }, set, &error)) << error;
   tcr::ReconstructionOptions options;
   options.genus = 0;
+  {
+    // As the command line runs it: the empty mesh is retried in another order, and the
+    // simplified run succeeds.
+    tcr::ReconstructionResult r;
+    tcr::reconstruct(set, options, tcr::IntensitySampler(), r);
+    expect_valid(r, 0);
+    EXPECT_TRUE(r.simplificationFallback.empty()) << r.simplificationFallback;
+    EXPECT_GE(r.tetgenRetries, 1);
+    EXPECT_GT(r.curvePointsSimplified, 1000);
+  }
+  // In-process TetGen makes one attempt, so the simplified run fails there: the pipeline runs
+  // the exact curves instead, says so, and the surface is as valid as any.
+  options.exploration.exploration.mesh.isolate = false;
   tcr::ReconstructionResult r;
   tcr::reconstruct(set, options, tcr::IntensitySampler(), r);
   expect_valid(r, 0);
   ASSERT_FALSE(r.simplificationFallback.empty()) << "the case no longer fails simplified: keep "
                                                     "the fallback tested with another one";
-  EXPECT_NE(r.simplificationFallback.find("TetGen"), std::string::npos) << r.simplificationFallback;
+  EXPECT_NE(r.simplificationFallback.find("TetGen returned no tetrahedra"), std::string::npos)
+    << r.simplificationFallback;
   EXPECT_EQ(r.curvePointsSimplified, 0); // the run that counts is the exact one
   EXPECT_EQ(r.reinsertion.pointsInserted, 0);
   bool told = false;
