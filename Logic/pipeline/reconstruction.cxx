@@ -33,6 +33,9 @@ struct Progress
   double begin = 0.0;
   double width = 0.0;
   bool cancelled = false;
+  // Never backwards: a run on simplified curves that fails is run again on the exact ones, whose
+  // stages report from their starts again; the bar then waits at the farthest point reached.
+  double reached = 0.0;
 
   void stage(double b, double w)
   {
@@ -41,7 +44,8 @@ struct Progress
   }
   bool operator()(double fraction)
   {
-    if (report && !report(begin + width * std::min(1.0, std::max(0.0, fraction))))
+    reached = std::max(reached, begin + width * std::min(1.0, std::max(0.0, fraction)));
+    if (report && !report(reached))
     {
       cancelled = true;
     }

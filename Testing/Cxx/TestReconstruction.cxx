@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <array>
 #include <set>
 
@@ -204,8 +206,16 @@ TEST(Reconstruction, ARunOnSimplifiedCurvesThatFailsIsRunAgainOnTheExactCurves)
   // the exact curves instead, says so, and the surface is as valid as any.
   options.exploration.exploration.mesh.isolate = false;
   tcr::ReconstructionResult r;
-  tcr::reconstruct(set, options, tcr::IntensitySampler(), r);
+  std::vector<double> seen;
+  tcr::reconstruct(set, options, tcr::IntensitySampler(), r, [&](double f) {
+    seen.push_back(f);
+    return true;
+  });
   expect_valid(r, 0);
+  // The second run's stages do not send the progress bar back.
+  ASSERT_FALSE(seen.empty());
+  EXPECT_DOUBLE_EQ(seen.back(), 1.0);
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
   ASSERT_FALSE(r.simplificationFallback.empty()) << "the case no longer fails simplified: keep "
                                                     "the fallback tested with another one";
   EXPECT_NE(r.simplificationFallback.find("TetGen returned no tetrahedra"), std::string::npos)
