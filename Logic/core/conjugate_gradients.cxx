@@ -63,8 +63,9 @@ struct Blocks
   }
 };
 
-// y = A p over rows [begin, end), with the partial sums of p . y per column into `dots`. K columns known at compile time keep
-// the row's sums in registers (through y they would be reloaded at every entry).
+// y = A p over rows [begin, end), with the partial sums of p . y per column into `dots`. K
+// columns known at compile time keep the row's sums in registers (through y they would be
+// reloaded at every entry).
 template <int K>
 void multiply_rows_fixed(const RowSparse& A, const RowMatrix& p, RowMatrix& y,
   int begin, int end, double* dots)
@@ -262,8 +263,9 @@ struct Solver
       }
       if (std::find(active, active + K, true) != active + K)
       {
-        // A finished column keeps its direction (its alpha is 0 from now on).
-        blocks.for_each([&](int, int begin, int end) { direct_active(begin, end, active); });
+        // A finished column's direction restarts (its beta is 0) and is never used again: its
+        // alpha is 0 from now on.
+        blocks.for_each([&](int, int begin, int end) { direct(begin, end); });
       }
     }
     report.iterations = std::max(report.iterations, iteration);
@@ -274,30 +276,6 @@ struct Solver
       report.converged = report.converged && !active[c];
     }
     return X.allFinite();
-  }
-
-  void direct_active(int begin, int end, const bool* active)
-  {
-    bool all = true;
-    for (int c = 0; c < K; ++c)
-    {
-      all = all && active[c];
-    }
-    if (all)
-    {
-      direct(begin, end);
-      return;
-    }
-    for (int i = begin; i < end; ++i)
-    {
-      for (int c = 0; c < K; ++c)
-      {
-        if (active[c])
-        {
-          P(i, c) = inverseDiagonal[i] * R(i, c) + beta[c] * P(i, c);
-        }
-      }
-    }
   }
 };
 } // namespace

@@ -43,57 +43,33 @@ struct EdgeUse
 
 
 // Whether the link of a vertex (the opposite edges of its triangles) is a single cycle or a
-// single simple path. Links are small (a vertex has a handful of triangles), so the distinct
-// link vertices are found by linear scans in buffers the caller keeps, with no allocation per
-// vertex: on a 130 k-triangle surface the hashed version was most of the check's time.
+// single simple path. The link's distinct vertices are sorted in buffers the caller keeps and
+// found by binary search, with no allocation per vertex: on a 130 k-triangle surface the
+// hashed version (two maps per vertex) was most of the check's time.
 struct LinkTest
 {
-  std::vector<int> vertex; // distinct link vertices
+  std::vector<int> vertex; // the link's distinct vertices, in order
   std::vector<int> degree; // their number of link edges
   std::vector<int> parent; // union-find over the link vertices, for connectedness
 
-  std::vector<int> sorted; // the link's vertices in order, for links too long to scan
-
-  int index_of(int v)
+  int index_of(int v) const
   {
-    if (!sorted.empty())
-    {
-      return static_cast<int>(std::lower_bound(sorted.begin(), sorted.end(), v) - sorted.begin());
-    }
-    for (std::size_t i = 0; i < vertex.size(); ++i)
-    {
-      if (vertex[i] == v)
-      {
-        return static_cast<int>(i);
-      }
-    }
-    vertex.push_back(v);
-    degree.push_back(0);
-    parent.push_back(static_cast<int>(parent.size()));
-    return static_cast<int>(vertex.size()) - 1;
+    return static_cast<int>(std::lower_bound(vertex.begin(), vertex.end(), v) - vertex.begin());
   }
 
   bool is_disc(const std::vector<std::array<int, 2>>& link)
   {
     vertex.clear();
-    degree.clear();
-    parent.clear();
-    sorted.clear();
-    if (link.size() > 32)
+    for (const auto& e : link)
     {
-      // A high-valence fan (a degenerate surface can have one): index by binary search.
-      for (const auto& e : link)
-      {
-        sorted.push_back(e[0]);
-        sorted.push_back(e[1]);
-      }
-      std::sort(sorted.begin(), sorted.end());
-      sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
-      vertex = sorted;
-      degree.assign(sorted.size(), 0);
-      parent.resize(sorted.size());
-      std::iota(parent.begin(), parent.end(), 0);
+      vertex.push_back(e[0]);
+      vertex.push_back(e[1]);
     }
+    std::sort(vertex.begin(), vertex.end());
+    vertex.erase(std::unique(vertex.begin(), vertex.end()), vertex.end());
+    degree.assign(vertex.size(), 0);
+    parent.resize(vertex.size());
+    std::iota(parent.begin(), parent.end(), 0);
     for (const auto& e : link)
     {
       const int a = index_of(e[0]);

@@ -31,14 +31,19 @@ struct DiffusionFactorisation::Impl
       std::equal(inner.begin(), inner.end(), A.innerIndexPtr());
   }
 
-  void remember_pattern(const Eigen::SparseMatrix<double>& A, bool ok)
+  void remember_pattern(const Eigen::SparseMatrix<double>& A)
   {
-    analysed = ok && A.isCompressed();
+    analysed = A.isCompressed();
     outer.assign(A.outerIndexPtr(), A.outerIndexPtr() + (analysed ? A.cols() + 1 : 0));
     inner.assign(A.innerIndexPtr(), A.innerIndexPtr() + (analysed ? A.nonZeros() : 0));
   }
 
-  void forget_pattern() { remember_pattern(Eigen::SparseMatrix<double>(), false); }
+  void forget_pattern()
+  {
+    analysed = false;
+    outer.clear();
+    inner.clear();
+  }
 };
 
 DiffusionFactorisation::DiffusionFactorisation()
@@ -306,7 +311,7 @@ bool solve_for_displacement(const DiffusionSystem& system,
     if (!f.has_pattern_of(A))
     {
       f.solver.analyzePattern(A);
-      f.remember_pattern(A, f.solver.info() == Eigen::Success);
+      f.remember_pattern(A);
       ++kept.analyses;
     }
     f.solver.factorize(A);
