@@ -3,12 +3,10 @@
 # the library's folder); a Slicer package puts it beside the CLI module.
 #
 # Built from the TetGen runner's own source and linked with TetGen only (see main.cxx: it starts
-# once per cell); the .vtk reading mode loads TopoRecon::Logic at run time.
+# once per cell).
 add_executable(toporecon-helper main.cxx "${PROJECT_SOURCE_DIR}/Logic/core/tetgen_process.cxx")
 target_include_directories(toporecon-helper PRIVATE "${PROJECT_SOURCE_DIR}/Logic"
   "${PROJECT_BINARY_DIR}/Logic" "${TETGEN_INCLUDE_DIR}")
 target_compile_definitions(toporecon-helper PRIVATE TETLIBRARY)
 target_link_libraries(toporecon-helper PRIVATE "${TETGEN_LIBRARY}" ${CMAKE_DL_LIBS})
-# The library must be built first for the .vtk mode to find it at run time.
-add_dependencies(toporecon-helper Logic)
 install(TARGETS toporecon-helper RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

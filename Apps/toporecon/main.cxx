@@ -2,6 +2,8 @@
 #include "cli_args.h"
 #include "commands.h"
 
+#include <vtkLogger.h>
+
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -38,6 +40,10 @@ const Command kCommands[] = {
 
 int main(int argc, char* argv[])
 {
+  // VTK's readers report what our readers catch (and put into their error messages) and, from
+  // objects nobody observes (a decompressor, an information key), also print it on standard
+  // error as coloured log lines: the command line's messages are its own.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))
   {
     (argc < 2 ? std::cerr : std::cout) << kUsage;

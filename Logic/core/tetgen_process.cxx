@@ -208,8 +208,7 @@ std::string find_helper()
 
 // Starts the helper with its standard input on one end of a socket pair (the request) and its
 // standard output on a pipe (the response). Returns the pid, or -1.
-pid_t spawn_helper(const std::string& helper, const std::vector<std::string>& args,
-  int& requestFd, int& responseFd, int errorFd = -1)
+pid_t spawn_helper(const std::string& helper, int& requestFd, int& responseFd, int errorFd)
 {
   int request[2], response[2];
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, request) != 0)
@@ -233,12 +232,7 @@ pid_t spawn_helper(const std::string& helper, const std::vector<std::string>& ar
   // Nothing else of this process reaches the helper (descriptors opened without O_CLOEXEC by
   // other libraries included), so a sibling's pipe reports end-of-file as soon as it ends.
   posix_spawn_file_actions_addclosefrom_np(&actions, 3);
-  std::vector<char*> argv = { const_cast<char*>(helper.c_str()) };
-  for (const std::string& a : args)
-  {
-    argv.push_back(const_cast<char*>(a.c_str()));
-  }
-  argv.push_back(nullptr);
+  std::vector<char*> argv = { const_cast<char*>(helper.c_str()), nullptr };
   pid_t pid = -1;
   const int failed = ::posix_spawn(&pid, helper.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
@@ -414,18 +408,6 @@ const std::string& helper_path()
   return path;
 }
 
-const std::string& logic_library_path()
-{
-  static const std::string path = [] {
-    const std::string file = loaded_from();
-    const std::size_t slash = file.rfind('/');
-    const std::string name = slash == std::string::npos ? file : file.substr(slash + 1);
-    const bool shared = name.find(".so") != std::string::npos || name.find(".dylib") != std::string::npos;
-    return shared ? file : std::string();
-  }();
-  return path;
-}
-
 std::string run_tetgen_isolated(const std::vector<std::array<double, 3>>& points,
   const std::vector<std::array<int, 3>>& triangles, const std::string& switches,
   double cpuSeconds, double wallSeconds, TetGenOutput& out, bool useHelper)
@@ -448,7 +430,7 @@ std::string run_tetgen_isolated(const std::vector<std::array<double, 3>>& points
   if (!helper.empty())
   {
     capture.fd = helper_error_capture();
-    pid = spawn_helper(helper, {}, requestFd, responseFd, capture.fd);
+    pid = spawn_helper(helper, requestFd, responseFd, capture.fd);
     if (pid < 0)
     {
       return "could not start the TetGen helper " + helper;
@@ -519,44 +501,6 @@ std::string run_tetgen_isolated(const std::vector<std::array<double, 3>>& points
     return "TetGen child process ended without a result";
   }
   return failure;
-}
-
-std::string run_helper_command(
-  const std::vector<std::string>& args, double wallSeconds, std::string& output)
-{
-  output.clear();
-  const std::string& helper = helper_path();
-  int requestFd = -1, responseFd = -1;
-  const pid_t pid = helper.empty() ? -1 : spawn_helper(helper, args, requestFd, responseFd);
-  if (pid < 0)
-  {
-    return "could not start the helper " + helper;
-  }
-  ::close(requestFd);
-  const Deadline deadline = deadline_after(wallSeconds);
-  bool timedOut = false;
-  char buffer[65536];
-  ssize_t n = 0;
-  while ((n = read_some(responseFd, buffer, sizeof(buffer), deadline, timedOut)) > 0 ||
-    (n < 0 && errno == EINTR))
-  {
-    output.append(buffer, static_cast<std::size_t>(std::max<ssize_t>(n, 0)));
-  }
-  ::close(responseFd);
-  if (timedOut)
-  {
-    ::kill(pid, SIGKILL);
-  }
-  const int status = wait_for(pid);
-  if (timedOut)
-  {
-    return "did not finish within " + format_seconds(wallSeconds) + " s";
-  }
-  if (WIFSIGNALED(status))
-  {
-    return "crashed (signal " + std::to_string(WTERMSIG(status)) + ")";
-  }
-  return std::string();
 }
 
 int tetgen_helper_main()

@@ -69,16 +69,6 @@ VTKTOPORECONLOGIC_EXPORT std::string run_tetgen_isolated(
 /// The helper executable's path, or "" when the fork is used (see the header comment).
 VTKTOPORECONLOGIC_EXPORT const std::string& helper_path();
 
-/// The path of the shared library this code runs from ("" when it cannot be told, or when it
-/// is linked into an executable): the helper loads it for the modes that need VTK.
-VTKTOPORECONLOGIC_EXPORT const std::string& logic_library_path();
-
-/// Runs the helper with `args` (no standard input), collecting its standard output for at most
-/// `wallSeconds`; returns "" when it ended by itself (whatever its exit code), else what went
-/// wrong ("crashed (signal N)", "did not finish ...", "could not start ..."). Needs the helper.
-VTKTOPORECONLOGIC_EXPORT std::string run_helper_command(
-  const std::vector<std::string>& args, double wallSeconds, std::string& output);
-
 /// The helper's main(): reads one request from standard input, runs TetGen under the limits
 /// given in the request and writes the result to standard output. Returns the exit code.
 VTKTOPORECONLOGIC_EXPORT int tetgen_helper_main();

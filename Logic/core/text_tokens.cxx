@@ -1,6 +1,7 @@
 // Tokenizer for the text formats; see text_tokens.h.
 #include "core/text_tokens.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -142,6 +143,57 @@ void TextTokens::expect_word(const std::string& word)
   {
     this->fail("expected '" + word + "', found " + quoted(token));
   }
+}
+
+bool TextTokens::peek(std::string_view& token)
+{
+  const std::size_t pos = this->Pos;
+  const int line = this->Line, tokenLine = this->TokenLine;
+  const bool found = this->next(token);
+  this->Pos = pos;
+  this->Line = line;
+  this->TokenLine = tokenLine;
+  return found;
+}
+
+bool TextTokens::read_line(std::string_view& line)
+{
+  if (this->Pos >= this->Text.size())
+  {
+    return false;
+  }
+  const std::size_t end = std::min(this->Text.find('\n', this->Pos), this->Text.size());
+  line = std::string_view(this->Text).substr(this->Pos, end - this->Pos);
+  if (!line.empty() && line.back() == '\r')
+  {
+    line.remove_suffix(1);
+  }
+  this->TokenLine = this->Line;
+  this->Pos = std::min(end + 1, this->Text.size());
+  if (end < this->Text.size())
+  {
+    ++this->Line;
+  }
+  return true;
+}
+
+void TextTokens::skip_line()
+{
+  std::string_view line;
+  this->read_line(line);
+}
+
+std::string_view TextTokens::take_bytes(std::uint64_t count, const std::string& what)
+{
+  if (count > this->remaining_bytes())
+  {
+    this->fail(what + " needs " + std::to_string(count) + " bytes, but only " +
+      std::to_string(this->remaining_bytes()) + " are left in the file (wrong count or truncated file)");
+  }
+  const std::string_view bytes = std::string_view(this->Text).substr(this->Pos, count);
+  this->Line += static_cast<int>(std::count(bytes.begin(), bytes.end(), '\n'));
+  this->Pos += count;
+  return bytes;
 }
 
 void TextTokens::fail(const std::string& message) const

@@ -49,6 +49,19 @@ public:
   long long read_integer(const std::string& what, long long minimum, long long maximum);
   /// The next token, which must be exactly `word`.
   void expect_word(const std::string& word);
+  /// The next token without consuming it; false at the end of the text.
+  bool peek(std::string_view& token);
+
+  /// Line-based and raw access, for formats that mix text and binary (legacy .vtk).
+  /// The rest of the current line without its newline (nor a trailing '\r'), consumed with the
+  /// newline; false at the end of the text.
+  bool read_line(std::string_view& line);
+  /// Consumes the rest of the current line, its newline included.
+  void skip_line();
+  /// The next `count` bytes as they are; a ParseError naming `what` when fewer are left.
+  std::string_view take_bytes(std::uint64_t count, const std::string& what);
+  /// Offset of the next byte not yet consumed.
+  std::size_t position() const { return this->Pos; }
 
   /// "source:line: message" as a ParseError.
   [[noreturn]] void fail(const std::string& message) const;

@@ -7,7 +7,7 @@
 #include "io/cross_section_polydata.h"
 
 #include "core/file_utilities.h"
-#include "core/tetgen_process.h"
+#include "io/legacy_vtk_format.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
@@ -19,11 +19,9 @@
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkIntArray.h>
-#include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkPolyDataReader.h>
 #include <vtkPolyDataWriter.h>
 #include <vtkXMLDataElement.h>
 #include <vtkXMLDataParser.h>
@@ -36,8 +34,6 @@
 #include <cstdint>
 #include <filesystem>
 #include <sstream>
-
-#include <sys/resource.h>
 
 namespace tcr
 {
@@ -170,34 +166,38 @@ struct AppendedHeaders
       static_cast<double>(lastSize > 0 ? lastSize : blockSize);
     return uncompressed <= ratio * static_cast<double>(compressedTotal) + 4096.0;
   }
-  std::string base64_array_fault(const std::string& file, std::size_t at) const;
+  // `kind` names the array in messages: "appended", "inline binary".
+  std::string base64_array_fault(
+    const std::string& file, std::size_t at, const std::string& kind = "appended") const;
   std::string raw_array_fault(const std::string& bytes, std::size_t at) const;
 };
 
 // The header alone is checked (sizes against the text that is left, 3 bytes per 4
 // characters); VTK decodes the blocks within what it has.
-std::string AppendedHeaders::base64_array_fault(const std::string& file, std::size_t at) const
+std::string AppendedHeaders::base64_array_fault(
+  const std::string& file, std::size_t at, const std::string& kind) const
 {
   const std::string bytes = decoded_base64_from(file, at);
   const std::size_t left = (file.size() - at) / 4 * 3;
   std::uint64_t count = 0;
   if (!read_word(bytes, 0, count))
   {
-    return "an appended array's header is corrupt";
+    return "an " + kind + " array's header is corrupt";
   }
   if (!compressed)
   {
     if (count > left)
     {
-      return "an appended array runs past the end of the file";
+      return "an " + kind + " array runs past the end of the file";
     }
     return std::string();
   }
   std::uint64_t blockSize = 0, lastSize = 0;
   if (!read_word(bytes, word, blockSize) || !read_word(bytes, 2 * word, lastSize) ||
-    count > left / word || (count > 0 && (blockSize == 0 || lastSize > blockSize)))
+    count > left / word || (count > 0 && (blockSize == 0 || lastSize > blockSize)) ||
+    (count == 0 && lastSize != 0))
   {
-    return "an appended array's compression header is corrupt";
+    return "an " + kind + " array's compression header is corrupt";
   }
   std::uint64_t compressedTotal = 0;
   for (std::uint64_t b = 0; b < count; ++b)
@@ -205,17 +205,17 @@ std::string AppendedHeaders::base64_array_fault(const std::string& file, std::si
     std::uint64_t size = 0;
     if (!read_word(bytes, (3 + b) * word, size) || size > left)
     {
-      return "an appended array's compression header is corrupt";
+      return "an " + kind + " array's compression header is corrupt";
     }
     compressedTotal += size;
   }
   if (compressedTotal > left)
   {
-    return "an appended array's compressed blocks run past the end of the file";
+    return "an " + kind + " array's compressed blocks run past the end of the file";
   }
   if (count > 0 && !inflation_plausible(count, blockSize, lastSize, compressedTotal))
   {
-    return "an appended array claims more data than its compressed blocks can hold";
+    return "an " + kind + " array claims more data than its compressed blocks can hold";
   }
   return std::string();
 }
@@ -235,7 +235,7 @@ std::string AppendedHeaders::raw_array_fault(const std::string& bytes, std::size
   std::uint64_t blockSize = 0, lastSize = 0;
   if (!read_word(bytes, at, blocks) || !read_word(bytes, at + word, blockSize) ||
     !read_word(bytes, at + 2 * word, lastSize) || blocks > (bytes.size() - at) / word ||
-    (blocks > 0 && (blockSize == 0 || lastSize > blockSize)))
+    (blocks > 0 && (blockSize == 0 || lastSize > blockSize)) || (blocks == 0 && lastSize != 0))
   {
     return "an appended array's compression header is corrupt";
   }
@@ -312,35 +312,26 @@ std::string piece_size_fault(vtkXMLDataElement* piece, double fileBytes, double 
   return std::string();
 }
 
-// The raw appended data's block headers, which VTK 9.1 trusts when it reads them (a corrupt
-// compressed-block header crashed it in vtkXMLDataParser::ReadBlock, found by the fuzz
-// replay): every appended array's header and blocks must lie inside the file and add up to
-// the array's size.
-std::string appended_data_fault(const std::string& path, vtkXMLDataElement* root)
+// Every element under `root`, itself included, depth first (the order of the checks below).
+std::vector<vtkXMLDataElement*> all_elements(vtkXMLDataElement* root)
 {
-  vtkXMLDataElement* appended = root->FindNestedElementWithName("AppendedData");
-  if (!appended)
+  std::vector<vtkXMLDataElement*> all, stack = { root };
+  while (!stack.empty())
   {
-    return std::string();
+    vtkXMLDataElement* e = stack.back();
+    stack.pop_back();
+    all.push_back(e);
+    for (int i = 0; i < e->GetNumberOfNestedElements(); ++i)
+    {
+      stack.push_back(e->GetNestedElement(i));
+    }
   }
-  const char* encoding = appended->GetAttribute("encoding");
-  const bool base64 = encoding && std::string(encoding) == "base64";
-  if (encoding && !base64 && std::string(encoding) != "raw")
-  {
-    return "appended data of unknown encoding";
-  }
-  std::string file;
-  if (!read_file_to_string(path, file, nullptr))
-  {
-    return "cannot read the file";
-  }
-  const std::size_t tag = file.find("<AppendedData");
-  const std::size_t underscore = tag == std::string::npos ? tag : file.find('_', tag);
-  if (underscore == std::string::npos)
-  {
-    return "appended data without its '_' marker";
-  }
-  const std::size_t start = underscore + 1;
+  return all;
+}
+
+// How the root says its binary arrays are headed.
+AppendedHeaders headers_of(vtkXMLDataElement* root)
+{
   AppendedHeaders headers;
   const char* headerType = root->GetAttribute("header_type");
   headers.word = headerType && std::string(headerType) == "UInt64" ? 8 : 4;
@@ -351,15 +342,69 @@ std::string appended_data_fault(const std::string& path, vtkXMLDataElement* root
   // VTK allocates the uncompressed size the header states before it inflates (a fuzzed header
   // made it take 2.3 GB): no compressor inflates beyond its ratio limit (zlib: 1032 to 1).
   headers.ratio = inflation_limit(headers.compressed ? compressor : nullptr);
-  std::vector<vtkXMLDataElement*> stack = { root };
-  while (!stack.empty())
+  return headers;
+}
+
+// Inline binary arrays (format="binary"): base64 after the element's start tag, header first,
+// as in base64 appended data. (The parser does not keep an inline array's text: it is found from
+// the element's position in the file.)
+std::string inline_binary_fault(const std::string& file, vtkXMLDataElement* root)
+{
+  const AppendedHeaders headers = headers_of(root);
+  for (vtkXMLDataElement* e : all_elements(root))
   {
-    vtkXMLDataElement* e = stack.back();
-    stack.pop_back();
-    for (int i = 0; i < e->GetNumberOfNestedElements(); ++i)
+    const char* format = e->GetAttribute("format");
+    if (!format || std::string(format) != "binary" || e->GetAttribute("offset"))
     {
-      stack.push_back(e->GetNestedElement(i));
+      continue;
     }
+    const auto tag = static_cast<std::size_t>(std::max<vtkTypeInt64>(0, e->GetXMLByteIndex()));
+    const std::size_t close = file.find('>', std::min(tag, file.size()));
+    const std::size_t at = close == std::string::npos ? file.size()
+      : std::min(file.find_first_not_of(" \t\r\n", close + 1), file.size());
+    const std::string fault = headers.base64_array_fault(file, at, "inline binary");
+    if (!fault.empty())
+    {
+      return fault;
+    }
+  }
+  return std::string();
+}
+
+// The binary arrays' block headers, which VTK 9.1 trusts when it reads them (a corrupt
+// compressed-block header crashed it in vtkXMLDataParser::ReadBlock, found by the fuzz replay;
+// so did a header of no blocks and a partial last one, found by libFuzzer): every appended
+// array's header and blocks must lie inside the file and add up to the array's size, and so
+// must every inline binary (base64) array's within its element.
+std::string binary_data_fault(const std::string& path, vtkXMLDataElement* root)
+{
+  std::string file;
+  if (!read_file_to_string(path, file, nullptr))
+  {
+    return "cannot read the file";
+  }
+  vtkXMLDataElement* appended = root->FindNestedElementWithName("AppendedData");
+  const std::string inlineFault = inline_binary_fault(file, root);
+  if (!appended || !inlineFault.empty())
+  {
+    return inlineFault;
+  }
+  const char* encoding = appended->GetAttribute("encoding");
+  const bool base64 = encoding && std::string(encoding) == "base64";
+  if (encoding && !base64 && std::string(encoding) != "raw")
+  {
+    return "appended data of unknown encoding";
+  }
+  const std::size_t tag = file.find("<AppendedData");
+  const std::size_t underscore = tag == std::string::npos ? tag : file.find('_', tag);
+  if (underscore == std::string::npos)
+  {
+    return "appended data without its '_' marker";
+  }
+  const std::size_t start = underscore + 1;
+  const AppendedHeaders headers = headers_of(root);
+  for (vtkXMLDataElement* e : all_elements(root))
+  {
     // VTK 9.1 reads an array from the appended data whenever it has an offset, whatever its
     // format says (found by libFuzzer: an array whose format="appended" became
     // formata="ppended" was passed over here, and VTK took its data as a header of 3.9 * 10^9
@@ -414,11 +459,8 @@ std::string vtp_structure_fault(const std::string& path, MessageCatcher& catcher
   static const char* const known[] = { "Int8", "Int16", "Int32", "Int64", "UInt8", "UInt16",
     "UInt32", "UInt64", "Float32", "Float64", "String", "Bit", "Char", "UChar", "Short",
     "UShort", "Int", "UInt", "Long", "ULong", "Float", "Double", "IdType" };
-  std::vector<vtkXMLDataElement*> stack = { root };
-  while (!stack.empty())
+  for (vtkXMLDataElement* e : all_elements(root))
   {
-    vtkXMLDataElement* e = stack.back();
-    stack.pop_back();
     const std::string element = e->GetName() ? e->GetName() : "";
     vtkXMLDataElement* parent = e->GetParent();
     const std::string parentName = parent && parent->GetName() ? parent->GetName() : "";
@@ -471,12 +513,8 @@ std::string vtp_structure_fault(const std::string& path, MessageCatcher& catcher
         return fault;
       }
     }
-    for (int i = 0; i < e->GetNumberOfNestedElements(); ++i)
-    {
-      stack.push_back(e->GetNestedElement(i));
-    }
   }
-  return appended_data_fault(path, root);
+  return binary_data_fault(path, root);
 }
 
 void set_error(std::string* error, const std::string& message)
@@ -785,7 +823,26 @@ bool from_polydata(vtkPolyData* polydata, CrossSectionSet& set, std::string* err
   }
   else
   {
-    // Plane ids without plane arrays (edited elsewhere): fit each plane to its curves.
+    // Plane ids without plane arrays (edited elsewhere): fit each plane to its curves. More
+    // planes than curves means a plane without curves: found without allocating for an id
+    // as large as a corrupt file makes it.
+    if (static_cast<std::size_t>(planeCount) > result.curves.size())
+    {
+      std::vector<int> used;
+      for (const Curve& c : result.curves)
+      {
+        used.push_back(c.plane);
+      }
+      std::sort(used.begin(), used.end());
+      int missing = 0;
+      for (int id : used)
+      {
+        missing += id == missing ? 1 : 0;
+      }
+      set_error(error, source + ": plane " + std::to_string(missing) + " has no curves and the " +
+        "field data has no " + kPlaneOriginArray + "/" + kPlaneNormalArray + " to define it");
+      return false;
+    }
     std::vector<std::vector<Eigen::Vector3d>> points(planeCount);
     for (const Curve& c : result.curves)
     {
@@ -813,74 +870,6 @@ bool from_polydata(vtkPolyData* polydata, CrossSectionSet& set, std::string* err
     : labels != nullptr;
   set = std::move(result);
   return true;
-}
-
-namespace
-{
-// VTK's legacy reader in this process.
-bool read_legacy_polydata(const std::string& path, MessageCatcher& catcher,
-  vtkSmartPointer<vtkPolyData>& output, std::string* error)
-{
-  vtkNew<vtkPolyDataReader> reader;
-  catcher.observe(reader);
-  catcher.observe(reader->GetExecutive());
-  reader->SetFileName(path.c_str());
-  if (!reader->IsFilePolyData())
-  {
-    set_error(error, path + ": not a legacy VTK polydata file" +
-        (catcher.Errors.empty() ? std::string() : " (" + catcher.Errors + ")"));
-    return false;
-  }
-  reader->Update();
-  output = reader->GetOutput();
-  return true;
-}
-} // namespace
-
-int polydata_reader_main(const std::string& path)
-{
-  // A file that declares a billion points makes VTK allocate for them: the helper stops at
-  // 1 GB plus 64 bytes per byte of the file (a bounded failure, reported by the parent), and
-  // at a minute of CPU time.
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  struct rlimit limit;
-  limit.rlim_cur = limit.rlim_max = (static_cast<rlim_t>(1) << 30) + 64 * static_cast<rlim_t>(ec ? 0 : size);
-#if !TCR_ADDRESS_SANITIZER
-  ::setrlimit(RLIMIT_AS, &limit);
-#endif
-  limit.rlim_cur = 60;
-  limit.rlim_max = 65;
-  ::setrlimit(RLIMIT_CPU, &limit);
-  MessageCatcher catcher;
-  // VTK logs an allocation it cannot make (a declared billion points) through vtkLogger, not
-  // as an error event: caught here too, and nothing is printed on the helper's stderr.
-  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-  vtkLogger::AddCallback(
-    "toporecon-reader",
-    [](void* client, const vtkLogger::Message& message) {
-      static_cast<MessageCatcher*>(client)->add(true, message.message);
-    },
-    &catcher, vtkLogger::VERBOSITY_ERROR);
-  vtkSmartPointer<vtkPolyData> output;
-  std::string error;
-  std::string reply;
-  if (read_legacy_polydata(path, catcher, output, &error) && catcher.Errors.empty() && output)
-  {
-    vtkNew<vtkPolyDataWriter> writer;
-    writer->SetInputData(output);
-    writer->SetFileTypeToBinary();
-    writer->WriteToOutputStringOn();
-    writer->Write();
-    reply = "ok\n" + writer->GetOutputStdString();
-  }
-  else
-  {
-    reply = "error\n" + (error.empty() ? catcher.Errors : error.substr(path.size() + 2));
-  }
-  std::fwrite(reply.data(), 1, reply.size(), stdout);
-  std::fflush(stdout);
-  return 0;
 }
 
 vtkSmartPointer<vtkPolyData> read_polydata_file(const std::string& path, std::string* error)
@@ -919,38 +908,14 @@ vtkSmartPointer<vtkPolyData> read_polydata_file(const std::string& path, std::st
   }
   else if (extension == ".vtk")
   {
-    // VTK 9.1's legacy reader crashes on some corrupt binary files (found by the fuzz replay,
-    // in vtkPolyDataReader::ReadMeshSimple): it reads them in the helper process, and what
-    // comes back is VTK's own binary output of what it read, which reads safely here.
-    if (!helper_path().empty() && !logic_library_path().empty())
-    {
-      std::string bytes;
-      const std::string failure =
-        run_helper_command({ "--read-polydata", logic_library_path(), path }, 120.0, bytes);
-      if (!failure.empty())
-      {
-        set_error(error, path + ": VTK's legacy reader " + failure +
-            " on this file: it is corrupt, or declares more data than it holds");
-        return nullptr;
-      }
-      if (bytes.rfind("ok\n", 0) != 0)
-      {
-        set_error(error, path + ": " +
-            (bytes.rfind("error\n", 0) == 0 ? bytes.substr(6) : std::string("cannot read the file")));
-        return nullptr;
-      }
-      vtkNew<vtkPolyDataReader> reader;
-      catcher.observe(reader);
-      catcher.observe(reader->GetExecutive());
-      reader->ReadFromInputStringOn();
-      reader->SetInputString(bytes.data() + 3, static_cast<int>(bytes.size() - 3));
-      reader->Update();
-      output = reader->GetOutput();
-    }
-    else if (!read_legacy_polydata(path, catcher, output, error))
+    // Our own reader (legacy_vtk_format.h): VTK 9.1's crashes on some corrupt binary files and
+    // allocates whatever a file declares.
+    std::string bytes;
+    if (!read_file_to_string(path, bytes, error))
     {
       return nullptr;
     }
+    return parse_legacy_vtk_polydata(std::move(bytes), path, error);
   }
   else
   {
@@ -1014,9 +979,3 @@ bool write_polydata_file(vtkPolyData* polydata, const std::string& path, std::st
 }
 
 } // namespace tcr
-
-int tcr_polydata_reader_main(const char* path)
-{
-  return tcr::polydata_reader_main(path ? path : "");
-}
-

@@ -59,26 +59,16 @@ VTKTOPORECONLOGIC_EXPORT bool from_polydata(vtkPolyData* polydata, CrossSectionS
   const std::string& source = "polydata",
   const PlaneGroupingOptions& options = PlaneGroupingOptions());
 
-/// Reads a .vtp (XML) or .vtk (legacy, polydata only) file. VTK's own error messages are
-/// captured into `error` instead of going to the VTK output window. Returns null on failure.
+/// Reads a .vtp (XML) or .vtk (legacy, polydata only: legacy_vtk_format.h) file. VTK's own
+/// error messages are captured into `error` instead of going to the VTK output window. Returns
+/// null on failure.
 VTKTOPORECONLOGIC_EXPORT vtkSmartPointer<vtkPolyData> read_polydata_file(
   const std::string& path, std::string* error = nullptr);
-
-/// The helper process's polydata mode (Apps/toporecon-helper): reads the legacy .vtk file at
-/// `path` and writes "ok\n" and VTK's binary legacy output of it, or "error\n" and the reason,
-/// to standard output. read_polydata_file runs it, so that a crash of VTK's reader on a corrupt
-/// file stays in that process.
-VTKTOPORECONLOGIC_EXPORT int polydata_reader_main(const std::string& path);
 
 /// Writes a .vtp (XML, binary appended, compressed) or .vtk (legacy binary) file, atomically.
 VTKTOPORECONLOGIC_EXPORT bool write_polydata_file(
   vtkPolyData* polydata, const std::string& path, std::string* error = nullptr);
 
 } // namespace tcr
-
-/// polydata_reader_main under a plain name, for the helper, which loads this library at run
-/// time (dlopen) for that mode only: its TetGen mode, started once per cell, links TetGen alone.
-extern "C" VTKTOPORECONLOGIC_EXPORT int tcr_polydata_reader_main(const char* path);
-
 
 #endif

@@ -255,9 +255,10 @@ TEST(CrossSectionPolyData, EntryPointErrors)
   EXPECT_NE(error.find("unknown file type '.obj'"), std::string::npos) << error;
 }
 
-// A file that declares a billion points: refused in bounded memory (the legacy reader runs in
-// the helper, under its address-space limit), with VTK's reason in words a user can read: no
-// source file and line, no object address, no pipeline dump.
+// A file that declares a billion points: refused before anything is allocated (our legacy
+// reader checks each count against the bytes left; the .vtp structure check, the piece's
+// counts), in words a user can read: no source file and line, no object address, no pipeline
+// dump.
 TEST(CrossSectionPolyData, ABillionDeclaredPointsGiveAReadableError)
 {
   const std::string folder = tcr_test::temporary_folder();
@@ -277,7 +278,7 @@ TEST(CrossSectionPolyData, ABillionDeclaredPointsGiveAReadableError)
     tcr::CrossSectionSet set;
     std::string error;
     EXPECT_FALSE(tcr::read_cross_sections({ path }, set, &error)) << path;
-    EXPECT_EQ(error.rfind(path + ": ", 0), 0u) << error;
+    EXPECT_EQ(error.rfind(path + ":", 0), 0u) << error; // "path: " or "path:line: "
     for (const char* noise : { "ERROR: In", "(0x", "vtkInformation", ".cxx" })
     {
       EXPECT_EQ(error.find(noise), std::string::npos) << noise << " in: " << error;

@@ -36,10 +36,8 @@ TEST_P(FuzzReplay, EveryInputReturnsAndTheValidSeedsAreRead)
     std::string error;
     EXPECT_TRUE(tcr::read_cross_sections({ path }, set, &error)) << "seed " << s << ": " << error;
   }
-  // Each legacy .vtk input is read in the helper process (tens of milliseconds to start).
-  const int mutations = target == tcr_fuzz::Target::Vtk ? 60
-    : target == tcr_fuzz::Target::Arrangement              ? 60
-                                                           : 250;
+  // The arrangement's inputs take longest (validation, repair and the arrangement each).
+  const int mutations = target == tcr_fuzz::Target::Arrangement ? 60 : 250;
   int runs = 0;
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t s = 0; s < seeds.size(); ++s)
@@ -143,4 +141,31 @@ TEST(FuzzFindings, CellOffsetsBeyondTheConnectivityAreAnError)
   {
     EXPECT_FALSE(refusal_of(name).empty()) << name;
   }
+}
+
+TEST(FuzzFindings, APlaneIdFarBeyondTheCurvesIsAnErrorWithoutGigabytes)
+{
+  // libFuzzer's out-of-memory input on the .vtk target (minimised by hand to
+  // Testing/Fuzz/findings): a curve whose PlaneId is 5 * 10^8 in a file without PlaneOrigin
+  // made from_polydata allocate a point list for every plane up to it (12 GB) before it found
+  // plane 0 without curves. Any format with our arrays reached it.
+  const double before = peak_resident_megabytes();
+  const std::string error = refusal_of("vtk-plane-id-far-beyond-the-curves.vtk");
+  EXPECT_NE(error.find("plane 0 has no curves"), std::string::npos) << error;
+  EXPECT_LT(peak_resident_megabytes() - before, 256.0);
+}
+
+TEST(FuzzFindings, ACompressedHeaderOfNoBlocksButAPartialOneIsAnError)
+{
+  // libFuzzer's SIGSEGV on the .vtp target (Testing/Fuzz/findings): an offset changed from 0 to
+  // 1 made the first array's header read as 0 blocks with a partial last block of 184 MB; VTK
+  // 9.1 then reads the sizes of blocks that do not exist (vtkXMLDataParser::ReadBlock), in a
+  // Release build too. The same header in an inline base64 array (made by hand from the
+  // bundled sphere's base64 .vtp) crashed it the same way and was not checked at all.
+  EXPECT_NE(refusal_of("vtp-appended-no-blocks-but-a-partial-one.vtp")
+              .find("an appended array's compression header is corrupt"),
+    std::string::npos);
+  EXPECT_NE(refusal_of("vtp-inline-no-blocks-but-a-partial-one.vtp")
+              .find("an inline binary array's compression header is corrupt"),
+    std::string::npos);
 }

@@ -35,27 +35,6 @@ TEST(TetGenProcess, TheHelperIsFoundInTheBuildTree)
   EXPECT_NE(helper.find("toporecon-helper"), std::string::npos) << helper;
 }
 
-TEST(TetGenProcess, TheHelperReadsLegacyFilesThroughTheLibrary)
-{
-  // The helper links TetGen alone and loads the library for its .vtk mode: it is given the
-  // library's path, and a path it cannot load is a clear reply, not a crash.
-  const std::string& helper = tcr::helper_path();
-  if (helper.empty())
-  {
-    GTEST_SKIP() << "no helper";
-  }
-  const std::string& library = tcr::logic_library_path();
-  ASSERT_FALSE(library.empty());
-  EXPECT_NE(library.find("TopoReconLogic"), std::string::npos) << library;
-  const std::string dir = tcr_test::temporary_folder();
-  const std::string file = tcr_test::write_text(dir + "/not.vtk", "# vtk DataFile Version 3.0\n");
-  std::string output;
-  EXPECT_EQ(tcr::run_helper_command({ "--read-polydata", library, file }, 60.0, output), "");
-  EXPECT_EQ(output.rfind("error\n", 0), 0u) << output;
-  EXPECT_EQ(tcr::run_helper_command({ "--read-polydata", dir + "/no-library.so", file }, 60.0, output), "");
-  EXPECT_NE(output.find("could not load the TopoRecon library"), std::string::npos) << output;
-}
-
 TEST(TetGenProcess, HelperForkAndThisProcessGiveTheSameMesh)
 {
   std::vector<std::array<double, 3>> points;
