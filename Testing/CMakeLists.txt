@@ -32,10 +32,21 @@ foreach(source IN LISTS toporecon_test_sources)
     target_compile_definitions(${name} PRIVATE
       TOPORECON_TEST_FUZZ_FINDINGS="${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/findings")
   endif()
+  set(test_properties TIMEOUT ${TOPORECON_TEST_TIMEOUT})
+  if(name STREQUAL "TestFuzzReplay" AND
+     "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELWITHDEBINFO}" MATCHES "-fsanitize=[a-z,]*address")
+    # VTK's XML reader leaks on malformed .vtp files (Testing/Sanitizers/lsan.supp): its
+    # libraries have no frame pointers, so only the slow unwinder sees the reader in the leak's
+    # stack. Allocations over 1 GB fail as the libFuzzer campaign has them fail
+    # (Docs/Reliability.md): VTK sizes a fuzzed connectivity by its offsets and ASan would
+    # otherwise spend its time filling gigabytes that a Release build never touches.
+    list(APPEND test_properties ENVIRONMENT
+      "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1:fast_unwind_on_malloc=0:max_allocation_size_mb=1024")
+  endif()
   gtest_discover_tests(${name}
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
     DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT ${TOPORECON_TEST_TIMEOUT})
+    PROPERTIES ${test_properties})
 endforeach()
 
 # Python: the wrapped filters from Debian's python3 (the package `toporecon` in the build tree).

@@ -30,7 +30,9 @@ if [ "${SANITIZE:-0}" = 1 ]; then
   # issue 9 finding, Docs/Surfacing.md). allocator_may_return_null: an allocation that cannot
   # be made fails as in a Release build (VTK reports it) instead of ASan aborting the process.
   # Tests get 30 minutes each instead of 5 (ASan's slowdown; a crashing TetGen child's report).
-  san="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+  # Every check fatal (halt_on_error below); "bool" recoverable only so that CGAL's one
+  # uninitialised bool can be suppressed (Testing/Sanitizers/ubsan.supp gives the reason).
+  san="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -fsanitize-recover=bool"
   sanitize_flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g -DCGAL_NDEBUG $san"
     "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g $san" "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
@@ -38,7 +40,7 @@ if [ "${SANITIZE:-0}" = 1 ]; then
   export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:allocator_may_return_null=1}"
   # Third-party leaks only, each with its reason (Testing/Sanitizers/lsan.supp).
   export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/Testing/Sanitizers/lsan.supp:print_suppressions=0}"
-  export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+  export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:suppressions=$root/Testing/Sanitizers/ubsan.supp}"
 fi
 
 packages=(

@@ -395,13 +395,19 @@ std::string binary_data_fault(const std::string& path, vtkXMLDataElement* root)
   {
     return "appended data of unknown encoding";
   }
-  const std::size_t tag = file.find("<AppendedData");
-  const std::size_t underscore = tag == std::string::npos ? tag : file.find('_', tag);
-  if (underscore == std::string::npos)
+  // Where VTK 9.1 starts the appended data (vtkXMLDataParser::FindAppendedDataPosition): after
+  // the element's start tag and any white space, past a '_' if that is what comes first, else
+  // at that character. (Found by libFuzzer: bytes before the '_' made VTK read every header
+  // from them while this check found the '_' and read the real ones; VTK then took 3.2 * 10^9
+  // blocks, 12.6 GB in a Release build.)
+  const auto tag = static_cast<std::size_t>(std::max<vtkTypeInt64>(0, appended->GetXMLByteIndex()));
+  const std::size_t close = file.find('>', std::min(tag, file.size()));
+  if (close == std::string::npos)
   {
-    return "appended data without its '_' marker";
+    return "appended data without its start tag";
   }
-  const std::size_t start = underscore + 1;
+  const std::size_t first = std::min(file.find_first_not_of(" \t\r\n", close + 1), file.size());
+  const std::size_t start = first < file.size() && file[first] == '_' ? first + 1 : first;
   const AppendedHeaders headers = headers_of(root);
   for (vtkXMLDataElement* e : all_elements(root))
   {

@@ -169,3 +169,16 @@ TEST(FuzzFindings, ACompressedHeaderOfNoBlocksButAPartialOneIsAnError)
               .find("an inline binary array's compression header is corrupt"),
     std::string::npos);
 }
+
+TEST(FuzzFindings, AppendedDataStartsWhereVtkStartsIt)
+{
+  // libFuzzer's out-of-memory input on the .vtp target (Testing/Fuzz/findings): bytes inserted
+  // before the '_' that opens the appended data. VTK 9.1 then starts the data at them and read
+  // a header of 3.2 * 10^9 blocks (12.6 GB and 52 s in a Release build), while this check
+  // looked for the '_' and read the real, sound headers. It now starts where VTK starts.
+  const double before = peak_resident_megabytes();
+  const std::string error = refusal_of("vtp-bytes-before-the-appended-underscore.vtp");
+  EXPECT_NE(error.find("an appended array's compression header is corrupt"), std::string::npos)
+    << error;
+  EXPECT_LT(peak_resident_megabytes() - before, 256.0);
+}
