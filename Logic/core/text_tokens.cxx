@@ -117,9 +117,14 @@ double TextTokens::read_double(const std::string& what)
 long long TextTokens::read_integer(const std::string& what, long long minimum, long long maximum)
 {
   std::string_view token = this->next_or_fail(what);
+  std::string_view digits = token;
+  if (!digits.empty() && digits[0] == '+')
+  {
+    digits.remove_prefix(1); // as for doubles
+  }
   long long value = 0;
-  const char* end = token.data() + token.size();
-  const auto result = std::from_chars(token.data(), end, value);
+  const char* end = digits.data() + digits.size();
+  const auto result = std::from_chars(digits.data(), end, value);
   if (result.ec == std::errc::result_out_of_range)
   {
     this->fail(what + " is too large: " + quoted(token));
@@ -132,6 +137,28 @@ long long TextTokens::read_integer(const std::string& what, long long minimum, l
   {
     this->fail(what + " is " + std::to_string(value) + ", outside [" + std::to_string(minimum) +
       ", " + std::to_string(maximum) + "]");
+  }
+  return value;
+}
+
+unsigned long long TextTokens::read_unsigned(const std::string& what, unsigned long long maximum)
+{
+  std::string_view token = this->next_or_fail(what);
+  std::string_view digits = token;
+  if (!digits.empty() && digits[0] == '+')
+  {
+    digits.remove_prefix(1);
+  }
+  unsigned long long value = 0;
+  const char* end = digits.data() + digits.size();
+  const auto result = std::from_chars(digits.data(), end, value);
+  if (result.ec == std::errc::result_out_of_range || (result.ec == std::errc() && value > maximum))
+  {
+    this->fail(what + " is too large: " + quoted(token));
+  }
+  if (result.ec != std::errc() || result.ptr != end)
+  {
+    this->fail("expected a non-negative integer for " + what + ", found " + quoted(token));
   }
   return value;
 }

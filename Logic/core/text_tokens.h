@@ -45,8 +45,10 @@ public:
 
   /// A finite floating-point number; `what` names it in messages ("x of vertex 3").
   double read_double(const std::string& what);
-  /// An integer in [minimum, maximum].
+  /// An integer in [minimum, maximum] (a leading '+' allowed).
   long long read_integer(const std::string& what, long long minimum, long long maximum);
+  /// A non-negative integer up to `maximum`, for unsigned 64-bit values.
+  unsigned long long read_unsigned(const std::string& what, unsigned long long maximum);
   /// The next token, which must be exactly `word`.
   void expect_word(const std::string& word);
   /// The next token without consuming it; false at the end of the text.

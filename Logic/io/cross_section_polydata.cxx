@@ -110,15 +110,15 @@ private:
 };
 
 // Base64 appended data: each array's header is one base64 unit at its offset, its blocks the
-// next. Decoding from the offset to the end gives the header's words first.
-std::string decoded_base64_from(const std::string& file, std::size_t at)
+// next. Decoding from the offset gives the header's words first; `bytes` of them at most.
+std::string decoded_base64_from(const std::string& file, std::size_t at, std::size_t bytes)
 {
   static const std::string alphabet =
     "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
   unsigned value = 0;
   int bits = 0;
-  for (std::size_t i = at; i < file.size() && out.size() < 8 * 4096; ++i)
+  for (std::size_t i = at; i < file.size() && out.size() < bytes; ++i)
   {
     const std::size_t digit = alphabet.find(file[i]);
     if (digit == std::string::npos)
@@ -177,13 +177,16 @@ struct AppendedHeaders
 std::string AppendedHeaders::base64_array_fault(
   const std::string& file, std::size_t at, const std::string& kind) const
 {
-  const std::string bytes = decoded_base64_from(file, at);
   const std::size_t left = (file.size() - at) / 4 * 3;
   std::uint64_t count = 0;
-  if (!read_word(bytes, 0, count))
+  if (!read_word(decoded_base64_from(file, at, word), 0, count))
   {
     return "an " + kind + " array's header is corrupt";
   }
+  // The whole header (3 + count words) of a compressed array, however many blocks it has;
+  // count is bounded by the file first.
+  const std::string bytes = decoded_base64_from(file, at,
+    compressed && count <= left / word ? static_cast<std::size_t>(3 + count) * word : 3 * word);
   if (!compressed)
   {
     if (count > left)
@@ -509,6 +512,23 @@ std::string vtp_structure_fault(const std::string& path, MessageCatcher& catcher
       if (static_cast<double>(tuples) * components > value_capacity(fileBytes, inflation))
       {
         return beyond_the_file("a data array whose NumberOfTuples", tuples, fileBytes);
+      }
+    }
+    else if (element == "CellData")
+    {
+      // VTK 9.1 crashes on two cell-data arrays of one name (vtkXMLPolyDataReader::
+      // ReadArrayForCells, found by libFuzzer; two point-data arrays of one name it reads).
+      std::vector<std::string> names;
+      for (int i = 0; i < e->GetNumberOfNestedElements(); ++i)
+      {
+        const char* arrayName = e->GetNestedElement(i)->GetAttribute("Name");
+        names.emplace_back(arrayName ? arrayName : "");
+      }
+      std::sort(names.begin(), names.end());
+      const auto twice = std::adjacent_find(names.begin(), names.end());
+      if (twice != names.end())
+      {
+        return "two cell-data arrays named '" + twice->substr(0, 40) + "'";
       }
     }
     else if (element == "Piece")

@@ -9,6 +9,9 @@
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
+#include <vtkInformationKey.h>
+#include <vtkInformationKeyLookup.h>
+#include <vtkInformationStringVectorKey.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -19,8 +22,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <type_traits>
@@ -47,8 +53,10 @@ struct ValueType
   int bytes;
 };
 
+constexpr std::size_t kMaxKeptStrings = 1 << 16;
+
 constexpr ValueType kValueTypes[] = { { "bit", VTK_BIT, 0 }, { "char", VTK_CHAR, 1 },
-  { "signed_char", VTK_SIGNED_CHAR, 1 }, { "unsigned_char", VTK_UNSIGNED_CHAR, 1 },
+  { "signed_char", VTK_CHAR, 1 }, { "unsigned_char", VTK_UNSIGNED_CHAR, 1 },
   { "short", VTK_SHORT, 2 }, { "unsigned_short", VTK_UNSIGNED_SHORT, 2 }, { "int", VTK_INT, 4 },
   { "unsigned_int", VTK_UNSIGNED_INT, 4 }, { "long", VTK_LONG, 8 },
   { "unsigned_long", VTK_UNSIGNED_LONG, 8 }, { "vtktypeint64", VTK_TYPE_INT64, 8 },
@@ -131,7 +139,8 @@ private:
   template <typename T>
   void ascii_numbers(T* out, std::size_t values, const std::string& what);
   void strings(vtkStringArray* array, std::size_t values, const std::string& what);
-  void metadata(vtkIdType components);
+  void metadata(vtkAbstractArray* array, vtkIdType components);
+  void information(int keys);
   vtkIdType count(const std::string& what);
   std::string word(const std::string& what);
 
@@ -173,12 +182,18 @@ void LegacyParser::header()
   {
     version.remove_prefix(1);
   }
+  // As VTK reads it ("%d.%d"): without a minor number the version is 0.0 (the old cell layout).
   this->MajorVersion = 0;
-  for (std::size_t i = 0; i < version.size() && std::isdigit(static_cast<unsigned char>(version[i])) &&
-       this->MajorVersion < 1000;
-       ++i)
+  std::size_t digits = 0;
+  int major = 0;
+  while (digits < version.size() && std::isdigit(static_cast<unsigned char>(version[digits])) && major < 1000)
   {
-    this->MajorVersion = 10 * this->MajorVersion + (version[i] - '0');
+    major = 10 * major + (version[digits++] - '0');
+  }
+  if (digits > 0 && digits + 1 < version.size() && version[digits] == '.' &&
+    std::isdigit(static_cast<unsigned char>(version[digits + 1])))
+  {
+    this->MajorVersion = major;
   }
   if (!this->Tokens.read_line(line))
   {
@@ -214,6 +229,14 @@ void LegacyParser::geometry()
       if (!data || data->GetDataType() == VTK_BIT)
       {
         this->Tokens.fail("POINTS of type " + lower(type).substr(0, 40) + ": points must be numbers");
+      }
+      for (vtkIdType i = 0; i < data->GetNumberOfValues(); ++i)
+      {
+        if (!std::isfinite(data->GetComponent(i / 3, static_cast<int>(i % 3))))
+        {
+          this->Tokens.fail("POINTS: coordinate " + std::to_string(i % 3) + " of point " +
+            std::to_string(i / 3) + " is not a finite number");
+        }
       }
       vtkNew<vtkPoints> points;
       points->SetData(data);
@@ -499,11 +522,29 @@ void LegacyParser::attribute(
     }
     data = bytes;
   }
-  if (data)
+  if (!data)
   {
-    data->SetName(name.c_str());
-    target->AddArray(data);
+    return;
   }
+  data->SetName(name.c_str());
+  // The first of each kind is the section's active attribute, as VTK's reader makes it (a
+  // renderer shades with the active normals); the others, and one VTK would not accept as that
+  // attribute, are kept as plain arrays.
+  static const std::pair<const char*, int> kinds[] = { { "scalars", vtkDataSetAttributes::SCALARS },
+    { "color_scalars", vtkDataSetAttributes::SCALARS }, { "vectors", vtkDataSetAttributes::VECTORS },
+    { "normals", vtkDataSetAttributes::NORMALS }, { "texture_coordinates", vtkDataSetAttributes::TCOORDS },
+    { "tensors", vtkDataSetAttributes::TENSORS }, { "tensors6", vtkDataSetAttributes::TENSORS },
+    { "global_ids", vtkDataSetAttributes::GLOBALIDS }, { "pedigree_ids", vtkDataSetAttributes::PEDIGREEIDS },
+    { "edge_flags", vtkDataSetAttributes::EDGEFLAG } };
+  for (const auto& [kind, attribute] : kinds)
+  {
+    if (keyword == kind && !target->GetAbstractAttribute(attribute) &&
+      target->SetAttribute(data, attribute) >= 0)
+    {
+      return;
+    }
+  }
+  target->AddArray(data);
 }
 
 // "FIELD name arrays", then per array "name components tuples type" and its values.
@@ -572,13 +613,19 @@ vtkSmartPointer<vtkAbstractArray> LegacyParser::array(
   {
     this->Tokens.fail(what + ": unknown value type '" + name.substr(0, 40) + "'");
   }
-  const std::uint64_t left = this->Tokens.remaining_bytes();
+  // A value takes at least a byte (a bit array's: an eighth).
+  const std::uint64_t left = this->Tokens.remaining_bytes() * (type->vtkType == VTK_BIT ? 8 : 1);
   if (components < 1 || (tuples > 0 && static_cast<std::uint64_t>(components) > left / static_cast<std::uint64_t>(tuples) + 1))
   {
     this->Tokens.fail(what + " declares " + std::to_string(tuples) + " x " + std::to_string(components) +
       " values, more than the " + std::to_string(left) + " bytes left in the file can hold");
   }
+  if (components > VTK_INT_MAX)
+  {
+    this->Tokens.fail(what + " has too many components (" + std::to_string(components) + ")");
+  }
   const auto values = static_cast<std::size_t>(tuples) * static_cast<std::size_t>(components);
+  vtkSmartPointer<vtkAbstractArray> out;
   if (type->vtkType == VTK_VARIANT)
   {
     this->Tokens.require_tokens(2 * static_cast<std::uint64_t>(values), what);
@@ -587,29 +634,27 @@ vtkSmartPointer<vtkAbstractArray> LegacyParser::array(
     {
       this->Tokens.next(skipped);
     }
-    this->metadata(components);
-    return nullptr;
   }
-  vtkSmartPointer<vtkAbstractArray> out;
-  if (type->vtkType == VTK_STRING)
+  else if (type->vtkType == VTK_STRING)
   {
-    auto s = vtkSmartPointer<vtkStringArray>::New();
-    s->SetNumberOfComponents(static_cast<int>(std::min<vtkIdType>(components, VTK_INT_MAX)));
+    // A string costs a byte of the file and some 60 of memory: long string arrays (nothing here
+    // reads them) are read past, so that memory stays within a small multiple of the file.
+    auto s = values <= kMaxKeptStrings ? vtkSmartPointer<vtkStringArray>::New() : nullptr;
+    if (s)
+    {
+      s->SetNumberOfComponents(static_cast<int>(components));
+    }
     this->strings(s, values, what);
     out = s;
   }
   else
   {
     auto data = vtk::TakeSmartPointer(vtkDataArray::CreateDataArray(type->vtkType));
-    if (components > VTK_INT_MAX)
-    {
-      this->Tokens.fail(what + " has too many components (" + std::to_string(components) + ")");
-    }
     data->SetNumberOfComponents(static_cast<int>(components));
     this->numbers(data, *type, values, what);
     out = data;
   }
-  this->metadata(components);
+  this->metadata(out, components);
   return out;
 }
 
@@ -621,13 +666,23 @@ void LegacyParser::ascii_numbers(T* out, std::size_t values, const std::string& 
   {
     if constexpr (std::is_floating_point_v<T>)
     {
-      out[i] = static_cast<T>(this->Tokens.read_double(value));
+      const double v = this->Tokens.read_double(value);
+      if (std::abs(v) > static_cast<double>(std::numeric_limits<T>::max()))
+      {
+        this->Tokens.fail(value + " is out of the range of its type: " + std::to_string(v));
+      }
+      out[i] = static_cast<T>(v);
+    }
+    else if constexpr (std::is_unsigned_v<T> && sizeof(T) >= sizeof(long long))
+    {
+      out[i] = static_cast<T>(this->Tokens.read_unsigned(value, std::numeric_limits<T>::max()));
     }
     else
     {
       constexpr long long low = static_cast<long long>(std::numeric_limits<T>::lowest());
       constexpr long long high = sizeof(T) >= sizeof(long long)
         ? std::numeric_limits<long long>::max() : static_cast<long long>(std::numeric_limits<T>::max());
+      static_assert(std::is_signed_v<T> || sizeof(T) < sizeof(long long), "unsigned 64-bit read above");
       out[i] = static_cast<T>(this->Tokens.read_integer(value, low, high));
     }
   }
@@ -686,20 +741,9 @@ void LegacyParser::numbers(vtkDataArray* array, const ValueType& type, std::size
     default:
       this->Tokens.fail(what + ": unsupported value type");
   }
-  if (this->Binary && (type.vtkType == VTK_FLOAT || type.vtkType == VTK_DOUBLE))
-  {
-    for (std::size_t i = 0; i < values; ++i)
-    {
-      if (!std::isfinite(array->GetComponent(static_cast<vtkIdType>(i / array->GetNumberOfComponents()),
-            static_cast<int>(i % array->GetNumberOfComponents()))))
-      {
-        this->Tokens.fail(what + ": value " + std::to_string(i) + " is not a finite number");
-      }
-    }
-  }
 }
 
-// String arrays: in binary files each value has a big-endian length (1, 2, 4 or 8 bytes, told
+// String arrays (`array` null: read past): in binary files each value has a big-endian length (1, 2, 4 or 8 bytes, told
 // by its first two bits) and its bytes; in ASCII files each value is a line, %-encoded.
 void LegacyParser::strings(vtkStringArray* array, std::size_t values, const std::string& what)
 {
@@ -718,7 +762,10 @@ void LegacyParser::strings(vtkStringArray* array, std::size_t values, const std:
       {
         this->Tokens.fail("the file ends inside " + what);
       }
-      array->InsertNextValue(decoded_name(line));
+      if (array)
+      {
+        array->InsertNextValue(decoded_name(line));
+      }
       continue;
     }
     const auto first = static_cast<unsigned char>(this->Tokens.take_bytes(1, what)[0]);
@@ -730,13 +777,17 @@ void LegacyParser::strings(vtkStringArray* array, std::size_t values, const std:
     {
       length = (length << 8) | static_cast<unsigned char>(c);
     }
-    array->InsertNextValue(std::string(this->Tokens.take_bytes(length, what)));
+    const std::string_view bytes = this->Tokens.take_bytes(length, what);
+    if (array)
+    {
+      array->InsertNextValue(std::string(bytes));
+    }
   }
 }
 
-// An array may be followed by "METADATA", its component names and information keys, up to an
-// empty line: read past.
-void LegacyParser::metadata(vtkIdType components)
+// An array may be followed by "METADATA": its component names (kept) and information keys (read
+// past), up to an empty line, as VTK reads them.
+void LegacyParser::metadata(vtkAbstractArray* array, vtkIdType components)
 {
   std::string_view token;
   if (!this->Tokens.peek(token) || lower(token.substr(0, 8)) != "metadata")
@@ -748,11 +799,73 @@ void LegacyParser::metadata(vtkIdType components)
   std::string_view line;
   while (this->Tokens.read_line(line) && !line.empty())
   {
-    if (lower(line.substr(0, 15)) == "component_names")
+    const std::string key = lower(line);
+    if (key.rfind("component_names", 0) == 0)
     {
       for (vtkIdType i = 0; i < components && this->Tokens.read_line(line); ++i)
       {
+        if (array)
+        {
+          array->SetComponentName(i, decoded_name(line).c_str());
+        }
       }
+    }
+    else if (key.rfind("information", 0) == 0)
+    {
+      const std::string count = key.substr(11);
+      const int keys = std::atoi(count.c_str());
+      this->information(std::max(0, keys));
+    }
+  }
+}
+
+// An INFORMATION block's keys: "NAME n LOCATION l", then a DATA line, or for a string-vector key
+// "DATA count" and that many lines (which may be empty). Which it is takes VTK's registry of
+// keys, as for VTK's reader; a key it does not know has no DATA read for it (VTK's way too).
+void LegacyParser::information(int keys)
+{
+  std::string_view line;
+  for (int k = 0; k < keys; ++k)
+  {
+    do
+    {
+      if (!this->Tokens.read_line(line))
+      {
+        return;
+      }
+    } while (line.empty());
+    if (line.substr(0, 5) != "NAME ")
+    {
+      continue;
+    }
+    char name[256] = { 0 }, location[256] = { 0 };
+    const std::string text(line.substr(0, 500));
+    if (std::sscanf(text.c_str(), "NAME %255s LOCATION %255s", name, location) != 2)
+    {
+      continue;
+    }
+    vtkInformationKey* found = vtkInformationKeyLookup::Find(name, location);
+    if (!found)
+    {
+      continue;
+    }
+    if (!vtkInformationStringVectorKey::SafeDownCast(found))
+    {
+      this->Tokens.skip_line();
+      continue;
+    }
+    // "DATA count" (VTK reads the two words, then the rest of the line); a malformed one is
+    // skipped as VTK skips it, with a warning of its own.
+    std::string_view data, count;
+    if (!this->Tokens.next(data) || data.substr(0, 4) != "DATA" || !this->Tokens.next(count))
+    {
+      continue;
+    }
+    long long lines = 0;
+    const auto parsed = std::from_chars(count.data(), count.data() + count.size(), lines);
+    this->Tokens.skip_line();
+    for (long long i = 0; parsed.ec == std::errc() && i < lines && this->Tokens.read_line(line); ++i)
+    {
     }
   }
 }

@@ -8,14 +8,16 @@
 // and every attribute against its section, and reports the first fault with its line.
 //
 // What it reads, as VTK's reader does: the dataset's FIELD arrays; POINTS; VERTICES, LINES,
-// POLYGONS and TRIANGLE_STRIPS; and in POINT_DATA and CELL_DATA the attributes SCALARS (with
-// their LOOKUP_TABLE name), COLOR_SCALARS, VECTORS, NORMALS, TENSORS, TENSORS6,
-// TEXTURE_COORDINATES, GLOBAL_IDS, PEDIGREE_IDS, EDGE_FLAGS and FIELD arrays, each kept as a
-// named array (all of them, where VTK keeps the first of each kind). Values of every numeric
-// type, bit and string arrays; METADATA blocks are skipped. Keywords are case-insensitive.
-// Stricter than VTK: non-finite numbers, attributes whose length is not their section's,
-// and cells that name missing points are errors; variant arrays and standalone lookup tables
-// are read past but not kept (nothing here uses them).
+// POLYGONS and TRIANGLE_STRIPS; and in POINT_DATA and CELL_DATA the attributes SCALARS,
+// COLOR_SCALARS, VECTORS, NORMALS, TENSORS, TENSORS6, TEXTURE_COORDINATES, GLOBAL_IDS,
+// PEDIGREE_IDS, EDGE_FLAGS and FIELD arrays: the first of each kind the section's active
+// attribute, every other one kept as a named array too (VTK keeps only the first of a kind).
+// Values of every numeric type, bit and string arrays; METADATA blocks give the component
+// names, their information keys are read past. Keywords are case-insensitive.
+// Stricter than VTK: non-finite point coordinates, attributes whose length is not their
+// section's, and cells that name missing points are errors. Read past and not kept (nothing
+// here uses them): variant arrays, lookup tables, and string arrays of more than 65,536 values
+// (a string costs some 60 bytes of memory for a byte of the file).
 #ifndef tcr_legacy_vtk_format_h
 #define tcr_legacy_vtk_format_h
 

@@ -259,6 +259,42 @@ TEST(CrossSectionPolyData, EntryPointErrors)
 // reader checks each count against the bytes left; the .vtp structure check, the piece's
 // counts), in words a user can read: no source file and line, no object address, no pipeline
 // dump.
+// The .vtp check reads every compressed array's whole header, however many blocks it has:
+// VTK's writer with 16-byte blocks makes a 20,000-point curve 30,000 blocks (a base64 header of
+// 120 kB, beyond the 32 kB the check used to decode: the file was refused as corrupt).
+TEST(CrossSectionPolyData, AVtpOfManyCompressedBlocksIsRead)
+{
+  tcr::CrossSectionSet set;
+  tcr::Plane plane;
+  plane.origin = Eigen::Vector3d(0, 0, 0);
+  plane.normal = Eigen::Vector3d(0, 0, 1);
+  set.planes.push_back(plane);
+  tcr::Curve curve;
+  curve.plane = 0;
+  for (int i = 0; i < 20000; ++i)
+  {
+    const double a = 2.0 * 3.14159265358979323846 * i / 20000.0;
+    curve.points.emplace_back(std::cos(a), std::sin(a), 0.0);
+  }
+  set.curves.push_back(curve);
+  const std::string path = tcr_test::temporary_folder() + "/many-blocks.vtp";
+  for (bool base64 : { true, false })
+  {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetInputData(tcr::to_polydata(set));
+    writer->SetFileName(path.c_str());
+    writer->SetDataModeToAppended();
+    writer->SetEncodeAppendedData(base64);
+    writer->SetCompressorTypeToZLib();
+    writer->SetBlockSize(16);
+    ASSERT_EQ(writer->Write(), 1);
+    tcr::CrossSectionSet read;
+    std::string error;
+    EXPECT_TRUE(tcr::read_cross_sections({ path }, read, &error)) << (base64 ? "base64: " : "raw: ") << error;
+    EXPECT_EQ(read.vertex_count(), 20000u);
+  }
+}
+
 TEST(CrossSectionPolyData, ABillionDeclaredPointsGiveAReadableError)
 {
   const std::string folder = tcr_test::temporary_folder();

@@ -182,3 +182,12 @@ TEST(FuzzFindings, AppendedDataStartsWhereVtkStartsIt)
     << error;
   EXPECT_LT(peak_resident_megabytes() - before, 256.0);
 }
+
+TEST(FuzzFindings, TwoCellDataArraysOfOneNameAreAnError)
+{
+  // libFuzzer's SIGSEGV on the .vtp target, in a Release build too (Testing/Fuzz/findings): a
+  // mutation left CellData with two arrays named "Label", and VTK 9.1 dereferences a null array
+  // for the second (vtkXMLPolyDataReader::ReadArrayForCells).
+  EXPECT_NE(refusal_of("vtp-two-cell-arrays-of-one-name.vtp").find("two cell-data arrays named 'Label'"),
+    std::string::npos);
+}

@@ -13,6 +13,8 @@
 #include <vtkFieldData.h>
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationStringVectorKey.h>
 #include <vtkIntArray.h>
 #include <vtkLongLongArray.h>
 #include <vtkNew.h>
@@ -28,11 +30,29 @@
 #include <vtkUnsignedLongLongArray.h>
 #include <vtkUnsignedShortArray.h>
 
+#include <limits>
 #include <random>
 #include <string>
 
+#include <sys/resource.h>
+
 namespace
 {
+// A string-vector information key of our own: VTK's writer writes its values one a line, an
+// empty one as an empty line, which the METADATA block must not take for its end.
+vtkInformationStringVectorKey* notes_key()
+{
+  static auto* key = new vtkInformationStringVectorKey("NOTES", "TopoReconLegacyVtkTest");
+  return key;
+}
+
+double peak_resident_megabytes()
+{
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
 template <typename Array>
 vtkSmartPointer<Array> filled(const char* name, int components, vtkIdType tuples, double scale)
 {
@@ -76,7 +96,11 @@ vtkSmartPointer<vtkPolyData> everything(bool floatPoints)
 
   auto scalars = filled<vtkFloatArray>("temperature %and spaces", 2, np, 0.37);
   pd->GetPointData()->SetScalars(scalars);
-  pd->GetPointData()->SetVectors(filled<vtkDoubleArray>("velocity", 3, np, 1.5));
+  auto velocity = filled<vtkDoubleArray>("velocity", 3, np, 1.5);
+  velocity->GetInformation()->Append(notes_key(), "first");
+  velocity->GetInformation()->Append(notes_key(), "");
+  velocity->GetInformation()->Append(notes_key(), "third");
+  pd->GetPointData()->SetVectors(velocity);
   pd->GetPointData()->SetNormals(filled<vtkFloatArray>("normals", 3, np, 0.01));
   pd->GetPointData()->SetTCoords(filled<vtkFloatArray>("uv", 2, np, 0.125));
   pd->GetPointData()->SetTensors(filled<vtkDoubleArray>("stress", 9, np, 2.0));
@@ -95,6 +119,22 @@ vtkSmartPointer<vtkPolyData> everything(bool floatPoints)
   pd->GetCellData()->AddArray(filled<vtkLongLongArray>("big", 1, nc, 1.0e3));
   pd->GetCellData()->AddArray(filled<vtkUnsignedLongLongArray>("ubig", 2, nc, 1.0e2));
   pd->GetCellData()->AddArray(filled<vtkUnsignedIntArray>("uints", 1, nc, 11.0));
+  // The types' limits, and a NaN outside the points (VTK reads it in a binary file).
+  auto extremes = vtkSmartPointer<vtkUnsignedLongLongArray>::New();
+  extremes->SetName("extremes");
+  auto lowest = vtkSmartPointer<vtkLongLongArray>::New();
+  lowest->SetName("lowest");
+  auto floats = vtkSmartPointer<vtkFloatArray>::New();
+  floats->SetName("floats");
+  for (vtkIdType i = 0; i < nc; ++i)
+  {
+    extremes->InsertNextValue(std::numeric_limits<unsigned long long>::max() - static_cast<unsigned long long>(i));
+    lowest->InsertNextValue(std::numeric_limits<long long>::lowest() + i);
+    floats->InsertNextValue(i == 0 ? std::numeric_limits<float>::max() : (i == 1 ? -0.0f : 1e-30f * i));
+  }
+  pd->GetCellData()->AddArray(extremes);
+  pd->GetCellData()->AddArray(lowest);
+  pd->GetCellData()->AddArray(floats);
   vtkNew<vtkBitArray> bits;
   bits->SetName("flags");
   for (vtkIdType i = 0; i < nc; ++i)
@@ -163,8 +203,13 @@ void expect_same_arrays(vtkFieldData* ours, vtkFieldData* theirs, const std::str
     const std::string what = where + " '" + t->GetName() + "'";
     EXPECT_EQ(o->GetNumberOfComponents(), t->GetNumberOfComponents()) << what;
     ASSERT_EQ(o->GetNumberOfValues(), t->GetNumberOfValues()) << what;
-    EXPECT_EQ(o->GetDataTypeSize(), t->GetDataTypeSize()) << what;
-    EXPECT_EQ(o->IsNumeric(), t->IsNumeric()) << what;
+    EXPECT_EQ(o->GetDataType(), t->GetDataType()) << what;
+    for (int k = 0; k < t->GetNumberOfComponents(); ++k)
+    {
+      const char* a = o->GetComponentName(k);
+      const char* b = t->GetComponentName(k);
+      EXPECT_EQ(std::string(a ? a : "(none)"), std::string(b ? b : "(none)")) << what << " component " << k;
+    }
     for (vtkIdType i = 0; i < t->GetNumberOfValues(); ++i)
     {
       EXPECT_EQ(o->GetVariantValue(i).ToString(), t->GetVariantValue(i).ToString()) << what << " value " << i;
@@ -207,6 +252,22 @@ void expect_same_polydata(vtkPolyData* ours, vtkPolyData* theirs, const std::str
   }
   expect_same_arrays(ours->GetPointData(), theirs->GetPointData(), where + " point data");
   expect_same_arrays(ours->GetCellData(), theirs->GetCellData(), where + " cell data");
+  // The same active attributes (what a renderer or filter takes: normals, scalars, ...).
+  for (vtkDataSetAttributes* o : { static_cast<vtkDataSetAttributes*>(ours->GetPointData()),
+         static_cast<vtkDataSetAttributes*>(ours->GetCellData()) })
+  {
+    vtkDataSetAttributes* t = o == ours->GetPointData()
+      ? static_cast<vtkDataSetAttributes*>(theirs->GetPointData())
+      : static_cast<vtkDataSetAttributes*>(theirs->GetCellData());
+    for (int kind = 0; kind < vtkDataSetAttributes::NUM_ATTRIBUTES; ++kind)
+    {
+      vtkAbstractArray* a = o->GetAbstractAttribute(kind);
+      vtkAbstractArray* b = t->GetAbstractAttribute(kind);
+      EXPECT_EQ(std::string(a && a->GetName() ? a->GetName() : "(none)"),
+        std::string(b && b->GetName() ? b->GetName() : "(none)"))
+        << where << ": attribute " << vtkDataSetAttributes::GetAttributeTypeAsString(kind);
+    }
+  }
   expect_same_arrays(ours->GetFieldData(), theirs->GetFieldData(), where + " field data");
 }
 
@@ -233,6 +294,9 @@ TEST(LegacyVtkFormat, ReadsWhatVtksReaderReadsInEveryVersionAndEncoding)
         const std::string where = std::string(binary ? "binary" : "ASCII") + " version " +
           std::to_string(version) + (floatPoints ? ", float points" : ", double points");
         const std::string bytes = written(pd, binary, version);
+        // The writer put the information key there, its empty value an empty line.
+        EXPECT_NE(bytes.find("NAME NOTES LOCATION TopoReconLegacyVtkTest\nDATA 3\nfirst\n\nthird\n"),
+          std::string::npos) << where;
         std::string error;
         const vtkSmartPointer<vtkPolyData> ours = tcr::parse_legacy_vtk_polydata(bytes, "f.vtk", &error);
         ASSERT_NE(ours, nullptr) << where << ": " << error;
@@ -241,6 +305,8 @@ TEST(LegacyVtkFormat, ReadsWhatVtksReaderReadsInEveryVersionAndEncoding)
         EXPECT_EQ(ours->GetCellData()->GetNumberOfArrays(), pd->GetCellData()->GetNumberOfArrays()) << where;
         EXPECT_EQ(ours->GetFieldData()->GetNumberOfArrays(), pd->GetFieldData()->GetNumberOfArrays()) << where;
         expect_same_polydata(ours, read_by_vtk(bytes), where);
+        EXPECT_NE(ours->GetPointData()->GetNormals(), nullptr) << where;
+        EXPECT_EQ(std::string(ours->GetPointData()->GetArray("named")->GetComponentName(0)), "first one");
       }
     }
   }
@@ -250,8 +316,11 @@ TEST(LegacyVtkFormat, KeywordsInAnyCaseAndHandWrittenFiles)
 {
   // Lower case, cells before points, point data after cell data, a standalone lookup table, a
   // METADATA block with information keys, Windows line ends.
-  const std::string text = "# vtk DataFile Version 3.0\r\nhand written\r\nascii\r\ndataset polydata\r\n"
-                           "lines 1 5\r\n4 0 1 2 0\r\npoints 3 float\r\n0 0 0 1 0 0 0 1 0\r\n"
+  // Also: '+' signs, a signed_char field (a char array for VTK) and a version without a minor
+  // number (0.0 for VTK: the old cell layout).
+  const std::string text = "# vtk DataFile Version 5\r\nhand written\r\nascii\r\ndataset polydata\r\n"
+                           "field f 1\r\nsc 1 3 signed_char\r\n1 -2 +3\r\n"
+                           "lines 1 5\r\n+4 0 1 2 +0\r\npoints 3 float\r\n0 0 0 1 0 0 0 1 0\r\n"
                            "cell_data 1\r\nscalars s int 1\r\nlookup_table table\r\n7\r\n"
                            "lookup_table table 2\r\n0 0 0 1 1 1 1 1\r\n"
                            "point_data 3\r\nfield f 1\r\na 1 3 double\r\n1.5 -2 +3e2\r\n"
@@ -269,9 +338,51 @@ TEST(LegacyVtkFormat, KeywordsInAnyCaseAndHandWrittenFiles)
   expect_same_polydata(pd, read_by_vtk(text), "hand-written file");
 }
 
+TEST(LegacyVtkFormat, NonFiniteValuesOutsideThePointsAreReadAsVtkReadsThem)
+{
+  // A binary file may hold NaN and infinity in any array; only the points must be finite.
+  vtkSmartPointer<vtkPolyData> pd = everything(false);
+  auto odd = vtkSmartPointer<vtkDoubleArray>::New();
+  odd->SetName("odd");
+  for (vtkIdType i = 0; i < pd->GetNumberOfCells(); ++i)
+  {
+    odd->InsertNextValue(i % 2 ? std::numeric_limits<double>::quiet_NaN() : -std::numeric_limits<double>::infinity());
+  }
+  pd->GetCellData()->AddArray(odd);
+  const std::string bytes = written(pd, true, 51);
+  std::string error;
+  const vtkSmartPointer<vtkPolyData> ours = tcr::parse_legacy_vtk_polydata(bytes, "f.vtk", &error);
+  ASSERT_NE(ours, nullptr) << error;
+  expect_same_polydata(ours, read_by_vtk(bytes), "NaN outside the points");
+  // In the points it is an error.
+  pd->GetPoints()->SetPoint(3, 0.0, std::numeric_limits<double>::quiet_NaN(), 0.0);
+  EXPECT_NE(parse_error(written(pd, true, 51)).find("coordinate 1 of point 3 is not a finite number"),
+    std::string::npos);
+}
+
+TEST(LegacyVtkFormat, LongStringArraysAreReadPastInBoundedMemory)
+{
+  // 200,000 empty strings (a byte each in a binary file): kept, they would take some 12 MB for
+  // 0.2 MB of file; read past, the arrays after them still are read.
+  std::string text = "# vtk DataFile Version 4.2\nt\nBINARY\nDATASET POLYDATA\nFIELD f 2\n"
+                     "s 1 200000 string\n";
+  text += std::string(200000, static_cast<char>(0xC0)) + "\n";
+  text += "n 1 1 int\n" + std::string("\0\0\0\x07", 4) + "\n";
+  const double before = peak_resident_megabytes();
+  std::string error;
+  const vtkSmartPointer<vtkPolyData> pd = tcr::parse_legacy_vtk_polydata(text, "f.vtk", &error);
+  ASSERT_NE(pd, nullptr) << error;
+  EXPECT_EQ(pd->GetFieldData()->GetAbstractArray("s"), nullptr);
+  ASSERT_NE(pd->GetFieldData()->GetArray("n"), nullptr);
+  EXPECT_EQ(pd->GetFieldData()->GetArray("n")->GetComponent(0, 0), 7.0);
+  EXPECT_LT(peak_resident_megabytes() - before, 8.0);
+}
+
 TEST(LegacyVtkFormat, CountsBeyondTheFileAreRefusedBeforeAllocating)
 {
-  // Each declares far more than its bytes can hold; none may allocate for it.
+  // Each declares far more than its bytes can hold; none may allocate for it (the process's
+  // peak resident size may not grow by more than 32 MB; the declared sizes are gigabytes).
+  const double before = peak_resident_megabytes();
   for (const std::string& text : {
          kHeader + "POINTS 1000000000 double\n0 0 0\n",
          kHeader + "POINTS 3 double\n0 0 0 1 0 0 0 1 0\nLINES 1 2000000000\n4 0 1 2 0\n",
@@ -283,6 +394,7 @@ TEST(LegacyVtkFormat, CountsBeyondTheFileAreRefusedBeforeAllocating)
     const std::string error = parse_error(text);
     EXPECT_TRUE(error.find("bytes") != std::string::npos) << error;
   }
+  EXPECT_LT(peak_resident_megabytes() - before, 32.0);
 }
 
 TEST(LegacyVtkFormat, CorruptStructureIsAnErrorNamingTheLine)
@@ -309,6 +421,8 @@ TEST(LegacyVtkFormat, CorruptStructureIsAnErrorNamingTheLine)
     { kHeader + "SPHERES 3\n", "unknown keyword 'SPHERES'" },
     { kHeader + "POINTS 1 quaternion\n1 2 3 4\n", "unknown value type 'quaternion'" },
     { kHeader + "POINTS 1 double\n0 nan 0\n", "not a finite number" },
+    { kHeader + "POINTS 1 float\n1e39 0 0\n", "out of the range of its type" },
+    { kHeader + "FIELD f 1\nu 1 1 vtktypeuint64\n18446744073709551616\n", "too large" },
     { kHeader + "POINTS 2 double\n0 0 0 1 0\n", "needs at least 6 more numbers" },
     { kHeader + "POINTS 2 double\n0 0 0 1 0 0\nLINES 1\n", "unexpected end of file while reading LINES" },
     { kHeader + "POINTS 1 string\na\nb\nc\n", "points must be numbers" },
