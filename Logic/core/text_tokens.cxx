@@ -17,6 +17,12 @@ bool is_space(char c)
   return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
 }
 
+// from_chars refuses a leading '+', which other tools write before numbers.
+std::string_view without_plus(std::string_view token)
+{
+  return !token.empty() && token[0] == '+' ? token.substr(1) : token;
+}
+
 // Tokens are echoed in messages; keep a runaway token (binary data) from flooding them.
 std::string quoted(std::string_view token)
 {
@@ -77,7 +83,7 @@ void TextTokens::require_tokens(std::uint64_t tokens, const std::string& what)
   }
 }
 
-std::string_view TextTokens::next_or_fail(const std::string& what)
+std::string_view TextTokens::read_token(const std::string& what)
 {
   std::string_view token;
   if (!this->next(token))
@@ -90,12 +96,8 @@ std::string_view TextTokens::next_or_fail(const std::string& what)
 
 double TextTokens::read_double(const std::string& what)
 {
-  std::string_view token = this->next_or_fail(what);
-  std::string_view digits = token;
-  if (!digits.empty() && digits[0] == '+')
-  {
-    digits.remove_prefix(1); // from_chars refuses a leading '+', other tools write it
-  }
+  std::string_view token = this->read_token(what);
+  const std::string_view digits = without_plus(token);
   double value = 0.0;
   const char* end = digits.data() + digits.size();
   const auto result = std::from_chars(digits.data(), end, value);
@@ -116,12 +118,8 @@ double TextTokens::read_double(const std::string& what)
 
 long long TextTokens::read_integer(const std::string& what, long long minimum, long long maximum)
 {
-  std::string_view token = this->next_or_fail(what);
-  std::string_view digits = token;
-  if (!digits.empty() && digits[0] == '+')
-  {
-    digits.remove_prefix(1); // as for doubles
-  }
+  std::string_view token = this->read_token(what);
+  const std::string_view digits = without_plus(token);
   long long value = 0;
   const char* end = digits.data() + digits.size();
   const auto result = std::from_chars(digits.data(), end, value);
@@ -143,12 +141,8 @@ long long TextTokens::read_integer(const std::string& what, long long minimum, l
 
 unsigned long long TextTokens::read_unsigned(const std::string& what, unsigned long long maximum)
 {
-  std::string_view token = this->next_or_fail(what);
-  std::string_view digits = token;
-  if (!digits.empty() && digits[0] == '+')
-  {
-    digits.remove_prefix(1);
-  }
+  std::string_view token = this->read_token(what);
+  const std::string_view digits = without_plus(token);
   unsigned long long value = 0;
   const char* end = digits.data() + digits.size();
   const auto result = std::from_chars(digits.data(), end, value);
@@ -165,7 +159,7 @@ unsigned long long TextTokens::read_unsigned(const std::string& what, unsigned l
 
 void TextTokens::expect_word(const std::string& word)
 {
-  std::string_view token = this->next_or_fail("'" + word + "'");
+  std::string_view token = this->read_token("'" + word + "'");
   if (token != word)
   {
     this->fail("expected '" + word + "', found " + quoted(token));

@@ -49,6 +49,8 @@ public:
   long long read_integer(const std::string& what, long long minimum, long long maximum);
   /// A non-negative integer up to `maximum`, for unsigned 64-bit values.
   unsigned long long read_unsigned(const std::string& what, unsigned long long maximum);
+  /// The next token; a ParseError naming `what` at the end of the text.
+  std::string_view read_token(const std::string& what);
   /// The next token, which must be exactly `word`.
   void expect_word(const std::string& word);
   /// The next token without consuming it; false at the end of the text.
@@ -62,8 +64,6 @@ public:
   void skip_line();
   /// The next `count` bytes as they are; a ParseError naming `what` when fewer are left.
   std::string_view take_bytes(std::uint64_t count, const std::string& what);
-  /// Offset of the next byte not yet consumed.
-  std::size_t position() const { return this->Pos; }
 
   /// "source:line: message" as a ParseError.
   [[noreturn]] void fail(const std::string& message) const;
@@ -72,8 +72,6 @@ public:
   const std::string& source() const { return this->Source; }
 
 private:
-  std::string_view next_or_fail(const std::string& what);
-
   std::string Text;
   std::string Source;
   std::size_t Pos = 0;

@@ -315,7 +315,8 @@ std::string piece_size_fault(vtkXMLDataElement* piece, double fileBytes, double 
   return std::string();
 }
 
-// Every element under `root`, itself included, depth first (the order of the checks below).
+// Every element under `root`, itself included, depth first (the order of the checks below;
+// walked once per file).
 std::vector<vtkXMLDataElement*> all_elements(vtkXMLDataElement* root)
 {
   std::vector<vtkXMLDataElement*> all, stack = { root };
@@ -348,24 +349,31 @@ AppendedHeaders headers_of(vtkXMLDataElement* root)
   return headers;
 }
 
-// Inline binary arrays (format="binary"): base64 after the element's start tag, header first,
-// as in base64 appended data. (The parser does not keep an inline array's text: it is found from
-// the element's position in the file.)
-std::string inline_binary_fault(const std::string& file, vtkXMLDataElement* root)
+// Where an element's data starts in the file, as VTK finds it: after its start tag and any white
+// space (the parser keeps no inline array's text, only the element's position); npos when the
+// start tag does not end.
+std::size_t data_start(const std::string& file, vtkXMLDataElement* e)
 {
-  const AppendedHeaders headers = headers_of(root);
-  for (vtkXMLDataElement* e : all_elements(root))
+  const auto tag = static_cast<std::size_t>(std::max<vtkTypeInt64>(0, e->GetXMLByteIndex()));
+  const std::size_t close = file.find('>', std::min(tag, file.size()));
+  return close == std::string::npos ? close
+                                    : std::min(file.find_first_not_of(" \t\r\n", close + 1), file.size());
+}
+
+// Inline binary arrays (format="binary"): base64 after the element's start tag, header first,
+// as in base64 appended data.
+std::string inline_binary_fault(const std::string& file,
+  const std::vector<vtkXMLDataElement*>& elements, const AppendedHeaders& headers)
+{
+  for (vtkXMLDataElement* e : elements)
   {
     const char* format = e->GetAttribute("format");
     if (!format || std::string(format) != "binary" || e->GetAttribute("offset"))
     {
       continue;
     }
-    const auto tag = static_cast<std::size_t>(std::max<vtkTypeInt64>(0, e->GetXMLByteIndex()));
-    const std::size_t close = file.find('>', std::min(tag, file.size()));
-    const std::size_t at = close == std::string::npos ? file.size()
-      : std::min(file.find_first_not_of(" \t\r\n", close + 1), file.size());
-    const std::string fault = headers.base64_array_fault(file, at, "inline binary");
+    const std::string fault =
+      headers.base64_array_fault(file, std::min(data_start(file, e), file.size()), "inline binary");
     if (!fault.empty())
     {
       return fault;
@@ -379,15 +387,17 @@ std::string inline_binary_fault(const std::string& file, vtkXMLDataElement* root
 // so did a header of no blocks and a partial last one, found by libFuzzer): every appended
 // array's header and blocks must lie inside the file and add up to the array's size, and so
 // must every inline binary (base64) array's within its element.
-std::string binary_data_fault(const std::string& path, vtkXMLDataElement* root)
+std::string binary_data_fault(
+  const std::string& path, vtkXMLDataElement* root, const std::vector<vtkXMLDataElement*>& elements)
 {
   std::string file;
   if (!read_file_to_string(path, file, nullptr))
   {
     return "cannot read the file";
   }
+  const AppendedHeaders headers = headers_of(root);
   vtkXMLDataElement* appended = root->FindNestedElementWithName("AppendedData");
-  const std::string inlineFault = inline_binary_fault(file, root);
+  const std::string inlineFault = inline_binary_fault(file, elements, headers);
   if (!appended || !inlineFault.empty())
   {
     return inlineFault;
@@ -403,16 +413,13 @@ std::string binary_data_fault(const std::string& path, vtkXMLDataElement* root)
   // at that character. (Found by libFuzzer: bytes before the '_' made VTK read every header
   // from them while this check found the '_' and read the real ones; VTK then took 3.2 * 10^9
   // blocks, 12.6 GB in a Release build.)
-  const auto tag = static_cast<std::size_t>(std::max<vtkTypeInt64>(0, appended->GetXMLByteIndex()));
-  const std::size_t close = file.find('>', std::min(tag, file.size()));
-  if (close == std::string::npos)
+  const std::size_t first = data_start(file, appended);
+  if (first == std::string::npos)
   {
     return "appended data without its start tag";
   }
-  const std::size_t first = std::min(file.find_first_not_of(" \t\r\n", close + 1), file.size());
   const std::size_t start = first < file.size() && file[first] == '_' ? first + 1 : first;
-  const AppendedHeaders headers = headers_of(root);
-  for (vtkXMLDataElement* e : all_elements(root))
+  for (vtkXMLDataElement* e : elements)
   {
     // VTK 9.1 reads an array from the appended data whenever it has an offset, whatever its
     // format says (found by libFuzzer: an array whose format="appended" became
@@ -468,7 +475,8 @@ std::string vtp_structure_fault(const std::string& path, MessageCatcher& catcher
   static const char* const known[] = { "Int8", "Int16", "Int32", "Int64", "UInt8", "UInt16",
     "UInt32", "UInt64", "Float32", "Float64", "String", "Bit", "Char", "UChar", "Short",
     "UShort", "Int", "UInt", "Long", "ULong", "Float", "Double", "IdType" };
-  for (vtkXMLDataElement* e : all_elements(root))
+  const std::vector<vtkXMLDataElement*> elements = all_elements(root);
+  for (vtkXMLDataElement* e : elements)
   {
     const std::string element = e->GetName() ? e->GetName() : "";
     vtkXMLDataElement* parent = e->GetParent();
@@ -540,7 +548,7 @@ std::string vtp_structure_fault(const std::string& path, MessageCatcher& catcher
       }
     }
   }
-  return binary_data_fault(path, root);
+  return binary_data_fault(path, root, elements);
 }
 
 void set_error(std::string* error, const std::string& message)

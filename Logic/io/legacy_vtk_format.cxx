@@ -55,6 +55,24 @@ struct ValueType
 
 constexpr std::size_t kMaxKeptStrings = 1 << 16;
 
+// The attribute keywords of POINT_DATA and CELL_DATA: their component count (0: the header
+// gives it) and the attribute the first of each kind becomes.
+struct AttributeKind
+{
+  const char* keyword;
+  int components;
+  int attribute;
+};
+
+constexpr AttributeKind kAttributeKinds[] = { { "scalars", 0, vtkDataSetAttributes::SCALARS },
+  { "color_scalars", 0, vtkDataSetAttributes::SCALARS },
+  { "texture_coordinates", 0, vtkDataSetAttributes::TCOORDS },
+  { "vectors", 3, vtkDataSetAttributes::VECTORS }, { "normals", 3, vtkDataSetAttributes::NORMALS },
+  { "tensors", 9, vtkDataSetAttributes::TENSORS }, { "tensors6", 6, vtkDataSetAttributes::TENSORS },
+  { "global_ids", 1, vtkDataSetAttributes::GLOBALIDS },
+  { "pedigree_ids", 1, vtkDataSetAttributes::PEDIGREEIDS },
+  { "edge_flags", 1, vtkDataSetAttributes::EDGEFLAG } };
+
 constexpr ValueType kValueTypes[] = { { "bit", VTK_BIT, 0 }, { "char", VTK_CHAR, 1 },
   { "signed_char", VTK_CHAR, 1 }, { "unsigned_char", VTK_UNSIGNED_CHAR, 1 },
   { "short", VTK_SHORT, 2 }, { "unsigned_short", VTK_UNSIGNED_SHORT, 2 }, { "int", VTK_INT, 4 },
@@ -139,6 +157,7 @@ private:
   template <typename T>
   void ascii_numbers(T* out, std::size_t values, const std::string& what);
   void strings(vtkStringArray* array, std::size_t values, const std::string& what);
+  std::string_view binary_block(std::uint64_t bytes, const std::string& what);
   void metadata(vtkAbstractArray* array, vtkIdType components);
   void information(int keys);
   vtkIdType count(const std::string& what);
@@ -384,38 +403,35 @@ void LegacyParser::check_cells() const
 // other.
 void LegacyParser::attributes(std::string section, vtkIdType count)
 {
-  std::string_view token;
-  for (;;)
+  vtkDataSetAttributes* target = nullptr;
+  std::string name;
+  const auto enter = [&]
   {
-    const vtkIdType expected = section == "point_data" ? this->Output->GetNumberOfPoints()
-                                                       : this->Output->GetNumberOfCells();
-    const std::string name = section == "point_data" ? "POINT_DATA" : "CELL_DATA";
+    const bool points = section == "point_data";
+    const vtkIdType expected = points ? this->Output->GetNumberOfPoints() : this->Output->GetNumberOfCells();
+    name = points ? "POINT_DATA" : "CELL_DATA";
     if (count != expected)
     {
       this->Tokens.fail(name + " " + std::to_string(count) + ", but the file has " +
-        std::to_string(expected) + (section == "point_data" ? " points" : " cells"));
+        std::to_string(expected) + (points ? " points" : " cells"));
     }
-    vtkDataSetAttributes* target = section == "point_data"
-      ? static_cast<vtkDataSetAttributes*>(this->Output->GetPointData())
-      : static_cast<vtkDataSetAttributes*>(this->Output->GetCellData());
-    bool switched = false;
-    while (!switched && this->Tokens.next(token))
+    target = points ? static_cast<vtkDataSetAttributes*>(this->Output->GetPointData())
+                    : static_cast<vtkDataSetAttributes*>(this->Output->GetCellData());
+  };
+  enter();
+  std::string_view token;
+  while (this->Tokens.next(token))
+  {
+    const std::string keyword = lower(token);
+    if (keyword == "point_data" || keyword == "cell_data")
     {
-      const std::string keyword = lower(token);
-      if (keyword == "point_data" || keyword == "cell_data")
-      {
-        section = keyword;
-        count = this->count("the number of " + keyword + " values");
-        switched = true;
-      }
-      else
-      {
-        this->attribute(keyword, target, count, name);
-      }
+      section = keyword;
+      count = this->count("the number of " + keyword + " values");
+      enter();
     }
-    if (!switched)
+    else
     {
-      return;
+      this->attribute(keyword, target, count, name);
     }
   }
 }
@@ -441,9 +457,18 @@ void LegacyParser::attribute(
     this->array(this->Binary ? "unsigned_char" : "float", colours, 4, section + " LOOKUP_TABLE");
     return;
   }
+  const AttributeKind* kind = nullptr;
+  for (const AttributeKind& k : kAttributeKinds)
+  {
+    kind = keyword == k.keyword ? &k : kind;
+  }
+  if (!kind)
+  {
+    this->Tokens.fail("unknown keyword '" + keyword.substr(0, 40) + "' in " + section);
+  }
   const std::string name = decoded_name(this->word(section + " " + keyword + "'s name"));
   const std::string what = section + " " + lower(keyword) + " '" + name.substr(0, 40) + "'";
-  vtkIdType components = 0;
+  vtkIdType components = kind->components;
   std::string type;
   if (keyword == "scalars")
   {
@@ -452,18 +477,10 @@ void LegacyParser::attribute(
     components = 1;
     if (lower(next) != "lookup_table")
     {
-      std::string_view digits = next;
-      components = 0;
-      for (char c : digits)
-      {
-        components = std::isdigit(static_cast<unsigned char>(c)) && components < 1000000
-          ? 10 * components + (c - '0') : -1;
-        if (components < 0)
-        {
-          break;
-        }
-      }
-      if (components < 1)
+      // At most 7 digits: more components than that no file can hold.
+      const auto parsed = std::from_chars(next.data(), next.data() + next.size(), components);
+      if (parsed.ec != std::errc() || parsed.ptr != next.data() + next.size() || next.size() > 7 ||
+        components < 1)
       {
         this->Tokens.fail(what + ": expected a number of components or LOOKUP_TABLE, found '" +
           next.substr(0, 40) + "'");
@@ -492,17 +509,6 @@ void LegacyParser::attribute(
   }
   else
   {
-    static const std::pair<const char*, int> fixed[] = { { "vectors", 3 }, { "normals", 3 },
-      { "tensors", 9 }, { "tensors6", 6 }, { "global_ids", 1 }, { "pedigree_ids", 1 },
-      { "edge_flags", 1 } };
-    for (const auto& [kind, n] : fixed)
-    {
-      components = keyword == kind ? n : components;
-    }
-    if (components == 0)
-    {
-      this->Tokens.fail("unknown keyword '" + keyword.substr(0, 40) + "' in " + section);
-    }
     type = this->word(what + "'s type");
   }
   auto data = this->array(type, count, components, what);
@@ -530,21 +536,10 @@ void LegacyParser::attribute(
   // The first of each kind is the section's active attribute, as VTK's reader makes it (a
   // renderer shades with the active normals); the others, and one VTK would not accept as that
   // attribute, are kept as plain arrays.
-  static const std::pair<const char*, int> kinds[] = { { "scalars", vtkDataSetAttributes::SCALARS },
-    { "color_scalars", vtkDataSetAttributes::SCALARS }, { "vectors", vtkDataSetAttributes::VECTORS },
-    { "normals", vtkDataSetAttributes::NORMALS }, { "texture_coordinates", vtkDataSetAttributes::TCOORDS },
-    { "tensors", vtkDataSetAttributes::TENSORS }, { "tensors6", vtkDataSetAttributes::TENSORS },
-    { "global_ids", vtkDataSetAttributes::GLOBALIDS }, { "pedigree_ids", vtkDataSetAttributes::PEDIGREEIDS },
-    { "edge_flags", vtkDataSetAttributes::EDGEFLAG } };
-  for (const auto& [kind, attribute] : kinds)
+  if (target->GetAbstractAttribute(kind->attribute) || target->SetAttribute(data, kind->attribute) < 0)
   {
-    if (keyword == kind && !target->GetAbstractAttribute(attribute) &&
-      target->SetAttribute(data, attribute) >= 0)
-    {
-      return;
-    }
+    target->AddArray(data);
   }
-  target->AddArray(data);
 }
 
 // "FIELD name arrays", then per array "name components tuples type" and its values.
@@ -590,12 +585,7 @@ vtkIdType LegacyParser::count(const std::string& what)
 
 std::string LegacyParser::word(const std::string& what)
 {
-  std::string_view token;
-  if (!this->Tokens.next(token))
-  {
-    this->Tokens.fail("unexpected end of file while reading " + what + " (the file is truncated)");
-  }
-  return std::string(token);
+  return std::string(this->Tokens.read_token(what));
 }
 
 // One array's values, `tuples` x `components` of `typeName`; null for a variant array (read
@@ -695,8 +685,7 @@ void LegacyParser::numbers(vtkDataArray* array, const ValueType& type, std::size
     auto* bits = static_cast<vtkBitArray*>(array);
     if (this->Binary)
     {
-      this->Tokens.skip_line();
-      const std::string_view bytes = this->Tokens.take_bytes((values + 7) / 8, what);
+      const std::string_view bytes = this->binary_block((values + 7) / 8, what);
       bits->SetNumberOfValues(static_cast<vtkIdType>(values));
       std::copy(bytes.begin(), bytes.end(), reinterpret_cast<char*>(bits->GetPointer(0)));
       return;
@@ -713,8 +702,7 @@ void LegacyParser::numbers(vtkDataArray* array, const ValueType& type, std::size
   std::string_view bytes;
   if (this->Binary)
   {
-    this->Tokens.skip_line();
-    bytes = this->Tokens.take_bytes(static_cast<std::uint64_t>(values) * type.bytes, what);
+    bytes = this->binary_block(static_cast<std::uint64_t>(values) * type.bytes, what);
   }
   else
   {
@@ -743,8 +731,16 @@ void LegacyParser::numbers(vtkDataArray* array, const ValueType& type, std::size
   }
 }
 
-// String arrays (`array` null: read past): in binary files each value has a big-endian length (1, 2, 4 or 8 bytes, told
-// by its first two bits) and its bytes; in ASCII files each value is a line, %-encoded.
+// A binary section: it starts after the line that declares it (VTK reads that line's end first).
+std::string_view LegacyParser::binary_block(std::uint64_t bytes, const std::string& what)
+{
+  this->Tokens.skip_line();
+  return this->Tokens.take_bytes(bytes, what);
+}
+
+// String arrays (`array` null: read past): in binary files each value has a big-endian length
+// (1, 2, 4 or 8 bytes, told by its first two bits) and its bytes; in ASCII files each value is a
+// line, %-encoded.
 void LegacyParser::strings(vtkStringArray* array, std::size_t values, const std::string& what)
 {
   if (values > this->Tokens.remaining_bytes())

@@ -12,7 +12,6 @@
 
 #include <chrono>
 
-#include <sys/resource.h>
 
 namespace
 {
@@ -75,11 +74,14 @@ std::string refusal_of(const std::string& name)
   return error;
 }
 
-double peak_resident_megabytes()
+// refusal_of for the findings that took gigabytes: the process's peak resident size may not
+// grow by more than 256 MB while the file is read.
+std::string refusal_in_bounded_memory(const std::string& name)
 {
-  rusage usage{};
-  ::getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0;
+  const double before = tcr_test::peak_resident_megabytes();
+  const std::string error = refusal_of(name);
+  EXPECT_LT(tcr_test::peak_resident_megabytes() - before, 256.0) << name;
+  return error;
 }
 } // namespace
 
@@ -111,11 +113,9 @@ TEST(FuzzFindings, AnArrayWithAnOffsetIsCheckedAsAppendedWhateverItsFormat)
   // for a header of 3.9 * 10^9 blocks (15.6 GB in a Release build, 88 s). Now its header is
   // checked like the others'. The bound is on memory, not time: the process's peak resident
   // size may not grow by more than 256 MB (the old read filled gigabytes).
-  const double before = peak_resident_megabytes();
-  const std::string error = refusal_of("vtp-offset-without-appended-format.vtp");
+  const std::string error = refusal_in_bounded_memory("vtp-offset-without-appended-format.vtp");
   EXPECT_NE(error.find("an appended array's compression header is corrupt"), std::string::npos)
     << error;
-  EXPECT_LT(peak_resident_megabytes() - before, 256.0);
 }
 
 TEST(FuzzFindings, AFieldDataElementOfAnyNameIsCheckedAsAnArray)
@@ -149,10 +149,8 @@ TEST(FuzzFindings, APlaneIdFarBeyondTheCurvesIsAnErrorWithoutGigabytes)
   // Testing/Fuzz/findings): a curve whose PlaneId is 5 * 10^8 in a file without PlaneOrigin
   // made from_polydata allocate a point list for every plane up to it (12 GB) before it found
   // plane 0 without curves. Any format with our arrays reached it.
-  const double before = peak_resident_megabytes();
-  const std::string error = refusal_of("vtk-plane-id-far-beyond-the-curves.vtk");
+  const std::string error = refusal_in_bounded_memory("vtk-plane-id-far-beyond-the-curves.vtk");
   EXPECT_NE(error.find("plane 0 has no curves"), std::string::npos) << error;
-  EXPECT_LT(peak_resident_megabytes() - before, 256.0);
 }
 
 TEST(FuzzFindings, ACompressedHeaderOfNoBlocksButAPartialOneIsAnError)
@@ -176,11 +174,9 @@ TEST(FuzzFindings, AppendedDataStartsWhereVtkStartsIt)
   // before the '_' that opens the appended data. VTK 9.1 then starts the data at them and read
   // a header of 3.2 * 10^9 blocks (12.6 GB and 52 s in a Release build), while this check
   // looked for the '_' and read the real, sound headers. It now starts where VTK starts.
-  const double before = peak_resident_megabytes();
-  const std::string error = refusal_of("vtp-bytes-before-the-appended-underscore.vtp");
+  const std::string error = refusal_in_bounded_memory("vtp-bytes-before-the-appended-underscore.vtp");
   EXPECT_NE(error.find("an appended array's compression header is corrupt"), std::string::npos)
     << error;
-  EXPECT_LT(peak_resident_megabytes() - before, 256.0);
 }
 
 TEST(FuzzFindings, TwoCellDataArraysOfOneNameAreAnError)

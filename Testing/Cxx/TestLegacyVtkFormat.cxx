@@ -2,6 +2,7 @@
 // it must read what VTK's reader reads, and on hostile files it must give an error with the
 // line, never a crash or a huge allocation.
 #include "io/legacy_vtk_format.h"
+#include "test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -34,7 +35,6 @@
 #include <random>
 #include <string>
 
-#include <sys/resource.h>
 
 namespace
 {
@@ -44,13 +44,6 @@ vtkInformationStringVectorKey* notes_key()
 {
   static auto* key = new vtkInformationStringVectorKey("NOTES", "TopoReconLegacyVtkTest");
   return key;
-}
-
-double peak_resident_megabytes()
-{
-  rusage usage{};
-  ::getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0;
 }
 
 template <typename Array>
@@ -368,21 +361,21 @@ TEST(LegacyVtkFormat, LongStringArraysAreReadPastInBoundedMemory)
                      "s 1 200000 string\n";
   text += std::string(200000, static_cast<char>(0xC0)) + "\n";
   text += "n 1 1 int\n" + std::string("\0\0\0\x07", 4) + "\n";
-  const double before = peak_resident_megabytes();
+  const double before = tcr_test::peak_resident_megabytes();
   std::string error;
   const vtkSmartPointer<vtkPolyData> pd = tcr::parse_legacy_vtk_polydata(text, "f.vtk", &error);
   ASSERT_NE(pd, nullptr) << error;
   EXPECT_EQ(pd->GetFieldData()->GetAbstractArray("s"), nullptr);
   ASSERT_NE(pd->GetFieldData()->GetArray("n"), nullptr);
   EXPECT_EQ(pd->GetFieldData()->GetArray("n")->GetComponent(0, 0), 7.0);
-  EXPECT_LT(peak_resident_megabytes() - before, 8.0);
+  EXPECT_LT(tcr_test::peak_resident_megabytes() - before, 8.0);
 }
 
 TEST(LegacyVtkFormat, CountsBeyondTheFileAreRefusedBeforeAllocating)
 {
   // Each declares far more than its bytes can hold; none may allocate for it (the process's
   // peak resident size may not grow by more than 32 MB; the declared sizes are gigabytes).
-  const double before = peak_resident_megabytes();
+  const double before = tcr_test::peak_resident_megabytes();
   for (const std::string& text : {
          kHeader + "POINTS 1000000000 double\n0 0 0\n",
          kHeader + "POINTS 3 double\n0 0 0 1 0 0 0 1 0\nLINES 1 2000000000\n4 0 1 2 0\n",
@@ -394,7 +387,7 @@ TEST(LegacyVtkFormat, CountsBeyondTheFileAreRefusedBeforeAllocating)
     const std::string error = parse_error(text);
     EXPECT_TRUE(error.find("bytes") != std::string::npos) << error;
   }
-  EXPECT_LT(peak_resident_megabytes() - before, 32.0);
+  EXPECT_LT(tcr_test::peak_resident_megabytes() - before, 32.0);
 }
 
 TEST(LegacyVtkFormat, CorruptStructureIsAnErrorNamingTheLine)

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <sys/resource.h>
 #include <unistd.h>
 #include <sys/wait.h>
 
@@ -16,6 +18,13 @@ namespace fs = std::filesystem;
 
 namespace tcr_test
 {
+double peak_resident_megabytes()
+{
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
 std::string paper_example(const std::string& name)
 {
   const char* env = std::getenv("TOPORECON_DATA_DIR");

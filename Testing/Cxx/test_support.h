@@ -17,6 +17,10 @@ std::string temporary_folder();
 /// Writes `text` to `path` (overwriting); returns the path.
 std::string write_text(const std::string& path, const std::string& text);
 
+/// The process's peak resident size so far, in MB (getrusage): a test bounds what a step added
+/// by the difference before and after it.
+double peak_resident_megabytes();
+
 /// Runs a shell command; returns its exit code and captures stdout and stderr.
 int run_command(const std::string& command, std::string* out = nullptr, std::string* err = nullptr);
 }
