@@ -42,6 +42,10 @@ const char* const kReconstructUsage =
   "                       curves sampled finer than an eighth of the mesh edge are meshed\n"
   "                       simplified to within T mesh edges (default 0.1; 0: as they are);\n"
   "                       every curve point is still a vertex of the output\n"
+  "  --level-inset F      a contour whose levels do not reach 0.5 is cut at a level F of its\n"
+  "                       range inside its end, blended to 0.5 towards the cell's faces\n"
+  "                       (default 0.25; 0: just inside its end, as the paper, which pinches\n"
+  "                       tubes through large cells)\n"
   "  --smoothing N        refinement and fairing iterations (default 3; 0 keeps the raw tiles)\n"
   "  --fairing MODE       diffusion (default: surface-diffusion flow, smooth across the\n"
   "                       curves), taubin, fair (CGAL C1 patch), flow (mean curvature), none\n"
@@ -243,7 +247,7 @@ int reconstruct_command(const std::vector<std::string>& argv)
 {
   const Args args(argv,
     { "genus", "output", "volume", "beta", "mesh-density", "tet-volume", "curve-simplification",
-      "smoothing", "beam",
+      "level-inset", "smoothing", "beam",
       "fairing",
       "report", "plane-tolerance", "crossing-tolerance" },
     { "quiet" });
@@ -271,6 +275,9 @@ int reconstruct_command(const std::vector<std::string>& argv)
     args.get_double("tet-volume", options.exploration.exploration.mesh.maxVolumeFraction);
   options.exploration.triangulation.curveSimplification = args.get_double(
     "curve-simplification", options.exploration.triangulation.curveSimplification);
+  const double inset = args.get_double("level-inset", options.extraction.blendInset);
+  options.extraction.blendLevels = inset > 0.0;
+  options.extraction.blendInset = inset;
   options.fairing.iterations = args.get_int("smoothing", options.fairing.iterations);
   options.beamWidth = args.get_int("beam", 0);
   const std::string fairing = args.get("fairing", "diffusion");
@@ -293,10 +300,10 @@ int reconstruct_command(const std::vector<std::string>& argv)
     !(options.exploration.exploration.mesh.maxVolumeFraction > 0) || options.fairing.iterations < 0 ||
     !(options.exploration.triangulation.curveSimplification >= 0 &&
       options.exploration.triangulation.curveSimplification <= 0.5) ||
-    options.beamWidth < 0 || options.beta < 0)
+    options.beamWidth < 0 || options.beta < 0 || !(inset >= 0.0 && inset < 1.0))
   {
     throw UsageError("--mesh-density in (0, 1), --tet-volume > 0, --curve-simplification in "
-                     "[0, 0.5], --smoothing >= 0, --beam >= 0 and --beta >= 0 are required");
+                     "[0, 0.5], --level-inset in [0, 1), --smoothing >= 0, --beam >= 0 and --beta >= 0 are required");
   }
 
   std::vector<std::string> readerWarnings;

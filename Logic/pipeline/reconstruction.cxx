@@ -336,6 +336,8 @@ bool PipelineRun::surface()
     {
       return finish(ReconstructionStatus::Failed, "surfacing: " + cellErrors[c]);
     }
+    result.tilesBlended += cellTiles[c].levels == Tile::Levels::Blended ? 1 : 0;
+    result.tilesBlendRefused += cellTiles[c].levels == Tile::Levels::Refused ? 1 : 0;
     tiles.push_back(std::move(cellTiles[c]));
   }
   if (!glue_tiles(tiles, glued, result.glue, error))
@@ -550,6 +552,7 @@ std::string reconstruction_report_json(const ReconstructionResult& r, const Reco
   j["curveSimplification"] = { { "pointsLeftOut", r.curvePointsSimplified },
     { "segments", r.reinsertion.segments }, { "pointsPutBack", r.reinsertion.pointsInserted },
     { "centroidFans", r.reinsertion.centroidFans }, { "fallback", r.simplificationFallback } };
+  j["blendedLevels"] = { { "tiles", r.tilesBlended }, { "refused", r.tilesBlendRefused } };
   const GlueReport& g = r.glue;
   j["gluing"] = { { "mergedSnappedVertices", g.mergedSnappedVertices },
     { "degenerateTrianglesRemoved", g.degenerateTrianglesRemoved },

@@ -83,6 +83,10 @@ struct ReconstructionResult
   int curvePointsSimplified = 0;
   CurveReinsertionReport reinsertion;
   std::string simplificationFallback;
+  // Tiles with contours short of 0.5 cut at blended levels, and those whose blended contours
+  // changed topology and kept the paper's levels (TileExtractionOptions::blendLevels).
+  int tilesBlended = 0;
+  int tilesBlendRefused = 0;
   std::vector<StageTime> times; // in stage order
   double totalSeconds = 0.0;
 };

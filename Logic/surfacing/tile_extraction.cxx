@@ -24,6 +24,8 @@
 #include "surfacing/tile_extraction.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <unordered_map>
 
 namespace tcr
@@ -100,7 +102,8 @@ struct ContourExtraction
 {
   const TetMesh& mesh;
   const TetTopology& topology;
-  const CellContourTree& tree;
+  const std::vector<int>& nodeOfVertex; // CellContourTree::nodeOfVertex
+  const std::vector<double>& nodeValue; // CellContourTree::nodeValue, or blended values
   const TilingContour& contour;
   int contourIndex;
   const TileExtractionOptions& options;
@@ -111,12 +114,12 @@ struct ContourExtraction
   std::unordered_map<int, int> vertexOfBoundaryVertex;
 
   /// The function value of mesh vertex v.
-  double value(int v) const { return tree.nodeValue[tree.nodeOfVertex[v]]; }
+  double value(int v) const { return nodeValue[nodeOfVertex[v]]; }
   /// Whether mesh vertex v is above the contour's symbolic level.
   bool above(int v) const
   {
-    const int n = tree.nodeOfVertex[v];
-    const double x = tree.nodeValue[n];
+    const int n = nodeOfVertex[v];
+    const double x = nodeValue[n];
     return x > contour.level.value || (x == contour.level.value && n > contour.level.tieBreak);
   }
   /// Whether mesh vertex v is a boundary vertex on a section curve (a snapping target).
@@ -278,6 +281,194 @@ void ContourExtraction::cut_selected_tetrahedra(const LevelSet& levelSet,
     }
   }
 }
+
+// extract_contour on node values that may differ from the tree's (the blended levels).
+bool extract_contour_from(const TetMesh& mesh,
+  const TetTopology& topology,
+  const std::vector<int>& nodeOfVertex,
+  const std::vector<double>& nodeValue,
+  const TilingContour& contour,
+  int contourIndex,
+  const TileExtractionOptions& options,
+  Tile& tile,
+  std::string& error)
+{
+  LevelSet levelSet;
+  extract_level_set(mesh, topology, nodeOfVertex, nodeValue, contour.level, levelSet);
+  std::vector<char> selected;
+  if (!select_contour_components(levelSet, contour, contourIndex, tile.cell, selected, error))
+  {
+    return false;
+  }
+
+  ContourExtraction extraction{ mesh, topology, nodeOfVertex, nodeValue, contour, contourIndex,
+    options, tile, {}, {} };
+  extraction.index_snapped_vertices();
+  extraction.cut_selected_tetrahedra(levelSet, selected);
+  return true;
+}
+
+// psi of TileExtractionOptions::blendLevels for every mesh vertex: the distance below the
+// cell's boundary planes (the cell is convex: the nearest of its face planes), over
+// `depthFraction` of the largest; 0 on the boundary vertices, at most 1.
+std::vector<double> boundary_depth(const TetMesh& mesh, double depthFraction)
+{
+  // The face planes, each once (boundary triangles of one face share its plane).
+  std::vector<std::array<double, 4>> planes;
+  double scale = 0.0;
+  for (const auto& p : mesh.points)
+  {
+    for (const double x : p)
+    {
+      scale = std::max(scale, std::abs(x));
+    }
+  }
+  for (const auto& t : mesh.boundaryTriangles)
+  {
+    const auto& a = mesh.points[t[0]];
+    const auto& b = mesh.points[t[1]];
+    const auto& c = mesh.points[t[2]];
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    double n[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (!(length > 0.0))
+    {
+      continue;
+    }
+    const std::array<double, 4> plane = { n[0] / length, n[1] / length, n[2] / length,
+      (n[0] * a[0] + n[1] * a[1] + n[2] * a[2]) / length };
+    const bool known = std::any_of(planes.begin(), planes.end(), [&](const std::array<double, 4>& q) {
+      return plane[0] * q[0] + plane[1] * q[1] + plane[2] * q[2] > 1.0 - 1e-9 &&
+        std::abs(plane[3] - q[3]) <= 1e-9 * std::max(1.0, scale);
+    });
+    if (!known)
+    {
+      planes.push_back(plane);
+    }
+  }
+  std::vector<double> depth(mesh.points.size(), 0.0);
+  double deepest = 0.0;
+  for (std::size_t v = static_cast<std::size_t>(mesh.boundaryVertexCount); v < depth.size(); ++v)
+  {
+    const auto& x = mesh.points[v];
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& q : planes)
+    {
+      d = std::min(d, q[3] - (q[0] * x[0] + q[1] * x[1] + q[2] * x[2])); // outward normals
+    }
+    depth[v] = std::isfinite(d) ? std::max(0.0, d) : 0.0;
+    deepest = std::max(deepest, depth[v]);
+  }
+  const double full = depthFraction * deepest;
+  for (double& d : depth)
+  {
+    d = full > 0.0 ? std::min(1.0, d / full) : 0.0;
+  }
+  return depth;
+}
+
+// The components and Euler characteristic of contour k's triangles in `tile`.
+std::array<int, 2> contour_shape(const Tile& tile, int k)
+{
+  std::vector<int> parent(tile.points.size());
+  for (std::size_t i = 0; i < parent.size(); ++i)
+  {
+    parent[i] = static_cast<int>(i);
+  }
+  const auto find = [&](int x) {
+    while (parent[x] != x)
+    {
+      x = parent[x] = parent[parent[x]];
+    }
+    return x;
+  };
+  std::vector<char> used(tile.points.size(), 0);
+  std::vector<std::array<int, 2>> edges;
+  int faces = 0;
+  for (std::size_t t = 0; t < tile.triangles.size(); ++t)
+  {
+    if (tile.triangleContour[t] != k)
+    {
+      continue;
+    }
+    ++faces;
+    const auto& tri = tile.triangles[t];
+    for (int i = 0; i < 3; ++i)
+    {
+      used[tri[i]] = 1;
+      const int a = tri[i], b = tri[(i + 1) % 3];
+      edges.push_back({ std::min(a, b), std::max(a, b) });
+      parent[find(a)] = find(b);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  const int edgeCount = static_cast<int>(std::unique(edges.begin(), edges.end()) - edges.begin());
+  int vertices = 0, components = 0;
+  for (std::size_t v = 0; v < used.size(); ++v)
+  {
+    if (used[v])
+    {
+      ++vertices;
+      components += find(static_cast<int>(v)) == static_cast<int>(v) ? 1 : 0;
+    }
+  }
+  return { components, vertices - edgeCount + faces };
+}
+
+bool spans_half(const SymbolicLevel& level)
+{
+  const SymbolicLevel half;
+  return level.value == half.value && level.tieBreak == half.tieBreak;
+}
+
+// The tile again at the blended levels (TileExtractionOptions::blendLevels); false when a
+// contour is not found there or differs from `plain` in components or Euler characteristic.
+bool extract_blended_tile(const CellExploration& exploration,
+  const TetTopology& topology,
+  const CellCandidate& candidate,
+  const TileExtractionOptions& options,
+  const Tile& plain,
+  Tile& blended)
+{
+  const TetMesh& mesh = exploration.mesh;
+  const CellContourTree& tree = exploration.contourTree;
+  const std::vector<double> psi = boundary_depth(mesh, options.blendDepth);
+  blended = Tile();
+  blended.cell = plain.cell;
+  blended.contourEuler = plain.contourEuler;
+  std::vector<double> values;
+  for (std::size_t k = 0; k < candidate.contours.size(); ++k)
+  {
+    TilingContour contour = candidate.contours[k];
+    values = tree.nodeValue;
+    if (!spans_half(contour.level) && contour.topology >= 0 &&
+      contour.topology < static_cast<int>(tree.topologies.size()))
+    {
+      const ContourTopology& stretch = tree.topologies[contour.topology];
+      const double inset = options.blendInset * (stretch.high - stretch.low);
+      const double level = stretch.high < 0.5 ? stretch.high - inset : stretch.low + inset;
+      for (std::size_t v = static_cast<std::size_t>(mesh.boundaryVertexCount); v < psi.size(); ++v)
+      {
+        const int n = tree.nodeOfVertex[v];
+        if (n >= tree.regionCount)
+        {
+          values[n] = tree.nodeValue[n] - (level - 0.5) * psi[v];
+        }
+      }
+      contour.level = SymbolicLevel();
+    }
+    std::string error;
+    if (!extract_contour_from(mesh, topology, tree.nodeOfVertex, values, contour,
+          static_cast<int>(k), options, blended, error) ||
+      contour_shape(blended, static_cast<int>(k)) != contour_shape(plain, static_cast<int>(k)))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 } // namespace
 
 bool extract_contour(const TetMesh& mesh,
@@ -289,19 +480,8 @@ bool extract_contour(const TetMesh& mesh,
   Tile& tile,
   std::string& error)
 {
-  LevelSet levelSet;
-  extract_level_set(mesh, topology, tree.nodeOfVertex, tree.nodeValue, contour.level, levelSet);
-  std::vector<char> selected;
-  if (!select_contour_components(levelSet, contour, contourIndex, tile.cell, selected, error))
-  {
-    return false;
-  }
-
-  ContourExtraction extraction{ mesh, topology, tree, contour, contourIndex, options, tile, {},
-    {} };
-  extraction.index_snapped_vertices();
-  extraction.cut_selected_tetrahedra(levelSet, selected);
-  return true;
+  return extract_contour_from(mesh, topology, tree.nodeOfVertex, tree.nodeValue, contour,
+    contourIndex, options, tile, error);
 }
 
 bool extract_tile(const CellExploration& exploration,
@@ -328,6 +508,27 @@ bool extract_tile(const CellExploration& exploration,
           error))
     {
       return false;
+    }
+  }
+  // Only contours between two or more loops pinch (a tube's neck); a one-loop cap just inside
+  // its end nearly touches another contour instead, and lowering its level swelled the thin
+  // walls of a cup (volume overlap 0.72 -> 0.66). A tile with such a cap keeps the plain
+  // levels altogether, so that all its contours stay level sets of one blended family.
+  const auto offHalf = [](const TilingContour& c) { return !spans_half(c.level); };
+  if (options.blendLevels &&
+    std::any_of(candidate.contours.begin(), candidate.contours.end(), offHalf) &&
+    std::none_of(candidate.contours.begin(), candidate.contours.end(),
+      [&](const TilingContour& c) { return offHalf(c) && c.loops.size() < 2; }))
+  {
+    Tile blended;
+    if (extract_blended_tile(exploration, topology, candidate, options, tile, blended))
+    {
+      tile = std::move(blended);
+      tile.levels = Tile::Levels::Blended;
+    }
+    else
+    {
+      tile.levels = Tile::Levels::Refused;
     }
   }
   return true;

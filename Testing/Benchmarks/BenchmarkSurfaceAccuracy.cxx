@@ -4,7 +4,9 @@
 // from (shape_accuracy.h). One run per case; the figures are counters:
 //   bin/BenchmarkSurfaceAccuracy --benchmark_counters_tabular=true
 //   bin/BenchmarkSurfaceAccuracy --benchmark_filter='BM_SurfaceAccuracy/[0-9]+/[0-9]+/0/'
-//     (arguments: shape, plane set, fairing mode; mode 0 diffusion, 1 Taubin, 2 none)
+//     (arguments: shape, plane set, fairing mode, levels; mode 0 diffusion, 1 Taubin, 2 none;
+//     levels 0 blended (the default), 1 the paper's, just inside a stretch's end: the
+//     comparison of TileExtractionOptions::blendLevels, diffusion only)
 // Docs/Accuracy.md has the table. A case that does not reconstruct is reported with
 // SkipWithError and its message.
 #include "pipeline/reconstruction.h"
@@ -20,7 +22,9 @@
 namespace
 {
 const char* const kShapes[] = { "torus", "double-torus", "trefoil", "genus3", "cup", "sphere" };
-const char* const kPlanes[] = { "parallel:8", "orthogonal:3", "oblique:8:1" };
+const char* const kPlanes[] = { "parallel:8", "orthogonal:3", "oblique:8:1", "oblique:10:7",
+  "oblique:12:3" };
+const int kPlaneSets = sizeof(kPlanes) / sizeof(kPlanes[0]);
 const tcr::FairingSmoothing kModes[] = { tcr::FairingSmoothing::SurfaceDiffusion,
   tcr::FairingSmoothing::Taubin, tcr::FairingSmoothing::None };
 
@@ -29,7 +33,9 @@ void BM_SurfaceAccuracy(benchmark::State& state)
   const std::string shapeName = kShapes[state.range(0)];
   const std::string planes = kPlanes[state.range(1)];
   const tcr::FairingSmoothing mode = kModes[state.range(2)];
-  state.SetLabel(shapeName + " " + planes + " " + tcr::to_string(mode));
+  const bool paperLevels = state.range(3) == 1;
+  state.SetLabel(shapeName + " " + planes + " " + tcr::to_string(mode) +
+    (paperLevels ? " paper-levels" : ""));
   std::string error;
   const tcr::ImplicitShape shape = tcr::make_shape(shapeName, &error);
   tcr::SliceOptions slicing;
@@ -43,6 +49,7 @@ void BM_SurfaceAccuracy(benchmark::State& state)
   tcr::ReconstructionOptions options;
   options.genus = shape.genus;
   options.fairing.smoothing = mode;
+  options.extraction.blendLevels = !paperLevels;
   if (mode == tcr::FairingSmoothing::None)
   {
     options.fairing.iterations = 0;
@@ -78,9 +85,12 @@ void cases(benchmark::internal::Benchmark* b)
   {
     for (int s = 0; s < 6; ++s)
     {
-      for (int p = 0; p < 3; ++p)
+      for (int p = 0; p < kPlaneSets; ++p)
       {
-        b->Args({ s, p, m });
+        for (int levels = 0; levels < (m == 0 ? 2 : 1); ++levels)
+        {
+          b->Args({ s, p, m, levels });
+        }
       }
     }
   }

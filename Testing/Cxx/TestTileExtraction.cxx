@@ -14,6 +14,8 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <iostream>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -370,4 +372,73 @@ TEST(TileExtraction, UnknownLoopsAreAnError)
   EXPECT_FALSE(tcr::extract_tile(e, wrong, 3, {}, tile, error));
   EXPECT_NE(error.find("cell 3"), std::string::npos) << error;
   EXPECT_NE(error.find("loops {5}"), std::string::npos) << error;
+}
+
+namespace
+{
+// The tile's smallest distance from the box's axis (x = y = 0.5) between a third and two
+// thirds of its height: the radius of a tube's neck.
+double neck_radius(const tcr::Tile& tile, double height)
+{
+  double radius = std::numeric_limits<double>::infinity();
+  for (const auto& p : tile.points)
+  {
+    if (p[2] > height / 3.0 && p[2] < 2.0 * height / 3.0)
+    {
+      radius = std::min(radius, std::hypot(p[0] - 0.5, p[1] - 0.5));
+    }
+  }
+  return radius;
+}
+} // namespace
+
+// Discs at the two ends of a tall box: the random walk's tube between them is only found
+// below 0.5 (its arc ends at the saddle in the middle where the two caps meet), and at the
+// paper's level just inside that end its neck is a thread. The blended level gives the same
+// cylinder (loops, Euler characteristic) with a neck of the curves' order; the caps candidate
+// (one loop each) keeps the paper's levels.
+TEST(TileExtraction, ATubeShortOfHalfIsNotPinchedAtItsSaddle)
+{
+  const double height = 0.8; // the tube's arc ends at 0.32
+  const tcr::CellBoundary boundary = tcr::box_cell_boundary(
+    { 0, 0, 0 }, { 1, 1, height }, 10, { { 4, 0.5, 0.5, 0.3 }, { 5, 0.5, 0.5, 0.3 } });
+  tcr::CellExploration e;
+  tcr::explore_cell(boundary, tcr::ExplorationOptions(), {}, e);
+  ASSERT_TRUE(e.ok) << e.error;
+  const tcr::CellCandidate* tube = find_candidate(e, { { 0, 1 } });
+  ASSERT_NE(tube, nullptr);
+  ASSERT_LT(tube->contours[0].level.value, 0.5) << "the fixture's tube must not reach 0.5";
+
+  tcr::TileExtractionOptions paper;
+  paper.blendLevels = false;
+  tcr::Tile plain, blended;
+  std::string error;
+  ASSERT_TRUE(tcr::extract_tile(e, *tube, 0, paper, plain, error)) << error;
+  ASSERT_TRUE(tcr::extract_tile(e, *tube, 0, {}, blended, error)) << error;
+  EXPECT_EQ(plain.levels, tcr::Tile::Levels::Plain);
+  ASSERT_EQ(blended.levels, tcr::Tile::Levels::Blended);
+  check_snapped_vertices(blended, e.mesh);
+  for (const tcr::Tile* tile : { &plain, &blended })
+  {
+    tcr::GluedSurface cleaned;
+    tcr::GlueReport report;
+    tcr::merge_tiles({ *tile }, cleaned, report);
+    EXPECT_EQ(report.check.components, 1);
+    EXPECT_EQ(report.check.euler, 0) << "an open cylinder";
+    EXPECT_TRUE(report.check.manifold());
+    EXPECT_TRUE(report.check.oriented());
+  }
+  const double thin = neck_radius(plain, height), thick = neck_radius(blended, height);
+  std::cout << "[figures] neck radius: paper's level " << thin << ", blended " << thick
+            << " (curves 0.3)\n";
+  EXPECT_LT(thin, 0.05) << "the fixture must pinch at the paper's level";
+  EXPECT_GT(thick, 4.0 * thin);
+  EXPECT_GT(thick, 0.1);
+  EXPECT_LT(thick, 0.5) << "inside the box";
+
+  const tcr::CellCandidate* caps = find_candidate(e, { { 0 }, { 1 } });
+  ASSERT_NE(caps, nullptr);
+  tcr::Tile capTile;
+  ASSERT_TRUE(tcr::extract_tile(e, *caps, 0, {}, capTile, error)) << error;
+  EXPECT_EQ(capTile.levels, tcr::Tile::Levels::Plain);
 }
