@@ -96,6 +96,8 @@ int vtkTopologyConstrainedReconstruction::RequestData(
   options.validation.crossingTolerance = this->CrossingTolerance;
   options.exploration.triangulation.density = this->MeshDensity;
   options.exploration.triangulation.curveSimplification = this->CurveSimplification;
+  options.extraction.blendLevels = this->LevelInset > 0.0;
+  options.extraction.blendInset = this->LevelInset;
   options.exploration.exploration.mesh.maxVolumeFraction = this->TetVolumeFraction;
   options.fairing.iterations = this->SmoothingIterations;
 
@@ -151,6 +153,7 @@ void vtkTopologyConstrainedReconstruction::PrintSelf(ostream& os, vtkIndent inde
   os << indent << "Beta: " << this->Beta << "\n";
   os << indent << "MeshDensity: " << this->MeshDensity << "\n";
   os << indent << "CurveSimplification: " << this->CurveSimplification << "\n";
+  os << indent << "LevelInset: " << this->LevelInset << "\n";
   os << indent << "TetVolumeFraction: " << this->TetVolumeFraction << "\n";
   os << indent << "BeamWidth: " << this->BeamWidth << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";

@@ -92,6 +92,14 @@ public:
   ///@}
 
   ///@{
+  /// A tube whose levels do not reach 0.5 is cut this fraction of its range inside its end,
+  /// blended to 0.5 towards the cell's faces, instead of just inside its end as in the paper
+  /// (which pinches it to a thread in large cells); 0 gives the paper's levels. Default 0.25.
+  vtkSetClampMacro(LevelInset, double, 0.0, 0.95);
+  vtkGetMacro(LevelInset, double);
+  ///@}
+
+  ///@{
   /// Largest tetrahedron as a fraction of its cell's volume (TetGen -a). Default 5e-4.
   vtkSetClampMacro(TetVolumeFraction, double, 1e-7, 1.0);
   vtkGetMacro(TetVolumeFraction, double);
@@ -147,6 +155,7 @@ protected:
   double Beta = 100.0;
   double MeshDensity = 0.04;
   double CurveSimplification = 0.1;
+  double LevelInset = 0.25;
   double TetVolumeFraction = 5e-4;
   int BeamWidth = 0;
   int SmoothingIterations = 3;

@@ -179,3 +179,37 @@ TEST(vtkTopologyConstrainedReconstruction, LabelSelectsOneMaterialOfSeveral)
     ASSERT_GT(x.x(), 0.0) << "only the torus, which stands right of the sphere";
   }
 }
+
+namespace
+{
+// The number after "tiles" in the report's blendedLevels object, -1 when absent.
+int blended_tiles(const std::string& report)
+{
+  const std::size_t section = report.find("\"blendedLevels\"");
+  const std::size_t key = section == std::string::npos ? section : report.find("\"tiles\":", section);
+  return key == std::string::npos ? -1 : std::stoi(report.substr(key + 8));
+}
+} // namespace
+
+// LevelInset reaches the surfacing: the torus on 8 oblique planes has a tube short of 0.5 in
+// a large cell (nearly pinched at the paper's level); 0 gives the paper's levels.
+TEST(vtkTopologyConstrainedReconstruction, LevelInsetZeroGivesThePapersLevels)
+{
+  const vtkSmartPointer<vtkPolyData> curves = sliced_polydata("torus", "oblique:8:1");
+  int tiles[2] = { -1, -1 };
+  for (const double inset : { 0.25, 0.0 })
+  {
+    vtkNew<vtkTopologyConstrainedReconstruction> filter;
+    Events events(filter);
+    filter->SetInputData(curves);
+    filter->SetTargetGenus(1);
+    EXPECT_DOUBLE_EQ(filter->GetLevelInset(), 0.25) << "the default";
+    filter->SetLevelInset(inset);
+    filter->Update();
+    ASSERT_EQ(events.errors, 0) << filter->GetLastError();
+    EXPECT_EQ(filter->GetAchievedGenus(), 1);
+    tiles[inset > 0.0 ? 0 : 1] = blended_tiles(filter->GetReport());
+  }
+  EXPECT_GE(tiles[0], 1);
+  EXPECT_EQ(tiles[1], 0);
+}
