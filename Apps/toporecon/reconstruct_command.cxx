@@ -300,10 +300,10 @@ int reconstruct_command(const std::vector<std::string>& argv)
     !(options.exploration.exploration.mesh.maxVolumeFraction > 0) || options.fairing.iterations < 0 ||
     !(options.exploration.triangulation.curveSimplification >= 0 &&
       options.exploration.triangulation.curveSimplification <= 0.5) ||
-    options.beamWidth < 0 || options.beta < 0 || !(inset >= 0.0 && inset < 1.0))
+    options.beamWidth < 0 || options.beta < 0 || !(inset >= 0.0 && inset <= 0.95))
   {
     throw UsageError("--mesh-density in (0, 1), --tet-volume > 0, --curve-simplification in "
-                     "[0, 0.5], --level-inset in [0, 1), --smoothing >= 0, --beam >= 0 and --beta >= 0 are required");
+                     "[0, 0.5], --level-inset in [0, 0.95], --smoothing >= 0, --beam >= 0 and --beta >= 0 are required");
   }
 
   std::vector<std::string> readerWarnings;

@@ -342,7 +342,38 @@ bool PipelineRun::surface()
   }
   if (!glue_tiles(tiles, glued, result.glue, error))
   {
-    return finish(ReconstructionStatus::Failed, "gluing the tiles: " + error);
+    // Blended tiles are checked one by one (tile_extraction.h), the glue step's repairs were
+    // found on the paper's levels: before giving up, the blended cells go back to those.
+    if (result.tilesBlended == 0)
+    {
+      return finish(ReconstructionStatus::Failed, "gluing the tiles: " + error);
+    }
+    TileExtractionOptions paperLevels = options.extraction;
+    paperLevels.blendLevels = false;
+    for (Tile& tile : tiles)
+    {
+      if (tile.levels == Tile::Levels::Blended)
+      {
+        const int c = tile.cell;
+        const CellCandidate& chosen = exploration.cells[c].candidates[result.selection.chosen[c]];
+        std::string cellError;
+        if (!extract_tile(exploration.cells[c], chosen, c, paperLevels, tile, cellError))
+        {
+          return finish(ReconstructionStatus::Failed, "surfacing: " + cellError);
+        }
+        tile.levels = Tile::Levels::Refused;
+      }
+    }
+    result.warnings.push_back("gluing the tiles failed with " + std::to_string(result.tilesBlended) +
+      " tiles at blended levels (" + error + "); they were cut at the paper's levels instead");
+    result.tilesBlendRefused += result.tilesBlended;
+    result.tilesBlended = 0;
+    result.glue = GlueReport();
+    glued = GluedSurface();
+    if (!glue_tiles(tiles, glued, result.glue, error))
+    {
+      return finish(ReconstructionStatus::Failed, "gluing the tiles: " + error);
+    }
   }
   if (!reinsert_curve_points(exploration.triangulation.simplified, glued, result.reinsertion, error))
   {

@@ -282,7 +282,12 @@ void ContourExtraction::cut_selected_tetrahedra(const LevelSet& levelSet,
   }
 }
 
-// extract_contour on node values that may differ from the tree's (the blended levels).
+// The Euler characteristic and boundary curves of each level-set component a contour is made
+// of, sorted: its topology as the exploration measured it (combinatorial, before snapping).
+using ComponentShapes = std::vector<std::array<int, 2>>;
+
+// extract_contour on node values that may differ from the tree's (the blended levels);
+// `shapes`, when given, receives the contour's ComponentShapes.
 bool extract_contour_from(const TetMesh& mesh,
   const TetTopology& topology,
   const std::vector<int>& nodeOfVertex,
@@ -291,7 +296,8 @@ bool extract_contour_from(const TetMesh& mesh,
   int contourIndex,
   const TileExtractionOptions& options,
   Tile& tile,
-  std::string& error)
+  std::string& error,
+  ComponentShapes* shapes = nullptr)
 {
   LevelSet levelSet;
   extract_level_set(mesh, topology, nodeOfVertex, nodeValue, contour.level, levelSet);
@@ -299,6 +305,18 @@ bool extract_contour_from(const TetMesh& mesh,
   if (!select_contour_components(levelSet, contour, contourIndex, tile.cell, selected, error))
   {
     return false;
+  }
+  if (shapes)
+  {
+    shapes->clear();
+    for (std::size_t c = 0; c < selected.size(); ++c)
+    {
+      if (selected[c])
+      {
+        shapes->push_back({ levelSet.components[c].euler(), levelSet.components[c].boundaryCurves });
+      }
+    }
+    std::sort(shapes->begin(), shapes->end());
   }
 
   ContourExtraction extraction{ mesh, topology, nodeOfVertex, nodeValue, contour, contourIndex,
@@ -332,9 +350,11 @@ std::vector<double> boundary_depth(const TetMesh& mesh, double depthFraction)
     const double w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
     double n[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
     const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (!(length > 0.0))
+    const double sides = std::sqrt((u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) *
+      (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]));
+    if (!(length > 1e-8 * sides))
     {
-      continue;
+      continue; // a sliver's normal is rounding: its plane could cut the cell
     }
     const std::array<double, 4> plane = { n[0] / length, n[1] / length, n[2] / length,
       (n[0] * a[0] + n[1] * a[1] + n[2] * a[2]) / length };
@@ -368,54 +388,6 @@ std::vector<double> boundary_depth(const TetMesh& mesh, double depthFraction)
   return depth;
 }
 
-// The components and Euler characteristic of contour k's triangles in `tile`.
-std::array<int, 2> contour_shape(const Tile& tile, int k)
-{
-  std::vector<int> parent(tile.points.size());
-  for (std::size_t i = 0; i < parent.size(); ++i)
-  {
-    parent[i] = static_cast<int>(i);
-  }
-  const auto find = [&](int x) {
-    while (parent[x] != x)
-    {
-      x = parent[x] = parent[parent[x]];
-    }
-    return x;
-  };
-  std::vector<char> used(tile.points.size(), 0);
-  std::vector<std::array<int, 2>> edges;
-  int faces = 0;
-  for (std::size_t t = 0; t < tile.triangles.size(); ++t)
-  {
-    if (tile.triangleContour[t] != k)
-    {
-      continue;
-    }
-    ++faces;
-    const auto& tri = tile.triangles[t];
-    for (int i = 0; i < 3; ++i)
-    {
-      used[tri[i]] = 1;
-      const int a = tri[i], b = tri[(i + 1) % 3];
-      edges.push_back({ std::min(a, b), std::max(a, b) });
-      parent[find(a)] = find(b);
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  const int edgeCount = static_cast<int>(std::unique(edges.begin(), edges.end()) - edges.begin());
-  int vertices = 0, components = 0;
-  for (std::size_t v = 0; v < used.size(); ++v)
-  {
-    if (used[v])
-    {
-      ++vertices;
-      components += find(static_cast<int>(v)) == static_cast<int>(v) ? 1 : 0;
-    }
-  }
-  return { components, vertices - edgeCount + faces };
-}
-
 bool spans_half(const SymbolicLevel& level)
 {
   const SymbolicLevel half;
@@ -423,12 +395,14 @@ bool spans_half(const SymbolicLevel& level)
 }
 
 // The tile again at the blended levels (TileExtractionOptions::blendLevels); false when a
-// contour is not found there or differs from `plain` in components or Euler characteristic.
+// contour is not found there or its components differ from `plainShapes` (per contour) in
+// number, Euler characteristic or boundary curves.
 bool extract_blended_tile(const CellExploration& exploration,
   const TetTopology& topology,
   const CellCandidate& candidate,
   const TileExtractionOptions& options,
   const Tile& plain,
+  const std::vector<ComponentShapes>& plainShapes,
   Tile& blended)
 {
   const TetMesh& mesh = exploration.mesh;
@@ -459,9 +433,10 @@ bool extract_blended_tile(const CellExploration& exploration,
       contour.level = SymbolicLevel();
     }
     std::string error;
+    ComponentShapes shapes;
     if (!extract_contour_from(mesh, topology, tree.nodeOfVertex, values, contour,
-          static_cast<int>(k), options, blended, error) ||
-      contour_shape(blended, static_cast<int>(k)) != contour_shape(plain, static_cast<int>(k)))
+          static_cast<int>(k), options, blended, error, &shapes) ||
+      shapes != plainShapes[k])
     {
       return false;
     }
@@ -494,18 +469,14 @@ bool extract_tile(const CellExploration& exploration,
 {
   tile = Tile();
   tile.cell = cell;
+  std::vector<ComponentShapes> shapes(candidate.contours.size());
   for (std::size_t k = 0; k < candidate.contours.size(); ++k)
   {
     const TilingContour& contour = candidate.contours[k];
     tile.contourEuler.push_back(2 - 2 * contour.genus - static_cast<int>(contour.loops.size()));
-    if (!extract_contour(exploration.mesh,
-          topology,
-          exploration.contourTree,
-          candidate.contours[k],
-          static_cast<int>(k),
-          options,
-          tile,
-          error))
+    if (!extract_contour_from(exploration.mesh, topology, exploration.contourTree.nodeOfVertex,
+          exploration.contourTree.nodeValue, contour, static_cast<int>(k), options, tile, error,
+          &shapes[k]))
     {
       return false;
     }
@@ -521,7 +492,7 @@ bool extract_tile(const CellExploration& exploration,
       [&](const TilingContour& c) { return offHalf(c) && c.loops.size() < 2; }))
   {
     Tile blended;
-    if (extract_blended_tile(exploration, topology, candidate, options, tile, blended))
+    if (extract_blended_tile(exploration, topology, candidate, options, tile, shapes, blended))
     {
       tile = std::move(blended);
       tile.levels = Tile::Levels::Blended;

@@ -395,8 +395,8 @@ double neck_radius(const tcr::Tile& tile, double height)
 // Discs at the two ends of a tall box: the random walk's tube between them is only found
 // below 0.5 (its arc ends at the saddle in the middle where the two caps meet), and at the
 // paper's level just inside that end its neck is a thread. The blended level gives the same
-// cylinder (loops, Euler characteristic) with a neck of the curves' order; the caps candidate
-// (one loop each) keeps the paper's levels.
+// cylinder (loops, Euler characteristic) on the same curve vertices, with a neck of the
+// curves' order.
 TEST(TileExtraction, ATubeShortOfHalfIsNotPinchedAtItsSaddle)
 {
   const double height = 0.8; // the tube's arc ends at 0.32
@@ -436,9 +436,19 @@ TEST(TileExtraction, ATubeShortOfHalfIsNotPinchedAtItsSaddle)
   EXPECT_GT(thick, 0.1);
   EXPECT_LT(thick, 0.5) << "inside the box";
 
-  const tcr::CellCandidate* caps = find_candidate(e, { { 0 }, { 1 } });
-  ASSERT_NE(caps, nullptr);
-  tcr::Tile capTile;
-  ASSERT_TRUE(tcr::extract_tile(e, *caps, 0, {}, capTile, error)) << error;
-  EXPECT_EQ(capTile.levels, tcr::Tile::Levels::Plain);
+  // The faces are untouched: the same snapped curve vertices, and no interpolated vertex on a
+  // boundary edge in either tile.
+  const auto snapped = [](const tcr::Tile& tile) {
+    std::set<int> s;
+    for (const int b : tile.vertexBoundaryVertex)
+    {
+      if (b >= 0)
+      {
+        s.insert(b);
+      }
+    }
+    return s;
+  };
+  EXPECT_EQ(snapped(blended), snapped(plain));
+  EXPECT_EQ(blended.unsnappedBoundaryCrossings, 0);
 }
