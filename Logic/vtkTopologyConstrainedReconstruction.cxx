@@ -96,7 +96,6 @@ int vtkTopologyConstrainedReconstruction::RequestData(
   options.validation.crossingTolerance = this->CrossingTolerance;
   options.exploration.triangulation.density = this->MeshDensity;
   options.exploration.triangulation.curveSimplification = this->CurveSimplification;
-  options.extraction.blendLevels = this->LevelInset > 0.0;
   options.extraction.blendInset = this->LevelInset;
   options.exploration.exploration.mesh.maxVolumeFraction = this->TetVolumeFraction;
   options.fairing.iterations = this->SmoothingIterations;

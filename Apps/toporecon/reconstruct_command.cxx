@@ -276,7 +276,6 @@ int reconstruct_command(const std::vector<std::string>& argv)
   options.exploration.triangulation.curveSimplification = args.get_double(
     "curve-simplification", options.exploration.triangulation.curveSimplification);
   const double inset = args.get_double("level-inset", options.extraction.blendInset);
-  options.extraction.blendLevels = inset > 0.0;
   options.extraction.blendInset = inset;
   options.fairing.iterations = args.get_int("smoothing", options.fairing.iterations);
   options.beamWidth = args.get_int("beam", 0);

@@ -349,7 +349,7 @@ bool PipelineRun::surface()
       return finish(ReconstructionStatus::Failed, "gluing the tiles: " + error);
     }
     TileExtractionOptions paperLevels = options.extraction;
-    paperLevels.blendLevels = false;
+    paperLevels.blendInset = 0.0;
     for (Tile& tile : tiles)
     {
       if (tile.levels == Tile::Levels::Blended)

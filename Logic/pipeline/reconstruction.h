@@ -84,7 +84,7 @@ struct ReconstructionResult
   CurveReinsertionReport reinsertion;
   std::string simplificationFallback;
   // Tiles with contours short of 0.5 cut at blended levels, and those whose blended contours
-  // changed topology and kept the paper's levels (TileExtractionOptions::blendLevels).
+  // changed topology and kept the paper's levels (TileExtractionOptions::blendInset).
   int tilesBlended = 0;
   int tilesBlendRefused = 0;
   std::vector<StageTime> times; // in stage order

@@ -326,21 +326,14 @@ bool extract_contour_from(const TetMesh& mesh,
   return true;
 }
 
-// psi of TileExtractionOptions::blendLevels for every mesh vertex: the distance below the
+// psi of TileExtractionOptions::blendInset for every mesh vertex: the distance below the
 // cell's boundary planes (the cell is convex: the nearest of its face planes), over
 // `depthFraction` of the largest; 0 on the boundary vertices, at most 1.
 std::vector<double> boundary_depth(const TetMesh& mesh, double depthFraction)
 {
-  // The face planes, each once (boundary triangles of one face share its plane).
+  // The face planes, each once (boundary triangles of one face share its plane; two faces of a
+  // convex cell never share an outward normal, so the normal alone tells them apart).
   std::vector<std::array<double, 4>> planes;
-  double scale = 0.0;
-  for (const auto& p : mesh.points)
-  {
-    for (const double x : p)
-    {
-      scale = std::max(scale, std::abs(x));
-    }
-  }
   for (const auto& t : mesh.boundaryTriangles)
   {
     const auto& a = mesh.points[t[0]];
@@ -359,8 +352,7 @@ std::vector<double> boundary_depth(const TetMesh& mesh, double depthFraction)
     const std::array<double, 4> plane = { n[0] / length, n[1] / length, n[2] / length,
       (n[0] * a[0] + n[1] * a[1] + n[2] * a[2]) / length };
     const bool known = std::any_of(planes.begin(), planes.end(), [&](const std::array<double, 4>& q) {
-      return plane[0] * q[0] + plane[1] * q[1] + plane[2] * q[2] > 1.0 - 1e-9 &&
-        std::abs(plane[3] - q[3]) <= 1e-9 * std::max(1.0, scale);
+      return plane[0] * q[0] + plane[1] * q[1] + plane[2] * q[2] > 1.0 - 1e-9;
     });
     if (!known)
     {
@@ -394,7 +386,7 @@ bool spans_half(const SymbolicLevel& level)
   return level.value == half.value && level.tieBreak == half.tieBreak;
 }
 
-// The tile again at the blended levels (TileExtractionOptions::blendLevels); false when a
+// The tile again at the blended levels (TileExtractionOptions::blendInset); false when a
 // contour is not found there or its components differ from `plainShapes` (per contour) in
 // number, Euler characteristic or boundary curves.
 bool extract_blended_tile(const CellExploration& exploration,
@@ -411,14 +403,21 @@ bool extract_blended_tile(const CellExploration& exploration,
   blended = Tile();
   blended.cell = plain.cell;
   blended.contourEuler = plain.contourEuler;
-  std::vector<double> values;
+  std::vector<double> values; // blended node values (contours at 0.5 use the tree's own)
   for (std::size_t k = 0; k < candidate.contours.size(); ++k)
   {
     TilingContour contour = candidate.contours[k];
-    values = tree.nodeValue;
-    if (!spans_half(contour.level) && contour.topology >= 0 &&
-      contour.topology < static_cast<int>(tree.topologies.size()))
+    const bool blend = !spans_half(contour.level);
+    if (blend)
     {
+      if (contour.topology < 0 || contour.topology >= static_cast<int>(tree.topologies.size()))
+      {
+        return false; // no stretch to blend within: the paper's levels
+      }
+      if (values.empty())
+      {
+        values = tree.nodeValue; // region nodes keep theirs; every interior node is set below
+      }
       const ContourTopology& stretch = tree.topologies[contour.topology];
       const double inset = options.blendInset * (stretch.high - stretch.low);
       const double level = stretch.high < 0.5 ? stretch.high - inset : stretch.low + inset;
@@ -434,8 +433,8 @@ bool extract_blended_tile(const CellExploration& exploration,
     }
     std::string error;
     ComponentShapes shapes;
-    if (!extract_contour_from(mesh, topology, tree.nodeOfVertex, values, contour,
-          static_cast<int>(k), options, blended, error, &shapes) ||
+    if (!extract_contour_from(mesh, topology, tree.nodeOfVertex, blend ? values : tree.nodeValue,
+          contour, static_cast<int>(k), options, blended, error, &shapes) ||
       shapes != plainShapes[k])
     {
       return false;
@@ -486,7 +485,7 @@ bool extract_tile(const CellExploration& exploration,
   // walls of a cup (volume overlap 0.72 -> 0.66). A tile with such a cap keeps the plain
   // levels altogether, so that all its contours stay level sets of one blended family.
   const auto offHalf = [](const TilingContour& c) { return !spans_half(c.level); };
-  if (options.blendLevels &&
+  if (options.blendInset > 0.0 &&
     std::any_of(candidate.contours.begin(), candidate.contours.end(), offHalf) &&
     std::none_of(candidate.contours.begin(), candidate.contours.end(),
       [&](const TilingContour& c) { return offHalf(c) && c.loops.size() < 2; }))

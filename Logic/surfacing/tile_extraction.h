@@ -51,13 +51,13 @@ struct TileExtractionOptions
   double delta = 1e-3;
   // Contours whose stretch does not reach 0.5 sit at a level just inside its end (paper
   // Sec. 4.3), next to the critical point where the contour changes: a tube through a cell is
-  // pinched to a thread there. With blendLevels such a contour is extracted instead at the
+  // pinched to a thread there. With blendInset > 0 such a contour is extracted instead at the
   // level 0.5 + (l' - 0.5) psi(x), psi the depth below the cell boundary (0 on it, 1 from
-  // blendDepth of the cell's largest depth on), l' blendInset of the stretch inside its end;
+  // blendDepth of the cell's largest depth on), l' blendInset of the stretch inside its end
+  // (0: the paper's levels);
   // kept only when it has the same loops, components and Euler characteristic, else the plain
   // level (the whole tile falls back, so its contours cannot cross). Only contours with two or
   // more loops are blended (a tile with a one-loop contour short of 0.5 keeps the plain levels).
-  bool blendLevels = true;
   double blendInset = 0.25;
   double blendDepth = 0.5;
 };
@@ -86,7 +86,7 @@ struct Tile
   // Per contour (CellCandidate::contours): 2 - 2 genus - loops, the Euler characteristic the
   // selection counted; the glue step checks pinched vertices against it.
   std::vector<int> contourEuler;
-  // TileExtractionOptions::blendLevels: Plain when every contour is at 0.5 (or blending is
+  // TileExtractionOptions::blendInset: Plain when every contour is at 0.5 (or blending is
   // off), Blended, or Refused (the blended contours differed in topology: the plain levels).
   enum class Levels
   {

@@ -6,7 +6,7 @@
 //   bin/BenchmarkSurfaceAccuracy --benchmark_filter='BM_SurfaceAccuracy/[0-9]+/[0-9]+/0/'
 //     (arguments: shape, plane set, fairing mode, levels; mode 0 diffusion, 1 Taubin, 2 none;
 //     levels 0 blended (the default), 1 the paper's, just inside a stretch's end: the
-//     comparison of TileExtractionOptions::blendLevels, diffusion only)
+//     comparison of TileExtractionOptions::blendInset, diffusion only)
 // Docs/Accuracy.md has the table. A case that does not reconstruct is reported with
 // SkipWithError and its message.
 #include "pipeline/reconstruction.h"
@@ -49,7 +49,10 @@ void BM_SurfaceAccuracy(benchmark::State& state)
   tcr::ReconstructionOptions options;
   options.genus = shape.genus;
   options.fairing.smoothing = mode;
-  options.extraction.blendLevels = !paperLevels;
+  if (paperLevels)
+  {
+    options.extraction.blendInset = 0.0;
+  }
   if (mode == tcr::FairingSmoothing::None)
   {
     options.fairing.iterations = 0;

@@ -410,7 +410,7 @@ TEST(TileExtraction, ATubeShortOfHalfIsNotPinchedAtItsSaddle)
   ASSERT_LT(tube->contours[0].level.value, 0.5) << "the fixture's tube must not reach 0.5";
 
   tcr::TileExtractionOptions paper;
-  paper.blendLevels = false;
+  paper.blendInset = 0.0;
   tcr::Tile plain, blended;
   std::string error;
   ASSERT_TRUE(tcr::extract_tile(e, *tube, 0, paper, plain, error)) << error;
