@@ -147,6 +147,7 @@ struct PipelineRun
   ArrangementExploration exploration;
   GluedSurface glued;
   bool exactCurves = false; // the fallback run: dense curves meshed as they are
+  bool fairingChecked = false; // result.fairing.output is the check of result.surface
 
   bool finish(ReconstructionStatus status, const std::string& message)
   {
@@ -412,6 +413,7 @@ bool PipelineRun::fair()
   std::string error;
   if (fair_surface(glued, fairing, result.surface, result.fairing, error))
   {
+    fairingChecked = true;
     if (p.cancelled)
     {
       return cancelled();
@@ -453,7 +455,16 @@ bool PipelineRun::check()
     checkOptions.curveVertices.insert(checkOptions.curveVertices.end(), c.points.begin(), c.points.end());
   }
   checkOptions.curveTolerance = 1e-9 * std::max(result.validation.diagonal, 1e-300);
+  // The fairing's last check tested this very surface for intersections (the costly part of
+  // the checks: a third of a second on 130 k triangles); its count is taken over.
+  const bool tested = fairingChecked && checkOptions.selfIntersections &&
+    result.fairing.output.selfIntersections >= 0;
+  checkOptions.selfIntersections = checkOptions.selfIntersections && !tested;
   result.check = check_surface(result.surface.surface, checkOptions);
+  if (tested)
+  {
+    result.check.selfIntersections = result.fairing.output.selfIntersections;
+  }
   timed("check", start);
   const std::string problem = result.check.problem(options.genus);
   if (!problem.empty())

@@ -106,7 +106,8 @@ void repair_step_defects(const std::vector<std::array<int, 3>>& triangles,
   const std::vector<Eigen::Vector3d>& before,
   std::vector<Eigen::Vector3d>& after,
   const IntersectionRepairOptions& options,
-  IntersectionRepairReport& report)
+  IntersectionRepairReport& report,
+  const std::vector<std::pair<int, int>>* beforePairs)
 {
   report = IntersectionRepairReport();
   const std::size_t nv = after.size();
@@ -118,11 +119,26 @@ void repair_step_defects(const std::vector<std::array<int, 3>>& triangles,
   const double meanArea = triangles.empty() ? 0.0 : areaSum / static_cast<double>(triangles.size());
 
   // Cheap exit first: most steps make no defect at all, and then before's pairs are not needed.
+  // With before's pairs known, a step that moved under a quarter of the triangles is tested
+  // where it moved only.
   IntersectionTester tester;
-  Defects defects = test_step(triangles, before, after, meanArea, options, tester, nullptr, {});
+  std::vector<int> stepMoved;
+  for (std::size_t t = 0; beforePairs && t < triangles.size(); ++t)
+  {
+    const std::array<int, 3>& tri = triangles[t];
+    if (after[tri[0]] != before[tri[0]] || after[tri[1]] != before[tri[1]] || after[tri[2]] != before[tri[2]])
+    {
+      stepMoved.push_back(static_cast<int>(t));
+    }
+  }
+  const bool local = beforePairs && 4 * stepMoved.size() < triangles.size() && tester.build(after, triangles);
+  Defects defects = local
+    ? test_step(triangles, before, after, meanArea, options, tester, &stepMoved, *beforePairs)
+    : test_step(triangles, before, after, meanArea, options, tester, nullptr, {});
   classify(defects, nullptr);
   report.checked = defects.checked;
   report.pairsAfter = defects.pairs;
+  report.pairs = defects.pairList;
   if (defects.triangles.empty())
   {
     return;
@@ -132,6 +148,7 @@ void repair_step_defects(const std::vector<std::array<int, 3>>& triangles,
   classify(defects, allowed); // `after` is unchanged: its pairs are known already
   report.defects = defects.count;
   report.pairsAfter = defects.pairs;
+  report.pairs = defects.pairList;
   if (defects.triangles.empty())
   {
     return;
@@ -212,19 +229,16 @@ void repair_step_defects(const std::vector<std::array<int, 3>>& triangles,
     }
   }
   report.rounds = round;
-  if (undoneAll)
+  report.pairs.clear();
+  if (undoneAll && allowed)
   {
-    TrianglePairs pairs;
-    if (allowed)
-    {
-      allowed->all_pairs(pairs);
-    }
-    report.pairsAfter = static_cast<int>(pairs.size());
+    allowed->all_pairs(report.pairs);
   }
-  else
+  else if (!undoneAll)
   {
-    report.pairsAfter = defects.pairs;
+    report.pairs = defects.pairList;
   }
+  report.pairsAfter = static_cast<int>(report.pairs.size());
   for (std::size_t v = 0; v < nv; ++v)
   {
     if (keep[v] < 1.0 && stepped[v] != before[v])

@@ -37,6 +37,7 @@ struct IntersectionRepairReport
   int verticesReverted = 0; // of those, the ones sent all the way back
   bool checked = true;      // false when the intersection test could not run
   int pairsAfter = 0;       // intersecting pairs of the repaired `after` (those before had)
+  std::vector<std::pair<int, int>> pairs; // and the pairs themselves (smaller, larger), sorted
 };
 
 /// Repairs the defects that moving `triangles` from `before` to `after` made, changing only
@@ -46,11 +47,15 @@ struct IntersectionRepairReport
 /// @param[in,out] after  #V positions after the step, repaired
 /// @param[in] options  damping rounds, ring size, thresholds
 /// @param[out] report  what was found and how many vertices were sent back
+/// @param[in] beforePairs  the intersecting pairs of `before` (sorted), when the caller knows
+///   them: a step that moved few vertices is then tested where it moved only (the unfolding's
+///   local rounds), not over the whole surface. The result is the same.
 VTKTOPORECONLOGIC_EXPORT void repair_step_defects(const std::vector<std::array<int, 3>>& triangles,
   const std::vector<Eigen::Vector3d>& before,
   std::vector<Eigen::Vector3d>& after,
   const IntersectionRepairOptions& options,
-  IntersectionRepairReport& report);
+  IntersectionRepairReport& report,
+  const std::vector<std::pair<int, int>>* beforePairs = nullptr);
 
 } // namespace tcr
 

@@ -7,6 +7,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/box_intersection_d.h>
 
+#include <vtkSMPTools.h>
+
 #include <algorithm>
 
 namespace tcr
@@ -19,6 +21,8 @@ using Point3 = Kernel::Point_3;
 using SurfaceMesh = CGAL::Surface_mesh<Point3>;
 using FaceIndex = SurfaceMesh::Face_index;
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, int>;
+using FaceBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, FaceIndex,
+  CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
 } // namespace
 
 struct IntersectionTester::Mesh
@@ -27,21 +31,109 @@ struct IntersectionTester::Mesh
   std::vector<SurfaceMesh::Vertex_index> vertex;
 
   // Faces are numbered in the order they were added, so a face index is a triangle index.
+  // CGAL's self_intersections, run on slabs of space in parallel: the faces' boxes are shared
+  // out into slabs across the longest axis (a box into every slab it meets), and each slab's
+  // box sweep and exact tests run on their own. A pair of boxes that meet contains the larger
+  // of their two lower ends, so both boxes are in that point's slab and the pair is found
+  // there; a pair found in two slabs is reported once. The result, sorted, is the same
+  // whatever the number of slabs or threads. A degenerate face is reported as the pair (f, f),
+  // as CGAL does.
   void run(const std::vector<FaceIndex>& range, TrianglePairs& pairs) const
   {
-    std::vector<std::pair<FaceIndex, FaceIndex>> found;
-    CGAL::Polygon_mesh_processing::self_intersections<CGAL::Sequential_tag>(
-      range, mesh, std::back_inserter(found));
     pairs.clear();
-    pairs.reserve(found.size());
-    for (const auto& [f, g] : found)
+    std::vector<FaceBox> boxes;
+    boxes.reserve(range.size());
+    CGAL::Bbox_3 all;
+    for (const FaceIndex f : range)
     {
-      const int a = static_cast<int>(f.idx());
-      const int b = static_cast<int>(g.idx());
-      pairs.emplace_back(std::min(a, b), std::max(a, b));
+      const SurfaceMesh::Halfedge_index h = mesh.halfedge(f);
+      const Point3& p = mesh.point(mesh.target(h));
+      const Point3& q = mesh.point(mesh.target(mesh.next(h)));
+      const Point3& r = mesh.point(mesh.target(mesh.prev(h)));
+      if (CGAL::collinear(p, q, r))
+      {
+        pairs.emplace_back(static_cast<int>(f.idx()), static_cast<int>(f.idx()));
+      }
+      else
+      {
+        boxes.emplace_back(p.bbox() + q.bbox() + r.bbox(), f);
+        all += boxes.back().bbox();
+      }
+    }
+    const std::vector<std::vector<const FaceBox*>> slabs = slabs_of(boxes, all);
+    std::vector<TrianglePairs> found(slabs.size());
+    vtkSMPTools::For(0, static_cast<vtkIdType>(slabs.size()), 1, [&](vtkIdType first, vtkIdType last) {
+      for (vtkIdType k = first; k < last; ++k)
+      {
+        std::vector<const FaceBox*> slab = slabs[k]; // the sweep reorders its input
+        TrianglePairs& out = found[k];
+        const Kernel kernel;
+        const auto segment = kernel.construct_segment_3_object();
+        const auto triangle = kernel.construct_triangle_3_object();
+        const auto intersect = kernel.do_intersect_3_object();
+        const auto points = get(CGAL::vertex_point, mesh);
+        CGAL::box_self_intersection_d<CGAL::Sequential_tag>(slab.begin(), slab.end(),
+          [&](const FaceBox* a, const FaceBox* b) {
+            // CGAL's own test for two faces (its rules for a shared vertex or edge included);
+            // internal, so pinned to Debian's CGAL 5.5.
+            if (CGAL::Polygon_mesh_processing::internal::do_faces_intersect<Kernel>(
+                  mesh.halfedge(a->info()), mesh.halfedge(b->info()), mesh, points, segment,
+                  triangle, intersect))
+            {
+              const int i = static_cast<int>(a->info().idx());
+              const int j = static_cast<int>(b->info().idx());
+              out.emplace_back(std::min(i, j), std::max(i, j));
+            }
+          },
+          std::ptrdiff_t(2000));
+      }
+    });
+    for (const TrianglePairs& f : found)
+    {
+      pairs.insert(pairs.end(), f.begin(), f.end());
     }
     std::sort(pairs.begin(), pairs.end());
     pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  }
+
+  // The boxes shared out into slabs across the longest axis of `all`, split at quantiles of
+  // the boxes' centres: two slabs a thread, one for a small range.
+  static std::vector<std::vector<const FaceBox*>> slabs_of(
+    const std::vector<FaceBox>& boxes, const CGAL::Bbox_3& all)
+  {
+    const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+    const int count = boxes.size() < 20000 ? 1 : std::min(16, 2 * threads);
+    int axis = 0;
+    for (int d = 1; d < 3; ++d)
+    {
+      axis = all.max(d) - all.min(d) > all.max(axis) - all.min(axis) ? d : axis;
+    }
+    std::vector<double> centres;
+    centres.reserve(boxes.size());
+    for (const FaceBox& b : boxes)
+    {
+      centres.push_back(0.5 * (b.min_coord(axis) + b.max_coord(axis)));
+    }
+    std::vector<double> cut; // count - 1 increasing split values
+    for (int k = 1; k < count; ++k)
+    {
+      auto at = centres.begin() + static_cast<std::ptrdiff_t>(centres.size() * k / count);
+      std::nth_element(centres.begin(), at, centres.end());
+      cut.push_back(*at);
+    }
+    std::sort(cut.begin(), cut.end());
+    std::vector<std::vector<const FaceBox*>> slabs(count);
+    for (const FaceBox& b : boxes)
+    {
+      // Slab k spans [cut[k-1], cut[k]] (closed), the first and last open outwards.
+      const int from = static_cast<int>(std::lower_bound(cut.begin(), cut.end(), b.min_coord(axis)) - cut.begin());
+      const int to = static_cast<int>(std::upper_bound(cut.begin(), cut.end(), b.max_coord(axis)) - cut.begin());
+      for (int k = from; k <= std::min(to, count - 1); ++k)
+      {
+        slabs[k].push_back(&b);
+      }
+    }
+    return slabs;
   }
 
   Box box(FaceIndex f) const

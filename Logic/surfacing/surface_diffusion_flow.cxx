@@ -60,12 +60,13 @@ struct DiffusionSystem
 {
   std::vector<int> unknown; // #V: the free vertex's unknown, -1 for a fixed vertex
   int n = 0; // unknowns
-  std::vector<Eigen::Triplet<double>> entries; // of Lf
+  // The cotangent stiffness L (#V x #V, by rows, diagonal stored) and where each row's
+  // diagonal is in its storage.
+  Eigen::SparseMatrix<double, Eigen::RowMajor> stiffness;
+  std::vector<int> diagonal;
   Eigen::VectorXd mass;
   Eigen::MatrixXd fixedLaplacian; // L xc
-  // With a curvature target: L x of every vertex, and the triplets of s^2 (-L) for its heat step.
-  Eigen::MatrixXd laplacian;
-  std::vector<Eigen::Triplet<double>> heatEntries;
+  Eigen::MatrixXd laplacian; // with a curvature target: L x of every vertex
   Eigen::MatrixXd curvatureTarget; // b (#V x 3) or empty
   double lengthSum = 0.0;
   long long lengths = 0;
@@ -119,41 +120,84 @@ int number_free_vertices(int nv, const std::vector<char>& fixed, std::vector<int
   return n;
 }
 
-/// The operator of the current surface: the free rows of the cotangent stiffness, the lumped
-/// mass, the fixed vertices' part of L, and the edge lengths (for h); with a curvature target
-/// also L x and the heat step's matrix, from the same weights.
+/// The pattern of L: every vertex's neighbours and itself, each row increasing, in compressed
+/// row storage; `diagonal` gets each row's own entry.
+void stiffness_pattern(const TriangleSurface& surface, Eigen::SparseMatrix<double, Eigen::RowMajor>& L,
+  std::vector<int>& diagonal)
+{
+  const int nv = static_cast<int>(surface.points.size());
+  std::vector<int> start(nv + 1, 0); // at most two neighbours a corner, and the vertex itself
+  for (const std::array<int, 3>& tri : surface.triangles)
+  {
+    for (const int v : tri)
+    {
+      start[v + 1] += 2;
+    }
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    start[v + 1] += start[v] + 1;
+  }
+  std::vector<int> column(start[nv]);
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (int v = 0; v < nv; ++v)
+  {
+    column[fill[v]++] = v;
+  }
+  for (const std::array<int, 3>& tri : surface.triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      column[fill[tri[k]]++] = tri[(k + 1) % 3];
+      column[fill[tri[k]]++] = tri[(k + 2) % 3];
+    }
+  }
+  std::vector<int> outer(nv + 1, 0);
+  std::vector<int> inner;
+  inner.reserve(column.size());
+  diagonal.assign(nv, -1);
+  for (int v = 0; v < nv; ++v)
+  {
+    std::sort(column.begin() + start[v], column.begin() + start[v + 1]);
+    const auto last = std::unique(column.begin() + start[v], column.begin() + start[v + 1]);
+    for (auto it = column.begin() + start[v]; it != last; ++it)
+    {
+      diagonal[v] = *it == v ? static_cast<int>(inner.size()) : diagonal[v];
+      inner.push_back(*it);
+    }
+    outer[v + 1] = static_cast<int>(inner.size());
+  }
+  L = Eigen::SparseMatrix<double, Eigen::RowMajor>(nv, nv);
+  L.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), L.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), L.innerIndexPtr());
+  std::fill(L.valuePtr(), L.valuePtr() + inner.size(), 0.0);
+}
+
+/// Where column `j` is in row `i` of L (the row is short: a vertex's neighbours).
+int entry_of(const Eigen::SparseMatrix<double, Eigen::RowMajor>& L, int i, int j)
+{
+  const int* inner = L.innerIndexPtr();
+  const int* found = std::lower_bound(inner + L.outerIndexPtr()[i], inner + L.outerIndexPtr()[i + 1], j);
+  return static_cast<int>(found - inner);
+}
+
+/// The operator of the current surface: the cotangent stiffness L, the lumped mass, the fixed
+/// vertices' part of L x, and the edge lengths (for h); with a curvature target also L x.
 void assemble_stiffness_and_mass(const TriangleSurface& surface,
   const DiffusionFlowOptions& options,
   DiffusionSystem& system)
 {
   const int nv = static_cast<int>(surface.points.size());
-  // Cotangent stiffness L (off-diagonal w_ij = (cot a + cot b) / 2, diagonal -sum), kept only
-  // in the rows of the free vertices (Lf, n x #V), and lumped (barycentric) mass. With the
-  // fixed positions xc (free ones zero), the system for the free vertices is
+  // Cotangent stiffness L (off-diagonal w_ij = (cot a + cot b) / 2, diagonal -sum) and lumped
+  // (barycentric) mass. With the fixed positions xc (free ones zero), the system for the free
+  // vertices (Lf: L's rows of the free vertices) is
   //   (Mf + t Lf M^-1 Lf^T) xf = Mf xf_old - t Lf M^-1 L xc.
-  const std::vector<int>& unknown = system.unknown;
-  std::vector<Eigen::Triplet<double>>& entries = system.entries;
-  entries.reserve(surface.triangles.size() * 12);
+  Eigen::SparseMatrix<double, Eigen::RowMajor>& L = system.stiffness;
+  stiffness_pattern(surface, L, system.diagonal);
+  double* value = L.valuePtr();
   system.mass = Eigen::VectorXd::Zero(nv);
-  system.fixedLaplacian = Eigen::MatrixXd::Zero(nv, 3); // L xc
   Eigen::VectorXd& mass = system.mass;
-  Eigen::MatrixXd& fixedLaplacian = system.fixedLaplacian;
-  double& lengthSum = system.lengthSum;
-  long long& lengths = system.lengths;
-  const bool target = options.curvatureSmoothing > 0.0;
-  const double s2 = options.curvatureSmoothing * options.curvatureSmoothing;
-  if (target)
-  {
-    system.laplacian = Eigen::MatrixXd::Zero(nv, 3);
-    system.heatEntries.reserve(surface.triangles.size() * 12);
-  }
-  auto fixedPoint = [&](int v) -> Eigen::RowVector3d {
-    if (unknown[v] >= 0)
-    {
-      return Eigen::RowVector3d::Zero();
-    }
-    return surface.points[v].transpose();
-  };
   for (const std::array<int, 3>& tri : surface.triangles)
   {
     const Eigen::Vector3d* p[3] = { &surface.points[tri[0]], &surface.points[tri[1]],
@@ -167,25 +211,27 @@ void assemble_stiffness_and_mass(const TriangleSurface& surface,
       const double w = edge_weight(u, *p[(k + 2) % 3] - *p[k], options.maxCotangent);
       const int i = tri[(k + 1) % 3];
       const int j = tri[(k + 2) % 3];
-      for (const auto [a, b] : { std::pair<int, int>(i, j), std::pair<int, int>(j, i) })
-      {
-        if (unknown[a] >= 0)
-        {
-          entries.emplace_back(unknown[a], b, w);
-          entries.emplace_back(unknown[a], a, -w);
-        }
-        fixedLaplacian.row(a) += w * (fixedPoint(b) - fixedPoint(a));
-        if (target)
-        {
-          system.laplacian.row(a) += w * (surface.points[b] - surface.points[a]).transpose();
-          // (M - s^2 L): L's off-diagonal +w, diagonal -sum w.
-          system.heatEntries.emplace_back(a, b, s2 * -w);
-          system.heatEntries.emplace_back(a, a, s2 * w);
-        }
-      }
-      lengthSum += u.norm();
-      ++lengths;
+      value[entry_of(L, i, j)] += w;
+      value[entry_of(L, j, i)] += w;
+      value[system.diagonal[i]] -= w;
+      value[system.diagonal[j]] -= w;
+      system.lengthSum += u.norm();
+      ++system.lengths;
     }
+  }
+  Eigen::MatrixXd positions(nv, 3), fixedPositions = Eigen::MatrixXd::Zero(nv, 3);
+  for (int v = 0; v < nv; ++v)
+  {
+    positions.row(v) = surface.points[v].transpose();
+    if (system.unknown[v] < 0)
+    {
+      fixedPositions.row(v) = positions.row(v);
+    }
+  }
+  system.fixedLaplacian = L * fixedPositions;
+  if (options.curvatureSmoothing > 0.0)
+  {
+    system.laplacian = L * positions;
   }
 }
 
@@ -205,13 +251,14 @@ bool smoothed_curvature_normals(const TriangleSurface& surface,
   {
     curvature[v] = system.laplacian.row(v).dot(normals[v].transpose()) / mass[v];
   }
-  std::vector<Eigen::Triplet<double>> entries = system.heatEntries;
+  // (M - s^2 L), on L's pattern.
+  const double s2 = options.curvatureSmoothing * options.curvatureSmoothing;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> heat = system.stiffness * -s2;
   for (int v = 0; v < nv; ++v)
   {
-    entries.emplace_back(v, v, mass[v]);
+    heat.valuePtr()[system.diagonal[v]] += mass[v];
   }
-  Eigen::SparseMatrix<double> A(nv, nv);
-  A.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::SparseMatrix<double> A = heat;
   Eigen::MatrixXd smoothed = curvature; // the guess
   ConjugateGradientsReport cg;
   if (!solve_conjugate_gradients(A, mass.cwiseProduct(curvature), 1e-8, options.maxIterations,
@@ -259,8 +306,33 @@ void build_free_system(const TriangleSurface& surface,
     system.curvatureTarget.resize(0, 3);
   }
 
-  Eigen::SparseMatrix<double> Lf(n, nv);
-  Lf.setFromTriplets(system.entries.begin(), system.entries.end());
+  // Lf: L's rows of the free vertices.
+  const Eigen::SparseMatrix<double, Eigen::RowMajor>& L = system.stiffness;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> freeRows(n, nv);
+  {
+    Eigen::Index entries = 0;
+    for (int v = 0; v < nv; ++v)
+    {
+      entries += unknown[v] >= 0 ? L.outerIndexPtr()[v + 1] - L.outerIndexPtr()[v] : 0;
+    }
+    freeRows.resizeNonZeros(entries);
+    int k = 0;
+    freeRows.outerIndexPtr()[0] = 0;
+    for (int v = 0; v < nv; ++v)
+    {
+      if (unknown[v] < 0)
+      {
+        continue;
+      }
+      for (int e = L.outerIndexPtr()[v]; e < L.outerIndexPtr()[v + 1]; ++e, ++k)
+      {
+        freeRows.innerIndexPtr()[k] = L.innerIndexPtr()[e];
+        freeRows.valuePtr()[k] = L.valuePtr()[e];
+      }
+      freeRows.outerIndexPtr()[unknown[v] + 1] = k;
+    }
+  }
+  const Eigen::SparseMatrix<double> Lf = freeRows;
   const Eigen::SparseMatrix<double> LfT = Lf.transpose();
   Eigen::SparseMatrix<double> A = Lf * (inverseMass.asDiagonal() * LfT);
   A *= time;

@@ -11,24 +11,17 @@
 // Every moving step (relaxation, flow, Taubin pair, CGAL smoothing) is computed as a proposal
 // of new positions on the plain arrays, repaired locally
 // (repair_step_defects) and then written back. Remeshing changes the connectivity, so it cannot
-// be repaired vertex by vertex: a pass that makes an intersection is re-run from the mesh
-// before it with the faces near the intersection left out, and only a change of topology (which
-// has no place to point at) undoes the whole pass.
-//
-// Why these CGAL functions: isotropic_remeshing's splits, collapses and flips have exactly the
-// constraints we need (constrained vertices untouched, protected edges neither split nor
-// collapsed, collapses guarded by the link condition so the topology cannot change). Its
-// tangential relaxation is switched off (number_of_relaxation_steps 0), and so is its
-// projection (it projects onto the input surface, which splits already lie on): CGAL 5.5's
-// relaxation faulted (SIGSEGV) on two reconstructed surfaces. Our relaxation replaces it.
+// be repaired vertex by vertex: it runs tile by tile (tile_remeshing.h), and the tiles near an
+// intersection it made are remeshed again with the faces there left out; only a change of
+// topology (which has no place to point at) undoes the whole pass.
 #include "surfacing/surface_fairing.h"
 
 #include "surfacing/surface_diffusion_flow.h"
 #include "surfacing/tangential_relaxation.h"
+#include "surfacing/tile_remeshing.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/boost/graph/Euler_operations.h>
-#include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Surface_mesh.h>
 #if !defined(CGAL_EIGEN3_ENABLED)
 #define CGAL_EIGEN3_ENABLED // Eigen is a public dependency of the module; smooth_shape needs it
@@ -41,6 +34,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <utility>
 
 namespace tcr
@@ -183,6 +177,72 @@ void restore_fixed(WorkMesh& w)
       w.mesh.point(v) = w.fixedPoint[v];
     }
   }
+}
+
+// `w` made anew from arrays (patch: the tile of every triangle); vertices no triangle uses are
+// left out, so that the mesh has no garbage. False when a triangle cannot be added.
+bool fill_work_mesh(WorkMesh& w, const TriangleSurface& s, const std::vector<char>& fixed,
+  const std::vector<int>& patch, int* badTriangle = nullptr)
+{
+  w = WorkMesh();
+  w.attach();
+  std::vector<char> used(s.points.size(), 0);
+  for (const std::array<int, 3>& t : s.triangles)
+  {
+    used[t[0]] = used[t[1]] = used[t[2]] = 1;
+  }
+  std::vector<VertexIndex> vertex(s.points.size());
+  for (std::size_t i = 0; i < s.points.size(); ++i)
+  {
+    if (!used[i])
+    {
+      continue;
+    }
+    const Eigen::Vector3d& p = s.points[i];
+    vertex[i] = w.mesh.add_vertex(Point3(p.x(), p.y(), p.z()));
+    w.fixed[vertex[i]] = i < fixed.size() && fixed[i];
+    w.fixedPoint[vertex[i]] = w.mesh.point(vertex[i]);
+  }
+  for (std::size_t t = 0; t < s.triangles.size(); ++t)
+  {
+    const auto& tri = s.triangles[t];
+    const Mesh::Face_index f = w.mesh.add_face(vertex[tri[0]], vertex[tri[1]], vertex[tri[2]]);
+    if (f == Mesh::null_face())
+    {
+      if (badTriangle)
+      {
+        *badTriangle = static_cast<int>(t);
+      }
+      return false;
+    }
+    w.patch[f] = patch[t];
+  }
+  mark_constraints(w);
+  return true;
+}
+
+// The triangles of the edges that are in more than two triangles.
+std::vector<int> triangles_of_shared_edges(const TriangleSurface& s)
+{
+  std::map<std::pair<int, int>, std::vector<int>> users;
+  for (std::size_t t = 0; t < s.triangles.size(); ++t)
+  {
+    const auto& tri = s.triangles[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      users[{ std::min(tri[k], tri[(k + 1) % 3]), std::max(tri[k], tri[(k + 1) % 3]) }].push_back(
+        static_cast<int>(t));
+    }
+  }
+  std::vector<int> found;
+  for (const auto& [edge, triangles] : users)
+  {
+    if (triangles.size() > 2)
+    {
+      found.insert(found.end(), triangles.begin(), triangles.end());
+    }
+  }
+  return found;
 }
 
 // The working mesh as arrays. The mesh has no garbage (collect_garbage after every pass), so
@@ -350,6 +410,10 @@ public:
 
   WorkMesh W;
   int Pairs = 0; // intersecting pairs of W (kept up to date by remesh and apply)
+  // The pairs themselves, once a test has listed them (the input's check only counts them):
+  // the local repair then tests a local move where it moved only.
+  std::vector<std::pair<int, int>> PairList;
+  bool PairListKnown = false;
 
   // One refinement pass (remesh_pass says how it is undone where it breaks a check).
   void remesh(int iteration)
@@ -359,115 +423,113 @@ public:
     Report.remeshSeconds += seconds_since(start);
   }
 
-  // The remesher works on the faces not set in `excluded`; the border of that range is held
-  // like a curve (its edges protected, its vertices constrained), so faces outside it keep
-  // their shape. Returns the result as arrays.
-  TriangleSurface remesh_range(const std::vector<char>& excluded, int iterations, double target)
-  {
-    Mesh::Property_map<VertexIndex, bool> locked =
-      W.mesh.add_property_map<VertexIndex, bool>("v:locked", false).first;
-    mark_constraints(W);
-    std::vector<Mesh::Face_index> range;
-    for (Mesh::Face_index f : W.mesh.faces())
-    {
-      if (!excluded[f.idx()])
-      {
-        range.push_back(f);
-      }
-    }
-    for (VertexIndex v : W.mesh.vertices())
-    {
-      locked[v] = W.fixed[v];
-    }
-    for (Mesh::Edge_index e : W.mesh.edges())
-    {
-      const Mesh::Halfedge_index h = W.mesh.halfedge(e);
-      if (excluded[W.mesh.face(h).idx()] != excluded[W.mesh.face(W.mesh.opposite(h)).idx()])
-      {
-        W.constrained[e] = true;
-        locked[W.mesh.vertex(e, 0)] = locked[W.mesh.vertex(e, 1)] = true;
-      }
-    }
-    PMP::isotropic_remeshing(range,
-      target,
-      W.mesh,
-      PMP::parameters::number_of_iterations(iterations)
-        .vertex_is_constrained_map(locked)
-        .edge_is_constrained_map(W.constrained)
-        .protect_constraints(true)
-        .face_patch_map(W.patch)
-        .number_of_relaxation_steps(0)
-        .do_project(false));
-    W.mesh.remove_property_map(locked);
-    W.mesh.collect_garbage();
-    restore_fixed(W);
-    return to_surface(W);
-  }
-
-  // One refinement pass. Where it breaks a check it is undone locally: the pass is run again
-  // from the mesh before it, with the faces near the trouble left out, a few times; only a
-  // fault that cannot be placed (a change of topology) undoes the whole pass.
+  // One refinement pass, tile by tile (tile_remeshing.h). Where it makes two triangles
+  // intersect, the tiles near the intersection are remeshed again from the mesh before the
+  // pass with the faces there left out, a few times, and the other tiles keep their result;
+  // only a fault that cannot be placed (a change of topology) undoes the whole pass.
   void remesh_pass(int iteration)
   {
     const TriangleSurface before = to_surface(W);
-    const WorkMesh kept = W;
+    std::vector<int> tileOf;
+    for (Mesh::Face_index f : W.mesh.faces())
+    {
+      tileOf.push_back(W.patch[f]);
+    }
+    TileRemesher remesher;
+    if (!remesher.build(before, fixed_flags(W), tileOf))
+    {
+      undone(iteration, "undone: the surface could not be split into its tiles");
+      return;
+    }
     std::vector<char> excluded(before.triangles.size(), 0);
     std::vector<Eigen::AlignedBox3d> trouble;
     const int skipped = guard_faces(before, Report.targetEdgeLength, excluded);
+    std::vector<int> tiles(remesher.tile_count());
+    std::iota(tiles.begin(), tiles.end(), 0);
+    const int iterations = iteration == 0 ? std::max(1, Options.firstPassRemeshIterations) : 1;
+    const double target =
+      Report.targetEdgeLength * (iteration == 0 ? std::max(1.0, Options.firstPassTargetScale) : 1.0);
     std::string fault;
     for (int attempt = 0; attempt < 4; ++attempt)
     {
       if (attempt > 0)
       {
-        W = kept;
+        // The tiles of the intersecting triangles and of the faces left out near them.
+        const std::vector<char> was = excluded;
         exclude_near(before, trouble, 2.0 * Report.targetEdgeLength, excluded);
+        for (std::size_t f = 0; f < excluded.size(); ++f)
+        {
+          if (excluded[f] && !was[f])
+          {
+            tiles.push_back(tileOf[f]);
+          }
+        }
       }
-      const TriangleSurface after =
-        remesh_range(excluded, iteration == 0 ? std::max(1, Options.firstPassRemeshIterations) : 1,
-          Report.targetEdgeLength * (iteration == 0 ? std::max(1.0, Options.firstPassTargetScale) : 1.0));
+      TileRemeshReport pass;
+      remesher.remesh(tiles, excluded, target, iterations, pass);
+      TriangleSurface after;
+      std::vector<char> fixed;
+      std::vector<int> tileAfter;
+      remesher.assemble(after, fixed, tileAfter);
       SurfaceCheckOptions checks;
       checks.selfIntersections = false; // tested below, pair by pair
       fault = topology_fault(check_surface(after, checks), Input);
+      std::vector<int> troubled; // triangles to keep the remesher away from
+      std::vector<std::pair<int, int>> pairs;
       if (!fault.empty())
       {
-        break; // nowhere to point at: undo it all
+        // A tile that cannot see the others may make an edge between two curve vertices that
+        // another tile has already: that edge is then in four triangles, which places it.
+        troubled = triangles_of_shared_edges(after);
+        if (troubled.empty())
+        {
+          break; // nowhere to point at: undo it all
+        }
       }
-      if (!Options.checkSelfIntersections)
-      {
-        return;
-      }
-      std::vector<std::pair<int, int>> pairs;
-      if (!self_intersecting_pairs(after, pairs))
+      else if (Options.checkSelfIntersections && !self_intersecting_pairs(after, pairs))
       {
         fault = "the intersection test could not run";
         break;
       }
-      if (static_cast<int>(pairs.size()) <= Pairs)
+      else if (static_cast<int>(pairs.size()) <= Pairs || !Options.checkSelfIntersections)
       {
+        if (!fill_work_mesh(W, after, fixed, tileAfter))
+        {
+          fault = "the remeshed surface is not a mesh";
+          break;
+        }
         Pairs = static_cast<int>(pairs.size());
+        PairList = pairs;
+        PairListKnown = Options.checkSelfIntersections;
         if (attempt > 0 || skipped > 0)
         {
           ++Report.remeshLocallyUndone;
         }
         return;
       }
-      fault = std::to_string(pairs.size()) + " pairs of triangles intersect (" +
-        std::to_string(Pairs) + " before)";
-      trouble.clear();
-      for (const auto& pair : pairs)
+      if (fault.empty())
       {
-        for (const int t : { pair.first, pair.second })
+        fault = std::to_string(pairs.size()) + " pairs of triangles intersect (" +
+          std::to_string(Pairs) + " before)";
+        for (const auto& pair : pairs)
         {
-          Eigen::AlignedBox3d box;
-          for (const int v : after.triangles[t])
-          {
-            box.extend(after.points[v]);
-          }
-          trouble.push_back(box);
+          troubled.push_back(pair.first);
+          troubled.push_back(pair.second);
         }
       }
+      trouble.clear();
+      tiles.clear();
+      for (const int t : troubled)
+      {
+        Eigen::AlignedBox3d box;
+        for (const int v : after.triangles[t])
+        {
+          box.extend(after.points[v]);
+        }
+        trouble.push_back(box);
+        tiles.push_back(tileAfter[t]);
+      }
     }
-    W = kept;
     undone(iteration, "undone: " + fault);
   }
 
@@ -677,6 +739,8 @@ public:
         }
       }
       const int pairs = Pairs;
+      const std::vector<std::pair<int, int>> pairList = PairList;
+      const bool pairListKnown = PairListKnown;
       apply(surface, std::move(proposal));
       TriangleSurface moved = to_surface(W);
       std::vector<int> next;
@@ -685,6 +749,8 @@ public:
       {
         set_points(W, surface.points); // this round did not help: back to before it
         Pairs = pairs;
+        PairList = pairList;
+        PairListKnown = pairListKnown;
         break;
       }
       ++Report.unfoldRounds;
@@ -868,11 +934,14 @@ private:
     if (Options.checkSelfIntersections)
     {
       IntersectionRepairReport repair;
-      repair_step_defects(surface.triangles, surface.points, proposal, Options.repair, repair);
+      repair_step_defects(surface.triangles, surface.points, proposal, Options.repair, repair,
+        PairListKnown ? &PairList : nullptr);
       Report.defectsRepaired += repair.defects;
       Report.verticesDamped += repair.verticesDamped;
       Report.verticesReverted += repair.verticesReverted;
       Pairs = repair.pairsAfter;
+      PairList = std::move(repair.pairs);
+      PairListKnown = repair.checked;
     }
     Report.repairSeconds += seconds_since(start);
     set_points(W, proposal);
@@ -940,27 +1009,11 @@ bool fair_surface(const GluedSurface& input,
   Fairing fairing(options, report, in);
   fairing.Pairs = std::max(in.selfIntersections, 0);
   WorkMesh& w = fairing.W;
-  w.attach();
   std::vector<std::pair<int, int>> tiles;
   std::map<std::pair<int, int>, int> tileId;
-  std::vector<VertexIndex> vertex(input.surface.points.size());
-  for (std::size_t i = 0; i < vertex.size(); ++i)
-  {
-    const Eigen::Vector3d& p = input.surface.points[i];
-    vertex[i] = w.mesh.add_vertex(Point3(p.x(), p.y(), p.z()));
-    const bool isFixed = i < input.curveVertex.size() && input.curveVertex[i];
-    w.fixed[vertex[i]] = isFixed;
-    w.fixedPoint[vertex[i]] = w.mesh.point(vertex[i]);
-  }
+  std::vector<int> patch;
   for (std::size_t t = 0; t < input.surface.triangles.size(); ++t)
   {
-    const auto& tri = input.surface.triangles[t];
-    const Mesh::Face_index f = w.mesh.add_face(vertex[tri[0]], vertex[tri[1]], vertex[tri[2]]);
-    if (f == Mesh::null_face())
-    {
-      error = "fairing could not build a halfedge mesh (triangle " + std::to_string(t) + ")";
-      return false;
-    }
     const std::pair<int, int> key(t < input.triangleCell.size() ? input.triangleCell[t] : -1,
       t < input.triangleContour.size() ? input.triangleContour[t] : -1);
     const auto inserted = tileId.emplace(key, static_cast<int>(tiles.size()));
@@ -968,18 +1021,14 @@ bool fair_surface(const GluedSurface& input,
     {
       tiles.push_back(key);
     }
-    w.patch[f] = inserted.first->second;
+    patch.push_back(inserted.first->second);
   }
-  // Vertices no triangle uses would break the array view (and mean nothing to the surface).
-  for (VertexIndex v : w.mesh.vertices())
+  int badTriangle = -1;
+  if (!fill_work_mesh(w, input.surface, input.curveVertex, patch, &badTriangle))
   {
-    if (w.mesh.is_isolated(v))
-    {
-      w.mesh.remove_vertex(v);
-    }
+    error = "fairing could not build a halfedge mesh (triangle " + std::to_string(badTriangle) + ")";
+    return false;
   }
-  w.mesh.collect_garbage();
-  mark_constraints(w);
   report.targetEdgeLength = options.targetEdgeLength;
   if (!(report.targetEdgeLength > 0.0))
   {

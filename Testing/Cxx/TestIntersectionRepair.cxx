@@ -69,3 +69,31 @@ TEST(IntersectionRepair, ASquashedTriangleIsADefect)
   EXPECT_GT(report.defects, 0);
   EXPECT_NE(after[centre], after[centre + 1]);
 }
+
+TEST(IntersectionRepair, KnownPairsBeforeALocalStepGiveTheSameRepair)
+{
+  // The surface already pierces itself at one vertex; a local step pushes two more through
+  // and moves one harmlessly. Told the pairs before the step, the repair tests the moved
+  // triangles only: the same repair, the same pairs after.
+  tcr::TriangleSurface s = tcr_test::two_sheets(1.0);
+  s.points[81 + 2 * 9 + 2].z() = -0.5;
+  std::vector<std::pair<int, int>> before;
+  ASSERT_TRUE(tcr::self_intersecting_pairs(s, before));
+  ASSERT_FALSE(before.empty());
+  std::vector<Eigen::Vector3d> step = s.points;
+  step[81 + 4 * 9 + 4].z() = -0.5;
+  step[81 + 6 * 9 + 5].z() = -0.4;
+  step[81 + 80].z() = 1.2;
+  std::vector<Eigen::Vector3d> full = step, local = step;
+  tcr::IntersectionRepairReport fullReport, localReport;
+  tcr::repair_step_defects(s.triangles, s.points, full, tcr::IntersectionRepairOptions(), fullReport);
+  tcr::repair_step_defects(
+    s.triangles, s.points, local, tcr::IntersectionRepairOptions(), localReport, &before);
+  EXPECT_GT(fullReport.defects, 0);
+  EXPECT_EQ(local, full);
+  EXPECT_EQ(localReport.defects, fullReport.defects);
+  EXPECT_EQ(localReport.verticesDamped, fullReport.verticesDamped);
+  EXPECT_EQ(localReport.pairs, fullReport.pairs);
+  EXPECT_EQ(localReport.pairs, before) << "only the pairs the surface had before are left";
+  EXPECT_EQ(localReport.pairsAfter, static_cast<int>(before.size()));
+}

@@ -6,7 +6,11 @@
 #include "surfacing/surface_checks.h"
 #include "surface_test_meshes.h"
 
+#include <vtkSMPTools.h>
+
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include <cstdint>
 
@@ -100,6 +104,51 @@ TEST(IntersectionTester, ARangeFindsTheFullTestsPairsInsideIt)
   }
   EXPECT_EQ(within, expected);
   EXPECT_LT(within.size(), all.size());
+}
+
+TEST(IntersectionTester, ALargeSurfaceTestedInSlabsGivesEveryPairOnce)
+{
+  // 25 k triangles: the full test shares them out into slabs (one or two a thread); the
+  // pairs after a move are tested on the few triangles near the move, in one slab. The
+  // upper sheet's diagonal goes through the lower one, so crossings lie on every slab's seam.
+  const int n = 80;
+  const tcr::TriangleSurface flat = tcr_test::two_sheets(Gap, n);
+  ASSERT_GT(flat.triangles.size(), 20000u);
+  std::vector<Eigen::Vector3d> points = flat.points;
+  std::vector<char> pushed(points.size(), 0);
+  Random random;
+  for (int i = 0; i < n; ++i)
+  {
+    pushed[n * n + i * n + i] = 1;
+    pushed[n * n + static_cast<int>(random.uniform() * n * n)] = 1;
+  }
+  for (std::size_t v = 0; v < points.size(); ++v)
+  {
+    points[v].z() -= pushed[v] ? 0.3 : 0.0;
+  }
+  std::vector<int> moved;
+  for (std::size_t t = 0; t < flat.triangles.size(); ++t)
+  {
+    const auto& tri = flat.triangles[t];
+    if (pushed[tri[0]] || pushed[tri[1]] || pushed[tri[2]])
+    {
+      moved.push_back(static_cast<int>(t));
+    }
+  }
+  tcr::IntersectionTester tester;
+  ASSERT_TRUE(tester.build(flat.points, flat.triangles));
+  ASSERT_TRUE(tester.set_points(points));
+  tcr::TrianglePairs local;
+  tester.pairs_after_move(moved, {}, local);
+  vtkSMPTools::Initialize(2);
+  const tcr::TrianglePairs two = full_test(points, flat.triangles);
+  vtkSMPTools::Initialize(1);
+  const tcr::TrianglePairs one = full_test(points, flat.triangles);
+  vtkSMPTools::Initialize(0);
+  EXPECT_GT(local.size(), static_cast<std::size_t>(2 * n));
+  EXPECT_EQ(two, local);
+  EXPECT_EQ(one, local);
+  EXPECT_TRUE(std::adjacent_find(two.begin(), two.end()) == two.end()); // each pair once
 }
 
 TEST(IntersectionTester, RefusesNonFinitePointsAndBadIndices)

@@ -39,12 +39,12 @@ inline tcr::TriangleSurface flat_grid(int n, std::vector<char>* boundary = nullp
   return s;
 }
 
-/// Two parallel 9 x 9 flat grids, z = 0 and z = gap (the second's vertices, 81 on, follow the
+/// Two parallel n x n flat grids, z = 0 and z = gap (the second's vertices, n^2 on, follow the
 /// first's): sheets whose vertices can be pushed through each other.
-inline tcr::TriangleSurface two_sheets(double gap)
+inline tcr::TriangleSurface two_sheets(double gap, int n = 9)
 {
-  tcr::TriangleSurface a = flat_grid(9);
-  const int n = static_cast<int>(a.points.size());
+  tcr::TriangleSurface a = flat_grid(n);
+  const int count = static_cast<int>(a.points.size());
   const tcr::TriangleSurface b = a;
   for (const Eigen::Vector3d& p : b.points)
   {
@@ -52,7 +52,7 @@ inline tcr::TriangleSurface two_sheets(double gap)
   }
   for (const auto& t : b.triangles)
   {
-    a.triangles.push_back({ t[0] + n, t[1] + n, t[2] + n });
+    a.triangles.push_back({ t[0] + count, t[1] + count, t[2] + count });
   }
   return a;
 }
