@@ -3,8 +3,6 @@
 
 #include <CGAL/Box_intersection_d/Box_with_info_d.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/box_intersection_d.h>
 
 #include <vtkSMPTools.h>
@@ -18,17 +16,68 @@ namespace
 {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point3 = Kernel::Point_3;
-using SurfaceMesh = CGAL::Surface_mesh<Point3>;
-using FaceIndex = SurfaceMesh::Face_index;
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, int>;
-using FaceBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, FaceIndex,
-  CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
+using FaceBox =
+  CGAL::Box_intersection_d::Box_with_info_d<double, 3, int, CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
 } // namespace
 
 struct IntersectionTester::Mesh
 {
-  SurfaceMesh mesh;
-  std::vector<SurfaceMesh::Vertex_index> vertex;
+  std::vector<Point3> points;
+  std::vector<std::array<int, 3>> triangles;
+
+  // CGAL's rule for two faces of a mesh (Polygon_mesh_processing::self_intersections), on the
+  // arrays: faces sharing an edge intersect when they fold onto each other (coplanar, the
+  // third corners on the same side of the edge), faces sharing one corner when an opposite
+  // side meets the other face, other faces when they meet at all. Exact predicates.
+  bool intersect(int f, int g) const
+  {
+    const std::array<int, 3>& a = triangles[f];
+    const std::array<int, 3>& b = triangles[g];
+    int shared = 0, i = -1, j = -1;
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int l = 0; l < 3; ++l)
+      {
+        if (a[k] == b[l])
+        {
+          ++shared;
+          i = k;
+          j = l;
+        }
+      }
+    }
+    const Point3* p[3] = { &points[a[0]], &points[a[1]], &points[a[2]] };
+    const Point3* q[3] = { &points[b[0]], &points[b[1]], &points[b[2]] };
+    if (shared >= 3)
+    {
+      return true; // the same triangle twice
+    }
+    if (shared == 2)
+    {
+      int c = 0, d = 0; // the corners off the shared edge
+      while (c < 3 && (a[c] == b[0] || a[c] == b[1] || a[c] == b[2]))
+      {
+        ++c;
+      }
+      while (d < 3 && (b[d] == a[0] || b[d] == a[1] || b[d] == a[2]))
+      {
+        ++d;
+      }
+      const Point3& e0 = *p[(c + 1) % 3];
+      const Point3& e1 = *p[(c + 2) % 3];
+      return CGAL::coplanar(e0, e1, *p[c], *q[d]) &&
+        CGAL::coplanar_orientation(e0, e1, *p[c], *q[d]) == CGAL::POSITIVE;
+    }
+    const Kernel::Triangle_3 s(*p[0], *p[1], *p[2]);
+    const Kernel::Triangle_3 t(*q[0], *q[1], *q[2]);
+    if (shared == 1)
+    {
+      return CGAL::do_intersect(s, Kernel::Segment_3(*q[(j + 1) % 3], *q[(j + 2) % 3])) ||
+        CGAL::do_intersect(t, Kernel::Segment_3(*p[(i + 1) % 3], *p[(i + 2) % 3]));
+    }
+    return CGAL::do_intersect(s, t);
+  }
 
   // Faces are numbered in the order they were added, so a face index is a triangle index.
   // CGAL's self_intersections, run on slabs of space in parallel: the faces' boxes are shared
@@ -38,21 +87,20 @@ struct IntersectionTester::Mesh
   // there; a pair found in two slabs is reported once. The result, sorted, is the same
   // whatever the number of slabs or threads. A degenerate face is reported as the pair (f, f),
   // as CGAL does.
-  void run(const std::vector<FaceIndex>& range, TrianglePairs& pairs) const
+  void run(const std::vector<int>& range, TrianglePairs& pairs) const
   {
     pairs.clear();
     std::vector<FaceBox> boxes;
     boxes.reserve(range.size());
     CGAL::Bbox_3 all;
-    for (const FaceIndex f : range)
+    for (const int f : range)
     {
-      const SurfaceMesh::Halfedge_index h = mesh.halfedge(f);
-      const Point3& p = mesh.point(mesh.target(h));
-      const Point3& q = mesh.point(mesh.target(mesh.next(h)));
-      const Point3& r = mesh.point(mesh.target(mesh.prev(h)));
+      const Point3& p = points[triangles[f][0]];
+      const Point3& q = points[triangles[f][1]];
+      const Point3& r = points[triangles[f][2]];
       if (CGAL::collinear(p, q, r))
       {
-        pairs.emplace_back(static_cast<int>(f.idx()), static_cast<int>(f.idx()));
+        pairs.emplace_back(f, f);
       }
       else
       {
@@ -67,22 +115,11 @@ struct IntersectionTester::Mesh
       {
         std::vector<const FaceBox*> slab = slabs[k]; // the sweep reorders its input
         TrianglePairs& out = found[k];
-        const Kernel kernel;
-        const auto segment = kernel.construct_segment_3_object();
-        const auto triangle = kernel.construct_triangle_3_object();
-        const auto intersect = kernel.do_intersect_3_object();
-        const auto points = get(CGAL::vertex_point, mesh);
         CGAL::box_self_intersection_d<CGAL::Sequential_tag>(slab.begin(), slab.end(),
           [&](const FaceBox* a, const FaceBox* b) {
-            // CGAL's own test for two faces (its rules for a shared vertex or edge included);
-            // internal, so pinned to Debian's CGAL 5.5.
-            if (CGAL::Polygon_mesh_processing::internal::do_faces_intersect<Kernel>(
-                  mesh.halfedge(a->info()), mesh.halfedge(b->info()), mesh, points, segment,
-                  triangle, intersect))
+            if (intersect(a->info(), b->info()))
             {
-              const int i = static_cast<int>(a->info().idx());
-              const int j = static_cast<int>(b->info().idx());
-              out.emplace_back(std::min(i, j), std::max(i, j));
+              out.emplace_back(std::min(a->info(), b->info()), std::max(a->info(), b->info()));
             }
           },
           std::ptrdiff_t(2000));
@@ -136,14 +173,10 @@ struct IntersectionTester::Mesh
     return slabs;
   }
 
-  Box box(FaceIndex f) const
+  Box box(int f) const
   {
-    CGAL::Bbox_3 b;
-    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
-    {
-      b += mesh.point(v).bbox();
-    }
-    return Box(b, static_cast<int>(f.idx()));
+    const std::array<int, 3>& t = triangles[f];
+    return Box(points[t[0]].bbox() + points[t[1]].bbox() + points[t[2]].bbox(), f);
   }
 };
 
@@ -155,17 +188,6 @@ bool IntersectionTester::build(
 {
   M = std::make_unique<Mesh>();
   const int nv = static_cast<int>(points.size());
-  M->vertex.resize(nv);
-  for (int v = 0; v < nv; ++v)
-  {
-    const Eigen::Vector3d& p = points[v];
-    if (!p.allFinite())
-    {
-      M.reset();
-      return false;
-    }
-    M->vertex[v] = M->mesh.add_vertex(Point3(p.x(), p.y(), p.z()));
-  }
   for (const std::array<int, 3>& tri : triangles)
   {
     for (int k = 0; k < 3; ++k)
@@ -176,19 +198,20 @@ bool IntersectionTester::build(
         return false;
       }
     }
-    if (M->mesh.add_face(M->vertex[tri[0]], M->vertex[tri[1]], M->vertex[tri[2]]) ==
-      SurfaceMesh::null_face())
-    {
-      M.reset();
-      return false;
-    }
+  }
+  M->triangles = triangles;
+  M->points.resize(nv);
+  if (!set_points(points))
+  {
+    M.reset();
+    return false;
   }
   return true;
 }
 
 bool IntersectionTester::set_points(const std::vector<Eigen::Vector3d>& points)
 {
-  if (!M || points.size() != M->vertex.size())
+  if (!M || points.size() != M->points.size())
   {
     return false;
   }
@@ -199,7 +222,7 @@ bool IntersectionTester::set_points(const std::vector<Eigen::Vector3d>& points)
     {
       return false;
     }
-    M->mesh.point(M->vertex[v]) = Point3(p.x(), p.y(), p.z());
+    M->points[v] = Point3(p.x(), p.y(), p.z());
   }
   return true;
 }
@@ -209,7 +232,11 @@ void IntersectionTester::all_pairs(TrianglePairs& pairs) const
   pairs.clear();
   if (M)
   {
-    const std::vector<FaceIndex> range(M->mesh.faces().begin(), M->mesh.faces().end());
+    std::vector<int> range(M->triangles.size());
+    for (std::size_t t = 0; t < range.size(); ++t)
+    {
+      range[t] = static_cast<int>(t);
+    }
     M->run(range, pairs);
   }
 }
@@ -219,12 +246,7 @@ void IntersectionTester::pairs_within(const std::vector<int>& range, TrianglePai
   pairs.clear();
   if (M)
   {
-    std::vector<FaceIndex> faces;
-    faces.reserve(range.size());
-    for (const int t : range)
-    {
-      faces.emplace_back(static_cast<SurfaceMesh::size_type>(t));
-    }
+    std::vector<int> faces = range;
     std::sort(faces.begin(), faces.end());
     faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
     M->run(faces, pairs);
@@ -239,7 +261,7 @@ void IntersectionTester::pairs_after_move(
   {
     return;
   }
-  const std::size_t nf = M->mesh.number_of_faces();
+  const std::size_t nf = M->triangles.size();
   std::vector<char> isMoved(nf, 0);
   std::vector<Box> movedBoxes, allBoxes;
   for (const int t : moved)
@@ -247,13 +269,13 @@ void IntersectionTester::pairs_after_move(
     if (!isMoved[t])
     {
       isMoved[t] = 1;
-      movedBoxes.push_back(M->box(FaceIndex(static_cast<SurfaceMesh::size_type>(t))));
+      movedBoxes.push_back(M->box(t));
     }
   }
   allBoxes.reserve(nf);
-  for (const FaceIndex f : M->mesh.faces())
+  for (std::size_t f = 0; f < nf; ++f)
   {
-    allBoxes.push_back(M->box(f));
+    allBoxes.push_back(M->box(static_cast<int>(f)));
   }
   // Every triangle whose box meets a moved one's (closed boxes, as the full test's sweep).
   std::vector<char> near = isMoved;

@@ -1,9 +1,11 @@
 // Repeated self-intersection tests on one triangle mesh whose vertices move (the fairing's
-// local repair tests the same triangles many times a step). The CGAL mesh is built once; after
-// that a test can be limited to a range of triangles, or to what a move of some triangles can
-// have changed: the pairs of a moved triangle are tested anew against the triangles whose boxes
-// meet its box, the pairs of two unmoved triangles are kept. Same exact predicates as
-// self_intersecting_pairs (CGAL's, with its rules for triangles sharing a vertex or an edge).
+// local repair tests the same triangles many times a step). The triangles are stored once;
+// after that a test can be limited to a range of triangles, or to what a move of some
+// triangles can have changed: the pairs of a moved triangle are tested anew against the
+// triangles whose boxes meet its box, the pairs of two unmoved triangles are kept. CGAL's box
+// sweep and exact predicates, with the rules of its self_intersections for triangles sharing a
+// vertex or an edge; large tests run on slabs of space in parallel (vtkSMPTools), with the
+// same result whatever the thread count.
 // Kernel header: no VTK, no CGAL (CGAL stays in the .cxx).
 #ifndef tcr_intersection_tester_h
 #define tcr_intersection_tester_h
@@ -30,8 +32,7 @@ public:
   IntersectionTester(const IntersectionTester&) = delete;
   IntersectionTester& operator=(const IntersectionTester&) = delete;
 
-  /// Builds the mesh; false when the triangles do not form one CGAL can build, or a point is
-  /// not finite.
+  /// Stores the surface; false when a corner index is out of range or a point is not finite.
   bool build(const std::vector<Eigen::Vector3d>& points,
     const std::vector<std::array<int, 3>>& triangles);
   /// Moves every vertex (same count as built); false when a point is not finite.

@@ -198,8 +198,7 @@ std::string SurfaceReport::problem(int wantedGenus) const
   }
   if (selfIntersections == kSelfIntersectionsUnchecked)
   {
-    return "the self-intersection test could not run (the triangles do not form a mesh CGAL "
-           "can build)";
+    return "the self-intersection test could not run (a vertex coordinate is not finite)";
   }
   if (selfIntersections > 0)
   {

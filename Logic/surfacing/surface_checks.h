@@ -70,7 +70,8 @@ struct SurfaceCheckOptions
 /// The pairs of triangles of `surface` that intersect (CGAL's exact test: triangles sharing a
 /// vertex or an edge count only when they meet elsewhere too), as (smaller, larger) triangle
 /// indices in increasing order.
-/// @return false when the triangles do not form a mesh CGAL can build (pairs is then empty)
+/// @return false when a corner index is out of range or a point is not finite (pairs is then
+///   empty)
 VTKTOPORECONLOGIC_EXPORT bool self_intersecting_pairs(
   const TriangleSurface& surface, std::vector<std::pair<int, int>>& pairs);
 

@@ -16,6 +16,7 @@
 // topology (which has no place to point at) undoes the whole pass.
 #include "surfacing/surface_fairing.h"
 
+#include "surfacing/intersection_tester.h"
 #include "surfacing/surface_diffusion_flow.h"
 #include "surfacing/tangential_relaxation.h"
 #include "surfacing/tile_remeshing.h"
@@ -35,6 +36,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <unordered_map>
 #include <utility>
 
 namespace tcr
@@ -224,22 +226,27 @@ bool fill_work_mesh(WorkMesh& w, const TriangleSurface& s, const std::vector<cha
 // The triangles of the edges that are in more than two triangles.
 std::vector<int> triangles_of_shared_edges(const TriangleSurface& s)
 {
-  std::map<std::pair<int, int>, std::vector<int>> users;
+  std::vector<std::pair<std::uint64_t, int>> uses; // (edge, triangle), sorted
+  uses.reserve(3 * s.triangles.size());
   for (std::size_t t = 0; t < s.triangles.size(); ++t)
   {
     const auto& tri = s.triangles[t];
     for (int k = 0; k < 3; ++k)
     {
-      users[{ std::min(tri[k], tri[(k + 1) % 3]), std::max(tri[k], tri[(k + 1) % 3]) }].push_back(
-        static_cast<int>(t));
+      const int a = std::min(tri[k], tri[(k + 1) % 3]), b = std::max(tri[k], tri[(k + 1) % 3]);
+      uses.emplace_back((static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b), static_cast<int>(t));
     }
   }
+  std::sort(uses.begin(), uses.end());
   std::vector<int> found;
-  for (const auto& [edge, triangles] : users)
+  for (std::size_t i = 0, j = 0; i < uses.size(); i = j)
   {
-    if (triangles.size() > 2)
+    for (j = i; j < uses.size() && uses[j].first == uses[i].first; ++j)
     {
-      found.insert(found.end(), triangles.begin(), triangles.end());
+    }
+    for (std::size_t k = i; j - i > 2 && k < j; ++k)
+    {
+      found.push_back(uses[k].second);
     }
   }
   return found;
@@ -450,6 +457,9 @@ public:
     const double target =
       Report.targetEdgeLength * (iteration == 0 ? std::max(1.0, Options.firstPassTargetScale) : 1.0);
     std::string fault;
+    std::vector<int> lastTile; // the last attempt's tile of every triangle, and its pairs
+    std::vector<std::pair<int, int>> lastPairs;
+    bool lastKnown = false;
     for (int attempt = 0; attempt < 4; ++attempt)
     {
       if (attempt > 0)
@@ -486,12 +496,17 @@ public:
           break; // nowhere to point at: undo it all
         }
       }
-      else if (Options.checkSelfIntersections && !self_intersecting_pairs(after, pairs))
+      else if (Options.checkSelfIntersections &&
+        !(lastKnown ? pairs_after_redo(after, tileAfter, lastTile, lastPairs, tiles, remesher.tile_count(), pairs)
+                    : self_intersecting_pairs(after, pairs)))
       {
         fault = "the intersection test could not run";
         break;
       }
-      else if (static_cast<int>(pairs.size()) <= Pairs || !Options.checkSelfIntersections)
+      lastKnown = fault.empty() && Options.checkSelfIntersections;
+      lastTile = tileAfter;
+      lastPairs = pairs;
+      if (fault.empty() && (static_cast<int>(pairs.size()) <= Pairs || !Options.checkSelfIntersections))
       {
         if (!fill_work_mesh(W, after, fixed, tileAfter))
         {
@@ -531,6 +546,57 @@ public:
       }
     }
     undone(iteration, "undone: " + fault);
+  }
+
+  // The intersecting pairs of `after` when only the tiles in `redone` changed since the last
+  // attempt (`lastTile`, `lastPairs`): the other tiles' triangles are the same and in the same
+  // order within their tile (the assembly puts the tiles in order), so their pairs carry over
+  // with their new indices, and only the redone tiles' triangles are tested anew.
+  static bool pairs_after_redo(const TriangleSurface& after, const std::vector<int>& tileAfter,
+    const std::vector<int>& lastTile, const std::vector<std::pair<int, int>>& lastPairs,
+    const std::vector<int>& redone, int tileCount, std::vector<std::pair<int, int>>& pairs)
+  {
+    std::vector<char> isRedone(tileCount, 0);
+    for (const int t : redone)
+    {
+      isRedone[t] = 1;
+    }
+    auto starts = [tileCount](const std::vector<int>& tile) {
+      std::vector<int> start(tileCount + 1, 0);
+      for (const int t : tile)
+      {
+        ++start[t + 1];
+      }
+      std::partial_sum(start.begin(), start.end(), start.begin());
+      return start;
+    };
+    const std::vector<int> oldStart = starts(lastTile), newStart = starts(tileAfter);
+    std::vector<std::pair<int, int>> previous;
+    for (const auto& [a, b] : lastPairs)
+    {
+      const int ta = lastTile[a], tb = lastTile[b];
+      if (!isRedone[ta] && !isRedone[tb])
+      {
+        const int na = newStart[ta] + a - oldStart[ta], nb = newStart[tb] + b - oldStart[tb];
+        previous.emplace_back(std::min(na, nb), std::max(na, nb));
+      }
+    }
+    std::sort(previous.begin(), previous.end());
+    std::vector<int> moved;
+    for (std::size_t t = 0; t < tileAfter.size(); ++t)
+    {
+      if (isRedone[tileAfter[t]])
+      {
+        moved.push_back(static_cast<int>(t));
+      }
+    }
+    IntersectionTester tester;
+    if (!tester.build(after.points, after.triangles))
+    {
+      return false;
+    }
+    tester.pairs_after_move(moved, previous, pairs);
+    return true;
   }
 
   // Marks the faces CGAL must not see (non-finite corners, almost no area) and two rings
@@ -776,7 +842,8 @@ private:
       const double n = normal[t].norm();
       normal[t] = n > 0.0 ? Eigen::Vector3d(normal[t] / n) : Eigen::Vector3d::Zero();
     }
-    std::map<std::pair<int, int>, int> firstOf; // edge -> its first triangle
+    std::unordered_map<std::uint64_t, int> firstOf; // edge -> its first triangle (looked up only)
+    firstOf.reserve(2 * s.triangles.size());
     std::vector<char> marked(s.points.size(), 0);
     int folds = 0;
     for (std::size_t t = 0; t < s.triangles.size(); ++t)
@@ -784,7 +851,8 @@ private:
       const auto& tri = s.triangles[t];
       for (int k = 0; k < 3; ++k)
       {
-        const std::pair<int, int> e(std::min(tri[k], tri[(k + 1) % 3]), std::max(tri[k], tri[(k + 1) % 3]));
+        const std::uint64_t e = (static_cast<std::uint64_t>(std::min(tri[k], tri[(k + 1) % 3])) << 32) |
+          static_cast<std::uint32_t>(std::max(tri[k], tri[(k + 1) % 3]));
         const auto found = firstOf.emplace(e, static_cast<int>(t));
         if (found.second || normal[t].dot(normal[found.first->second]) >= cosine)
         {

@@ -7,8 +7,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <map>
 #include <unordered_map>
+
+#include <vtkSMPTools.h>
 
 namespace tcr
 {
@@ -25,8 +26,8 @@ struct EdgeAngle
 
 // The local crease ratio of surface_quality.h: each curve edge against the non-curve edges
 // within `radius` that run within 20 degrees of it. A grid of cells of size `radius` over the
-// midpoints; cells in a std::map and edges sorted by key, so the sums do not depend on the
-// hash table's order.
+// midpoints in a hash table that is only looked up (never walked), and the sums taken in edge
+// order, so they do not depend on the table's order.
 void local_crease_ratio(const std::vector<EdgeAngle>& edges, double radius, SurfaceQuality& q)
 {
   if (!(radius > 0.0))
@@ -40,7 +41,14 @@ void local_crease_ratio(const std::vector<EdgeAngle>& edges, double radius, Surf
       static_cast<long long>(std::floor(p.y() / radius)),
       static_cast<long long>(std::floor(p.z() / radius)) };
   };
-  std::map<Cell, std::vector<int>> grid;
+  struct CellHash
+  {
+    std::size_t operator()(const Cell& c) const
+    {
+      return static_cast<std::size_t>(c[0] * 73856093LL ^ c[1] * 19349663LL ^ c[2] * 83492791LL);
+    }
+  };
+  std::unordered_map<Cell, std::vector<int>, CellHash> grid;
   for (std::size_t i = 0; i < edges.size(); ++i)
   {
     if (!edges[i].curve)
@@ -49,36 +57,46 @@ void local_crease_ratio(const std::vector<EdgeAngle>& edges, double radius, Surf
     }
   }
   const double parallel = std::cos(20.0 * M_PI / 180.0);
-  double curveSum = 0.0, neighbourSum = 0.0;
-  for (const EdgeAngle& e : edges)
-  {
-    if (!e.curve)
+  // Each curve edge's neighbours' mean (in parallel, one slot an edge), then the sums in edge
+  // order.
+  std::vector<double> neighbourMean(edges.size(), -1.0);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(edges.size()), 1024, [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType i = first; i < last; ++i)
     {
-      continue;
-    }
-    const Cell c = cell_of(e.midpoint);
-    double sum = 0.0;
-    int count = 0;
-    for (long long dx = -1; dx <= 1; ++dx)
-      for (long long dy = -1; dy <= 1; ++dy)
-        for (long long dz = -1; dz <= 1; ++dz)
-        {
-          const auto found = grid.find({ c[0] + dx, c[1] + dy, c[2] + dz });
-          for (std::size_t k = 0; found != grid.end() && k < found->second.size(); ++k)
+      const EdgeAngle& e = edges[i];
+      if (!e.curve)
+      {
+        continue;
+      }
+      const Cell c = cell_of(e.midpoint);
+      double sum = 0.0;
+      int count = 0;
+      for (long long dx = -1; dx <= 1; ++dx)
+        for (long long dy = -1; dy <= 1; ++dy)
+          for (long long dz = -1; dz <= 1; ++dz)
           {
-            const EdgeAngle& f = edges[found->second[k]];
-            if ((f.midpoint - e.midpoint).squaredNorm() < radius * radius &&
-              std::abs(f.direction.dot(e.direction)) > parallel)
+            const auto found = grid.find({ c[0] + dx, c[1] + dy, c[2] + dz });
+            for (std::size_t k = 0; found != grid.end() && k < found->second.size(); ++k)
             {
-              sum += f.angle;
-              ++count;
+              const EdgeAngle& f = edges[found->second[k]];
+              if ((f.midpoint - e.midpoint).squaredNorm() < radius * radius &&
+                std::abs(f.direction.dot(e.direction)) > parallel)
+              {
+                sum += f.angle;
+                ++count;
+              }
             }
           }
-        }
-    if (count > 0)
+      neighbourMean[i] = count > 0 ? sum / count : -1.0;
+    }
+  });
+  double curveSum = 0.0, neighbourSum = 0.0;
+  for (std::size_t i = 0; i < edges.size(); ++i)
+  {
+    if (neighbourMean[i] >= 0.0)
     {
-      curveSum += e.angle;
-      neighbourSum += sum / count;
+      curveSum += edges[i].angle;
+      neighbourSum += neighbourMean[i];
       ++q.curveEdgesCompared;
     }
   }
