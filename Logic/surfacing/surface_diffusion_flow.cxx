@@ -11,6 +11,8 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
+#include <vtkSMPTools.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -274,6 +276,97 @@ bool smoothed_curvature_normals(const TriangleSurface& surface,
   return true;
 }
 
+/// Mf + t Lf M^-1 Lf^T (Lf: L's rows of the free vertices, `unknown` numbering them), row by
+/// row in parallel: entry (i, j) is the sum over the neighbours k of i, in increasing order, of
+/// (L_ik L_kj) / m_k. L is symmetric bit for bit, so each product is the same for (i, j) and
+/// (j, i) and so is their sum: the matrix is exactly symmetric, and its compressed rows are its
+/// compressed columns too. Faster than Eigen's sparse product (which it replaces), and the
+/// same whatever the thread count.
+Eigen::SparseMatrix<double> free_system_matrix(const Eigen::SparseMatrix<double, Eigen::RowMajor>& L,
+  const std::vector<int>& unknown, int n, const Eigen::VectorXd& mass,
+  const Eigen::VectorXd& inverseMass, double time)
+{
+  std::vector<int> vertexOf(n);
+  for (std::size_t v = 0; v < unknown.size(); ++v)
+  {
+    if (unknown[v] >= 0)
+    {
+      vertexOf[unknown[v]] = static_cast<int>(v);
+    }
+  }
+  const int* outer = L.outerIndexPtr();
+  const int* inner = L.innerIndexPtr();
+  const double* value = L.valuePtr();
+  constexpr int kBlockRows = 1024;
+  const int blocks = (n + kBlockRows - 1) / kBlockRows;
+  struct Rows
+  {
+    std::vector<int> count, column;
+    std::vector<double> entry;
+  };
+  std::vector<Rows> parts(blocks);
+  vtkSMPTools::For(0, blocks, 1, [&](vtkIdType first, vtkIdType last) {
+    std::vector<double> sum(n, 0.0);
+    std::vector<int> row(n, -1); // the row that last touched a column
+    std::vector<int> touched;
+    for (vtkIdType b = first; b < last; ++b)
+    {
+      Rows& part = parts[b];
+      for (int i = static_cast<int>(b) * kBlockRows; i < std::min(n, static_cast<int>(b + 1) * kBlockRows); ++i)
+      {
+        const int v = vertexOf[i];
+        touched.clear();
+        for (int e = outer[v]; e < outer[v + 1]; ++e)
+        {
+          const int k = inner[e];
+          for (int f = outer[k]; f < outer[k + 1]; ++f)
+          {
+            const int j = unknown[inner[f]];
+            if (j < 0)
+            {
+              continue;
+            }
+            if (row[j] != i)
+            {
+              row[j] = i;
+              sum[j] = 0.0;
+              touched.push_back(j);
+            }
+            sum[j] += value[e] * value[f] * inverseMass[k];
+          }
+        }
+        std::sort(touched.begin(), touched.end());
+        part.count.push_back(static_cast<int>(touched.size()));
+        for (const int j : touched)
+        {
+          part.column.push_back(j);
+          part.entry.push_back(time * sum[j] + (j == i ? mass[v] : 0.0));
+        }
+      }
+    }
+  });
+  Eigen::Index entries = 0;
+  for (const Rows& part : parts)
+  {
+    entries += static_cast<Eigen::Index>(part.column.size());
+  }
+  Eigen::SparseMatrix<double> A(n, n);
+  A.resizeNonZeros(entries);
+  int r = 0, k = 0;
+  A.outerIndexPtr()[0] = 0;
+  for (const Rows& part : parts)
+  {
+    std::copy(part.column.begin(), part.column.end(), A.innerIndexPtr() + k);
+    std::copy(part.entry.begin(), part.entry.end(), A.valuePtr() + k);
+    for (const int c : part.count)
+    {
+      k += c;
+      A.outerIndexPtr()[++r] = k;
+    }
+  }
+  return A;
+}
+
 /// The system (Mf + t Lf M^-1 Lf^T) xf = Mf xf_old - t Lf M^-1 L xc for a step of length
 /// time, and its initial guess, the current positions.
 void build_free_system(const TriangleSurface& surface,
@@ -306,52 +399,22 @@ void build_free_system(const TriangleSurface& surface,
     system.curvatureTarget.resize(0, 3);
   }
 
-  // Lf: L's rows of the free vertices.
-  const Eigen::SparseMatrix<double, Eigen::RowMajor>& L = system.stiffness;
-  Eigen::SparseMatrix<double, Eigen::RowMajor> freeRows(n, nv);
-  {
-    Eigen::Index entries = 0;
-    for (int v = 0; v < nv; ++v)
-    {
-      entries += unknown[v] >= 0 ? L.outerIndexPtr()[v + 1] - L.outerIndexPtr()[v] : 0;
-    }
-    freeRows.resizeNonZeros(entries);
-    int k = 0;
-    freeRows.outerIndexPtr()[0] = 0;
-    for (int v = 0; v < nv; ++v)
-    {
-      if (unknown[v] < 0)
-      {
-        continue;
-      }
-      for (int e = L.outerIndexPtr()[v]; e < L.outerIndexPtr()[v + 1]; ++e, ++k)
-      {
-        freeRows.innerIndexPtr()[k] = L.innerIndexPtr()[e];
-        freeRows.valuePtr()[k] = L.valuePtr()[e];
-      }
-      freeRows.outerIndexPtr()[unknown[v] + 1] = k;
-    }
-  }
-  const Eigen::SparseMatrix<double> Lf = freeRows;
-  const Eigen::SparseMatrix<double> LfT = Lf.transpose();
-  Eigen::SparseMatrix<double> A = Lf * (inverseMass.asDiagonal() * LfT);
-  A *= time;
+  Eigen::SparseMatrix<double> A = free_system_matrix(system.stiffness, unknown, n, mass, inverseMass, time);
   Eigen::MatrixXd rhs(n, 3);
   Eigen::MatrixXd guess(n, 3);
-  for (int v = 0; v < nv; ++v)
-  {
-    if (unknown[v] >= 0)
-    {
-      A.coeffRef(unknown[v], unknown[v]) += mass[v];
-      rhs.row(unknown[v]) = mass[v] * surface.points[v].transpose();
-      guess.row(unknown[v]) = surface.points[v].transpose();
-    }
-  }
   // With a curvature target b the step minimises |L x - b|^2_{M^-1} instead of |L x|^2_{M^-1}.
   const Eigen::MatrixXd target = system.curvatureTarget.rows() == nv
     ? Eigen::MatrixXd(system.fixedLaplacian - system.curvatureTarget)
     : system.fixedLaplacian;
-  rhs -= time * (Lf * (inverseMass.asDiagonal() * target));
+  const Eigen::MatrixXd pull = system.stiffness * (inverseMass.asDiagonal() * target); // L M^-1 b
+  for (int v = 0; v < nv; ++v)
+  {
+    if (unknown[v] >= 0)
+    {
+      rhs.row(unknown[v]) = mass[v] * surface.points[v].transpose() - time * pull.row(v);
+      guess.row(unknown[v]) = surface.points[v].transpose();
+    }
+  }
   system.A.swap(A);
   system.rhs.swap(rhs);
   system.guess.swap(guess);
