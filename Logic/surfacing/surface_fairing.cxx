@@ -457,6 +457,7 @@ public:
     const double target =
       Report.targetEdgeLength * (iteration == 0 ? std::max(1.0, Options.firstPassTargetScale) : 1.0);
     std::string fault;
+    int tilesFailed = 0; // tiles the remesher refused, left as they were
     std::vector<int> lastTile; // the last attempt's tile of every triangle, and its pairs
     std::vector<std::pair<int, int>> lastPairs;
     bool lastKnown = false;
@@ -477,6 +478,7 @@ public:
       }
       TileRemeshReport pass;
       remesher.remesh(tiles, excluded, target, iterations, pass);
+      tilesFailed = attempt == 0 ? pass.tilesFailed : tilesFailed;
       TriangleSurface after;
       std::vector<char> fixed;
       std::vector<int> tileAfter;
@@ -519,6 +521,11 @@ public:
         if (attempt > 0 || skipped > 0)
         {
           ++Report.remeshLocallyUndone;
+        }
+        if (tilesFailed > 0)
+        {
+          Report.warnings.push_back("fairing iteration " + std::to_string(iteration + 1) + ": " +
+            std::to_string(tilesFailed) + " tiles could not be remeshed and were left as they were");
         }
         return;
       }
@@ -760,8 +767,9 @@ public:
   {
     const Clock::time_point start = Clock::now();
     TriangleSurface surface = to_surface(W);
+    const std::vector<std::pair<int, int>> neighbours = edge_neighbours(surface);
     std::vector<int> foldVertices;
-    int folds = folded_edges(surface, foldVertices);
+    int folds = folded_edges(surface, neighbours, foldVertices);
     Report.foldsBeforeUnfolding = folds;
     for (int round = 0; folds > 0 && round < Options.unfoldRounds; ++round)
     {
@@ -807,10 +815,9 @@ public:
       const int pairs = Pairs;
       const std::vector<std::pair<int, int>> pairList = PairList;
       const bool pairListKnown = PairListKnown;
-      apply(surface, std::move(proposal));
-      TriangleSurface moved = to_surface(W);
+      TriangleSurface moved{ apply(surface, std::move(proposal)), surface.triangles };
       std::vector<int> next;
-      const int after = folded_edges(moved, next);
+      const int after = folded_edges(moved, neighbours, next);
       if (after >= folds)
       {
         set_points(W, surface.points); // this round did not help: back to before it
@@ -829,9 +836,35 @@ public:
   }
 
 private:
-  // Edges whose two triangles meet at more than Options.foldAngle; `vertices` gets the vertices
-  // of those triangles (each once, increasing).
-  int folded_edges(const TriangleSurface& s, std::vector<int>& vertices) const
+  // The pairs of triangles that share an edge (each edge once); the unfolding's triangles do
+  // not change, so its rounds look them up once.
+  static std::vector<std::pair<int, int>> edge_neighbours(const TriangleSurface& s)
+  {
+    std::unordered_map<std::uint64_t, int> firstOf; // edge -> its first triangle (looked up only)
+    firstOf.reserve(2 * s.triangles.size());
+    std::vector<std::pair<int, int>> pairs;
+    pairs.reserve(3 * s.triangles.size() / 2);
+    for (std::size_t t = 0; t < s.triangles.size(); ++t)
+    {
+      const auto& tri = s.triangles[t];
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::uint64_t e = (static_cast<std::uint64_t>(std::min(tri[k], tri[(k + 1) % 3])) << 32) |
+          static_cast<std::uint32_t>(std::max(tri[k], tri[(k + 1) % 3]));
+        const auto found = firstOf.emplace(e, static_cast<int>(t));
+        if (!found.second)
+        {
+          pairs.emplace_back(found.first->second, static_cast<int>(t));
+        }
+      }
+    }
+    return pairs;
+  }
+
+  // Edges whose two triangles (`neighbours`: edge_neighbours(s)) meet at more than
+  // Options.foldAngle; `vertices` gets the vertices of those triangles (each once, increasing).
+  int folded_edges(const TriangleSurface& s, const std::vector<std::pair<int, int>>& neighbours,
+    std::vector<int>& vertices) const
   {
     const double cosine = std::cos(Options.foldAngle * M_PI / 180.0);
     std::vector<Eigen::Vector3d> normal(s.triangles.size());
@@ -842,29 +875,20 @@ private:
       const double n = normal[t].norm();
       normal[t] = n > 0.0 ? Eigen::Vector3d(normal[t] / n) : Eigen::Vector3d::Zero();
     }
-    std::unordered_map<std::uint64_t, int> firstOf; // edge -> its first triangle (looked up only)
-    firstOf.reserve(2 * s.triangles.size());
     std::vector<char> marked(s.points.size(), 0);
     int folds = 0;
-    for (std::size_t t = 0; t < s.triangles.size(); ++t)
+    for (const auto& [a, b] : neighbours)
     {
-      const auto& tri = s.triangles[t];
-      for (int k = 0; k < 3; ++k)
+      if (normal[a].dot(normal[b]) >= cosine)
       {
-        const std::uint64_t e = (static_cast<std::uint64_t>(std::min(tri[k], tri[(k + 1) % 3])) << 32) |
-          static_cast<std::uint32_t>(std::max(tri[k], tri[(k + 1) % 3]));
-        const auto found = firstOf.emplace(e, static_cast<int>(t));
-        if (found.second || normal[t].dot(normal[found.first->second]) >= cosine)
+        continue;
+      }
+      ++folds;
+      for (const int t : { a, b })
+      {
+        for (const int v : s.triangles[t])
         {
-          continue;
-        }
-        ++folds;
-        for (const auto* f : { &tri, &s.triangles[found.first->second] })
-        {
-          for (const int v : *f)
-          {
-            marked[v] = 1;
-          }
+          marked[v] = 1;
         }
       }
     }
@@ -988,7 +1012,8 @@ private:
   // Repairs what the proposal broke, keeps the rest. A vertex the repair sent back is as free
   // as any other in the next step: a lasting penalty kept the raw surface's crumple in place
   // wherever the presmoothing had made an intersection (specks on dense surfaces).
-  void apply(const TriangleSurface& surface, std::vector<Eigen::Vector3d> proposal)
+  // Returns the points written (those of W now).
+  std::vector<Eigen::Vector3d> apply(const TriangleSurface& surface, std::vector<Eigen::Vector3d> proposal)
   {
     for (VertexIndex v : W.mesh.vertices())
     {
@@ -1014,6 +1039,7 @@ private:
     Report.repairSeconds += seconds_since(start);
     set_points(W, proposal);
     ++Report.steps;
+    return proposal;
   }
 
   void undone(int iteration, const std::string& what)

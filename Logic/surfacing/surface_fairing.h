@@ -2,11 +2,11 @@
 // Delaunay-based refinement [Liepa 2003] and surface-diffusion fairing [Xu et al. 2006], both
 // constrained by the section curves. Here each iteration is
 //  1. refinement: CGAL Polygon Mesh Processing isotropic_remeshing (splits, link-condition
-//     guarded collapses and Delaunay-like flips) towards a target edge length, with the curve
-//     vertices constrained (never moved or removed), every edge between two curve vertices
-//     protected (never split or collapsed), and the tile (cell, contour) of every face kept as
-//     its patch id; then our own tangential relaxation (tangential_relaxation.h) instead of
-//     CGAL's, which faulted on degenerate input;
+//     guarded collapses and Delaunay-like flips) towards a target edge length, run on each
+//     tile (cell, contour) as a mesh of its own and in parallel (tile_remeshing.h), with the
+//     curve vertices constrained (never moved or removed) and every tile's border protected
+//     (never split or collapsed); then our own tangential relaxation (tangential_relaxation.h)
+//     instead of CGAL's, which faulted on degenerate input;
 //  2. fairing: steps of surface-diffusion flow (surface_diffusion_flow.h, the default), which
 //     also bends the surface smooth across the fixed curves: one long step at the shape's scale
 //     (normal moves only), which lifts the tiles' sag between the curves, then short steps at
@@ -15,9 +15,10 @@
 //  3. after every moving step, local repair (intersection_repair.h): where a step made two
 //     triangles intersect, or squashed a triangle to nothing, only the vertices around it go
 //     back (first part of the way, then fully). A
-//     refinement pass that made an intersection is run again with the faces near it left out
-//     (and faces with almost no area are never handed to CGAL); only a pass that changed the
-//     topology is undone as a whole (the fairing goes on without it).
+//     refinement pass that made an intersection (or an edge that two tiles, each unaware of the
+//     other, both made) is run again on the tiles there, with the faces near it left out (and
+//     faces with almost no area are never handed to CGAL); only a fault that cannot be placed
+//     undoes the pass as a whole (the fairing goes on without it).
 // There is no whole-surface rollback: every step keeps what it could do safely.
 // Curve vertices keep their coordinates bit for bit. Docs/Surfacing.md has the measurements
 // behind the defaults.

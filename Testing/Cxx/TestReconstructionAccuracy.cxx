@@ -38,6 +38,9 @@ TEST_P(ReconstructionAccuracy, SmoothAndCloseToTheShape)
   const tcr::FairingReport& f = result.fairing;
   EXPECT_TRUE(result.fairingRan);
   EXPECT_EQ(f.iterationsReached, f.iterationsRequested) << f.stopReason;
+  // Every refinement pass kept: an intersection or an edge two tiles both made (the oblique
+  // torus has one) is placed and its tiles remeshed again.
+  EXPECT_EQ(f.remeshUndone, 0);
   const tcr::SurfaceQuality& q = f.outputQuality;
   EXPECT_LT(q.dihedralMean, 12.0);
   EXPECT_LT(q.dihedralMean, 0.5 * f.inputQuality.dihedralMean) << "faired against raw";
