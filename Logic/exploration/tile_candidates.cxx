@@ -219,8 +219,10 @@ void explore_cell(const CellBoundary& boundary, const ExplorationOptions& option
     boundary.cellId >= 0 ? "cell " + std::to_string(boundary.cellId) : std::string("cell");
 
   start = std::chrono::steady_clock::now();
-  std::vector<std::array<int, 2>> edges;
-  tet_mesh_edges(result.mesh.tets, edges);
+  // The mesh's edges and faces, once: the random walk's graph, the contour tree's and the
+  // tile extraction's incidences (kept in the result for the last).
+  tet_topology(result.mesh.tets, result.topology);
+  const std::vector<std::array<int, 2>>& edges = result.topology.edges;
   std::vector<double> sampled;
   if (intensity && options.randomWalk.beta > 0.0)
   {
@@ -240,7 +242,7 @@ void explore_cell(const CellBoundary& boundary, const ExplorationOptions& option
 
   start = std::chrono::steady_clock::now();
   std::string message;
-  if (!cell_contour_tree(result.mesh, result.probability, result.contourTree, message))
+  if (!cell_contour_tree(result.mesh, result.topology, result.probability, result.contourTree, message))
   {
     result.error = cell + ": " + message;
     return;

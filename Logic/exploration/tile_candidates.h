@@ -87,6 +87,7 @@ struct CellExploration
   std::string error;                 // names the cell
   std::vector<std::string> warnings;
   TetMesh mesh;
+  TetTopology topology;              // of mesh (edges, faces, incidences)
   CellMeshReport meshReport;
   std::vector<double> probability;   // #mesh vertices
   RandomWalkReport randomWalkReport;

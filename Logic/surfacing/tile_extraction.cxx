@@ -511,7 +511,11 @@ bool extract_tile(const CellExploration& exploration,
   Tile& tile,
   std::string& error)
 {
-  TetTopology topology;
+  if (exploration.topology.tetEdges.size() == exploration.mesh.tets.size() && !exploration.mesh.tets.empty())
+  {
+    return extract_tile(exploration, exploration.topology, candidate, cell, options, tile, error);
+  }
+  TetTopology topology; // an exploration made without explore_cell
   tet_topology(exploration.mesh.tets, topology);
   return extract_tile(exploration, topology, candidate, cell, options, tile, error);
 }
