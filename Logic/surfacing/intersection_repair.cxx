@@ -234,6 +234,10 @@ void repair_step_defects(const std::vector<std::array<int, 3>>& triangles,
   {
     allowed->all_pairs(report.pairs);
   }
+  else if (undoneAll)
+  {
+    report.checked = false; // `before` could not be tested: its pairs are not known
+  }
   else if (!undoneAll)
   {
     report.pairs = defects.pairList;

@@ -11,6 +11,7 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
+#include <vtkSMPThreadLocal.h>
 #include <vtkSMPTools.h>
 
 #include <algorithm>
@@ -305,9 +306,17 @@ Eigen::SparseMatrix<double> free_system_matrix(const Eigen::SparseMatrix<double,
     std::vector<double> entry;
   };
   std::vector<Rows> parts(blocks);
+  // Scratch of n entries per thread, not per block (a block is 1024 rows).
+  vtkSMPThreadLocal<std::vector<double>> sums;
+  vtkSMPThreadLocal<std::vector<int>> rows;
   vtkSMPTools::For(0, blocks, 1, [&](vtkIdType first, vtkIdType last) {
-    std::vector<double> sum(n, 0.0);
-    std::vector<int> row(n, -1); // the row that last touched a column
+    std::vector<double>& sum = sums.Local();
+    std::vector<int>& row = rows.Local(); // the row that last touched a column
+    if (static_cast<int>(sum.size()) != n)
+    {
+      sum.assign(n, 0.0);
+      row.assign(n, -1);
+    }
     std::vector<int> touched;
     for (vtkIdType b = first; b < last; ++b)
     {

@@ -183,10 +183,10 @@ void restore_fixed(WorkMesh& w)
 
 // `w` made anew from arrays (patch: the tile of every triangle); vertices no triangle uses are
 // left out, so that the mesh has no garbage. False when a triangle cannot be added.
-bool fill_work_mesh(WorkMesh& w, const TriangleSurface& s, const std::vector<char>& fixed,
+bool fill_work_mesh(WorkMesh& result, const TriangleSurface& s, const std::vector<char>& fixed,
   const std::vector<int>& patch, int* badTriangle = nullptr)
 {
-  w = WorkMesh();
+  WorkMesh w; // `result` changes only on success
   w.attach();
   std::vector<char> used(s.points.size(), 0);
   for (const std::array<int, 3>& t : s.triangles)
@@ -220,6 +220,7 @@ bool fill_work_mesh(WorkMesh& w, const TriangleSurface& s, const std::vector<cha
     w.patch[f] = patch[t];
   }
   mark_constraints(w);
+  result = w;
   return true;
 }
 
@@ -457,7 +458,7 @@ public:
     const double target =
       Report.targetEdgeLength * (iteration == 0 ? std::max(1.0, Options.firstPassTargetScale) : 1.0);
     std::string fault;
-    int tilesFailed = 0; // tiles the remesher refused, left as they were
+    int tilesFailed = 0; // tiles the remesher refused, left as they were (over the attempts)
     std::vector<int> lastTile; // the last attempt's tile of every triangle, and its pairs
     std::vector<std::pair<int, int>> lastPairs;
     bool lastKnown = false;
@@ -468,17 +469,23 @@ public:
         // The tiles of the intersecting triangles and of the faces left out near them.
         const std::vector<char> was = excluded;
         exclude_near(before, trouble, 2.0 * Report.targetEdgeLength, excluded);
+        bool more = false;
         for (std::size_t f = 0; f < excluded.size(); ++f)
         {
           if (excluded[f] && !was[f])
           {
             tiles.push_back(tileOf[f]);
+            more = true;
           }
+        }
+        if (!more)
+        {
+          break; // the same faces left out would give the same result again
         }
       }
       TileRemeshReport pass;
       remesher.remesh(tiles, excluded, target, iterations, pass);
-      tilesFailed = attempt == 0 ? pass.tilesFailed : tilesFailed;
+      tilesFailed += pass.tilesFailed;
       TriangleSurface after;
       std::vector<char> fixed;
       std::vector<int> tileAfter;

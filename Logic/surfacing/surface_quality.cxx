@@ -45,7 +45,8 @@ void local_crease_ratio(const std::vector<EdgeAngle>& edges, double radius, Surf
   {
     std::size_t operator()(const Cell& c) const
     {
-      return static_cast<std::size_t>(c[0] * 73856093LL ^ c[1] * 19349663LL ^ c[2] * 83492791LL);
+      return static_cast<std::size_t>(static_cast<unsigned long long>(c[0]) * 73856093ULL ^
+        static_cast<unsigned long long>(c[1]) * 19349663ULL ^ static_cast<unsigned long long>(c[2]) * 83492791ULL);
     }
   };
   std::unordered_map<Cell, std::vector<int>, CellHash> grid;
