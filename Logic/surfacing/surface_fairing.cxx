@@ -32,6 +32,8 @@
 
 #include <Eigen/Geometry>
 
+#include <vtkSMPTools.h>
+
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -399,6 +401,26 @@ std::string topology_fault(const SurfaceReport& r, const SurfaceReport& input)
 }
 
 using Clock = std::chrono::steady_clock;
+
+// The checks and the quality figures of `s`, side by side (they are independent, and each is
+// partly serial).
+void check_and_measure(const GluedSurface& s, const SurfaceCheckOptions& checks,
+  SurfaceReport& report, SurfaceQuality& quality)
+{
+  vtkSMPTools::For(0, 2, 1, [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType task = first; task < last; ++task)
+    {
+      if (task == 0)
+      {
+        report = check_surface(s.surface, checks);
+      }
+      else
+      {
+        quality = measure_surface_quality(s.surface, s.curveVertex);
+      }
+    }
+  });
+}
 
 double seconds_since(Clock::time_point start)
 {
@@ -1088,7 +1110,7 @@ bool fair_surface(const GluedSurface& input,
       return false;
     }
   }
-  report.input = check_surface(input.surface, checks);
+  check_and_measure(input, checks, report.input, report.inputQuality);
   const SurfaceReport& in = report.input;
   if (!in.closed() || !in.manifold() || !in.oriented() || in.degenerateTriangles > 0)
   {
@@ -1096,7 +1118,6 @@ bool fair_surface(const GluedSurface& input,
       in.problem(in.genus);
     return false;
   }
-  report.inputQuality = measure_surface_quality(input.surface, input.curveVertex);
 
   if (options.iterations <= 0)
   {
@@ -1193,8 +1214,7 @@ bool fair_surface(const GluedSurface& input,
     fairing.unfold();
   }
   output = to_glued(w, tiles);
-  report.output = check_surface(output.surface, checks);
-  report.outputQuality = measure_surface_quality(output.surface, output.curveVertex);
+  check_and_measure(output, checks, report.output, report.outputQuality);
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return true;
 }
