@@ -18,6 +18,7 @@
 // split off, so no sliver cell of zero volume appears. Three or more planes through one line or
 // point are handled by the same rule: the later plane finds the earlier vertices ON.
 #include "arrangement/plane_arrangement.h"
+#include "core/edge_key.h"
 
 #include <algorithm>
 #include <cmath>
@@ -71,12 +72,6 @@ struct WorkFace
 
 using WorkCell = std::vector<WorkFace>;
 
-std::uint64_t edge_key(int a, int b)
-{
-  const std::uint32_t lo = static_cast<std::uint32_t>(std::min(a, b));
-  const std::uint32_t hi = static_cast<std::uint32_t>(std::max(a, b));
-  return (static_cast<std::uint64_t>(lo) << 32) | hi;
-}
 
 // Chains directed edges (start -> end) into one cycle; false if they do not form exactly one.
 bool chain_cycle(const std::vector<std::pair<int, int>>& edges, std::vector<int>& cycle)

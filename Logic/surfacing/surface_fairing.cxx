@@ -15,6 +15,7 @@
 // intersection it made are remeshed again with the faces there left out; only a change of
 // topology (which has no place to point at) undoes the whole pass.
 #include "surfacing/surface_fairing.h"
+#include "core/edge_key.h"
 
 #include "surfacing/intersection_tester.h"
 #include "surfacing/surface_diffusion_flow.h"
@@ -236,8 +237,7 @@ std::vector<int> triangles_of_shared_edges(const TriangleSurface& s)
     const auto& tri = s.triangles[t];
     for (int k = 0; k < 3; ++k)
     {
-      const int a = std::min(tri[k], tri[(k + 1) % 3]), b = std::max(tri[k], tri[(k + 1) % 3]);
-      uses.emplace_back((static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b), static_cast<int>(t));
+      uses.emplace_back(edge_key(tri[k], tri[(k + 1) % 3]), static_cast<int>(t));
     }
   }
   std::sort(uses.begin(), uses.end());
@@ -878,9 +878,7 @@ private:
       const auto& tri = s.triangles[t];
       for (int k = 0; k < 3; ++k)
       {
-        const std::uint64_t e = (static_cast<std::uint64_t>(std::min(tri[k], tri[(k + 1) % 3])) << 32) |
-          static_cast<std::uint32_t>(std::max(tri[k], tri[(k + 1) % 3]));
-        const auto found = firstOf.emplace(e, static_cast<int>(t));
+        const auto found = firstOf.emplace(edge_key(tri[k], tri[(k + 1) % 3]), static_cast<int>(t));
         if (!found.second)
         {
           pairs.emplace_back(found.first->second, static_cast<int>(t));

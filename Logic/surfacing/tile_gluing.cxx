@@ -12,6 +12,8 @@
 //     then resolve_pinched_vertices: a neck or a gap for each fan snapping pressed onto a vertex
 //  5. compact_surface, then check_surface
 #include "surfacing/tile_gluing.h"
+#include "core/edge_key.h"
+#include "core/union_find.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -43,21 +45,6 @@ struct KeyHash
   }
 };
 
-int find_root(std::vector<int>& parent, int i)
-{
-  while (parent[i] != i)
-  {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
-}
-
-// One key per undirected edge.
-std::uint64_t edge_key(std::uint32_t a, std::uint32_t b)
-{
-  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
-}
 
 // +1 when (a, b, c) is an even permutation of its sorted order, -1 when odd.
 int orientation_sign(const std::array<int, 3>& t)

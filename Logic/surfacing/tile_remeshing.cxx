@@ -7,6 +7,8 @@
 // reconstructed surfaces, tangential_relaxation.h replaces it), and so is its projection (onto
 // the input surface, on which the splits already lie).
 #include "surfacing/tile_remeshing.h"
+#include "core/edge_key.h"
+#include "core/union_find.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
@@ -31,39 +33,6 @@ using Mesh = CGAL::Surface_mesh<Point3>;
 using VertexIndex = Mesh::Vertex_index;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
-// Union-find over the triangles' corners (3 f + k), for the fans of a tile at a vertex.
-struct Corners
-{
-  std::vector<int> parent;
-  explicit Corners(std::size_t n)
-    : parent(n)
-  {
-    std::iota(parent.begin(), parent.end(), 0);
-  }
-  int find(int c)
-  {
-    while (parent[c] != c)
-    {
-      parent[c] = parent[parent[c]];
-      c = parent[c];
-    }
-    return c;
-  }
-  void join(int a, int b)
-  {
-    a = find(a);
-    b = find(b);
-    if (a != b)
-    {
-      parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-};
-
-std::uint64_t edge_key(int a, int b)
-{
-  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
-}
 } // namespace
 
 bool TileRemesher::build(
@@ -98,8 +67,9 @@ bool TileRemesher::build(
     }
   }
   // Two corners at a vertex are one local vertex when their triangles, of one tile, share an
-  // edge at it: the corners of a fan end up joined, separate fans stay apart.
-  Corners corners(3 * static_cast<std::size_t>(nf));
+  // edge at it: the corners (3 f + k) of a fan end up in one set, separate fans stay apart.
+  std::vector<int> corner(3 * static_cast<std::size_t>(nf));
+  std::iota(corner.begin(), corner.end(), 0);
   std::unordered_map<std::uint64_t, int> firstSide; // edge -> 3 f + k of its first side
   firstSide.reserve(static_cast<std::size_t>(nf) * 2);
   for (int f = 0; f < nf; ++f)
@@ -117,7 +87,8 @@ bool TileRemesher::build(
       {
         const std::array<int, 3>& other = surface.triangles[g];
         const int j = other[0] == v ? 0 : (other[1] == v ? 1 : 2);
-        corners.join(3 * f + (tri[0] == v ? 0 : (tri[1] == v ? 1 : 2)), 3 * g + j);
+        corner[find_root(corner, 3 * f + (tri[0] == v ? 0 : (tri[1] == v ? 1 : 2)))] =
+          find_root(corner, 3 * g + j);
       }
     }
   }
@@ -130,7 +101,7 @@ bool TileRemesher::build(
     std::array<int, 3> local;
     for (int k = 0; k < 3; ++k)
     {
-      int& l = localOf[corners.find(3 * f + k)];
+      int& l = localOf[find_root(corner, 3 * f + k)];
       if (l < 0)
       {
         const int v = surface.triangles[f][k];
