@@ -92,6 +92,7 @@ int vtkTopologyConstrainedReconstruction::RequestData(
   tcr::ReconstructionOptions options;
   options.genus = this->TargetGenus;
   options.beta = this->Beta;
+  options.priorBeta = this->ShapePriorBeta;
   options.beamWidth = this->BeamWidth;
   options.validation.crossingTolerance = this->CrossingTolerance;
   options.exploration.triangulation.density = this->MeshDensity;
@@ -150,6 +151,7 @@ void vtkTopologyConstrainedReconstruction::PrintSelf(ostream& os, vtkIndent inde
   os << indent << "TargetGenus: " << this->TargetGenus << "\n";
   os << indent << "Label: " << this->Label << "\n";
   os << indent << "Beta: " << this->Beta << "\n";
+  os << indent << "ShapePriorBeta: " << this->ShapePriorBeta << "\n";
   os << indent << "MeshDensity: " << this->MeshDensity << "\n";
   os << indent << "CurveSimplification: " << this->CurveSimplification << "\n";
   os << indent << "LevelInset: " << this->LevelInset << "\n";

@@ -77,6 +77,14 @@ public:
   ///@}
 
   ///@{
+  /// Without a volume, the random walk is weighted by a shape prior: one smooth implicit
+  /// surface through all the curves (a tube crossing a large cell obliquely is then not cut
+  /// pinched). This is its Eq. 2 beta; 0 gives uniform weights, as the paper. Default 100.
+  vtkSetClampMacro(ShapePriorBeta, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ShapePriorBeta, double);
+  ///@}
+
+  ///@{
   /// Face triangulation edge length relative to the curves' bounding-box diagonal; the cell
   /// meshes follow it. Smaller is finer and slower. Default 0.04.
   vtkSetClampMacro(MeshDensity, double, 1e-4, 0.5);
@@ -153,6 +161,7 @@ protected:
   int TargetGenus = 0;
   int Label = 0;
   double Beta = 100.0;
+  double ShapePriorBeta = 100.0;
   double MeshDensity = 0.04;
   double CurveSimplification = 0.1;
   double LevelInset = 0.25;

@@ -16,6 +16,7 @@ void vtkMRMLTopoReconParametersNode::WriteXML(ostream& of, int indent)
   vtkMRMLWriteXMLBeginMacro(of);
   vtkMRMLWriteXMLIntMacro(genus, Genus);
   vtkMRMLWriteXMLFloatMacro(beta, Beta);
+  vtkMRMLWriteXMLFloatMacro(shapePriorBeta, ShapePriorBeta);
   vtkMRMLWriteXMLFloatMacro(meshDensity, MeshDensity);
   vtkMRMLWriteXMLIntMacro(smoothingIterations, SmoothingIterations);
   vtkMRMLWriteXMLIntMacro(beamWidth, BeamWidth);
@@ -33,6 +34,7 @@ void vtkMRMLTopoReconParametersNode::ReadXMLAttributes(const char** atts)
   vtkMRMLReadXMLBeginMacro(atts);
   vtkMRMLReadXMLIntMacro(genus, Genus);
   vtkMRMLReadXMLFloatMacro(beta, Beta);
+  vtkMRMLReadXMLFloatMacro(shapePriorBeta, ShapePriorBeta);
   vtkMRMLReadXMLFloatMacro(meshDensity, MeshDensity);
   vtkMRMLReadXMLIntMacro(smoothingIterations, SmoothingIterations);
   vtkMRMLReadXMLIntMacro(beamWidth, BeamWidth);
@@ -50,6 +52,7 @@ void vtkMRMLTopoReconParametersNode::CopyContent(vtkMRMLNode* source, bool deepC
   vtkMRMLCopyBeginMacro(source);
   vtkMRMLCopyIntMacro(Genus);
   vtkMRMLCopyFloatMacro(Beta);
+  vtkMRMLCopyFloatMacro(ShapePriorBeta);
   vtkMRMLCopyFloatMacro(MeshDensity);
   vtkMRMLCopyIntMacro(SmoothingIterations);
   vtkMRMLCopyIntMacro(BeamWidth);
@@ -66,6 +69,7 @@ void vtkMRMLTopoReconParametersNode::PrintSelf(ostream& os, vtkIndent indent)
   vtkMRMLPrintBeginMacro(os, indent);
   vtkMRMLPrintIntMacro(Genus);
   vtkMRMLPrintFloatMacro(Beta);
+  vtkMRMLPrintFloatMacro(ShapePriorBeta);
   vtkMRMLPrintFloatMacro(MeshDensity);
   vtkMRMLPrintIntMacro(SmoothingIterations);
   vtkMRMLPrintIntMacro(BeamWidth);

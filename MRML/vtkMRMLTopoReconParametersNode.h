@@ -38,6 +38,9 @@ public:
   /// Fall-off of the random walk's weights with intensity (paper Eq. 2; used with a volume).
   vtkSetClampMacro(Beta, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(Beta, double);
+  /// Without a volume: the shape prior's Eq. 2 beta (0: uniform weights, as the paper).
+  vtkSetClampMacro(ShapePriorBeta, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ShapePriorBeta, double);
   /// Face triangulation edge length relative to the curves' bounding-box diagonal.
   vtkSetClampMacro(MeshDensity, double, 1e-4, 0.5);
   vtkGetMacro(MeshDensity, double);
@@ -87,6 +90,7 @@ protected:
 
   int Genus = 0;
   double Beta = 100.0;
+  double ShapePriorBeta = 100.0;
   double MeshDensity = 0.04;
   int SmoothingIterations = 3;
   int BeamWidth = 0;

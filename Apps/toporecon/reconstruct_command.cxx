@@ -35,6 +35,9 @@ const char* const kReconstructUsage =
   "  --volume IMAGE       intensity volume guiding the random walk (.nrrd, .nhdr, .nii,\n"
   "                       .nii.gz, .mha, .mhd, .vti), in the curves' world coordinates\n"
   "  --beta B             Eq. 2 weight fall-off for --volume (default 100)\n"
+  "  --prior-beta B       without --volume, the random walk is weighted by a smooth implicit\n"
+  "                       surface through all the curves, with this beta (default 100; 0:\n"
+  "                       uniform weights, as the paper)\n"
   "  --mesh-density D     face triangulation edge length relative to the bounding-box\n"
   "                       diagonal (default 0.04); smaller is finer and slower\n"
   "  --tet-volume F       largest tetrahedron as a fraction of its cell (default 5e-4)\n"
@@ -246,7 +249,7 @@ int reconstruct_each_label(const Args& args, const tcr::CrossSectionSet& set,
 int reconstruct_command(const std::vector<std::string>& argv)
 {
   const Args args(argv,
-    { "genus", "output", "volume", "beta", "mesh-density", "tet-volume", "curve-simplification",
+    { "genus", "output", "volume", "beta", "prior-beta", "mesh-density", "tet-volume", "curve-simplification",
       "level-inset", "smoothing", "beam",
       "fairing",
       "report", "plane-tolerance", "crossing-tolerance" },
@@ -269,6 +272,7 @@ int reconstruct_command(const std::vector<std::string>& argv)
   const std::map<int, int> genusByLabel = parse_genus(args.get("genus"), options.genus);
   options.validation = validation_options(args);
   options.beta = args.get_double("beta", 100.0);
+  options.priorBeta = args.get_double("prior-beta", options.priorBeta);
   options.exploration.triangulation.density =
     args.get_double("mesh-density", options.exploration.triangulation.density);
   options.exploration.exploration.mesh.maxVolumeFraction =
@@ -299,10 +303,10 @@ int reconstruct_command(const std::vector<std::string>& argv)
     !(options.exploration.exploration.mesh.maxVolumeFraction > 0) || options.fairing.iterations < 0 ||
     !(options.exploration.triangulation.curveSimplification >= 0 &&
       options.exploration.triangulation.curveSimplification <= 0.5) ||
-    options.beamWidth < 0 || options.beta < 0 || !(inset >= 0.0 && inset <= 0.95))
+    options.beamWidth < 0 || !(options.beta >= 0) || !(options.priorBeta >= 0) || !(inset >= 0.0 && inset <= 0.95))
   {
     throw UsageError("--mesh-density in (0, 1), --tet-volume > 0, --curve-simplification in "
-                     "[0, 0.5], --level-inset in [0, 0.95], --smoothing >= 0, --beam >= 0 and --beta >= 0 are required");
+                     "[0, 0.5], --level-inset in [0, 0.95], --smoothing >= 0, --beam >= 0, --beta >= 0 and --prior-beta >= 0 are required");
   }
 
   std::vector<std::string> readerWarnings;

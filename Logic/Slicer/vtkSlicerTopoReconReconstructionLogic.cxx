@@ -203,6 +203,7 @@ bool vtkSlicerTopoReconReconstructionLogic::Apply(vtkMRMLTopoReconParametersNode
   filter->SetIntensityData(image);
   filter->SetTargetGenus(parameters->GetGenus());
   filter->SetBeta(parameters->GetBeta());
+  filter->SetShapePriorBeta(parameters->GetShapePriorBeta());
   filter->SetMeshDensity(parameters->GetMeshDensity());
   filter->SetSmoothingIterations(parameters->GetSmoothingIterations());
   filter->SetBeamWidth(parameters->GetBeamWidth());

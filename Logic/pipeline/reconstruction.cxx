@@ -250,7 +250,25 @@ bool PipelineRun::explore()
     exploreOptions.cancelRequested = options.cancelRequested;
   }
   std::string error;
-  const bool explored = explore_arrangement(arrangement, exploreOptions, intensity, exploration, error, std::ref(p));
+  IntensitySampler prior;
+  if (!intensity && options.priorBeta > 0.0)
+  {
+    Clock::time_point priorStart = Clock::now();
+    std::string priorError;
+    prior = curve_shape_prior(set, options.prior, &priorError);
+    if (prior)
+    {
+      exploreOptions.exploration.randomWalk.beta = options.priorBeta;
+    }
+    else
+    {
+      result.warnings.push_back(priorError + "; the random walk runs unweighted");
+    }
+    timed("prior", priorStart);
+    start = Clock::now();
+  }
+  const bool explored = explore_arrangement(arrangement, exploreOptions, intensity ? intensity : prior,
+    exploration, error, std::ref(p));
   result.curvePointsSimplified = exploration.triangulation.droppedCurvePoints;
   if (!explored)
   {
@@ -526,6 +544,7 @@ std::string reconstruction_report_json(const ReconstructionResult& r, const Reco
   j["message"] = r.message;
   j["targetGenus"] = o.genus;
   j["beta"] = o.beta;
+  j["priorBeta"] = o.priorBeta;
   j["beamWidth"] = o.beamWidth;
   if (r.status == ReconstructionStatus::Success)
   {

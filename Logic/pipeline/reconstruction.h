@@ -17,6 +17,7 @@
 #include "surfacing/surface_fairing.h"
 #include "surfacing/tile_extraction.h"
 #include "surfacing/tile_gluing.h"
+#include "exploration/curve_implicit.h"
 #include "selection/topology_selection.h"
 #include "validation/validate_cross_sections.h"
 #include "vtkTopoReconLogicModule.h"
@@ -32,6 +33,10 @@ struct ReconstructionOptions
 {
   int genus = 0;    // the target genus of the one closed surface
   double beta = 0;  // Eq. 2 with an intensity volume; 0: uniform random-walk weights
+  // Without a volume, the walk is weighted by a shape prior fitted to all the curves
+  // (curve_implicit.h) with this beta; 0: uniform weights, as the paper.
+  double priorBeta = 100;
+  CurveImplicitOptions prior;
   int beamWidth = 0; // 0: exact selection; k > 0: the k best states per step
   ValidationOptions validation;
   ArrangementOptions arrangement;

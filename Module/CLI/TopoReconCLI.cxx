@@ -86,16 +86,17 @@ int main(int argc, char* argv[])
   {
     return fail(kBadInput, outputModel + ": cannot write this format; use .vtk, .vtp, .stl, .ply or .obj");
   }
-  if (genus < 0 || !(beta >= 0.0) || !(meshDensity > 0.0 && meshDensity < 1.0) || smoothing < 0 ||
+  if (genus < 0 || !(beta >= 0.0) || !(priorBeta >= 0.0) || !(meshDensity > 0.0 && meshDensity < 1.0) || smoothing < 0 ||
     beam < 0)
   {
     return fail(kBadInput,
-      "genus >= 0, beta >= 0, mesh density in (0, 1), smoothing >= 0 and beam >= 0 are required");
+      "genus >= 0, beta >= 0, prior beta >= 0, mesh density in (0, 1), smoothing >= 0 and beam >= 0 are required");
   }
 
   tcr::ReconstructionOptions options;
   options.genus = genus;
   options.beta = beta;
+  options.priorBeta = priorBeta;
   options.exploration.triangulation.density = meshDensity;
   options.fairing.iterations = smoothing;
   options.beamWidth = beam;

@@ -45,6 +45,14 @@
       <default>100</default>
       <constraints><minimum>0</minimum><maximum>10000</maximum><step>10</step></constraints>
     </double>
+    <double>
+      <name>priorBeta</name>
+      <longflag>priorBeta</longflag>
+      <label>Shape prior beta</label>
+      <description><![CDATA[Without an intensity volume, the random walk is weighted by one smooth implicit surface through all the curves, so that a part cut by no plane follows its neighbours; this is its Eq. 2 beta. 0 gives uniform weights, as the paper.]]></description>
+      <default>100</default>
+      <constraints><minimum>0</minimum><maximum>10000</maximum><step>10</step></constraints>
+    </double>
   </parameters>
   <parameters advanced="true">
     <label>Advanced</label>

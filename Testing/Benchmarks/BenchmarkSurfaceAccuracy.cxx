@@ -4,9 +4,12 @@
 // from (shape_accuracy.h). One run per case; the figures are counters:
 //   bin/BenchmarkSurfaceAccuracy --benchmark_counters_tabular=true
 //   bin/BenchmarkSurfaceAccuracy --benchmark_filter='BM_SurfaceAccuracy/[0-9]+/[0-9]+/0/'
-//     (arguments: shape, plane set, fairing mode, levels; mode 0 diffusion, 1 Taubin, 2 none;
-//     levels 0 blended (the default), 1 the paper's, just inside a stretch's end: the
-//     comparison of TileExtractionOptions::blendInset, diffusion only)
+//     (arguments: shape, plane set, fairing mode, levels, walk; mode 0 diffusion, 1 Taubin,
+//     2 none; levels 0 blended (the default), 1 the paper's, just inside a stretch's end: the
+//     comparison of TileExtractionOptions::blendInset, diffusion only; walk 0 weighted by the
+//     shape prior (the default, curve_implicit.h), 1 uniform (the paper's), 2 weighted by the
+//     analytic shape as a noise-free scan (an upper bound for an image term); diffusion and
+//     blended levels only)
 // Docs/Accuracy.md has the table. A case that does not reconstruct is reported with
 // SkipWithError and its message.
 #include "pipeline/reconstruction.h"
@@ -17,6 +20,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <array>
+#include <cmath>
 #include <string>
 
 namespace
@@ -34,8 +39,9 @@ void BM_SurfaceAccuracy(benchmark::State& state)
   const std::string planes = kPlanes[state.range(1)];
   const tcr::FairingSmoothing mode = kModes[state.range(2)];
   const bool paperLevels = state.range(3) == 1;
+  const char* const walks[] = { "", " uniform-walk", " truth-guided" };
   state.SetLabel(shapeName + " " + planes + " " + tcr::to_string(mode) +
-    (paperLevels ? " paper-levels" : ""));
+    (paperLevels ? " paper-levels" : "") + walks[state.range(4)]);
   std::string error;
   const tcr::ImplicitShape shape = tcr::make_shape(shapeName, &error);
   tcr::SliceOptions slicing;
@@ -58,9 +64,25 @@ void BM_SurfaceAccuracy(benchmark::State& state)
     options.fairing.iterations = 0;
   }
   tcr::ReconstructionResult result;
+  tcr::IntensitySampler sampler;
+  const int walk = static_cast<int>(state.range(4));
+  if (walk == 1)
+  {
+    options.priorBeta = 0.0; // the paper's uniform weights
+  }
+  if (walk == 2)
+  {
+    // The analytic shape as a scan (the logistic edge of synthetic_volume.h without noise): the
+    // most an image term can give on these curves.
+    const double w = 0.01 * shape.bounds.diagonal();
+    sampler = [shape, w](const std::array<double, 3>& p) {
+      return 1.0 / (1.0 + std::exp(shape.f(Eigen::Vector3d(p[0], p[1], p[2])) / w));
+    };
+    options.beta = 100;
+  }
   for (auto _ : state)
   {
-    tcr::reconstruct(set, options, tcr::IntensitySampler(), result);
+    tcr::reconstruct(set, options, sampler, result);
   }
   if (result.status != tcr::ReconstructionStatus::Success)
   {
@@ -92,7 +114,10 @@ void cases(benchmark::internal::Benchmark* b)
       {
         for (int levels = 0; levels < (m == 0 ? 2 : 1); ++levels)
         {
-          b->Args({ s, p, m, levels });
+          for (int walk = 0; walk < (m == 0 && levels == 0 ? 3 : 1); ++walk)
+          {
+            b->Args({ s, p, m, levels, walk });
+          }
         }
       }
     }

@@ -268,12 +268,18 @@ TEST(Reconstruction, TheSoakRunsFailuresNowReconstruct)
     // On the curves as they are, as the soak met them: simplified dense curves give other cell
     // meshes, which need not meet the fault.
     options.exploration.triangulation.curveSimplification = 0.0;
+    SCOPED_TRACE(std::string(c.shape) + " " + c.planes);
+    // With uniform weights, as the soak met them (the shape prior gives other fields).
+    options.priorBeta = 0.0;
     tcr::ReconstructionResult r;
     tcr::reconstruct(set, options, tcr::IntensitySampler(), r);
-    SCOPED_TRACE(std::string(c.shape) + " " + c.planes);
     expect_valid(r, c.genus);
     // The case still meets the fault it was kept for (the generator's curves could drift).
     EXPECT_EQ(r.glue.pinchesBridged + r.glue.pinchesSplit, c.pinches);
     EXPECT_EQ(r.cellsInRotatedFrame, c.rotated);
+    // And with the default shape prior.
+    options.priorBeta = tcr::ReconstructionOptions().priorBeta;
+    tcr::reconstruct(set, options, tcr::IntensitySampler(), r);
+    expect_valid(r, c.genus);
   }
 }

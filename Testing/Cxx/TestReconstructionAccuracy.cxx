@@ -121,3 +121,37 @@ TEST(ReconstructionAccuracy, DenseCurvesAreFairedWithoutFolds)
     result.fairing.outputQuality.curveDihedralMean);
   EXPECT_LT(folded, 0.004 * edges);
 }
+
+// The shape prior (curve_implicit.h) against the paper's uniform walk where planes leave large
+// cells: the torus on 8 oblique planes (a nearly pinched neck with uniform weights) and the
+// genus-3 shape on 10. The prior must bring the volume overlap to the 0.85 and gain on
+// the uniform walk's.
+TEST(ReconstructionAccuracy, TheShapePriorKeepsTubesThroughLargeCellsOpen)
+{
+  for (const Case c : { Case{ "torus", "oblique:8:1" }, Case{ "genus3", "oblique:10:7" } })
+  {
+    SCOPED_TRACE(std::string(c.shape) + " " + c.planes);
+    std::string error;
+    const tcr::ImplicitShape shape = tcr::make_shape(c.shape, &error);
+    const tcr::CrossSectionSet set = tcr_test::generated_sections(c.shape, c.planes);
+    double overlap[2] = { 0, 0 };
+    for (const int prior : { 0, 1 })
+    {
+      tcr::ReconstructionOptions options;
+      options.genus = shape.genus;
+      if (prior == 0)
+      {
+        options.priorBeta = 0.0;
+      }
+      tcr::ReconstructionResult result;
+      ASSERT_TRUE(tcr::reconstruct(set, options, tcr::IntensitySampler(), result)) << result.message;
+      EXPECT_EQ(result.check.genus, shape.genus);
+      overlap[prior] = tcr::compare_with_shape(
+        result.surface.surface, shape, 0.008 * shape.bounds.diagonal()).volumeOverlap;
+    }
+    EXPECT_GE(overlap[1], 0.85);
+    EXPECT_GT(overlap[1], overlap[0] + 0.05);
+    std::printf("[figures] %s %s: IoU uniform %.3f, shape prior %.3f\n", c.shape, c.planes,
+      overlap[0], overlap[1]);
+  }
+}

@@ -248,6 +248,10 @@ TEST(ToporeconCommand, ReconstructRefusesBadArguments)
                 " --genus 1 --fairing wavelets -o " + quote(dir + "/a.vtp"), &out, &err),
     2);
   EXPECT_NE(err.find("--fairing"), std::string::npos) << err;
+  EXPECT_EQ(tcr_test::run_command(cli() + " reconstruct " + quote(example) +
+                " --genus 1 --prior-beta -3 -o " + quote(dir + "/a.vtp"), &out, &err),
+    2);
+  EXPECT_NE(err.find("--prior-beta >= 0"), std::string::npos) << err;
   EXPECT_TRUE(fs::is_empty(dir));
 }
 

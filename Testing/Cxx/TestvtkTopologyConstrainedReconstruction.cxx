@@ -20,6 +20,9 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
+#include <iostream>
+#include <string>
+
 namespace
 {
 vtkSmartPointer<vtkPolyData> sliced_polydata(const std::string& shape, const std::string& spec)
@@ -108,9 +111,10 @@ TEST(vtkTopologyConstrainedReconstruction, AbortLeavesTheOutputEmptyWithoutError
 
 TEST(vtkTopologyConstrainedReconstruction, IntensityVolumeRecoversTheTorusFromSparseSlices)
 {
-  // Three parallel slices across a torus: without the volume the best genus-1 surface strings
-  // the four sections together around the outside; with the density volume it follows the
-  // tube, so the hole in the middle is empty (paper Fig. 9).
+  // Three parallel slices across a torus: with the paper's uniform weights the best genus-1
+  // surface strings the four sections together around the outside; with the density volume it
+  // follows the tube, so the hole in the middle is empty (paper Fig. 9). The shape prior (no
+  // volume, the default) gets part of the way from the curves alone.
   std::string error;
   const tcr::ImplicitShape torus = tcr::make_shape("torus", &error);
   vtkSmartPointer<vtkImageData> volume = tcr::shape_volume(torus, 1.5, 0.1, 7, &error);
@@ -126,23 +130,31 @@ TEST(vtkTopologyConstrainedReconstruction, IntensityVolumeRecoversTheTorusFromSp
     }
     return sum / surface->GetNumberOfPoints();
   };
-  double with = 0, without = 0;
-  for (bool useVolume : { false, true })
+  double distance[3] = { 0, 0, 0 }; // uniform weights, the shape prior, the volume
+  for (int arm = 0; arm < 3; ++arm)
   {
     vtkNew<vtkTopologyConstrainedReconstruction> filter;
     Events events(filter);
     filter->SetInputData(sliced_polydata("torus", "parallel:3:x"));
-    if (useVolume)
+    if (arm == 0)
+    {
+      filter->SetShapePriorBeta(0.0);
+    }
+    if (arm == 2)
     {
       filter->SetIntensityData(volume);
     }
     filter->SetTargetGenus(1);
     filter->Update();
     ASSERT_EQ(events.errors, 0) << filter->GetLastError();
-    (useVolume ? with : without) = mean_distance(filter->GetOutput());
+    distance[arm] = mean_distance(filter->GetOutput());
   }
-  EXPECT_LT(with, 0.65 * without) << "mean distance from the torus (mm): with the volume " << with
-                                 << ", without " << without;
+  const std::string figures = "mean distance from the torus (mm): uniform " +
+    std::to_string(distance[0]) + ", shape prior " + std::to_string(distance[1]) + ", volume " +
+    std::to_string(distance[2]);
+  EXPECT_LT(distance[2], 0.65 * distance[0]) << figures;
+  EXPECT_LT(distance[1], 0.85 * distance[0]) << figures;
+  std::cout << "[figures] " << figures << "\n";
 }
 
 TEST(vtkTopologyConstrainedReconstruction, LabelSelectsOneMaterialOfSeveral)
@@ -205,6 +217,7 @@ TEST(vtkTopologyConstrainedReconstruction, LevelInsetZeroGivesThePapersLevels)
     filter->SetTargetGenus(1);
     EXPECT_DOUBLE_EQ(filter->GetLevelInset(), 0.25) << "the default";
     filter->SetLevelInset(inset);
+    filter->SetShapePriorBeta(0.0); // the paper's uniform walk, whose tube there is short of 0.5
     filter->Update();
     ASSERT_EQ(events.errors, 0) << filter->GetLastError();
     EXPECT_EQ(filter->GetAchievedGenus(), 1);

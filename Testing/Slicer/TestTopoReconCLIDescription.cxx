@@ -60,7 +60,8 @@ TEST(TopoReconCLIDescription, ParsesWithEveryParameterSlicerNeeds)
   };
   for (const Expected& e : { Expected{ "curves", "pointfile", "input" },
          Expected{ "inputVolume", "image", "input" }, Expected{ "genus", "integer", "" },
-         Expected{ "beta", "double", "" }, Expected{ "meshDensity", "double", "" },
+         Expected{ "beta", "double", "" }, Expected{ "priorBeta", "double", "" },
+         Expected{ "meshDensity", "double", "" },
          Expected{ "smoothing", "integer", "" }, Expected{ "beam", "integer", "" },
          Expected{ "outputModel", "geometry", "output" },
          Expected{ "outputReport", "file", "output" } })
@@ -71,13 +72,14 @@ TEST(TopoReconCLIDescription, ParsesWithEveryParameterSlicerNeeds)
     EXPECT_EQ(p.GetChannel(), e.channel) << e.name;
     EXPECT_EQ(p.GetLongFlag(), e.name) << e.name << ": every parameter is passed by its flag";
   }
-  EXPECT_EQ(byName.size(), 9u);
+  EXPECT_EQ(byName.size(), 10u);
   EXPECT_EQ(byName["curves"].GetMultiple(), "true") << "one file per closed-curve node";
   EXPECT_EQ(byName["curves"].GetType(), "any");
   EXPECT_EQ(byName["inputVolume"].GetType(), "scalar");
   EXPECT_EQ(byName["outputModel"].GetType(), "model");
   EXPECT_EQ(byName["genus"].GetDefault(), "0");
   EXPECT_EQ(byName["beta"].GetDefault(), "100");
+  EXPECT_EQ(byName["priorBeta"].GetDefault(), "100");
   EXPECT_EQ(byName["meshDensity"].GetDefault(), "0.04");
   EXPECT_EQ(byName["smoothing"].GetDefault(), "3");
 }

@@ -84,6 +84,7 @@ TEST(TopoReconParametersNode, DefaultsAndRanges)
   vtkNew<vtkMRMLTopoReconParametersNode> p;
   EXPECT_EQ(p->GetGenus(), 0);
   EXPECT_EQ(p->GetBeta(), 100.0);
+  EXPECT_EQ(p->GetShapePriorBeta(), 100.0);
   EXPECT_EQ(p->GetMeshDensity(), 0.04);
   EXPECT_EQ(p->GetSmoothingIterations(), 3);
   EXPECT_EQ(p->GetBeamWidth(), 0);
@@ -91,10 +92,12 @@ TEST(TopoReconParametersNode, DefaultsAndRanges)
   EXPECT_EQ(p->GetLastStatus(), "");
   p->SetGenus(-2);
   p->SetBeta(-1.0);
+  p->SetShapePriorBeta(-1.0);
   p->SetMeshDensity(0.0);
   p->SetSmoothingIterations(-1);
   EXPECT_EQ(p->GetGenus(), 0);
   EXPECT_EQ(p->GetBeta(), 0.0);
+  EXPECT_EQ(p->GetShapePriorBeta(), 0.0);
   EXPECT_GT(p->GetMeshDensity(), 0.0);
   EXPECT_EQ(p->GetSmoothingIterations(), 0);
   EXPECT_STREQ(p->GetNodeTagName(), "TopoReconParameters");
@@ -105,6 +108,7 @@ TEST(TopoReconParametersNode, SceneXMLRoundTripKeepsValuesResultsAndReferences)
   Scene s;
   s.parameters->SetGenus(2);
   s.parameters->SetBeta(250.5);
+  s.parameters->SetShapePriorBeta(0.0);
   s.parameters->SetMeshDensity(0.02);
   s.parameters->SetSmoothingIterations(5);
   s.parameters->SetBeamWidth(64);
@@ -127,6 +131,7 @@ TEST(TopoReconParametersNode, SceneXMLRoundTripKeepsValuesResultsAndReferences)
   ASSERT_NE(p, nullptr);
   EXPECT_EQ(p->GetGenus(), 2);
   EXPECT_EQ(p->GetBeta(), 250.5);
+  EXPECT_EQ(p->GetShapePriorBeta(), 0.0) << "not the default";
   EXPECT_EQ(p->GetMeshDensity(), 0.02);
   EXPECT_EQ(p->GetSmoothingIterations(), 5);
   EXPECT_EQ(p->GetBeamWidth(), 64);
@@ -151,6 +156,7 @@ TEST(TopoReconParametersNode, CopyTakesEveryValue)
   Scene s;
   s.parameters->SetGenus(3);
   s.parameters->SetBeta(12.0);
+  s.parameters->SetShapePriorBeta(30.0);
   s.parameters->SetBeamWidth(8);
   s.parameters->SetLastStatus("success");
   s.parameters->SetAchievedGenus(3);
@@ -158,6 +164,7 @@ TEST(TopoReconParametersNode, CopyTakesEveryValue)
   copy->Copy(s.parameters);
   EXPECT_EQ(copy->GetGenus(), 3);
   EXPECT_EQ(copy->GetBeta(), 12.0);
+  EXPECT_EQ(copy->GetShapePriorBeta(), 30.0);
   EXPECT_EQ(copy->GetBeamWidth(), 8);
   EXPECT_EQ(copy->GetLastStatus(), "success");
   EXPECT_EQ(copy->GetAchievedGenus(), 3);

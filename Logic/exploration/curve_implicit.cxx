@@ -1,0 +1,350 @@
+#include "exploration/curve_implicit.h"
+
+#include <vtkSMPTools.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+namespace tcr
+{
+
+namespace
+{
+struct CurveSample
+{
+  Eigen::Vector3d point;
+  Eigen::Vector3d normal; // in-plane, outward (to the right of the curve seen from the normal)
+  int curve = 0;
+  int plane = 0;
+  double arc = 0.0;    // arc length from the curve's first point
+  double length = 0.0; // the curve's length
+};
+
+double curve_length(const Curve& c)
+{
+  double length = 0.0;
+  for (std::size_t i = 0; i < c.points.size(); ++i)
+  {
+    length += (c.points[(i + 1) % c.points.size()] - c.points[i]).norm();
+  }
+  return length;
+}
+
+// `count` samples evenly spaced by arc length along a closed curve.
+void sample_curve(const CrossSectionSet& set, int curveIndex, int count, std::vector<CurveSample>& out)
+{
+  const Curve& c = set.curves[curveIndex];
+  const Eigen::Vector3d& normal = set.planes[c.plane].normal;
+  const double length = curve_length(c);
+  const std::size_t n = c.points.size();
+  std::size_t segment = 0;
+  double segmentStart = 0.0;
+  for (int k = 0; k < count; ++k)
+  {
+    const double arc = length * k / count;
+    double segmentLength = (c.points[(segment + 1) % n] - c.points[segment]).norm();
+    while (segment + 1 < n && segmentStart + segmentLength < arc)
+    {
+      segmentStart += segmentLength;
+      ++segment;
+      segmentLength = (c.points[(segment + 1) % n] - c.points[segment]).norm();
+    }
+    const Eigen::Vector3d& a = c.points[segment];
+    const Eigen::Vector3d& b = c.points[(segment + 1) % n];
+    const double t = segmentLength > 0.0 ? std::clamp((arc - segmentStart) / segmentLength, 0.0, 1.0) : 0.0;
+    const Eigen::Vector3d outward = (b - a).cross(normal);
+    if (!(outward.norm() > 0.0))
+    {
+      continue;
+    }
+    out.push_back({ a + t * (b - a), outward.normalized(), curveIndex, c.plane, arc, length });
+  }
+}
+
+double cubed_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+  const double r = (a - b).norm();
+  return r * r * r;
+}
+
+// Samples evenly by arc length over all the curves, a few at least on each; curves of
+// crossing planes meet on the crossing line, where one sample of the meeting is kept.
+std::vector<CurveSample> curve_samples(const CrossSectionSet& set, const CurveImplicitOptions& options)
+{
+  double total = 0.0;
+  for (const Curve& c : set.curves)
+  {
+    total += curve_length(c);
+  }
+  const double spacing = total / std::max(1, options.maximumSamples);
+  std::vector<CurveSample> samples;
+  for (int c = 0; c < static_cast<int>(set.curves.size()); ++c)
+  {
+    const int count = std::max(options.minimumSamplesPerCurve,
+      static_cast<int>(std::lround(curve_length(set.curves[c]) / spacing)));
+    sample_curve(set, c, count, samples);
+  }
+
+  std::vector<CurveSample> kept;
+  for (const CurveSample& s : samples)
+  {
+    const double own = std::min(spacing, s.length / options.minimumSamplesPerCurve);
+    const bool near = std::any_of(kept.begin(), kept.end(), [&](const CurveSample& k) {
+      return k.curve != s.curve && (k.point - s.point).norm() < 0.3 * own;
+    });
+    if (!near)
+    {
+      kept.push_back(s);
+    }
+  }
+  return kept;
+}
+
+// The offset d of each sample: at most 0.4 of the distance to another part of a curve on the
+// same plane, so that the off-curve points of a thin wall's two sides do not cross.
+std::vector<double> sample_offsets(const std::vector<CurveSample>& kept, double offset)
+{
+  const int n = static_cast<int>(kept.size());
+  std::vector<double> offsets(n, offset);
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      if (i == j || kept[j].plane != kept[i].plane)
+      {
+        continue;
+      }
+      if (kept[j].curve == kept[i].curve)
+      {
+        const double along = std::abs(kept[j].arc - kept[i].arc);
+        if (std::min(along, kept[i].length - along) < 3.0 * offset)
+        {
+          continue;
+        }
+      }
+      offsets[i] = std::min(offsets[i], 0.4 * (kept[j].point - kept[i].point).norm());
+    }
+  }
+  return offsets;
+}
+
+// Solves for the weights and the linear part c0 + c . x interpolating `values` at `centres`.
+bool solve_interpolation(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& values,
+  std::vector<double>& weights, Eigen::Vector4d& linear)
+{
+  const int m = static_cast<int>(centres.size());
+  // A w + P c = v with P^T w = 0. r^3 is conditionally positive definite of order 2, so on the
+  // null space of P^T (w = Z y, Q = [Q1 Z] from the QR of P) the system is positive definite:
+  // one Cholesky factorisation of Z^T A Z, half the work of an LU of the whole saddle system.
+  // The linear part over the directions the centres span: curves on one plane leave the
+  // normal's coefficient undetermined (F is then even across the plane).
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& c : centres)
+  {
+    mean += c / m;
+  }
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& c : centres)
+  {
+    covariance += (c - mean) * (c - mean).transpose() / m;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> spread(covariance);
+  std::vector<Eigen::Vector3d> directions;
+  for (int a = 2; a >= 0; --a)
+  {
+    if (spread.eigenvalues()[a] > 1e-10 * std::max(1e-300, spread.eigenvalues()[2]))
+    {
+      directions.push_back(spread.eigenvectors().col(a));
+    }
+  }
+  const int q = 1 + static_cast<int>(directions.size());
+  Eigen::MatrixXd A(m, m);
+  Eigen::MatrixXd P(m, q);
+  Eigen::VectorXd v(m);
+  for (int k = 0; k < m; ++k)
+  {
+    A(k, k) = 0.0;
+    for (int l = 0; l < k; ++l)
+    {
+      A(k, l) = A(l, k) = cubed_distance(centres[k], centres[l]);
+    }
+    P(k, 0) = 1.0;
+    for (int j = 1; j < q; ++j)
+    {
+      P(k, j) = directions[j - 1].dot(centres[k] - mean);
+    }
+    v[k] = values[k];
+  }
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(P);
+  Eigen::MatrixXd QtAQ = A; // q reflections from each side, not a dense product
+  QtAQ.applyOnTheLeft(qr.householderQ().adjoint());
+  QtAQ.applyOnTheRight(qr.householderQ());
+  Eigen::VectorXd Qtv = v;
+  Qtv.applyOnTheLeft(qr.householderQ().adjoint());
+  const Eigen::LLT<Eigen::MatrixXd> llt(QtAQ.bottomRightCorner(m - q, m - q));
+  if (llt.info() != Eigen::Success)
+  {
+    return false;
+  }
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(m);
+  y.tail(m - q) = llt.solve(Qtv.tail(m - q));
+  Eigen::VectorXd w = y;
+  w.applyOnTheLeft(qr.householderQ());
+  Eigen::VectorXd rest = v - A * w;
+  rest.applyOnTheLeft(qr.householderQ().adjoint());
+  const Eigen::VectorXd polynomial =
+    qr.matrixQR().topLeftCorner(q, q).triangularView<Eigen::Upper>().solve(rest.head(q));
+  const double residual = (A * w + P * polynomial - v).norm();
+  if (!w.allFinite() || !polynomial.allFinite() || !(residual <= 1e-6 * std::max(1.0, v.norm())))
+  {
+    return false;
+  }
+  // Back to c0 + c . x.
+  Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
+  for (int j = 1; j < q; ++j)
+  {
+    gradient += polynomial[j] * directions[j - 1];
+  }
+  linear << polynomial[0] - gradient.dot(mean), gradient;
+  weights.assign(w.data(), w.data() + m);
+  return true;
+}
+} // namespace
+
+double CurveImplicit::value(const Eigen::Vector3d& world) const
+{
+  const Eigen::Vector3d x = (world - shift) / scale;
+  double f = linear[0] + linear.tail<3>().dot(x);
+  for (std::size_t k = 0; k < centres.size(); ++k)
+  {
+    f += weights[k] * cubed_distance(x, centres[k]);
+  }
+  return f * scale;
+}
+
+bool fit_curve_implicit(const CrossSectionSet& set, const CurveImplicitOptions& options,
+  CurveImplicit& implicit, std::string* error)
+{
+  auto fail = [&](const std::string& message) {
+    if (error)
+    {
+      *error = "shape prior: " + message;
+    }
+    return false;
+  };
+  implicit = CurveImplicit();
+  const Bounds bounds = set.bounds();
+  const double diagonal = bounds.diagonal();
+  if (set.curves.empty() || !(diagonal > 0.0))
+  {
+    return fail("no curves");
+  }
+
+  const std::vector<CurveSample> kept = curve_samples(set, options);
+  const std::vector<double> offsets = sample_offsets(kept, options.offset * diagonal);
+  const int n = static_cast<int>(kept.size());
+
+  // The system in coordinates scaled to the unit diagonal: [A P; P^T 0] [w; c] = [v; 0].
+  implicit.scale = diagonal;
+  implicit.shift = 0.5 * (bounds.min + bounds.max);
+  implicit.curveSamples = n;
+  std::vector<double> values;
+  for (int i = 0; i < n; ++i)
+  {
+    const Eigen::Vector3d x = (kept[i].point - implicit.shift) / diagonal;
+    const double d = offsets[i] / diagonal;
+    implicit.centres.push_back(x);
+    values.push_back(0.0);
+    if (d > 0.0)
+    {
+      implicit.centres.push_back(x + d * kept[i].normal);
+      values.push_back(d);
+      implicit.centres.push_back(x - d * kept[i].normal);
+      values.push_back(-d);
+    }
+  }
+  const int m = static_cast<int>(implicit.centres.size());
+  if (m < 4)
+  {
+    return fail("too few curve samples");
+  }
+  if (!solve_interpolation(implicit.centres, values, implicit.weights, implicit.linear))
+  {
+    return fail("the interpolation system is singular (curve samples coincide)");
+  }
+  return true;
+}
+
+NormalisedVolume sample_curve_implicit(
+  const CurveImplicit& implicit, const Bounds& bounds, const CurveImplicitOptions& options)
+{
+  NormalisedVolume grid;
+  const double margin = options.margin * bounds.diagonal();
+  const Eigen::Vector3d lo = bounds.min - Eigen::Vector3d::Constant(margin);
+  const Eigen::Vector3d extent = bounds.max - bounds.min + Eigen::Vector3d::Constant(2.0 * margin);
+  const double step = extent.maxCoeff() / std::max(1, options.gridCells);
+  for (int a = 0; a < 3; ++a)
+  {
+    grid.dimensions[a] = static_cast<int>(std::ceil(extent[a] / step)) + 1;
+    grid.origin[a] = lo[a];
+    grid.spacing[a] = step;
+  }
+  const int nx = grid.dimensions[0], ny = grid.dimensions[1], nz = grid.dimensions[2];
+  grid.values.resize(static_cast<std::size_t>(nx) * ny * nz);
+  // Row by row, centre by centre over a row's points: Eigen's packet sqrt makes this several
+  // times faster than value() point by point.
+  Eigen::ArrayXd xs(nx);
+  for (int x = 0; x < nx; ++x)
+  {
+    xs[x] = (lo[0] + step * x - implicit.shift[0]) / implicit.scale;
+  }
+  const std::size_t centres = implicit.centres.size();
+  vtkSMPTools::For(0, ny * nz, [&](int r0, int r1) {
+    Eigen::ArrayXd sum(nx), dx(nx);
+    for (int r = r0; r < r1; ++r)
+    {
+      const int y = r % ny, z = r / ny;
+      const double py = (lo[1] + step * y - implicit.shift[1]) / implicit.scale;
+      const double pz = (lo[2] + step * z - implicit.shift[2]) / implicit.scale;
+      sum = implicit.linear[0] + implicit.linear[1] * xs + implicit.linear[2] * py + implicit.linear[3] * pz;
+      for (std::size_t k = 0; k < centres; ++k)
+      {
+        const Eigen::Vector3d& c = implicit.centres[k];
+        const double yz = (py - c[1]) * (py - c[1]) + (pz - c[2]) * (pz - c[2]);
+        dx = ((xs - c[0]).square() + yz).sqrt();
+        sum += implicit.weights[k] * dx.cube();
+      }
+      float* row = grid.values.data() + static_cast<std::size_t>(r) * nx;
+      for (int x = 0; x < nx; ++x)
+      {
+        row[x] = static_cast<float>(sum[x] * implicit.scale);
+      }
+    }
+  });
+  auto range = std::minmax_element(grid.values.begin(), grid.values.end());
+  grid.range = { *range.first, *range.second };
+  return grid;
+}
+
+std::function<double(const std::array<double, 3>&)> curve_shape_prior(
+  const CrossSectionSet& set, const CurveImplicitOptions& options, std::string* error)
+{
+  CurveImplicit implicit;
+  if (!fit_curve_implicit(set, options, implicit, error))
+  {
+    return {};
+  }
+  const Bounds bounds = set.bounds();
+  auto grid = std::make_shared<const NormalisedVolume>(sample_curve_implicit(implicit, bounds, options));
+  const double width = options.edgeWidth * bounds.diagonal();
+  return [grid, width](const std::array<double, 3>& p) {
+    return 1.0 / (1.0 + std::exp(std::min(grid->sample(p) / width, 700.0)));
+  };
+}
+
+} // namespace tcr

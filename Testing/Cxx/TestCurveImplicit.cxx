@@ -1,0 +1,188 @@
+// The shape prior's implicit function (exploration/curve_implicit.h) on curves whose answer is
+// known by hand: a circle, three circles of a sphere, a thin annulus, the curves of crossing
+// planes, and its grid against the function itself.
+#include "exploration/curve_implicit.h"
+
+#include "pipeline_test_inputs.h"
+
+#include <gtest/gtest.h>
+
+#include <vtkSMPTools.h>
+
+#include <cmath>
+
+namespace
+{
+const double kPi = 3.14159265358979323846;
+
+// A circle of `radius` around `centre` in the plane z = centre.z, counter-clockwise seen from
+// +z (inside on the left) or clockwise (a hole).
+tcr::Curve circle(int plane, const Eigen::Vector3d& centre, double radius, bool hole = false, int n = 64)
+{
+  tcr::Curve c;
+  c.plane = plane;
+  for (int i = 0; i < n; ++i)
+  {
+    const double a = 2.0 * kPi * (hole ? n - i : i) / n;
+    c.points.push_back(centre + radius * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0));
+  }
+  return c;
+}
+
+tcr::Plane z_plane(double z)
+{
+  tcr::Plane p;
+  p.origin = Eigen::Vector3d(0, 0, z);
+  return p;
+}
+
+tcr::CurveImplicit fit(const tcr::CrossSectionSet& set)
+{
+  tcr::CurveImplicit f;
+  std::string error;
+  EXPECT_TRUE(tcr::fit_curve_implicit(set, tcr::CurveImplicitOptions(), f, &error)) << error;
+  return f;
+}
+} // namespace
+
+TEST(CurveImplicit, ACircleIsItsZeroSetWithTheInsideNegative)
+{
+  tcr::CrossSectionSet set;
+  set.planes.push_back(z_plane(0.0));
+  set.curves.push_back(circle(0, Eigen::Vector3d::Zero(), 10.0));
+  const tcr::CurveImplicit f = fit(set);
+  for (const Eigen::Vector3d& p : set.curves[0].points)
+  {
+    EXPECT_NEAR(f.value(p), 0.0, 0.05); // the polygon's corners, between the samples
+    const Eigen::Vector3d out = p.normalized();
+    EXPECT_GT(f.value(p + 0.2 * out), 0.0);
+    EXPECT_LT(f.value(p - 0.2 * out), 0.0);
+  }
+  EXPECT_LT(f.value(Eigen::Vector3d::Zero()), 0.0);
+  EXPECT_GT(f.value(Eigen::Vector3d(25, 0, 0)), 0.0);
+}
+
+TEST(CurveImplicit, ThreeCirclesOfASphereGiveTheSphereBetweenThem)
+{
+  // A sphere of radius 10 cut at z = -6, 0, 6: between the cuts, along x, F changes sign
+  // close to the sphere.
+  tcr::CrossSectionSet set;
+  for (const double z : { -6.0, 0.0, 6.0 })
+  {
+    set.planes.push_back(z_plane(z));
+    set.curves.push_back(circle(static_cast<int>(set.planes.size()) - 1, Eigen::Vector3d(0, 0, z),
+      std::sqrt(100.0 - z * z)));
+  }
+  const tcr::CurveImplicit f = fit(set);
+  for (const double z : { -3.0, 3.0 })
+  {
+    const double truth = std::sqrt(100.0 - z * z);
+    double lo = 0.0, hi = 20.0; // F(lo) < 0 < F(hi): bisect for the crossing
+    ASSERT_LT(f.value(Eigen::Vector3d(lo, 0, z)), 0.0);
+    ASSERT_GT(f.value(Eigen::Vector3d(hi, 0, z)), 0.0);
+    for (int i = 0; i < 50; ++i)
+    {
+      const double mid = 0.5 * (lo + hi);
+      (f.value(Eigen::Vector3d(mid, 0, z)) < 0.0 ? lo : hi) = mid;
+    }
+    EXPECT_NEAR(lo, truth, 0.05 * truth) << "z = " << z;
+  }
+}
+
+TEST(CurveImplicit, AThinWallKeepsItsTwoSides)
+{
+  // An annulus between radii 9.8 and 10 (a hole inside): at the default offset (1 % of a
+  // 28 mm diagonal, more than the wall) the inner curve's inside point would lie outside the
+  // outer curve, so the offset is cut to the wall; the wall's middle is inside, the hole and
+  // the outside are outside.
+  tcr::CrossSectionSet set;
+  set.planes.push_back(z_plane(0.0));
+  set.curves.push_back(circle(0, Eigen::Vector3d::Zero(), 10.0, false, 128));
+  set.curves.push_back(circle(0, Eigen::Vector3d::Zero(), 9.8, true, 128));
+  const tcr::CurveImplicit f = fit(set);
+  for (int i = 0; i < 16; ++i)
+  {
+    const double a = 2.0 * kPi * (i + 0.5) / 16;
+    const Eigen::Vector3d d(std::cos(a), std::sin(a), 0.0);
+    EXPECT_LT(f.value(9.9 * d), 0.0) << "the wall";
+    EXPECT_GT(f.value(9.6 * d), 0.0) << "just inside the hole";
+    EXPECT_GT(f.value(10.2 * d), 0.0) << "just outside";
+  }
+}
+
+TEST(CurveImplicit, CurvesOfCrossingPlanesAreFittedAtOnce)
+{
+  // A sphere cut by three orthogonal planes: each pair of curves meets twice on the planes'
+  // common line, where samples of both would coincide.
+  const tcr::CrossSectionSet set = tcr_test::generated_sections("sphere", "orthogonal:1");
+  const tcr::CurveImplicit f = fit(set);
+  const tcr::Bounds b = set.bounds();
+  double worst = 0.0;
+  for (const tcr::Curve& c : set.curves)
+  {
+    for (const Eigen::Vector3d& p : c.points)
+    {
+      worst = std::max(worst, std::abs(f.value(p)));
+    }
+  }
+  EXPECT_LT(worst, 0.01 * b.diagonal());
+  EXPECT_LT(f.value(0.5 * (b.min + b.max)), 0.0) << "the centre is inside";
+}
+
+TEST(CurveImplicit, TheGridHoldsTheFunctionAndTheSameBytesOnAnyThreads)
+{
+  const tcr::CrossSectionSet set = tcr_test::generated_sections("torus", "oblique:4:1");
+  const tcr::CurveImplicit f = fit(set);
+  tcr::CurveImplicitOptions options;
+  options.gridCells = 12;
+  vtkSMPTools::Initialize(1);
+  const tcr::NormalisedVolume one = tcr::sample_curve_implicit(f, set.bounds(), options);
+  vtkSMPTools::Initialize(2);
+  const tcr::NormalisedVolume two = tcr::sample_curve_implicit(f, set.bounds(), options);
+  vtkSMPTools::Initialize(0);
+  EXPECT_TRUE(one.values == two.values);
+  ASSERT_EQ(one.values.size(),
+    static_cast<std::size_t>(one.dimensions[0]) * one.dimensions[1] * one.dimensions[2]);
+  for (int z = 0; z < one.dimensions[2]; z += 3)
+  {
+    for (int y = 0; y < one.dimensions[1]; y += 2)
+    {
+      for (int x = 0; x < one.dimensions[0]; ++x)
+      {
+        const Eigen::Vector3d p(one.origin[0] + x * one.spacing[0],
+          one.origin[1] + y * one.spacing[1], one.origin[2] + z * one.spacing[2]);
+        const double v = f.value(p);
+        EXPECT_NEAR(one.values[(static_cast<std::size_t>(z) * one.dimensions[1] + y) * one.dimensions[0] + x],
+          v, 1e-5 * (1.0 + std::abs(v)));
+      }
+    }
+  }
+}
+
+TEST(CurveImplicit, ThePriorIsOneInsideAHalfOnTheCurvesAndZeroOutside)
+{
+  tcr::CrossSectionSet set;
+  for (const double z : { -6.0, 0.0, 6.0 })
+  {
+    set.planes.push_back(z_plane(z));
+    set.curves.push_back(circle(static_cast<int>(set.planes.size()) - 1, Eigen::Vector3d(0, 0, z),
+      std::sqrt(100.0 - z * z)));
+  }
+  std::string error;
+  const auto prior = tcr::curve_shape_prior(set, tcr::CurveImplicitOptions(), &error);
+  ASSERT_TRUE(prior) << error;
+  EXPECT_GT(prior({ 0, 0, 0 }), 0.99);
+  EXPECT_LT(prior({ 16, 0, 0 }), 0.01);
+  EXPECT_NEAR(prior({ 10, 0, 0 }), 0.5, 0.15);
+}
+
+TEST(CurveImplicit, NoCurvesIsRefused)
+{
+  tcr::CrossSectionSet set;
+  set.planes.push_back(z_plane(0.0));
+  tcr::CurveImplicit f;
+  std::string error;
+  EXPECT_FALSE(tcr::fit_curve_implicit(set, tcr::CurveImplicitOptions(), f, &error));
+  EXPECT_NE(error.find("no curves"), std::string::npos) << error;
+  EXPECT_FALSE(tcr::curve_shape_prior(set, tcr::CurveImplicitOptions(), &error));
+}
