@@ -89,6 +89,20 @@ std::vector<CurveSample> curve_samples(const CrossSectionSet& set, const CurveIm
       static_cast<int>(std::lround(curve_length(set.curves[c]) / spacing)));
     sample_curve(set, c, count, samples);
   }
+  // Many small curves (a segmentation's islands) would push the dense system past what is
+  // cheap (its cost grows with the cube of the samples): keep every k-th sample instead. The
+  // prior only weights the walk; curves left without samples still seed their cells.
+  const std::size_t budget = 2 * static_cast<std::size_t>(std::max(1, options.maximumSamples));
+  if (samples.size() > budget)
+  {
+    const std::size_t stride = (samples.size() + budget - 1) / budget;
+    std::vector<CurveSample> thinned;
+    for (std::size_t i = 0; i < samples.size(); i += stride)
+    {
+      thinned.push_back(samples[i]);
+    }
+    samples.swap(thinned);
+  }
 
   std::vector<CurveSample> kept;
   for (const CurveSample& s : samples)

@@ -186,3 +186,26 @@ TEST(CurveImplicit, NoCurvesIsRefused)
   EXPECT_NE(error.find("no curves"), std::string::npos) << error;
   EXPECT_FALSE(tcr::curve_shape_prior(set, tcr::CurveImplicitOptions(), &error));
 }
+
+TEST(CurveImplicit, ManySmallCurvesStayWithinTheSampleBudget)
+{
+  // 400 small circles (a segmentation's islands) at 6 samples each would be 2,400 samples and
+  // a dense system of 7,200: the samples are thinned to twice the budget.
+  tcr::CrossSectionSet set;
+  for (int k = 0; k < 20; ++k)
+  {
+    set.planes.push_back(z_plane(2.0 * k));
+    for (int i = 0; i < 20; ++i)
+    {
+      set.curves.push_back(circle(k, Eigen::Vector3d(3.0 * i, 0.0, 2.0 * k), 1.0, false, 16));
+    }
+  }
+  tcr::CurveImplicitOptions options;
+  tcr::CurveImplicit f;
+  std::string error;
+  ASSERT_TRUE(tcr::fit_curve_implicit(set, options, f, &error)) << error;
+  EXPECT_LE(f.curveSamples, 2 * options.maximumSamples);
+  EXPECT_GT(f.curveSamples, options.maximumSamples);
+  EXPECT_LT(f.value(Eigen::Vector3d(30.0, 0.0, 19.0)), 0.0) << "inside a column of circles";
+  EXPECT_GT(f.value(Eigen::Vector3d(31.5, 0.0, 19.0)), 0.0) << "between two columns";
+}
