@@ -213,6 +213,7 @@ void qSlicerTopoReconModuleWidget::onParametersChanged()
   const int wasModifying = d->ParametersNode->StartModify();
   d->ParametersNode->SetGenus(d->ParametersWidget->genus());
   d->ParametersNode->SetBeta(d->ParametersWidget->beta());
+  d->ParametersNode->SetShapePriorBeta(d->ParametersWidget->priorBeta());
   d->ParametersNode->SetMeshDensity(d->ParametersWidget->meshDensity());
   d->ParametersNode->SetSmoothingIterations(d->ParametersWidget->smoothingIterations());
   d->ParametersNode->SetBeamWidth(d->ParametersWidget->beamWidth());
@@ -249,6 +250,7 @@ void qSlicerTopoReconModuleWidget::updateWidgetFromMRML()
   {
     d->ParametersWidget->setGenus(parameters->GetGenus());
     d->ParametersWidget->setBeta(parameters->GetBeta());
+    d->ParametersWidget->setPriorBeta(parameters->GetShapePriorBeta());
     d->ParametersWidget->setMeshDensity(parameters->GetMeshDensity());
     d->ParametersWidget->setSmoothingIterations(parameters->GetSmoothingIterations());
     d->ParametersWidget->setBeamWidth(parameters->GetBeamWidth());

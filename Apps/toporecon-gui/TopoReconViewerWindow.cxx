@@ -156,6 +156,7 @@ void TopoReconViewerWindow::apply()
   Options = tcr::ReconstructionOptions();
   Options.genus = Panel->genus();
   Options.beta = Panel->beta();
+  Options.priorBeta = Panel->priorBeta();
   Options.exploration.triangulation.density = Panel->meshDensity();
   Options.fairing.iterations = Panel->smoothingIterations();
   Options.beamWidth = Panel->beamWidth();
