@@ -73,7 +73,8 @@ double cubed_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 }
 
 // Samples evenly by arc length over all the curves, a few at least on each; curves of
-// crossing planes meet on the crossing line, where one sample of the meeting is kept.
+// crossing planes meet on the crossing line, where one sample of the meeting is kept (only
+// there: samples of one plane, or of parallel planes, are never merged).
 std::vector<CurveSample> curve_samples(const CrossSectionSet& set, const CurveImplicitOptions& options)
 {
   double total = 0.0;
@@ -108,8 +109,10 @@ std::vector<CurveSample> curve_samples(const CrossSectionSet& set, const CurveIm
   for (const CurveSample& s : samples)
   {
     const double own = std::min(spacing, s.length / options.minimumSamplesPerCurve);
+    const Eigen::Vector3d& normal = set.planes[s.plane].normal;
     const bool near = std::any_of(kept.begin(), kept.end(), [&](const CurveSample& k) {
-      return k.curve != s.curve && (k.point - s.point).norm() < 0.3 * own;
+      return k.plane != s.plane && std::abs(set.planes[k.plane].normal.dot(normal)) < 0.999 &&
+        (k.point - s.point).norm() < 0.3 * own;
     });
     if (!near)
     {
@@ -119,30 +122,63 @@ std::vector<CurveSample> curve_samples(const CrossSectionSet& set, const CurveIm
   return kept;
 }
 
-// The offset d of each sample: at most 0.4 of the distance to another part of a curve on the
-// same plane, so that the off-curve points of a thin wall's two sides do not cross.
-std::vector<double> sample_offsets(const std::vector<CurveSample>& kept, double offset)
+// The offset d of each sample, cut so that its off-curve points stay on their own side: at most
+// 0.4 of the distance to another part of a curve on the same plane (a thin wall's two sides),
+// and 0.4 of its curve's mean width 2 |area| / length (an island smaller than d would put its
+// inside point past its own centre).
+std::vector<double> sample_offsets(
+  const CrossSectionSet& set, const std::vector<CurveSample>& kept, double offset)
 {
-  const int n = static_cast<int>(kept.size());
-  std::vector<double> offsets(n, offset);
-  for (int i = 0; i < n; ++i)
+  // Each curve's cumulative arc length at its vertices, and its cap.
+  std::vector<std::vector<double>> arcs(set.curves.size());
+  std::vector<double> caps(set.curves.size());
+  for (std::size_t c = 0; c < set.curves.size(); ++c)
   {
-    for (int j = 0; j < n; ++j)
+    const std::vector<Eigen::Vector3d>& p = set.curves[c].points;
+    arcs[c].assign(1, 0.0);
+    for (std::size_t i = 0; i < p.size(); ++i)
     {
-      if (i == j || kept[j].plane != kept[i].plane)
+      arcs[c].push_back(arcs[c].back() + (p[(i + 1) % p.size()] - p[i]).norm());
+    }
+    const double length = arcs[c].back();
+    const double area = std::abs(signed_area(set.planes[set.curves[c].plane], set.curves[c]));
+    caps[c] = length > 0.0 ? 0.4 * 2.0 * area / length : 0.0;
+  }
+  std::vector<double> offsets(kept.size(), offset);
+  for (std::size_t i = 0; i < kept.size(); ++i)
+  {
+    const CurveSample& s = kept[i];
+    double d = std::min(offset, caps[s.curve]);
+    for (std::size_t c = 0; c < set.curves.size(); ++c)
+    {
+      if (set.curves[c].plane != s.plane)
       {
         continue;
       }
-      if (kept[j].curve == kept[i].curve)
+      const std::vector<Eigen::Vector3d>& p = set.curves[c].points;
+      for (std::size_t k = 0; k < p.size(); ++k)
       {
-        const double along = std::abs(kept[j].arc - kept[i].arc);
-        if (std::min(along, kept[i].length - along) < 3.0 * offset)
+        if (static_cast<int>(c) == s.curve)
         {
-          continue;
+          // The sample's own stretch of its curve is not "another part".
+          auto along = [&](double arc) {
+            const double a = std::abs(arc - s.arc);
+            return std::min(a, s.length - a);
+          };
+          if (std::min(along(arcs[c][k]), along(arcs[c][k + 1])) < 3.0 * offset ||
+            (arcs[c][k] <= s.arc && s.arc <= arcs[c][k + 1]))
+          {
+            continue;
+          }
         }
+        const Eigen::Vector3d& a = p[k];
+        const Eigen::Vector3d& b = p[(k + 1) % p.size()];
+        const double t =
+          std::clamp((s.point - a).dot(b - a) / std::max(1e-300, (b - a).squaredNorm()), 0.0, 1.0);
+        d = std::min(d, 0.4 * (a + t * (b - a) - s.point).norm());
       }
-      offsets[i] = std::min(offsets[i], 0.4 * (kept[j].point - kept[i].point).norm());
     }
+    offsets[i] = d;
   }
   return offsets;
 }
@@ -260,13 +296,19 @@ bool fit_curve_implicit(const CrossSectionSet& set, const CurveImplicitOptions& 
   }
 
   const std::vector<CurveSample> kept = curve_samples(set, options);
-  const std::vector<double> offsets = sample_offsets(kept, options.offset * diagonal);
+  const std::vector<double> offsets = sample_offsets(set, kept, options.offset * diagonal);
   const int n = static_cast<int>(kept.size());
 
   // The system in coordinates scaled to the unit diagonal: [A P; P^T 0] [w; c] = [v; 0].
   implicit.scale = diagonal;
   implicit.shift = 0.5 * (bounds.min + bounds.max);
   implicit.curveSamples = n;
+  double total = 0.0;
+  for (const Curve& c : set.curves)
+  {
+    total += curve_length(c);
+  }
+  implicit.sampleSpacing = n > 0 ? total / n : 0.0;
   std::vector<double> values;
   for (int i = 0; i < n; ++i)
   {
@@ -346,18 +388,31 @@ NormalisedVolume sample_curve_implicit(
 }
 
 std::function<double(const std::array<double, 3>&)> curve_shape_prior(
-  const CrossSectionSet& set, const CurveImplicitOptions& options, std::string* error)
+  const CrossSectionSet& set, const CurveImplicitOptions& options, std::string* error,
+  int* curveSamples)
 {
   CurveImplicit implicit;
   if (!fit_curve_implicit(set, options, implicit, error))
   {
     return {};
   }
+  if (curveSamples)
+  {
+    *curveSamples = implicit.curveSamples;
+  }
   const Bounds bounds = set.bounds();
   auto grid = std::make_shared<const NormalisedVolume>(sample_curve_implicit(implicit, bounds, options));
-  const double width = options.edgeWidth * bounds.diagonal();
+  const double width = std::max(options.edgeWidth * bounds.diagonal(), 0.2 * implicit.sampleSpacing);
+  if (!(width > 0.0))
+  {
+    if (error)
+    {
+      *error = "shape prior: the edge width must be positive";
+    }
+    return {};
+  }
   return [grid, width](const std::array<double, 3>& p) {
-    return 1.0 / (1.0 + std::exp(std::min(grid->sample(p) / width, 700.0)));
+    return 1.0 / (1.0 + std::exp(grid->sample(p) / width)); // exp(inf) = inf gives 0, not NaN
   };
 }
 

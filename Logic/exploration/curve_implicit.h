@@ -11,10 +11,11 @@
 // exploration still enumerates the topologies; a wrong prior costs accuracy, not correctness.
 //
 // Constraints per curve sample p with in-plane outward normal n (the curves' orientation):
-// F(p) = 0, F(p + d n) = d, F(p - d n) = -d, with d at most half the distance to the nearest
-// other part of a curve on that plane (thin walls keep their two sides apart). Samples are
-// spaced evenly by arc length, at least a few per curve; samples closer than a fraction of the
-// spacing to a kept one (curves of crossing planes meet on the crossing line) are dropped.
+// F(p) = 0, F(p + d n) = d, F(p - d n) = -d, with d at most 0.4 of the distance to the nearest
+// other part of a curve on that plane (thin walls keep their two sides apart) and of the
+// curve's mean width (small islands keep their inside). Samples are spaced evenly by arc
+// length, at least a few per curve; a sample closer than a fraction of the spacing to a kept
+// one of a crossing plane (their curves meet on the common line) is dropped.
 #ifndef tcr_curve_implicit_h
 #define tcr_curve_implicit_h
 
@@ -51,6 +52,7 @@ struct VTKTOPORECONLOGIC_EXPORT CurveImplicit
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // scaled = (world - shift) / scale
   double scale = 1.0;
   int curveSamples = 0;
+  double sampleSpacing = 0.0; // the curves' length per kept sample, world units
 
   /// F at a world point, in world units (about a signed distance near the curves, negative
   /// inside).
@@ -68,9 +70,12 @@ VTKTOPORECONLOGIC_EXPORT NormalisedVolume sample_curve_implicit(const CurveImpli
   const Bounds& bounds, const CurveImplicitOptions& options);
 
 /// The prior as an intensity sampler: 1 / (1 + exp(F / w)) with F interpolated from the grid
-/// (1 deep inside, 0 outside, 0.5 on F = 0). Empty when the fit fails (error says why).
+/// (1 deep inside, 0 outside, 0.5 on F = 0); w is options.edgeWidth of the diagonal, or a fifth
+/// of the sample spacing where the samples are sparser (F is then less sure near the curves).
+/// Empty when the fit fails (error says why). `curveSamples`, if given, gets the samples used.
 VTKTOPORECONLOGIC_EXPORT std::function<double(const std::array<double, 3>&)> curve_shape_prior(
-  const CrossSectionSet& set, const CurveImplicitOptions& options, std::string* error = nullptr);
+  const CrossSectionSet& set, const CurveImplicitOptions& options, std::string* error = nullptr,
+  int* curveSamples = nullptr);
 
 } // namespace tcr
 

@@ -251,11 +251,12 @@ bool PipelineRun::explore()
   }
   std::string error;
   IntensitySampler prior;
+  result.priorSamples = 0;
   if (!intensity && options.priorBeta > 0.0)
   {
     Clock::time_point priorStart = Clock::now();
     std::string priorError;
-    prior = curve_shape_prior(set, options.prior, &priorError);
+    prior = curve_shape_prior(set, options.prior, &priorError, &result.priorSamples);
     if (prior)
     {
       exploreOptions.exploration.randomWalk.beta = options.priorBeta;
@@ -545,6 +546,8 @@ std::string reconstruction_report_json(const ReconstructionResult& r, const Reco
   j["targetGenus"] = o.genus;
   j["beta"] = o.beta;
   j["priorBeta"] = o.priorBeta;
+  // Whether the walk was weighted by the shape prior (no volume, priorBeta > 0, the fit worked).
+  j["shapePrior"] = { { "used", r.priorSamples > 0 }, { "curveSamples", r.priorSamples } };
   j["beamWidth"] = o.beamWidth;
   if (r.status == ReconstructionStatus::Success)
   {

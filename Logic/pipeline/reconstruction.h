@@ -90,6 +90,7 @@ struct ReconstructionResult
   std::string simplificationFallback;
   // Tiles with contours short of 0.5 cut at blended levels, and those whose blended contours
   // changed topology and kept the paper's levels (TileExtractionOptions::blendInset).
+  int priorSamples = 0; // curve samples of the shape prior; 0: the walk was not weighted by it
   int tilesBlended = 0;
   int tilesBlendRefused = 0;
   std::vector<StageTime> times; // in stage order

@@ -45,18 +45,10 @@
       <default>100</default>
       <constraints><minimum>0</minimum><maximum>10000</maximum><step>10</step></constraints>
     </double>
-    <double>
-      <name>priorBeta</name>
-      <longflag>priorBeta</longflag>
-      <label>Shape prior beta</label>
-      <description><![CDATA[Without an intensity volume, the random walk is weighted by one smooth implicit surface through all the curves, so that a part cut by no plane follows its neighbours; this is its Eq. 2 beta. 0 gives uniform weights, as the paper.]]></description>
-      <default>100</default>
-      <constraints><minimum>0</minimum><maximum>10000</maximum><step>10</step></constraints>
-    </double>
   </parameters>
   <parameters advanced="true">
     <label>Advanced</label>
-    <description><![CDATA[Resolution, smoothing and search]]></description>
+    <description><![CDATA[Resolution, smoothing, search and the shape prior]]></description>
     <double>
       <name>meshDensity</name>
       <longflag>meshDensity</longflag>
@@ -81,6 +73,14 @@
       <default>0</default>
       <constraints><minimum>0</minimum><maximum>10000</maximum><step>1</step></constraints>
     </integer>
+    <double>
+      <name>priorBeta</name>
+      <longflag>priorBeta</longflag>
+      <label>Shape prior beta</label>
+      <description><![CDATA[Without an intensity volume, the random walk is weighted by one smooth implicit surface through all the curves, so that a part cut by no plane follows its neighbours; this is its Eq. 2 beta. 0 gives uniform weights, as the paper.]]></description>
+      <default>100</default>
+      <constraints><minimum>0</minimum><maximum>10000</maximum><step>10</step></constraints>
+    </double>
   </parameters>
   <parameters>
     <label>Outputs</label>

@@ -209,3 +209,47 @@ TEST(CurveImplicit, ManySmallCurvesStayWithinTheSampleBudget)
   EXPECT_LT(f.value(Eigen::Vector3d(30.0, 0.0, 19.0)), 0.0) << "inside a column of circles";
   EXPECT_GT(f.value(Eigen::Vector3d(31.5, 0.0, 19.0)), 0.0) << "between two columns";
 }
+
+TEST(CurveImplicit, AnnuliOnCloseParallelPlanesKeepEveryPlaneAndTheirHoles)
+{
+  // Ten annuli (radii 10 and 8) on planes 1 mm apart: samples of neighbouring planes lie closer
+  // than the crossing-line merge radius, but parallel planes never cross, so none is merged
+  // away, and the holes stay outside.
+  tcr::CrossSectionSet set;
+  for (int k = 0; k < 10; ++k)
+  {
+    set.planes.push_back(z_plane(k));
+    set.curves.push_back(circle(k, Eigen::Vector3d(0, 0, k), 10.0));
+    set.curves.push_back(circle(k, Eigen::Vector3d(0, 0, k), 8.0, true));
+  }
+  const tcr::CurveImplicitOptions options;
+  const tcr::CurveImplicit f = fit(set);
+  EXPECT_GE(f.curveSamples, options.maximumSamples - 20) << "samples merged across parallel planes";
+  for (const double z : { 0.0, 4.5, 9.0 })
+  {
+    for (int i = 0; i < 8; ++i)
+    {
+      const double a = 2.0 * kPi * (i + 0.25) / 8;
+      const Eigen::Vector3d d(std::cos(a), std::sin(a), 0.0);
+      const Eigen::Vector3d up(0, 0, z);
+      EXPECT_LT(f.value(9.0 * d + up), 0.0) << "the wall, z = " << z;
+      EXPECT_GT(f.value(6.0 * d + up), 0.0) << "the hole, z = " << z;
+      EXPECT_GT(f.value(11.5 * d + up), 0.0) << "outside, z = " << z;
+    }
+  }
+}
+
+TEST(CurveImplicit, AnIslandSmallerThanTheOffsetKeepsItsInside)
+{
+  // A disc of radius 20 and an island of radius 0.3 beside it: the default offset (1 % of a
+  // 60 mm diagonal, 0.6 mm) is larger than the island, whose inside point would land past its
+  // centre; the offset is cut to the island's width, so its centre stays inside.
+  tcr::CrossSectionSet set;
+  set.planes.push_back(z_plane(0.0));
+  set.curves.push_back(circle(0, Eigen::Vector3d::Zero(), 20.0));
+  set.curves.push_back(circle(0, Eigen::Vector3d(30, 0, 0), 0.3, false, 12));
+  const tcr::CurveImplicit f = fit(set);
+  EXPECT_LT(f.value(Eigen::Vector3d(30, 0, 0)), 0.0);
+  EXPECT_GT(f.value(Eigen::Vector3d(30.6, 0, 0)), 0.0);
+  EXPECT_LT(f.value(Eigen::Vector3d(0, 0, 0)), 0.0);
+}

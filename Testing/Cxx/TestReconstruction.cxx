@@ -283,3 +283,20 @@ TEST(Reconstruction, TheSoakRunsFailuresNowReconstruct)
     expect_valid(r, c.genus);
   }
 }
+
+TEST(Reconstruction, TheReportSaysWhetherTheShapePriorWeightedTheWalk)
+{
+  const tcr::CrossSectionSet set = tcr_test::generated_sections("sphere", "parallel:3:z");
+  tcr::ReconstructionOptions options;
+  tcr::ReconstructionResult r;
+  ASSERT_TRUE(tcr::reconstruct(set, options, tcr::IntensitySampler(), r)) << r.message;
+  EXPECT_GT(r.priorSamples, 0);
+  std::string report = tcr::reconstruction_report_json(r, options);
+  EXPECT_NE(report.find("\"shapePrior\": {\n    \"used\": true"), std::string::npos) << report;
+  options.priorBeta = 0.0; // the same result object again: the count is reset
+  ASSERT_TRUE(tcr::reconstruct(set, options, tcr::IntensitySampler(), r)) << r.message;
+  EXPECT_EQ(r.priorSamples, 0);
+  report = tcr::reconstruction_report_json(r, options);
+  EXPECT_NE(report.find("\"shapePrior\": {\n    \"used\": false"), std::string::npos) << report;
+}
+
