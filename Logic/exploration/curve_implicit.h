@@ -70,9 +70,7 @@ VTKTOPORECONLOGIC_EXPORT NormalisedVolume sample_curve_implicit(const CurveImpli
   const Bounds& bounds, const CurveImplicitOptions& options);
 
 /// The prior as an intensity sampler: 1 / (1 + exp(F / w)) with F interpolated from the grid
-/// (1 deep inside, 0 outside, 0.5 on F = 0); w is options.edgeWidth of the diagonal, or a fifth
-/// of the sample spacing where the samples are sparser (F is then less sure near the curves).
-/// Empty when the fit fails (error says why). `curveSamples`, if given, gets the samples used.
+/// (1 deep inside, 0 outside, 0.5 on F = 0), w = options.edgeWidth of the diagonal. Empty when the fit fails (error says why). `curveSamples`, if given, gets the samples used.
 VTKTOPORECONLOGIC_EXPORT std::function<double(const std::array<double, 3>&)> curve_shape_prior(
   const CrossSectionSet& set, const CurveImplicitOptions& options, std::string* error = nullptr,
   int* curveSamples = nullptr);
