@@ -1,5 +1,7 @@
 #include "exploration/curve_implicit.h"
 
+#include "core/segment_distance.h"
+
 #include <vtkSMPTools.h>
 
 #include <Eigen/Cholesky>
@@ -35,12 +37,12 @@ double curve_length(const Curve& c)
   return length;
 }
 
-// `count` samples evenly spaced by arc length along a closed curve.
-void sample_curve(const CrossSectionSet& set, int curveIndex, int count, std::vector<CurveSample>& out)
+// `count` samples evenly spaced by arc length along a closed curve of `length`.
+void sample_curve(const CrossSectionSet& set, int curveIndex, double length, int count,
+  std::vector<CurveSample>& out)
 {
   const Curve& c = set.curves[curveIndex];
   const Eigen::Vector3d& normal = set.planes[c.plane].normal;
-  const double length = curve_length(c);
   const std::size_t n = c.points.size();
   std::size_t segment = 0;
   double segmentStart = 0.0;
@@ -77,18 +79,19 @@ double cubed_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 // there: samples of one plane, or of parallel planes, are never merged).
 std::vector<CurveSample> curve_samples(const CrossSectionSet& set, const CurveImplicitOptions& options)
 {
+  std::vector<double> lengths;
   double total = 0.0;
   for (const Curve& c : set.curves)
   {
-    total += curve_length(c);
+    lengths.push_back(curve_length(c));
+    total += lengths.back();
   }
   const double spacing = total / std::max(1, options.maximumSamples);
   std::vector<CurveSample> samples;
   for (int c = 0; c < static_cast<int>(set.curves.size()); ++c)
   {
-    const int count = std::max(options.minimumSamplesPerCurve,
-      static_cast<int>(std::lround(curve_length(set.curves[c]) / spacing)));
-    sample_curve(set, c, count, samples);
+    const int count = std::max(options.minimumSamplesPerCurve, static_cast<int>(std::lround(lengths[c] / spacing)));
+    sample_curve(set, c, lengths[c], count, samples);
   }
   // Many small curves (a segmentation's islands) would push the dense system past what is
   // cheap (its cost grows with the cube of the samples): keep every k-th sample instead. The
@@ -171,11 +174,7 @@ std::vector<double> sample_offsets(
             continue;
           }
         }
-        const Eigen::Vector3d& a = p[k];
-        const Eigen::Vector3d& b = p[(k + 1) % p.size()];
-        const double t =
-          std::clamp((s.point - a).dot(b - a) / std::max(1e-300, (b - a).squaredNorm()), 0.0, 1.0);
-        d = std::min(d, 0.4 * (a + t * (b - a) - s.point).norm());
+        d = std::min(d, 0.4 * point_segment_distance(s.point, p[k], p[(k + 1) % p.size()]));
       }
     }
     offsets[i] = d;
@@ -303,12 +302,6 @@ bool fit_curve_implicit(const CrossSectionSet& set, const CurveImplicitOptions& 
   implicit.scale = diagonal;
   implicit.shift = 0.5 * (bounds.min + bounds.max);
   implicit.curveSamples = n;
-  double total = 0.0;
-  for (const Curve& c : set.curves)
-  {
-    total += curve_length(c);
-  }
-  implicit.sampleSpacing = n > 0 ? total / n : 0.0;
   std::vector<double> values;
   for (int i = 0; i < n; ++i)
   {
@@ -396,12 +389,7 @@ std::function<double(const std::array<double, 3>&)> curve_shape_prior(
   {
     return {};
   }
-  if (curveSamples)
-  {
-    *curveSamples = implicit.curveSamples;
-  }
   const Bounds bounds = set.bounds();
-  auto grid = std::make_shared<const NormalisedVolume>(sample_curve_implicit(implicit, bounds, options));
   // A width growing with sparse samples (a fifth of the curve length per sample) was measured
   // and dropped: the cup's long thin-walled curves lost 0.03-0.04 IoU with the softer prior.
   const double width = options.edgeWidth * bounds.diagonal();
@@ -413,6 +401,11 @@ std::function<double(const std::array<double, 3>&)> curve_shape_prior(
     }
     return {};
   }
+  if (curveSamples)
+  {
+    *curveSamples = implicit.curveSamples;
+  }
+  auto grid = std::make_shared<const NormalisedVolume>(sample_curve_implicit(implicit, bounds, options));
   return [grid, width](const std::array<double, 3>& p) {
     return 1.0 / (1.0 + std::exp(grid->sample(p) / width)); // exp(inf) = inf gives 0, not NaN
   };

@@ -52,7 +52,6 @@ struct VTKTOPORECONLOGIC_EXPORT CurveImplicit
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // scaled = (world - shift) / scale
   double scale = 1.0;
   int curveSamples = 0;
-  double sampleSpacing = 0.0; // the curves' length per kept sample, world units
 
   /// F at a world point, in world units (about a signed distance near the curves, negative
   /// inside).

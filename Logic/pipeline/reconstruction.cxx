@@ -147,6 +147,7 @@ struct PipelineRun
   ArrangementExploration exploration;
   GluedSurface glued;
   bool exactCurves = false; // the fallback run: dense curves meshed as they are
+  IntensitySampler prior;   // the shape prior (empty: none), for every exploration run
   bool fairingChecked = false; // result.fairing.output is the check of result.surface
 
   bool finish(ReconstructionStatus status, const std::string& message)
@@ -168,6 +169,7 @@ struct PipelineRun
 
   bool validate();
   bool arrange();
+  void shape_prior();
   bool explore();
   bool select();
   bool surface();
@@ -231,6 +233,23 @@ bool PipelineRun::arrange()
   return true;
 }
 
+// 2b. The shape prior, once: it depends on the curves alone, so the exact-curve run reuses it.
+void PipelineRun::shape_prior()
+{
+  if (intensity || !(options.priorBeta > 0.0))
+  {
+    return;
+  }
+  Clock::time_point start = Clock::now();
+  std::string error;
+  prior = curve_shape_prior(set, options.prior, &error, &result.priorSamples);
+  if (!prior)
+  {
+    result.warnings.push_back(error + "; the random walk runs unweighted");
+  }
+  timed("prior", start);
+}
+
 // 3. Exploration.
 bool PipelineRun::explore()
 {
@@ -244,30 +263,12 @@ bool PipelineRun::explore()
   result.candidatesPerCell.clear();
   result.exploredCells = 0;
   result.tetrahedra = 0;
-  exploreOptions.exploration.randomWalk.beta = intensity ? options.beta : 0.0;
+  exploreOptions.exploration.randomWalk.beta = intensity ? options.beta : prior ? options.priorBeta : 0.0;
   if (options.cancelRequested)
   {
     exploreOptions.cancelRequested = options.cancelRequested;
   }
   std::string error;
-  IntensitySampler prior;
-  result.priorSamples = 0;
-  if (!intensity && options.priorBeta > 0.0)
-  {
-    Clock::time_point priorStart = Clock::now();
-    std::string priorError;
-    prior = curve_shape_prior(set, options.prior, &priorError, &result.priorSamples);
-    if (prior)
-    {
-      exploreOptions.exploration.randomWalk.beta = options.priorBeta;
-    }
-    else
-    {
-      result.warnings.push_back(priorError + "; the random walk runs unweighted");
-    }
-    timed("prior", priorStart);
-    start = Clock::now();
-  }
   const bool explored = explore_arrangement(arrangement, exploreOptions, intensity ? intensity : prior,
     exploration, error, std::ref(p));
   result.curvePointsSimplified = exploration.triangulation.droppedCurvePoints;
@@ -505,6 +506,7 @@ bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& option
   {
     return false;
   }
+  run.shape_prior();
   // What the stages after the arrangement add is dropped if the exact curves are run again.
   const std::vector<std::string> warnings = result.warnings;
   const std::vector<StageTime> times = result.times;

@@ -20,6 +20,7 @@
 #include "validation/validate_cross_sections.h"
 
 #include "core/plane_line.h"
+#include "core/segment_distance.h"
 
 #include <algorithm>
 #include <cstdarg>
@@ -100,16 +101,6 @@ struct Reporter
 double orient(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c)
 {
   return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-}
-
-double point_segment_distance(
-  const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b)
-{
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  double t = len2 > 0 ? (p - a).dot(ab) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return (a + t * ab - p).norm();
 }
 
 // Whether closed segments ab and cd meet or come closer than eps.

@@ -36,6 +36,19 @@ tcr::Plane z_plane(double z)
   return p;
 }
 
+// A sphere of radius 10 cut at z = -6, 0, 6.
+tcr::CrossSectionSet sphere_sections()
+{
+  tcr::CrossSectionSet set;
+  for (const double z : { -6.0, 0.0, 6.0 })
+  {
+    set.planes.push_back(z_plane(z));
+    set.curves.push_back(circle(static_cast<int>(set.planes.size()) - 1, Eigen::Vector3d(0, 0, z),
+      std::sqrt(100.0 - z * z)));
+  }
+  return set;
+}
+
 tcr::CurveImplicit fit(const tcr::CrossSectionSet& set)
 {
   tcr::CurveImplicit f;
@@ -64,15 +77,8 @@ TEST(CurveImplicit, ACircleIsItsZeroSetWithTheInsideNegative)
 
 TEST(CurveImplicit, ThreeCirclesOfASphereGiveTheSphereBetweenThem)
 {
-  // A sphere of radius 10 cut at z = -6, 0, 6: between the cuts, along x, F changes sign
-  // close to the sphere.
-  tcr::CrossSectionSet set;
-  for (const double z : { -6.0, 0.0, 6.0 })
-  {
-    set.planes.push_back(z_plane(z));
-    set.curves.push_back(circle(static_cast<int>(set.planes.size()) - 1, Eigen::Vector3d(0, 0, z),
-      std::sqrt(100.0 - z * z)));
-  }
+  // Between the cuts of sphere_sections(), along x, F changes sign close to the sphere.
+  const tcr::CrossSectionSet set = sphere_sections();
   const tcr::CurveImplicit f = fit(set);
   for (const double z : { -3.0, 3.0 })
   {
@@ -161,13 +167,7 @@ TEST(CurveImplicit, TheGridHoldsTheFunctionAndTheSameBytesOnAnyThreads)
 
 TEST(CurveImplicit, ThePriorIsOneInsideAHalfOnTheCurvesAndZeroOutside)
 {
-  tcr::CrossSectionSet set;
-  for (const double z : { -6.0, 0.0, 6.0 })
-  {
-    set.planes.push_back(z_plane(z));
-    set.curves.push_back(circle(static_cast<int>(set.planes.size()) - 1, Eigen::Vector3d(0, 0, z),
-      std::sqrt(100.0 - z * z)));
-  }
+  const tcr::CrossSectionSet set = sphere_sections();
   std::string error;
   const auto prior = tcr::curve_shape_prior(set, tcr::CurveImplicitOptions(), &error);
   ASSERT_TRUE(prior) << error;
