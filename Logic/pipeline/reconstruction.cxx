@@ -591,6 +591,7 @@ std::string reconstruction_report_json(const ReconstructionResult& r, const Reco
     { "defectsRepaired", f.defectsRepaired }, { "verticesDamped", f.verticesDamped },
     { "verticesReverted", f.verticesReverted }, { "targetEdgeLength", f.targetEdgeLength },
     { "curveVerticesInserted", f.curveVerticesInserted },
+    { "firstPassBandTriangles", f.firstPassBandTriangles },
     { "foldsBeforeUnfolding", f.foldsBeforeUnfolding }, { "foldsAfterUnfolding", f.foldsAfterUnfolding },
     { "unfoldRounds", f.unfoldRounds }, { "unfoldSeconds", f.unfoldSeconds },
     { "needleCurves", f.needleCurves },

@@ -16,6 +16,7 @@
 // topology (which has no place to point at) undoes the whole pass.
 #include "surfacing/surface_fairing.h"
 #include "core/edge_key.h"
+#include "surfacing/curve_band.h"
 
 #include "surfacing/intersection_tester.h"
 #include "surfacing/surface_diffusion_flow.h"
@@ -479,6 +480,12 @@ public:
     const int iterations = iteration == 0 ? std::max(1, Options.firstPassRemeshIterations) : 1;
     const double target =
       Report.targetEdgeLength * (iteration == 0 ? std::max(1.0, Options.firstPassTargetScale) : 1.0);
+    if (iteration == 0 && target > Report.targetEdgeLength && Options.firstPassCurveBand > 0.0)
+    {
+      // A coarse pass keeps off the curves' band (curve_band.h); the next passes refine it.
+      Report.firstPassBandTriangles =
+        mark_curve_band(before, fixed_flags(W), Options.firstPassCurveBand * target, excluded);
+    }
     std::string fault;
     int tilesFailed = 0; // tiles the remesher refused, left as they were (over the attempts)
     std::vector<int> lastTile; // the last attempt's tile of every triangle, and its pairs

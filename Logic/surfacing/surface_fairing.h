@@ -64,6 +64,11 @@ struct FairingOptions
   // count (the pipeline sets 2 and 2 there, Docs/Robustness.md).
   int firstPassRemeshIterations = 1;
   double firstPassTargetScale = 1.0;
+  // A first pass coarser than the target leaves out the triangles within this many of its
+  // edge lengths of a curve vertex (along the edges, curve_band.h): next to dense curves its
+  // collapses folded the surface over the curves for good (dense parallel and orthogonal
+  // stacks: 64-146 folded edges left, 0 with the band; Docs/Surfacing.md). 0: no band.
+  double firstPassCurveBand = 1.0;
   // Target edge length of the refinement; <= 0: the mean length L of the edges joining two
   // curve vertices (the curves' sampling), or the mean edge length when there are none. Where
   // the curves are denser than preferredEdgeLength (> 0), L is coarsened towards it, by at
@@ -143,6 +148,7 @@ struct FairingReport
   int shapeSteps = 0;           // of those, long steps at the shape's scale
   int remeshUndone = 0;         // refinement passes undone (they broke a check)
   int remeshLocallyUndone = 0;  // passes kept with the faces near a fault left as they were
+  int firstPassBandTriangles = 0; // left out of a coarse first pass (firstPassCurveBand)
   int defectsRepaired = 0;      // defects made by steps and repaired locally
   int verticesDamped = 0;       // vertex moves shortened or undone by the repair (summed)
   int verticesReverted = 0;     // of those, moves undone fully

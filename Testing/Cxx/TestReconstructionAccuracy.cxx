@@ -122,6 +122,41 @@ TEST(ReconstructionAccuracy, DenseCurvesAreFairedWithoutFolds)
   EXPECT_LT(folded, 0.004 * edges);
 }
 
+// The fairing's coarse first pass (twice the target edge, on the raw tiles of simplified dense
+// curves) keeps off the band along the curves (curve_band.h). Without the band its collapses
+// folded the torus cut by 3 planes an axis at the generator's default grid over the curves of
+// the planes that graze the tube (64 folded edges left, crumpled patches on the inner ring;
+// 0 with it, and the crease along the curves 2.2 -> 1.3 times its neighbours' angle).
+TEST(ReconstructionAccuracy, TheCoarseFirstPassKeepsOffTheCurvesBand)
+{
+  const tcr::CrossSectionSet set = tcr_test::generated_sections("torus", "orthogonal:3", 0.005);
+  int folds[2] = { 0, 0 };
+  for (const int band : { 0, 1 })
+  {
+    SCOPED_TRACE(band ? "with the band" : "without the band");
+    tcr::ReconstructionOptions options;
+    options.genus = 1;
+    options.fairing.firstPassCurveBand = band;
+    tcr::ReconstructionResult result;
+    ASSERT_TRUE(tcr::reconstruct(set, options, tcr::IntensitySampler(), result)) << result.message;
+    EXPECT_EQ(result.check.genus, 1);
+    EXPECT_GT(result.reinsertion.pointsInserted, 0) << "the curves should be meshed simplified";
+    EXPECT_EQ(result.fairing.iterationsReached, result.fairing.iterationsRequested);
+    EXPECT_EQ(result.fairing.firstPassBandTriangles > 0, band == 1);
+    folds[band] = result.fairing.foldsAfterUnfolding;
+    const tcr::SurfaceQuality& q = result.fairing.outputQuality;
+    std::printf("[figures] torus orthogonal:3, band %d: %d folds left, dihedral %.2f, curve "
+                "edges %.2f, local crease ratio %.2f, %d band triangles\n", band, folds[band],
+      q.dihedralMean, q.curveDihedralMean, q.curveLocalRatio, result.fairing.firstPassBandTriangles);
+    if (band == 1)
+    {
+      EXPECT_LE(folds[band], 8);
+      EXPECT_LT(q.curveLocalRatio, 1.6);
+    }
+  }
+  EXPECT_GT(folds[0], folds[1] + 20);
+}
+
 // The shape prior (curve_implicit.h) against the paper's uniform walk where planes leave large
 // cells: the torus on 8 oblique planes (a nearly pinched neck with uniform weights) and the
 // genus-3 shape on 10. The prior must bring the volume overlap to the 0.85 and gain on
