@@ -920,54 +920,46 @@ void move_vertex(Eigen::Vector3d& p, const Eigen::Vector3d& step, int& moved, do
   ++moved;
 }
 
-// A curve that crosses the line where its plane meets `other` twice within the snap radius
-// only grazes the line: a sliver of inside (or outside) that noise or rounding put on one side,
-// and that the other plane's curves (`theirs`) do not have. When dropping every such pair of
-// crossings makes the two planes' crossings agree within `tol`, the few vertices of each poke
-// (at most 8, each within the snap radius of `other`, none already placed on a line) are moved
-// back to their neighbours' side: onto the line when that side is the positive one (which the
-// side rule counts as positive), else half the snap radius beyond it. Returns the number of
-// vertices moved (and the longest move, the first place); 0 when the lists would not agree.
-int remove_slivers(CrossSectionSet& set, const std::vector<std::vector<char>>& pinned,
-  const std::vector<Crossing>& mine, const std::vector<Crossing>& theirs, const Plane& own,
-  const Plane& other, const Eigen::Vector3d& d, double tol, double eps, double snapRadius,
-  double& longest, Eigen::Vector3d& where)
+// A poke: a curve that crosses the line where its plane meets another twice close together
+// only grazes the line there, a sliver of inside (or outside) that noise or rounding put on one
+// side. Its vertices are the ones between the two crossings, the shorter way round.
+struct Poke
 {
-  const Eigen::Vector3d m = own.normal.cross(d).normalized(); // in plane, across the line
-  const double rate = m.dot(other.normal); // distance to `other` per unit along m
-  if (std::abs(rate) < 1e-6 || mine.size() <= theirs.size())
-  {
-    return 0;
-  }
-  const auto distance = [&](const Eigen::Vector3d& x) {
-    return (x - other.origin).dot(other.normal);
-  };
-  struct Poke
-  {
-    int curve, from, count;
-  };
-  std::vector<Poke> pokes;
-  std::vector<Crossing> kept;
+  int curve, from, count;
+};
+
+// The pokes among `mine` (one plane's crossings with its line with `other`, in order along it):
+// two consecutive crossings of one curve at most `width` apart, neither at a vertex already
+// placed on a line, whose vertices between (at most 64) are none placed on a line and none
+// farther than `depth` from `other`. `kept` gets
+// the other crossings.
+void find_pokes(const CrossSectionSet& set, const std::vector<std::vector<char>>& pinned,
+  const std::vector<Crossing>& mine, const Plane& other, double width, double depth,
+  std::vector<Poke>& pokes, std::vector<Crossing>& kept)
+{
+  pokes.clear();
+  kept.clear();
   for (std::size_t k = 0; k < mine.size(); ++k)
   {
     if (k + 1 < mine.size() && mine[k].curve == mine[k + 1].curve &&
-      mine[k + 1].t - mine[k].t <= snapRadius)
+      mine[k + 1].t - mine[k].t <= width)
     {
       const std::vector<Eigen::Vector3d>& pts = set.curves[mine[k].curve].points;
       const int n = static_cast<int>(pts.size());
-      // The poke's vertices: after the first crossing's segment up to the second's, the
-      // shorter way round.
       int from = mine[k].segment, to = mine[k + 1].segment;
       if ((to - from + n) % n > (from - to + n) % n)
       {
         std::swap(from, to);
       }
       const int count = (to - from + n) % n;
-      bool movable = count >= 1 && count <= 8;
+      // A crossing at a vertex already shared with another plane is a real one, not a poke's.
+      bool movable = count >= 1 && count <= 64 && !pinned[mine[k].curve][from] &&
+        !pinned[mine[k].curve][(to + 1) % n];
       for (int s = 1; movable && s <= count; ++s)
       {
         const int v = (from + s) % n;
-        movable = !pinned[mine[k].curve][v] && std::abs(distance(pts[v])) <= snapRadius;
+        movable = !pinned[mine[k].curve][v] &&
+          std::abs((pts[v] - other.origin).dot(other.normal)) <= depth;
       }
       if (movable)
       {
@@ -978,27 +970,119 @@ int remove_slivers(CrossSectionSet& set, const std::vector<std::vector<char>>& p
     }
     kept.push_back(mine[k]);
   }
-  bool agree = !pokes.empty() && kept.size() == theirs.size();
-  for (std::size_t k = 0; agree && k < kept.size(); ++k)
+}
+
+// Whether two planes' crossings pair up in order within `tol`.
+bool crossings_agree(const std::vector<Crossing>& a, const std::vector<Crossing>& b, double tol)
+{
+  if (a.size() != b.size())
   {
-    agree = std::abs(kept[k].t - theirs[k].t) <= tol;
+    return false;
   }
-  if (!agree)
+  for (std::size_t k = 0; k < a.size(); ++k)
+  {
+    if (std::abs(a[k].t - b[k].t) > tol)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Whether the segments of `poke`'s curve from its vertex `poke.from` over its moved vertices
+// meet no other segment of the curves of its plane (nor fold back onto their neighbours): on a
+// jagged curve, vertices moved onto the line can overlap along it.
+bool poke_keeps_curves_simple(const CrossSectionSet& set, const Poke& poke, double eps)
+{
+  const int planeIndex = set.curves[poke.curve].plane;
+  const Plane& plane = set.planes[planeIndex];
+  const int n = static_cast<int>(set.curves[poke.curve].points.size());
+  const std::vector<Eigen::Vector2d> own = project_to_plane(plane, set.curves[poke.curve].points);
+  for (int c = 0; c < static_cast<int>(set.curves.size()); ++c)
+  {
+    if (set.curves[c].plane != planeIndex)
+    {
+      continue;
+    }
+    const std::vector<Eigen::Vector2d> q =
+      c == poke.curve ? own : project_to_plane(plane, set.curves[c].points);
+    const int m = static_cast<int>(q.size());
+    for (int s = 0; s <= poke.count; ++s)
+    {
+      const int i = (poke.from + s) % n, i1 = (i + 1) % n;
+      for (int t = 0; t < m; ++t)
+      {
+        const int t1 = (t + 1) % m;
+        if (c == poke.curve && t == i)
+        {
+          continue;
+        }
+        if (c == poke.curve && (t1 == i || t == i1))
+        {
+          // Neighbours share a vertex: they fail only by folding back onto each other.
+          const Eigen::Vector2d& farT = t1 == i ? q[t] : q[t1];
+          const Eigen::Vector2d& farS = t1 == i ? own[i1] : own[i];
+          if (n > 3 && (point_segment_distance(farT, own[i], own[i1]) <= eps ||
+                         point_segment_distance(farS, q[t], q[t1]) <= eps))
+          {
+            return false;
+          }
+          continue;
+        }
+        if (segments_meet(own[i], own[i1], q[t], q[t1], eps))
+        {
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+// Moves each poke's vertices back to their neighbours' side of `other`, across the line `d`
+// within their plane `own`: onto the line when that side is the positive one (which the side
+// rule counts as positive), else half the snap radius beyond it. Returns the number of vertices
+// moved (and the longest move, the first place).
+int move_pokes_back(CrossSectionSet& set, const std::vector<Poke>& pokes, const Plane& own,
+  const Plane& other, const Eigen::Vector3d& d, double eps, double snapRadius, double& longest,
+  Eigen::Vector3d& where)
+{
+  const Eigen::Vector3d m = own.normal.cross(d).normalized(); // in plane, across the line
+  const double rate = m.dot(other.normal); // distance to `other` per unit along m
+  if (std::abs(rate) < 1e-6)
   {
     return 0;
   }
+  const auto distance = [&](const Eigen::Vector3d& x) {
+    return (x - other.origin).dot(other.normal);
+  };
   int moved = 0;
   for (const Poke& poke : pokes)
   {
     std::vector<Eigen::Vector3d>& pts = set.curves[poke.curve].points;
     const int n = static_cast<int>(pts.size());
     const bool positiveSide = distance(pts[poke.from]) >= -eps; // the neighbour before it
+    const std::vector<Eigen::Vector3d> before = pts;
+    int pokeMoved = 0;
+    double pokeLongest = 0.0;
+    Eigen::Vector3d pokeWhere = Eigen::Vector3d::Zero();
     for (int s = 1; s <= poke.count; ++s)
     {
       const int v = (poke.from + s) % n;
       const double target = positiveSide ? 0.0 : -0.5 * snapRadius;
-      move_vertex(pts[v], ((target - distance(pts[v])) / rate) * m, moved, longest, where);
+      move_vertex(pts[v], ((target - distance(pts[v])) / rate) * m, pokeMoved, pokeLongest, pokeWhere);
     }
+    if (!poke_keeps_curves_simple(set, poke, eps))
+    {
+      pts = before; // left as it was: the planes then disagree there, and the check says so
+      continue;
+    }
+    if (moved == 0)
+    {
+      where = pokeWhere;
+    }
+    moved += pokeMoved;
+    longest = std::max(longest, pokeLongest);
   }
   return moved;
 }
@@ -1105,6 +1189,8 @@ struct CrossingCheck
   double snapRadius;
   double samePoint;
   std::vector<std::vector<char>> pinned;
+  int pokesMoved = 0;          // pokes moved back so far (remove_line_slivers)
+  bool reportMismatch = true;  // false in the passes whose disagreements a later pass reports
 
   // The line where planes i and j cross (through p0, along d) and the curves of one label.
   struct Line
@@ -1166,28 +1252,50 @@ bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& 
   {
     check.pinned[c].assign(set.curves[c].points.size(), 0);
   }
-  bool ok = true;
   const int n = static_cast<int>(set.planes.size());
   const std::vector<std::vector<std::vector<int>>> byLabel = curves_by_label(set, byPlane);
-  for (int i = 0; i < n; ++i)
-  {
-    for (int j = i + 1; j < n; ++j)
+  const auto check_every_line = [&]() {
+    bool ok = true;
+    for (int i = 0; i < n; ++i)
     {
-      const Plane& A = set.planes[i];
-      const Plane& B = set.planes[j];
-      Eigen::Vector3d p0, d;
-      if (!plane_line(A, B, opt.parallelTolerance, p0, d))
+      for (int j = i + 1; j < n; ++j)
       {
-        continue;
-      }
-      for (const std::vector<std::vector<int>>& labelled : byLabel)
-      {
-        if (!check.check_line({ i, j, A, B, p0, d, labelled }))
+        const Plane& A = set.planes[i];
+        const Plane& B = set.planes[j];
+        Eigen::Vector3d p0, d;
+        if (!plane_line(A, B, opt.parallelTolerance, p0, d))
         {
-          ok = false;
+          continue;
+        }
+        for (const std::vector<std::vector<int>>& labelled : byLabel)
+        {
+          if (!check.check_line({ i, j, A, B, p0, d, labelled }))
+          {
+            ok = false;
+          }
         }
       }
     }
+    return ok;
+  };
+  // A poke moved back for one line may cross or leave another line of its plane checked
+  // before it: the lines are checked again until no poke moves (a few passes; each later pass
+  // finds the crossings already shared). Disagreements are reported by the last pass only.
+  check.reportMismatch = false;
+  bool ok = true;
+  for (int pass = 0; pass < 3; ++pass)
+  {
+    const int before = check.pokesMoved;
+    ok = check_every_line();
+    if (check.pokesMoved == before)
+    {
+      break;
+    }
+  }
+  check.reportMismatch = true;
+  if (!ok || check.pokesMoved > 0)
+  {
+    ok = check_every_line();
   }
   if (ok && opt.repair)
   {
@@ -1204,7 +1312,7 @@ bool CrossingCheck::check_line(const Line& line)
     line_crossings(set, line.labelled[line.i], line.B, samePoint, line.p0, line.d);
   std::vector<Crossing> xb =
     line_crossings(set, line.labelled[line.j], line.A, samePoint, line.p0, line.d);
-  if (xa.size() != xb.size() && opt.repair)
+  if (opt.repair && !crossings_agree(xa, xb, tol))
   {
     remove_line_slivers(line, xa, xb);
   }
@@ -1223,7 +1331,10 @@ bool CrossingCheck::check_line(const Line& line)
   }
   if (!agree)
   {
-    report_mismatch(line, xa, xb, bad);
+    if (reportMismatch)
+    {
+      report_mismatch(line, xa, xb, bad);
+    }
     return false;
   }
   if (xa.empty() || !opt.repair)
@@ -1234,34 +1345,69 @@ bool CrossingCheck::check_line(const Line& line)
   return true;
 }
 
-// A poke of one plane's curve across the line, thinner than the tolerance: moved back, and the
-// crossings recomputed.
+// Pokes of the planes' curves across the line (find_pokes, at most opt.sliverTolerance wide and
+// deep), moved back when that makes the two planes' crossings agree: the fewest edits first,
+// the pokes of the plane with more crossings, then of the other, then of both (noise on both
+// planes). The crossings are then recomputed.
 void CrossingCheck::remove_line_slivers(
   const Line& line, std::vector<Crossing>& xa, std::vector<Crossing>& xb)
 {
-  const int i = line.i;
-  const int j = line.j;
-  double longest = 0.0;
-  Eigen::Vector3d where = Eigen::Vector3d::Zero();
-  const bool aMore = xa.size() > xb.size();
-  const int moved = aMore ? remove_slivers(set, pinned, xa, xb, line.A, line.B, line.d, tol,
-                             samePoint, snapRadius, longest, where)
-                          : remove_slivers(set, pinned, xb, xa, line.B, line.A, line.d, tol,
-                              samePoint, snapRadius, longest, where);
-  if (moved > 0)
+  // Shallow is what makes a poke noise: a curve grazing the line at a small angle crosses it
+  // over a stretch many times its depth (a double torus cut by 3 planes an axis, its curves
+  // wobbled by 0.5 mm: 5 mm along the line, under 0.5 mm deep).
+  const double depth = std::max(snapRadius, opt.sliverTolerance * diag);
+  const double width = std::max(snapRadius, 5.0 * opt.sliverTolerance * diag);
+  std::vector<Poke> pa, pb;
+  std::vector<Crossing> ka, kb;
+  find_pokes(set, pinned, xa, line.B, width, depth, pa, ka);
+  find_pokes(set, pinned, xb, line.A, width, depth, pb, kb);
+  const bool aFirst = xa.size() >= xb.size();
+  const bool aAlone = !pa.empty() && crossings_agree(ka, xb, tol);
+  const bool bAlone = !pb.empty() && crossings_agree(xa, kb, tol);
+  bool moveA = false, moveB = false;
+  if (aAlone && (aFirst || !bAlone))
   {
+    moveA = true;
+  }
+  else if (bAlone)
+  {
+    moveB = true;
+  }
+  else if (!pa.empty() && !pb.empty() && crossings_agree(ka, kb, tol))
+  {
+    moveA = moveB = true;
+  }
+  for (const bool onA : { true, false })
+  {
+    if (!(onA ? moveA : moveB))
+    {
+      continue;
+    }
+    double longest = 0.0;
+    Eigen::Vector3d where = Eigen::Vector3d::Zero();
+    const int moved = onA
+      ? move_pokes_back(set, pa, line.A, line.B, line.d, samePoint, snapRadius, longest, where)
+      : move_pokes_back(set, pb, line.B, line.A, line.d, samePoint, snapRadius, longest, where);
+    if (moved == 0)
+    {
+      continue;
+    }
+    ++pokesMoved;
+    const int own = onA ? line.i : line.j, other = onA ? line.j : line.i;
     r.report.verticesMoved += moved;
     r.report.largestMove = std::max(r.report.largestMove, longest);
     Finding& f = r.add(Severity::Warning, "crossing-sliver",
-      fmt("a curve on plane %d crosses the line where it meets plane %d twice within the "
-          "snap radius near %s, where plane %d's curves do not cross it: %d "
-          "vertices of the poke were moved back across the line (by up to %.3g)",
-        (aMore ? i : j) + 1, (aMore ? j : i) + 1, point_text(where).c_str(),
-        (aMore ? j : i) + 1, moved, longest));
-    f.plane = aMore ? i : j;
-    f.otherPlane = aMore ? j : i;
-    xa = line_crossings(set, line.labelled[i], line.B, samePoint, line.p0, line.d);
-    xb = line_crossings(set, line.labelled[j], line.A, samePoint, line.p0, line.d);
+      fmt("a curve on plane %d crosses the line where it meets plane %d twice close together "
+          "near %s, where plane %d's curves do not cross it: %d vertices of the poke were "
+          "moved back across the line (by up to %.3g)",
+        own + 1, other + 1, point_text(where).c_str(), other + 1, moved, longest));
+    f.plane = own;
+    f.otherPlane = other;
+  }
+  if (moveA || moveB)
+  {
+    xa = line_crossings(set, line.labelled[line.i], line.B, samePoint, line.p0, line.d);
+    xb = line_crossings(set, line.labelled[line.j], line.A, samePoint, line.p0, line.d);
   }
 }
 
@@ -1300,6 +1446,35 @@ void CrossingCheck::report_mismatch(const Line& line, const std::vector<Crossing
 
 // Agreeing crossings become one shared vertex of both curves, midway (`worst` is their
 // largest disagreement).
+// Whether putting q into crossing x's segment keeps the curves of its plane apart (a jagged
+// curve grazing the line can meet the detour to a point shifted along the line).
+bool insertion_keeps_curves_apart(
+  const CrossSectionSet& set, const Crossing& x, const Eigen::Vector3d& q, double eps)
+{
+  const int planeIndex = set.curves[x.curve].plane;
+  const Plane& plane = set.planes[planeIndex];
+  std::vector<std::vector<Eigen::Vector2d>> polygons;
+  int k = -1;
+  for (int c = 0; c < static_cast<int>(set.curves.size()); ++c)
+  {
+    if (set.curves[c].plane == planeIndex)
+    {
+      if (c == x.curve)
+      {
+        k = static_cast<int>(polygons.size());
+      }
+      polygons.push_back(project_to_plane(plane, set.curves[c].points));
+    }
+  }
+  std::vector<Eigen::Vector2d>& own = polygons[k];
+  const int n = static_cast<int>(own.size());
+  // The crossing point put into the segment first (no change of shape), then moved to q.
+  const Eigen::Vector2d onSegment =
+    own[x.segment] + x.along * (own[(x.segment + 1) % n] - own[x.segment]);
+  own.insert(own.begin() + x.segment + 1, onSegment);
+  return move_keeps_curves_apart(polygons, k, x.segment + 1, project_to_plane(plane, { q })[0], eps);
+}
+
 void CrossingCheck::snap_crossings(const Line& line, const std::vector<Crossing>& xa,
   const std::vector<Crossing>& xb, double worst)
 {
@@ -1317,6 +1492,21 @@ void CrossingCheck::snap_crossings(const Line& line, const std::vector<Crossing>
     if (placed)
     {
       q = *placed;
+    }
+    else if (!insertion_keeps_curves_apart(set, xa[k], q, samePoint) ||
+      !insertion_keeps_curves_apart(set, xb[k], q, samePoint))
+    {
+      // The midpoint would fold a curve: one plane's own crossing instead, if that folds neither.
+      for (const double t : { xa[k].t, xb[k].t })
+      {
+        const Eigen::Vector3d own = line.p0 + line.d * t;
+        if (insertion_keeps_curves_apart(set, xa[k], own, samePoint) &&
+          insertion_keeps_curves_apart(set, xb[k], own, samePoint))
+        {
+          q = own;
+          break;
+        }
+      }
     }
     ea.push_back({ xa[k].curve, xa[k].segment, xa[k].along, q });
     eb.push_back({ xb[k].curve, xb[k].segment, xb[k].along, q });

@@ -642,6 +642,138 @@ TEST(ValidateCrossSections, ASliverPokeAcrossACrossingLineIsMovedBack)
   EXPECT_TRUE(tcr::build_arrangement(s, tcr::ArrangementOptions(), arrangement, error)) << error;
 }
 
+namespace
+{
+int count_findings(const tcr::ValidationReport& r, const std::string& code)
+{
+  return static_cast<int>(std::count_if(r.findings.begin(), r.findings.end(),
+    [&](const tcr::Finding& f) { return f.code == code; }));
+}
+
+// Plane z = 0 with a curve on the negative side of plane x = 0 whose two vertices graze
+// across the line x = 0 (the y axis) at y = -0.1 and 0.1, 0.004 deep: a poke 0.23 long.
+void add_grazing_curve(CrossSectionSet& s)
+{
+  add_curve(s, 0, { { -2, -1, 0 }, { -1, -1, 0 }, { -0.05, -0.3, 0 }, { 0.004, -0.1, 0 },
+                    { 0.004, 0.1, 0 }, { -0.05, 0.3, 0 }, { -1, 1, 0 }, { -2, 1, 0 } });
+}
+} // namespace
+
+TEST(ValidateCrossSections, AShallowPokeLongerThanTheSnapRadiusIsMovedBack)
+{
+  // A curve grazing another plane's line at a small angle crosses it over a stretch many times
+  // its depth: here 0.23 along the line (28 snap radii of this set) and 0.004 deep (half of
+  // one), where plane x = 0's curve stays away from the line. Noise, not a disagreement.
+  CrossSectionSet s;
+  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
+  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX());
+  add_grazing_curve(s);
+  add_curve(s, 1, circle(Eigen::Vector3d(0, 5, 3), Eigen::Vector3d::UnitY(),
+    Eigen::Vector3d::UnitZ(), 1.0, 32));
+  s.labelsExplicit = true;
+  const tcr::ValidationReport r = tcr::validate_cross_sections(s);
+  ASSERT_TRUE(r.ok()) << r.first_error();
+  EXPECT_EQ(count_findings(r, "crossing-sliver"), 1);
+  EXPECT_LT(s.curves[0].points[3].x(), 0.0);
+  EXPECT_LT(s.curves[0].points[4].x(), 0.0);
+  EXPECT_GT(s.curves[0].points[3].x(), -0.01) << "by a small move";
+  EXPECT_EQ(s.curves[0].points[3].y(), -0.1) << "across the line only";
+  tcr::Arrangement arrangement;
+  std::string error;
+  EXPECT_TRUE(tcr::build_arrangement(s, tcr::ArrangementOptions(), arrangement, error)) << error;
+
+  // Deeper than the sliver tolerance (1 % of the diagonal) it is a disagreement.
+  CrossSectionSet deep = s;
+  deep.curves[0].points[3].x() = deep.curves[0].points[4].x() = 0.2;
+  EXPECT_TRUE(has(tcr::validate_cross_sections(deep), "crossing-mismatch", Severity::Error));
+}
+
+TEST(ValidateCrossSections, PokesOnBothPlanesAreMovedBackTogether)
+{
+  // Noise on both planes: plane z = 0's curve grazes the y axis near y = 0, plane x = 0's near
+  // y = 3, each where the other plane has nothing. Either plane's pokes alone leave the two
+  // planes disagreeing; both together make them agree (no crossing at all).
+  CrossSectionSet s;
+  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
+  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX());
+  add_grazing_curve(s);
+  add_curve(s, 1, { { 0, 2.7, 0.05 }, { 0, 2.9, -0.004 }, { 0, 3.1, -0.004 }, { 0, 3.3, 0.05 },
+                    { 0, 4, 1 }, { 0, 3, 2 }, { 0, 2, 1 } });
+  s.labelsExplicit = true;
+  {
+    CrossSectionSet raw = s;
+    tcr::ValidationOptions check;
+    check.repair = false;
+    EXPECT_TRUE(has(tcr::validate_cross_sections(raw, check), "crossing-mismatch", Severity::Error));
+  }
+  const tcr::ValidationReport r = tcr::validate_cross_sections(s);
+  ASSERT_TRUE(r.ok()) << r.first_error();
+  EXPECT_EQ(count_findings(r, "crossing-sliver"), 2);
+  EXPECT_LT(s.curves[0].points[3].x(), 0.0);
+  EXPECT_GE(s.curves[1].points[1].z(), 0.0) << "back on its neighbours' (positive) side";
+  EXPECT_GE(s.curves[1].points[2].z(), 0.0);
+  tcr::Arrangement arrangement;
+  std::string error;
+  EXPECT_TRUE(tcr::build_arrangement(s, tcr::ArrangementOptions(), arrangement, error)) << error;
+}
+
+TEST(ValidateCrossSections, NoisyCurvesOfCrossingPlanesAreRepairedNotRefused)
+{
+  // Drawn and segmented curves are noisy. A torus cut by 8 oblique planes with every vertex
+  // moved in its plane by up to 0.2 mm in each direction (the shape is 110 mm across), and a
+  // double torus on 3 planes an axis whose curves each plane wobbles by 0.5 mm: their curves
+  // cross the planes' common lines in pokes the other plane does not have, shallow but longer
+  // than the snap radius (the double torus: 5 mm along the line), and snapping a crossing to
+  // the midpoint of the two planes' crossings folded a jagged curve. Both used to be refused;
+  // both validate and arrange. (At 0.25-0.35 mm the torus is still refused: a poke next to
+  // the point where three of its planes meet holds vertices already shared with the third.)
+  struct Case
+  {
+    const char* shape;
+    const char* planes;
+    int genus;
+    double jitter, wobble;
+  };
+  for (const Case& c : { Case{ "torus", "oblique:8:1", 1, 0.2, 0.0 },
+         Case{ "double-torus", "orthogonal:3", 2, 0.0, 0.5 } })
+  {
+    SCOPED_TRACE(std::string(c.shape) + " " + c.planes);
+    std::string error;
+    tcr::SliceOptions options;
+    CrossSectionSet set =
+      tcr::generate_cross_sections(tcr::make_shape(c.shape), c.planes, options, &error);
+    ASSERT_TRUE(error.empty()) << error;
+    for (std::size_t k = 0; k < set.curves.size(); ++k)
+    {
+      tcr::Curve& curve = set.curves[k];
+      Eigen::Vector3d u, v;
+      tcr::plane_basis(set.planes[curve.plane].normal, u, v);
+      const double phase = 1.7 * curve.plane;
+      for (std::size_t i = 0; i < curve.points.size(); ++i)
+      {
+        Eigen::Vector3d& p = curve.points[i];
+        // Deterministic on every platform: no random-number distribution.
+        const double a = std::sin(12.9898 * (i + 1) + 78.233 * (k + 1)) * 43758.5453;
+        const double b = std::sin(39.3468 * (i + 1) + 11.135 * (k + 1)) * 24634.6345;
+        const Eigen::Vector3d jitter =
+          c.jitter * (2.0 * (a - std::floor(a)) - 1.0) * u + c.jitter * (2.0 * (b - std::floor(b)) - 1.0) * v;
+        const Eigen::Vector3d wobble = c.wobble *
+          (std::sin(0.25 * p.y() + phase) * u + std::sin(0.25 * p.x() + 2 * phase) * v);
+        p += jitter + wobble;
+      }
+    }
+    CrossSectionSet raw = set;
+    tcr::ValidationOptions check;
+    check.repair = false;
+    EXPECT_FALSE(tcr::validate_cross_sections(raw, check).ok()) << "the noise should disagree";
+    const tcr::ValidationReport r = tcr::validate_cross_sections(set);
+    ASSERT_TRUE(r.ok()) << r.first_error();
+    EXPECT_GT(count_findings(r, "crossing-sliver"), 0);
+    tcr::Arrangement arrangement;
+    EXPECT_TRUE(tcr::build_arrangement(set, tcr::ArrangementOptions(), arrangement, error)) << error;
+  }
+}
+
 TEST(ValidateCrossSections, AVertexTouchingACrossingLineIsLiftedOffIt)
 {
   // Plane z = 0 holds a curve on the positive side of plane x = 0 that touches their common
