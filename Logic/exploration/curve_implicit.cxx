@@ -37,34 +37,57 @@ double curve_length(const Curve& c)
   return length;
 }
 
-// `count` samples evenly spaced by arc length along a closed curve of `length`.
+// The point at arc length `arc` (taken round the curve) along closed curve c, whose vertices'
+// cumulative arc lengths are `cum` (cum[0] = 0, cum[n] = the length).
+Eigen::Vector3d point_at_arc(const Curve& c, const std::vector<double>& cum, double arc)
+{
+  const double length = cum.back();
+  arc = std::fmod(arc, length);
+  if (arc < 0.0)
+  {
+    arc += length;
+  }
+  const std::size_t n = c.points.size();
+  std::size_t i = static_cast<std::size_t>(std::upper_bound(cum.begin(), cum.end(), arc) - cum.begin());
+  i = std::min(std::max<std::size_t>(i, 1), n) - 1;
+  const double segment = cum[i + 1] - cum[i];
+  const double t = segment > 0.0 ? std::clamp((arc - cum[i]) / segment, 0.0, 1.0) : 0.0;
+  const Eigen::Vector3d& a = c.points[i];
+  const Eigen::Vector3d& b = c.points[(i + 1) % n];
+  return a + t * (b - a);
+}
+
+// `count` samples evenly spaced by arc length along a closed curve of `length`. The outward
+// normal is the chord's between the points half a sample spacing before and after, not the
+// segment's: a drawn or segmented curve's segments zigzag at its vertex spacing (a torus's
+// curves jittered by 0.2 mm, 0.2 % of its size, gave the prior normals turned every way, and a
+// pinched ring).
 void sample_curve(const CrossSectionSet& set, int curveIndex, double length, int count,
   std::vector<CurveSample>& out)
 {
   const Curve& c = set.curves[curveIndex];
   const Eigen::Vector3d& normal = set.planes[c.plane].normal;
   const std::size_t n = c.points.size();
-  std::size_t segment = 0;
-  double segmentStart = 0.0;
+  std::vector<double> cum(n + 1, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    cum[i + 1] = cum[i] + (c.points[(i + 1) % n] - c.points[i]).norm();
+  }
+  if (!(cum.back() > 0.0) || count < 1)
+  {
+    return;
+  }
+  const double half = 0.5 * length / count;
   for (int k = 0; k < count; ++k)
   {
     const double arc = length * k / count;
-    double segmentLength = (c.points[(segment + 1) % n] - c.points[segment]).norm();
-    while (segment + 1 < n && segmentStart + segmentLength < arc)
-    {
-      segmentStart += segmentLength;
-      ++segment;
-      segmentLength = (c.points[(segment + 1) % n] - c.points[segment]).norm();
-    }
-    const Eigen::Vector3d& a = c.points[segment];
-    const Eigen::Vector3d& b = c.points[(segment + 1) % n];
-    const double t = segmentLength > 0.0 ? std::clamp((arc - segmentStart) / segmentLength, 0.0, 1.0) : 0.0;
-    const Eigen::Vector3d outward = (b - a).cross(normal);
+    const Eigen::Vector3d chord = point_at_arc(c, cum, arc + half) - point_at_arc(c, cum, arc - half);
+    const Eigen::Vector3d outward = chord.cross(normal);
     if (!(outward.norm() > 0.0))
     {
       continue;
     }
-    out.push_back({ a + t * (b - a), outward.normalized(), curveIndex, c.plane, arc, length });
+    out.push_back({ point_at_arc(c, cum, arc), outward.normalized(), curveIndex, c.plane, arc, length });
   }
 }
 

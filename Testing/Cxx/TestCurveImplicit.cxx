@@ -9,7 +9,9 @@
 
 #include <vtkSMPTools.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace
 {
@@ -252,4 +254,54 @@ TEST(CurveImplicit, AnIslandSmallerThanTheOffsetKeepsItsInside)
   EXPECT_LT(f.value(Eigen::Vector3d(30, 0, 0)), 0.0);
   EXPECT_GT(f.value(Eigen::Vector3d(30.6, 0, 0)), 0.0);
   EXPECT_LT(f.value(Eigen::Vector3d(0, 0, 0)), 0.0);
+}
+
+TEST(CurveImplicit, JaggedCurvesGiveTheShapeOfTheirMeanCurve)
+{
+  // The sphere's three circles at 256 vertices (0.2-0.25 apart) with every vertex moved in its
+  // plane by up to 0.2 each way, as much as their spacing, as drawn or segmented curves wiggle:
+  // a segment then points almost anywhere. The samples' normals come from the chord over half
+  // a sample spacing, so the zero set between the cuts stays on the sphere (within 2.1 % of
+  // its radius; 0.7 % without the jitter). With the segments' own normals F was negative 10
+  // radii out (an inside turned outwards).
+  tcr::CrossSectionSet set;
+  for (const double z : { -6.0, 0.0, 6.0 })
+  {
+    set.planes.push_back(z_plane(z));
+    set.curves.push_back(circle(static_cast<int>(set.planes.size()) - 1, Eigen::Vector3d(0, 0, z),
+      std::sqrt(100.0 - z * z), false, 256));
+  }
+  const double amplitude = 0.2;
+  for (std::size_t k = 0; k < set.curves.size(); ++k)
+  {
+    for (std::size_t i = 0; i < set.curves[k].points.size(); ++i)
+    {
+      // Deterministic on every platform: no random-number distribution.
+      const double a = std::sin(12.9898 * (i + 1) + 78.233 * (k + 1)) * 43758.5453;
+      const double b = std::sin(39.3468 * (i + 1) + 11.135 * (k + 1)) * 24634.6345;
+      set.curves[k].points[i] += amplitude *
+        Eigen::Vector3d(2.0 * (a - std::floor(a)) - 1.0, 2.0 * (b - std::floor(b)) - 1.0, 0.0);
+    }
+  }
+  const tcr::CurveImplicit f = fit(set);
+  double worst = 0.0;
+  for (const double angle : { 0.0, 1.0, 2.0, 3.0, 4.0, 5.0 })
+  {
+    const Eigen::Vector3d ray(std::cos(angle), std::sin(angle), 0.0);
+    for (const double z : { -3.0, 3.0 })
+    {
+      const double truth = std::sqrt(100.0 - z * z);
+      double lo = 0.0, hi = 20.0;
+      ASSERT_LT(f.value(Eigen::Vector3d(0, 0, z)), 0.0);
+      ASSERT_GT(f.value(hi * ray + Eigen::Vector3d(0, 0, z)), 0.0);
+      for (int i = 0; i < 50; ++i)
+      {
+        const double mid = 0.5 * (lo + hi);
+        (f.value(mid * ray + Eigen::Vector3d(0, 0, z)) < 0.0 ? lo : hi) = mid;
+      }
+      worst = std::max(worst, std::abs(lo - truth) / truth);
+    }
+  }
+  std::printf("[figures] jagged sphere sections: zero set within %.4f of the radius\n", worst);
+  EXPECT_LT(worst, 0.03);
 }
