@@ -414,7 +414,8 @@ void count_interior_extrema(int nodes, CellContourTree& result)
   if (result.interiorExtrema > 0)
   {
     result.warnings.push_back(std::to_string(result.interiorExtrema) +
-      " interior extrema of the indicator (the maximum principle is broken)");
+      " interior extrema of the indicator (round-off where it is flat: with positive weights "
+      "the walk has none in exact arithmetic)");
   }
 }
 
@@ -936,13 +937,18 @@ void measure_genus_per_level(const TetMesh& mesh, const TetTopology& topology,
     const SymbolicLevel& y = result.topologies[b].level;
     return std::make_pair(x.value, x.tieBreak) < std::make_pair(y.value, y.tieBreak);
   });
+  // Arcs without such a contour (round-off plateaus next to interior extrema give dozens in a
+  // cell) are one warning, not one line each.
+  std::vector<int> unmatched;
   for (const int i : order)
   {
     ContourTopology& t = result.topologies[i];
     if (!measured[i].found)
     {
-      result.warnings.push_back("arc " + std::to_string(t.arc) +
-        ": no contour at its representative level is bounded by exactly its loops");
+      if (std::find(unmatched.begin(), unmatched.end(), t.arc) == unmatched.end())
+      {
+        unmatched.push_back(t.arc);
+      }
       continue;
     }
     LevelSetComponent match;
@@ -958,6 +964,20 @@ void measure_genus_per_level(const TetMesh& mesh, const TetTopology& topology,
         std::to_string(t.loops.size()) + " loops, chi " + std::to_string(t.euler));
       t.genus = -1;
     }
+  }
+  if (!unmatched.empty())
+  {
+    std::string arcs;
+    for (std::size_t k = 0; k < unmatched.size() && k < 10; ++k)
+    {
+      arcs += (k > 0 ? ", " : "") + std::to_string(unmatched[k]);
+    }
+    if (unmatched.size() > 10)
+    {
+      arcs += " and " + std::to_string(unmatched.size() - 10) + " more";
+    }
+    result.warnings.push_back((unmatched.size() == 1 ? "arc " : "arcs ") + arcs +
+      ": no contour at the representative level is bounded by exactly the arc's loops");
   }
 }
 

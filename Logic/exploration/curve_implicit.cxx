@@ -77,7 +77,7 @@ void sample_curve(const CrossSectionSet& set, int curveIndex, double length, int
   {
     return;
   }
-  const double half = 0.5 * length / count;
+  const double half = std::min(0.5 * length / count, 0.25 * length); // 0.25: one sample a curve
   for (int k = 0; k < count; ++k)
   {
     const double arc = length * k / count;

@@ -929,9 +929,10 @@ struct Poke
 };
 
 // The pokes among `mine` (one plane's crossings with its line with `other`, in order along it):
-// two consecutive crossings of one curve at most `width` apart, neither at a vertex already
-// placed on a line, whose vertices between (at most 64) are none placed on a line and none
-// farther than `depth` from `other`. `kept` gets
+// two consecutive crossings of one curve at most `width` apart, neither on a segment with an
+// end already placed on a line, whose arc between holds no other crossing of the curve and
+// whose vertices (at most 64) are none placed on a line and none farther than `depth` from
+// `other`. `kept` gets
 // the other crossings.
 void find_pokes(const CrossSectionSet& set, const std::vector<std::vector<char>>& pinned,
   const std::vector<Crossing>& mine, const Plane& other, double width, double depth,
@@ -952,9 +953,15 @@ void find_pokes(const CrossSectionSet& set, const std::vector<std::vector<char>>
         std::swap(from, to);
       }
       const int count = (to - from + n) % n;
-      // A crossing at a vertex already shared with another plane is a real one, not a poke's.
+      // A crossing at a vertex already shared with another plane is a real one, not a poke's;
+      // and the poke's arc must hold no other crossing of its curve (a meandering curve).
       bool movable = count >= 1 && count <= 64 && !pinned[mine[k].curve][from] &&
         !pinned[mine[k].curve][(to + 1) % n];
+      for (std::size_t o = 0; movable && o < mine.size(); ++o)
+      {
+        const int inside = (mine[o].segment - from + n) % n;
+        movable = o == k || o == k + 1 || mine[o].curve != mine[k].curve || inside < 1 || inside >= count;
+      }
       for (int s = 1; movable && s <= count; ++s)
       {
         const int v = (from + s) % n;
@@ -1041,50 +1048,53 @@ bool poke_keeps_curves_simple(const CrossSectionSet& set, const Poke& poke, doub
 
 // Moves each poke's vertices back to their neighbours' side of `other`, across the line `d`
 // within their plane `own`: onto the line when that side is the positive one (which the side
-// rule counts as positive), else half the snap radius beyond it. Returns the number of vertices
-// moved (and the longest move, the first place).
-int move_pokes_back(CrossSectionSet& set, const std::vector<Poke>& pokes, const Plane& own,
-  const Plane& other, const Eigen::Vector3d& d, double eps, double snapRadius, double& longest,
-  Eigen::Vector3d& where)
+// rule counts as positive), else half the snap radius beyond it. All or nothing: when a moved
+// poke would make its curve meet itself or another (poke_keeps_curves_simple), every curve
+// goes back as it was and the result is false. `moved` gets the number of vertices moved (and
+// `longest` the longest move, `where` the first place).
+bool move_pokes_back(CrossSectionSet& set, const std::vector<Poke>& pokes, const Plane& own,
+  const Plane& other, const Eigen::Vector3d& d, double eps, double snapRadius, int& moved,
+  double& longest, Eigen::Vector3d& where)
 {
+  moved = 0;
+  longest = 0.0;
   const Eigen::Vector3d m = own.normal.cross(d).normalized(); // in plane, across the line
   const double rate = m.dot(other.normal); // distance to `other` per unit along m
-  if (std::abs(rate) < 1e-6)
+  if (std::abs(rate) < 1e-6 || pokes.empty())
   {
-    return 0;
+    return false;
   }
   const auto distance = [&](const Eigen::Vector3d& x) {
     return (x - other.origin).dot(other.normal);
   };
-  int moved = 0;
+  std::vector<std::pair<int, std::vector<Eigen::Vector3d>>> saved;
   for (const Poke& poke : pokes)
   {
     std::vector<Eigen::Vector3d>& pts = set.curves[poke.curve].points;
+    if (std::none_of(saved.begin(), saved.end(), [&](const auto& c) { return c.first == poke.curve; }))
+    {
+      saved.push_back({ poke.curve, pts });
+    }
     const int n = static_cast<int>(pts.size());
     const bool positiveSide = distance(pts[poke.from]) >= -eps; // the neighbour before it
-    const std::vector<Eigen::Vector3d> before = pts;
-    int pokeMoved = 0;
-    double pokeLongest = 0.0;
-    Eigen::Vector3d pokeWhere = Eigen::Vector3d::Zero();
     for (int s = 1; s <= poke.count; ++s)
     {
       const int v = (poke.from + s) % n;
       const double target = positiveSide ? 0.0 : -0.5 * snapRadius;
-      move_vertex(pts[v], ((target - distance(pts[v])) / rate) * m, pokeMoved, pokeLongest, pokeWhere);
+      move_vertex(pts[v], ((target - distance(pts[v])) / rate) * m, moved, longest, where);
     }
     if (!poke_keeps_curves_simple(set, poke, eps))
     {
-      pts = before; // left as it was: the planes then disagree there, and the check says so
-      continue;
+      for (auto& [curve, points] : saved)
+      {
+        set.curves[curve].points = std::move(points);
+      }
+      moved = 0;
+      longest = 0.0;
+      return false;
     }
-    if (moved == 0)
-    {
-      where = pokeWhere;
-    }
-    moved += pokeMoved;
-    longest = std::max(longest, pokeLongest);
   }
-  return moved;
+  return true;
 }
 
 // A curve vertex on the line where its plane A meets plane B that is not a crossing (the side
@@ -1191,6 +1201,8 @@ struct CrossingCheck
   std::vector<std::vector<char>> pinned;
   int pokesMoved = 0;          // pokes moved back so far (remove_line_slivers)
   bool reportMismatch = true;  // false in the passes whose disagreements a later pass reports
+  bool moveSlivers = true;     // false in the reporting pass: it moves nothing that an earlier
+                               // line could depend on
 
   // The line where planes i and j cross (through p0, along d) and the curves of one label.
   struct Line
@@ -1282,19 +1294,18 @@ bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& 
   // before it: the lines are checked again until no poke moves (a few passes; each later pass
   // finds the crossings already shared). Disagreements are reported by the last pass only.
   check.reportMismatch = false;
-  bool ok = true;
-  for (int pass = 0; pass < 3; ++pass)
+  bool ok = true, settled = false;
+  for (int pass = 0; pass < 3 && !settled; ++pass)
   {
     const int before = check.pokesMoved;
     ok = check_every_line();
-    if (check.pokesMoved == before)
-    {
-      break;
-    }
+    settled = check.pokesMoved == before;
   }
-  check.reportMismatch = true;
-  if (!ok || check.pokesMoved > 0)
+  if (!ok || !settled)
   {
+    // Moves nothing more, so what it finds is what the curves are.
+    check.reportMismatch = true;
+    check.moveSlivers = false;
     ok = check_every_line();
   }
   if (ok && opt.repair)
@@ -1312,7 +1323,7 @@ bool CrossingCheck::check_line(const Line& line)
     line_crossings(set, line.labelled[line.i], line.B, samePoint, line.p0, line.d);
   std::vector<Crossing> xb =
     line_crossings(set, line.labelled[line.j], line.A, samePoint, line.p0, line.d);
-  if (opt.repair && !crossings_agree(xa, xb, tol))
+  if (opt.repair && moveSlivers && !crossings_agree(xa, xb, tol))
   {
     remove_line_slivers(line, xa, xb);
   }
@@ -1345,10 +1356,10 @@ bool CrossingCheck::check_line(const Line& line)
   return true;
 }
 
-// Pokes of the planes' curves across the line (find_pokes, at most opt.sliverTolerance wide and
-// deep), moved back when that makes the two planes' crossings agree: the fewest edits first,
-// the pokes of the plane with more crossings, then of the other, then of both (noise on both
-// planes). The crossings are then recomputed.
+// Pokes of the planes' curves across the line (find_pokes: at most opt.sliverTolerance deep and
+// 5 times that long), moved back when that makes the two planes' crossings agree. Tried in
+// turn until one can be made: the pokes of the plane with more crossings, of the other, then
+// of both (noise on both planes). The crossings are then recomputed.
 void CrossingCheck::remove_line_slivers(
   const Line& line, std::vector<Crossing>& xa, std::vector<Crossing>& xb)
 {
@@ -1361,53 +1372,82 @@ void CrossingCheck::remove_line_slivers(
   std::vector<Crossing> ka, kb;
   find_pokes(set, pinned, xa, line.B, width, depth, pa, ka);
   find_pokes(set, pinned, xb, line.A, width, depth, pb, kb);
-  const bool aFirst = xa.size() >= xb.size();
   const bool aAlone = !pa.empty() && crossings_agree(ka, xb, tol);
   const bool bAlone = !pb.empty() && crossings_agree(xa, kb, tol);
-  bool moveA = false, moveB = false;
-  if (aAlone && (aFirst || !bAlone))
+  const bool both = !pa.empty() && !pb.empty() && crossings_agree(ka, kb, tol);
+  std::vector<std::pair<bool, bool>> options; // (move A's pokes, move B's)
+  if (xa.size() >= xb.size())
   {
-    moveA = true;
+    if (aAlone) options.push_back({ true, false });
+    if (bAlone) options.push_back({ false, true });
   }
-  else if (bAlone)
+  else
   {
-    moveB = true;
+    if (bAlone) options.push_back({ false, true });
+    if (aAlone) options.push_back({ true, false });
   }
-  else if (!pa.empty() && !pb.empty() && crossings_agree(ka, kb, tol))
+  if (both)
   {
-    moveA = moveB = true;
+    options.push_back({ true, true });
   }
-  for (const bool onA : { true, false })
+  for (const auto& [moveA, moveB] : options)
   {
-    if (!(onA ? moveA : moveB))
+    struct Moved
     {
+      int own, other, vertices;
+      double longest;
+      Eigen::Vector3d where;
+    };
+    std::vector<Moved> done;
+    std::vector<std::pair<int, std::vector<Eigen::Vector3d>>> before; // for B's refusal after A's move
+    if (moveA && moveB)
+    {
+      for (const Poke& p : pa)
+      {
+        before.push_back({ p.curve, set.curves[p.curve].points });
+      }
+    }
+    bool ok = true;
+    for (const bool onA : { true, false })
+    {
+      if (!ok || !(onA ? moveA : moveB))
+      {
+        continue;
+      }
+      Moved m{ onA ? line.i : line.j, onA ? line.j : line.i, 0, 0.0, Eigen::Vector3d::Zero() };
+      ok = onA ? move_pokes_back(set, pa, line.A, line.B, line.d, samePoint, snapRadius,
+                   m.vertices, m.longest, m.where)
+               : move_pokes_back(set, pb, line.B, line.A, line.d, samePoint, snapRadius,
+                   m.vertices, m.longest, m.where);
+      if (ok)
+      {
+        done.push_back(m);
+      }
+    }
+    if (!ok)
+    {
+      for (auto& [curve, points] : before)
+      {
+        set.curves[curve].points = std::move(points); // A's pokes back too: B's could not move
+      }
       continue;
     }
-    double longest = 0.0;
-    Eigen::Vector3d where = Eigen::Vector3d::Zero();
-    const int moved = onA
-      ? move_pokes_back(set, pa, line.A, line.B, line.d, samePoint, snapRadius, longest, where)
-      : move_pokes_back(set, pb, line.B, line.A, line.d, samePoint, snapRadius, longest, where);
-    if (moved == 0)
+    for (const Moved& m : done)
     {
-      continue;
+      ++pokesMoved;
+      r.report.verticesMoved += m.vertices;
+      r.report.largestMove = std::max(r.report.largestMove, m.longest);
+      Finding& f = r.add(Severity::Warning, "crossing-sliver",
+        fmt("a curve on plane %d crosses the line where it meets plane %d twice close together "
+            "near %s, where plane %d's curves do not cross it: %d vertices of the poke were "
+            "moved back across the line (by up to %.3g)",
+          m.own + 1, m.other + 1, point_text(m.where).c_str(), m.other + 1, m.vertices, m.longest));
+      f.plane = m.own;
+      f.otherPlane = m.other;
     }
-    ++pokesMoved;
-    const int own = onA ? line.i : line.j, other = onA ? line.j : line.i;
-    r.report.verticesMoved += moved;
-    r.report.largestMove = std::max(r.report.largestMove, longest);
-    Finding& f = r.add(Severity::Warning, "crossing-sliver",
-      fmt("a curve on plane %d crosses the line where it meets plane %d twice close together "
-          "near %s, where plane %d's curves do not cross it: %d vertices of the poke were "
-          "moved back across the line (by up to %.3g)",
-        own + 1, other + 1, point_text(where).c_str(), other + 1, moved, longest));
-    f.plane = own;
-    f.otherPlane = other;
-  }
-  if (moveA || moveB)
-  {
     xa = line_crossings(set, line.labelled[line.i], line.B, samePoint, line.p0, line.d);
     xb = line_crossings(set, line.labelled[line.j], line.A, samePoint, line.p0, line.d);
+    return;
   }
 }
 
@@ -1444,12 +1484,13 @@ void CrossingCheck::report_mismatch(const Line& line, const std::vector<Crossing
   f.otherPlane = j;
 }
 
-// Agreeing crossings become one shared vertex of both curves, midway (`worst` is their
-// largest disagreement).
-// Whether putting q into crossing x's segment keeps the curves of its plane apart (a jagged
-// curve grazing the line can meet the detour to a point shifted along the line).
-bool insertion_keeps_curves_apart(
-  const CrossSectionSet& set, const Crossing& x, const Eigen::Vector3d& q, double eps)
+// Whether the snap apply_snaps would make of q at crossing x keeps the curves of its plane
+// apart (a jagged curve grazing the line can meet the detour to a point shifted along it):
+// the nearer end of the segment moved onto q when it is free and within the snap radius, else
+// q put into the segment.
+bool snap_keeps_curves_apart(const CrossSectionSet& set,
+  const std::vector<std::vector<char>>& pinned, const Crossing& x, const Eigen::Vector3d& q,
+  double snapRadius, double eps)
 {
   const int planeIndex = set.curves[x.curve].plane;
   const Plane& plane = set.planes[planeIndex];
@@ -1468,13 +1509,22 @@ bool insertion_keeps_curves_apart(
   }
   std::vector<Eigen::Vector2d>& own = polygons[k];
   const int n = static_cast<int>(own.size());
+  const Eigen::Vector2d q2 = project_to_plane(plane, { q })[0];
+  const std::vector<Eigen::Vector3d>& pts = set.curves[x.curve].points;
+  const int near = x.along < 0.5 ? x.segment : (x.segment + 1) % n;
+  if (!pinned[x.curve][near] && (pts[near] - q).norm() <= snapRadius)
+  {
+    return move_keeps_curves_apart(polygons, k, near, q2, eps);
+  }
   // The crossing point put into the segment first (no change of shape), then moved to q.
   const Eigen::Vector2d onSegment =
     own[x.segment] + x.along * (own[(x.segment + 1) % n] - own[x.segment]);
   own.insert(own.begin() + x.segment + 1, onSegment);
-  return move_keeps_curves_apart(polygons, k, x.segment + 1, project_to_plane(plane, { q })[0], eps);
+  return move_keeps_curves_apart(polygons, k, x.segment + 1, q2, eps);
 }
 
+// Agreeing crossings become one shared vertex of both curves, midway unless that folds a curve
+// (`worst` is their largest disagreement).
 void CrossingCheck::snap_crossings(const Line& line, const std::vector<Crossing>& xa,
   const std::vector<Crossing>& xb, double worst)
 {
@@ -1493,15 +1543,15 @@ void CrossingCheck::snap_crossings(const Line& line, const std::vector<Crossing>
     {
       q = *placed;
     }
-    else if (!insertion_keeps_curves_apart(set, xa[k], q, samePoint) ||
-      !insertion_keeps_curves_apart(set, xb[k], q, samePoint))
+    else if (!snap_keeps_curves_apart(set, pinned, xa[k], q, snapRadius, samePoint) ||
+      !snap_keeps_curves_apart(set, pinned, xb[k], q, snapRadius, samePoint))
     {
       // The midpoint would fold a curve: one plane's own crossing instead, if that folds neither.
       for (const double t : { xa[k].t, xb[k].t })
       {
         const Eigen::Vector3d own = line.p0 + line.d * t;
-        if (insertion_keeps_curves_apart(set, xa[k], own, samePoint) &&
-          insertion_keeps_curves_apart(set, xb[k], own, samePoint))
+        if (snap_keeps_curves_apart(set, pinned, xa[k], own, snapRadius, samePoint) &&
+          snap_keeps_curves_apart(set, pinned, xb[k], own, snapRadius, samePoint))
         {
           q = own;
           break;

@@ -55,9 +55,10 @@ struct ValidationOptions
 {
   double planeTolerance = 1e-3;    // max distance of a point from its plane
   double crossingTolerance = 2e-2; // max disagreement of two planes' curves on their line
-  // A curve's poke across the line where its plane meets another (two crossings this close
-  // along the line, its vertices no farther off it) is noise when moving it back makes the two
-  // planes' curves agree: drawn or segmented curves wiggle across a line they nearly touch.
+  // A curve's poke across the line where its plane meets another (its vertices no farther
+  // than this from the other plane, its two crossings at most 5 times this apart along the
+  // line) is noise when moving it back makes the two planes' curves agree: drawn or segmented
+  // curves wiggle across a line they nearly touch, or graze it at a small angle.
   double sliverTolerance = 1e-2;
   double duplicateTolerance = 1e-9; // consecutive points closer than this are one point
   double parallelTolerance = 1e-9; // |n1 x n2| below this: the planes are parallel
