@@ -28,6 +28,7 @@
 #include <cstdio>
 #include <limits>
 #include <numeric>
+#include <tuple>
 
 namespace tcr
 {
@@ -843,49 +844,224 @@ std::string intervals_text(const std::vector<Crossing>& x)
   return "inside on " + s;
 }
 
+// How a crossing point q gets into its curve: the segment's nearer end moved onto it (when free
+// and within the snap radius, else q put in), q put into the segment, the segment's start or
+// end moved onto it (the same fallbacks), or the curve rerouted through q (a few vertices next
+// to the segment removed). A jagged curve can fold one way and not another.
+enum class SnapMode
+{
+  Nearest,
+  Insert,
+  MoveStart,
+  MoveEnd,
+  Reroute
+};
+
+struct SnapWay
+{
+  SnapMode mode = SnapMode::Nearest;
+  int before = 0, after = 0; // Reroute: vertices removed up to the segment's start, from its end
+};
+
 struct Edit
 {
   int curve;
   int segment;
   double along;
   Eigen::Vector3d q;
+  SnapWay way;
 };
 
-// Applies crossing snaps to the curves of one plane: moves a nearby unpinned vertex onto q or
-// inserts q into the segment. Returns the number of inserted points; counts the moved vertices
-// and the longest move in `report`.
-int apply_snaps(CrossSectionSet& set, std::vector<std::vector<char>>& pinned,
-  std::vector<Edit> edits, double snapRadius, ValidationReport& report)
+// Whether moving vertex v of `curve` onto q (a point of the line where its plane meets
+// `otherPlane`) keeps the crossings of every line as they are. A vertex on `otherPlane`'s
+// negative side with both neighbours on the positive one is a poke of one vertex: on the line
+// it counts as positive and both its crossings go. A move other than the nearest end's (a
+// fallback, made where that one folds the curve) must also keep the vertex on its side of
+// every other plane.
+bool snap_move_keeps_sides(const CrossSectionSet& set, int curve, int v, const Eigen::Vector3d& q,
+  int otherPlane, bool fallback, double eps)
 {
-  int inserted = 0;
-  // Work from the end of each curve so that earlier segment indices stay valid.
-  std::sort(edits.begin(), edits.end(), [](const Edit& a, const Edit& b) {
-    return a.curve != b.curve ? a.curve < b.curve : a.segment > b.segment;
-  });
-  for (const Edit& e : edits)
+  const std::vector<Eigen::Vector3d>& pts = set.curves[curve].points;
+  const int n = static_cast<int>(pts.size());
+  const auto height = [&](int plane, const Eigen::Vector3d& x) {
+    return (x - set.planes[plane].origin).dot(set.planes[plane].normal);
+  };
+  if (height(otherPlane, pts[v]) < -eps && height(otherPlane, pts[(v + 1) % n]) >= -eps &&
+    height(otherPlane, pts[(v + n - 1) % n]) >= -eps)
   {
-    std::vector<Eigen::Vector3d>& pts = set.curves[e.curve].points;
-    std::vector<char>& pin = pinned[e.curve];
-    const int n = static_cast<int>(pts.size());
-    const int i0 = e.segment, i1 = (e.segment + 1) % n;
-    if (pts[i0] == e.q || pts[i1] == e.q)
+    return false;
+  }
+  if (!fallback)
+  {
+    return true;
+  }
+  const int own = set.curves[curve].plane;
+  for (int c = 0; c < static_cast<int>(set.planes.size()); ++c)
+  {
+    if (c != own && c != otherPlane && (height(c, pts[v]) >= -eps) != (height(c, q) >= -eps))
     {
-      continue; // already placed by another pair of planes through this point
+      return false;
     }
-    const int near = e.along < 0.5 ? i0 : i1;
-    if (!pin[near] && (pts[near] - e.q).norm() <= snapRadius)
+  }
+  return true;
+}
+
+// The vertex of the crossing's curve that snapping q in `mode` moves onto q, or -1 when q is put
+// into the segment.
+int snap_moved_vertex(const CrossSectionSet& set, const std::vector<char>& pin, int curve,
+  int segment, double along, const Eigen::Vector3d& q, double snapRadius, SnapMode mode,
+  int otherPlane, double eps)
+{
+  const int n = static_cast<int>(set.curves[curve].points.size());
+  int v = -1;
+  switch (mode)
+  {
+    case SnapMode::Nearest: v = along < 0.5 ? segment : (segment + 1) % n; break;
+    case SnapMode::MoveStart: v = segment; break;
+    case SnapMode::MoveEnd: v = (segment + 1) % n; break;
+    case SnapMode::Insert:
+    case SnapMode::Reroute: return -1;
+  }
+  if (pin[v] || (set.curves[curve].points[v] - q).norm() > snapRadius ||
+    !snap_move_keeps_sides(set, curve, v, q, otherPlane, mode != SnapMode::Nearest, eps))
+  {
+    return -1;
+  }
+  return v;
+}
+
+// A reroute of e's curve through q (a point of the line where its plane meets `otherPlane`):
+// the curve goes from vertex `a`, e.way.before vertices before the crossing segment's start,
+// straight to q and on to vertex `b`, e.way.after after its end. A curve running along the
+// line just off it (a jagged curve grazing the line) can meet the detour from its crossing to
+// a point shifted along the line, and no move of the segment's ends avoids that. Allowed when
+// the removed vertices are free, on their end's side of `otherPlane` and within `depth` of it
+// (the arc between a and b then crosses the line once, as the new path does), the curve keeps
+// at least 3 vertices and the new path (the removed vertices, a, b and q) stays on one side
+// of every other plane. `removed` gets the removed vertices' flags.
+bool reroute_ends(const CrossSectionSet& set, const std::vector<char>& pin, const Edit& e,
+  int otherPlane, double depth, double eps, int& a, int& b, std::vector<char>& removed)
+{
+  const std::vector<Eigen::Vector3d>& pts = set.curves[e.curve].points;
+  const int n = static_cast<int>(pts.size());
+  if (e.way.before + e.way.after + 3 > n)
+  {
+    return false;
+  }
+  const auto height = [&](int plane, const Eigen::Vector3d& x) {
+    return (x - set.planes[plane].origin).dot(set.planes[plane].normal);
+  };
+  const int i0 = e.segment, i1 = (e.segment + 1) % n;
+  a = (i0 - e.way.before + n) % n;
+  b = (i1 + e.way.after) % n;
+  const bool sideA = height(otherPlane, pts[i0]) >= -eps;
+  const bool sideB = height(otherPlane, pts[i1]) >= -eps;
+  if (sideA == sideB || (height(otherPlane, pts[a]) >= -eps) != sideA ||
+    (height(otherPlane, pts[b]) >= -eps) != sideB)
+  {
+    return false;
+  }
+  removed.assign(n, 0);
+  std::vector<int> path = { a, b };
+  for (int s = 0; s < e.way.before; ++s)
+  {
+    const int v = (i0 - s + n) % n;
+    removed[v] = 1;
+    path.push_back(v);
+    if (pin[v] || std::abs(height(otherPlane, pts[v])) > depth || (height(otherPlane, pts[v]) >= -eps) != sideA)
     {
-      ++report.verticesMoved;
-      report.largestMove = std::max(report.largestMove, (pts[near] - e.q).norm());
-      pts[near] = e.q;
-      pin[near] = 1;
+      return false;
+    }
+  }
+  for (int s = 0; s < e.way.after; ++s)
+  {
+    const int v = (i1 + s) % n;
+    removed[v] = 1;
+    path.push_back(v);
+    if (pin[v] || std::abs(height(otherPlane, pts[v])) > depth || (height(otherPlane, pts[v]) >= -eps) != sideB)
+    {
+      return false;
+    }
+  }
+  const int own = set.curves[e.curve].plane;
+  for (int c = 0; c < static_cast<int>(set.planes.size()); ++c)
+  {
+    if (c == own || c == otherPlane)
+    {
       continue;
     }
-    pts.insert(pts.begin() + i0 + 1, e.q);
-    pin.insert(pin.begin() + i0 + 1, 1);
-    ++inserted;
+    const bool side = height(c, e.q) >= -eps;
+    for (const int v : path)
+    {
+      if ((height(c, pts[v]) >= -eps) != side)
+      {
+        return false;
+      }
+    }
   }
-  return inserted;
+  return true;
+}
+
+// Applies a crossing snap to a curve (met on this line by `otherPlane`): moves a nearby unpinned
+// vertex onto q (snap_moved_vertex), reroutes the curve through q (reroute_ends) or inserts q
+// into the segment. Returns whether q was put in; counts a moved vertex and the longest move,
+// or the removed vertices, in `report`. `origin` (each vertex's index before the line's snaps,
+// -1 for a point put in) follows the curve's edits.
+bool apply_snap(CrossSectionSet& set, std::vector<std::vector<char>>& pinned,
+  std::vector<int>& origin, const Edit& e, double snapRadius, double depth, int otherPlane,
+  double eps, ValidationReport& report)
+{
+  std::vector<Eigen::Vector3d>& pts = set.curves[e.curve].points;
+  std::vector<char>& pin = pinned[e.curve];
+  const int n = static_cast<int>(pts.size());
+  const int i0 = e.segment, i1 = (e.segment + 1) % n;
+  if (pts[i0] == e.q || pts[i1] == e.q)
+  {
+    return false; // already placed by another pair of planes through this point
+  }
+  int a = -1, b = -1;
+  std::vector<char> removed;
+  if (e.way.mode == SnapMode::Reroute &&
+    reroute_ends(set, pin, e, otherPlane, depth, eps, a, b, removed))
+  {
+    std::vector<Eigen::Vector3d> keptPoints;
+    std::vector<char> keptPins;
+    std::vector<int> keptOrigin;
+    for (int v = 0; v < n; ++v)
+    {
+      if (!removed[v])
+      {
+        keptPoints.push_back(pts[v]);
+        keptPins.push_back(pin[v]);
+        keptOrigin.push_back(origin[v]);
+      }
+      if (v == a)
+      {
+        keptPoints.push_back(e.q);
+        keptPins.push_back(1);
+        keptOrigin.push_back(-1);
+      }
+    }
+    report.verticesRemoved += e.way.before + e.way.after;
+    pts = std::move(keptPoints);
+    pin = std::move(keptPins);
+    origin = std::move(keptOrigin);
+    return true;
+  }
+  const int v = snap_moved_vertex(set, pin, e.curve, e.segment, e.along, e.q, snapRadius,
+    e.way.mode, otherPlane, eps);
+  if (v >= 0)
+  {
+    ++report.verticesMoved;
+    report.largestMove = std::max(report.largestMove, (pts[v] - e.q).norm());
+    pts[v] = e.q;
+    pin[v] = 1;
+    return false;
+  }
+  pts.insert(pts.begin() + i0 + 1, e.q);
+  pin.insert(pin.begin() + i0 + 1, 1);
+  origin.insert(origin.begin() + i0 + 1, -1);
+  return true;
 }
 
 // The end of a crossing's segment that was already placed on a crossing line within `radius` of
@@ -928,55 +1104,148 @@ struct Poke
   int curve, from, count;
 };
 
-// The pokes among `mine` (one plane's crossings with its line with `other`, in order along it):
-// two consecutive crossings of one curve at most `width` apart, neither on a segment with an
-// end already placed on a line, whose arc between holds no other crossing of the curve and
-// whose vertices (at most 64) are none placed on a line and none farther than `depth` from
-// `other`. `kept` gets
-// the other crossings.
-void find_pokes(const CrossSectionSet& set, const std::vector<std::vector<char>>& pinned,
-  const std::vector<Crossing>& mine, const Plane& other, double width, double depth,
-  std::vector<Poke>& pokes, std::vector<Crossing>& kept)
+// How far from the other plane a poke's vertices (and those a reroute removes) may be: the
+// sliver tolerance, at least the snap radius.
+double sliver_depth(const ValidationOptions& opt, double diag)
 {
-  pokes.clear();
-  kept.clear();
-  for (std::size_t k = 0; k < mine.size(); ++k)
+  return std::max(opt.planeTolerance, opt.sliverTolerance) * diag;
+}
+
+// The candidate pokes among `mine` (one plane's crossings with its line with `other`, in order
+// along it): entry k is the poke of crossings k and k+1 when they are of one curve at most
+// `width` apart, neither on a segment with an end already placed on a line, with an arc
+// between that holds no other crossing of the curve and whose vertices (at most 64, and at
+// least 3 fewer than the curve's) are none placed on a line and none farther than `depth` from
+// `other`; otherwise its count is 0. Which candidates go is for align_crossings to choose: of
+// three crossings close together either pair can be the poke.
+std::vector<Poke> poke_candidates(const CrossSectionSet& set,
+  const std::vector<std::vector<char>>& pinned, const std::vector<Crossing>& mine,
+  const Plane& other, double width, double depth)
+{
+  std::vector<Poke> out(mine.size(), Poke{ -1, 0, 0 });
+  for (std::size_t k = 0; k + 1 < mine.size(); ++k)
   {
-    if (k + 1 < mine.size() && mine[k].curve == mine[k + 1].curve &&
-      mine[k + 1].t - mine[k].t <= width)
+    if (mine[k].curve != mine[k + 1].curve || mine[k + 1].t - mine[k].t > width)
     {
-      const std::vector<Eigen::Vector3d>& pts = set.curves[mine[k].curve].points;
-      const int n = static_cast<int>(pts.size());
-      int from = mine[k].segment, to = mine[k + 1].segment;
-      if ((to - from + n) % n > (from - to + n) % n)
+      continue;
+    }
+    const std::vector<Eigen::Vector3d>& pts = set.curves[mine[k].curve].points;
+    const int n = static_cast<int>(pts.size());
+    int from = mine[k].segment, to = mine[k + 1].segment;
+    if ((to - from + n) % n > (from - to + n) % n)
+    {
+      std::swap(from, to);
+    }
+    const int count = (to - from + n) % n;
+    // A crossing at a vertex already shared with another plane is a real one, not a poke's;
+    // and the poke's arc must hold no other crossing of its curve (a meandering curve).
+    bool movable = count >= 1 && count <= 64 && count <= n - 3 &&
+      !pinned[mine[k].curve][from] && !pinned[mine[k].curve][(to + 1) % n];
+    for (std::size_t o = 0; movable && o < mine.size(); ++o)
+    {
+      const int inside = (mine[o].segment - from + n) % n;
+      movable = o == k || o == k + 1 || mine[o].curve != mine[k].curve || inside < 1 || inside >= count;
+    }
+    for (int s = 1; movable && s <= count; ++s)
+    {
+      const int v = (from + s) % n;
+      movable = !pinned[mine[k].curve][v] &&
+        std::abs((pts[v] - other.origin).dot(other.normal)) <= depth;
+    }
+    if (movable)
+    {
+      out[k] = { mine[k].curve, from, count };
+    }
+  }
+  return out;
+}
+
+// Pairs the two planes' crossings of a line in order, each pair within `tol`, leaving out
+// candidate pokes (poke_candidates) of A (when allowA) and of B (when allowB): the fewest
+// pokes, then the least poke width plus paired gaps. The crossings of a candidate poke
+// narrower than `mustDrop` may not be paired (noise that fine would fold a curve snapped to
+// it). False when no such pairing exists; else the pokes left out in `chosenA`, `chosenB`.
+bool align_crossings(const std::vector<Crossing>& xa, const std::vector<Crossing>& xb,
+  const std::vector<Poke>& pa, const std::vector<Poke>& pb, bool allowA, bool allowB,
+  double tol, double mustDrop, std::vector<Poke>& chosenA, std::vector<Poke>& chosenB)
+{
+  const std::size_t na = xa.size(), nb = xb.size();
+  const auto narrow = [&](const std::vector<Crossing>& x, const std::vector<Poke>& p,
+                        std::size_t k) {
+    return (k < p.size() && p[k].count > 0 && x[k + 1].t - x[k].t < mustDrop) ||
+      (k > 0 && p[k - 1].count > 0 && x[k].t - x[k - 1].t < mustDrop);
+  };
+  struct Cost
+  {
+    int pokes = std::numeric_limits<int>::max();
+    double width = 0.0;
+    int move = -1; // 0 paired, 1 A's poke left out, 2 B's
+    bool operator<(const Cost& o) const
+    {
+      return pokes != o.pokes ? pokes < o.pokes : width < o.width;
+    }
+  };
+  std::vector<Cost> dp((na + 1) * (nb + 1));
+  const auto at = [&](std::size_t i, std::size_t j) -> Cost& { return dp[i * (nb + 1) + j]; };
+  at(0, 0).pokes = 0;
+  const auto relax = [&](std::size_t i, std::size_t j, const Cost& from, int pokes, double width,
+                       int move) {
+    Cost c{ from.pokes + pokes, from.width + width, move };
+    if (c < at(i, j))
+    {
+      at(i, j) = c;
+    }
+  };
+  for (std::size_t i = 0; i <= na; ++i)
+  {
+    for (std::size_t j = 0; j <= nb; ++j)
+    {
+      const Cost here = at(i, j);
+      if (here.pokes == std::numeric_limits<int>::max())
       {
-        std::swap(from, to);
-      }
-      const int count = (to - from + n) % n;
-      // A crossing at a vertex already shared with another plane is a real one, not a poke's;
-      // and the poke's arc must hold no other crossing of its curve (a meandering curve).
-      bool movable = count >= 1 && count <= 64 && !pinned[mine[k].curve][from] &&
-        !pinned[mine[k].curve][(to + 1) % n];
-      for (std::size_t o = 0; movable && o < mine.size(); ++o)
-      {
-        const int inside = (mine[o].segment - from + n) % n;
-        movable = o == k || o == k + 1 || mine[o].curve != mine[k].curve || inside < 1 || inside >= count;
-      }
-      for (int s = 1; movable && s <= count; ++s)
-      {
-        const int v = (from + s) % n;
-        movable = !pinned[mine[k].curve][v] &&
-          std::abs((pts[v] - other.origin).dot(other.normal)) <= depth;
-      }
-      if (movable)
-      {
-        pokes.push_back({ mine[k].curve, from, count });
-        ++k; // both crossings go
         continue;
       }
+      if (i < na && j < nb && std::abs(xa[i].t - xb[j].t) <= tol && !narrow(xa, pa, i) &&
+        !narrow(xb, pb, j))
+      {
+        relax(i + 1, j + 1, here, 0, std::abs(xa[i].t - xb[j].t), 0);
+      }
+      if (allowA && i + 1 < na && pa[i].count > 0)
+      {
+        relax(i + 2, j, here, 1, xa[i + 1].t - xa[i].t, 1);
+      }
+      if (allowB && j + 1 < nb && pb[j].count > 0)
+      {
+        relax(i, j + 2, here, 1, xb[j + 1].t - xb[j].t, 2);
+      }
     }
-    kept.push_back(mine[k]);
   }
+  chosenA.clear();
+  chosenB.clear();
+  if (at(na, nb).pokes == std::numeric_limits<int>::max())
+  {
+    return false;
+  }
+  for (std::size_t i = na, j = nb; i > 0 || j > 0;)
+  {
+    const int move = at(i, j).move;
+    if (move == 0)
+    {
+      --i;
+      --j;
+    }
+    else if (move == 1)
+    {
+      i -= 2;
+      chosenA.push_back(pa[i]);
+    }
+    else
+    {
+      j -= 2;
+      chosenB.push_back(pb[j]);
+    }
+  }
+  return !chosenA.empty() || !chosenB.empty();
 }
 
 // Whether two planes' crossings pair up in order within `tol`.
@@ -1048,15 +1317,20 @@ bool poke_keeps_curves_simple(const CrossSectionSet& set, const Poke& poke, doub
 
 // Moves each poke's vertices back to their neighbours' side of `other`, across the line `d`
 // within their plane `own`: onto the line when that side is the positive one (which the side
-// rule counts as positive), else half the snap radius beyond it. All or nothing: when a moved
-// poke would make its curve meet itself or another (poke_keeps_curves_simple), every curve
-// goes back as it was and the result is false. `moved` gets the number of vertices moved (and
-// `longest` the longest move, `where` the first place).
-bool move_pokes_back(CrossSectionSet& set, const std::vector<Poke>& pokes, const Plane& own,
-  const Plane& other, const Eigen::Vector3d& d, double eps, double snapRadius, int& moved,
-  double& longest, Eigen::Vector3d& where)
+// rule counts as positive), else half the snap radius beyond it. A poke whose moved vertices
+// would make its curve meet itself or another (poke_keeps_curves_simple; a one-vertex poke
+// of a jagged curve moved onto the line can land on its curve's next segment) has them
+// removed instead, when its curve keeps at least 3 vertices and the segment that then joins
+// its neighbours meets nothing. All or nothing: when a poke can be neither moved nor removed,
+// every curve (and its `pinned` flags) goes back as it was and the result is false. `moved`
+// and `removed` get the numbers of vertices (and `longest` the longest move, `where` the first
+// place).
+bool move_pokes_back(CrossSectionSet& set, std::vector<std::vector<char>>& pinned,
+  const std::vector<Poke>& pokes, const Plane& own, const Plane& other, const Eigen::Vector3d& d,
+  double eps, double snapRadius, int& moved, int& removed, double& longest, Eigen::Vector3d& where)
 {
   moved = 0;
+  removed = 0;
   longest = 0.0;
   const Eigen::Vector3d m = own.normal.cross(d).normalized(); // in plane, across the line
   const double rate = m.dot(other.normal); // distance to `other` per unit along m
@@ -1067,31 +1341,115 @@ bool move_pokes_back(CrossSectionSet& set, const std::vector<Poke>& pokes, const
   const auto distance = [&](const Eigen::Vector3d& x) {
     return (x - other.origin).dot(other.normal);
   };
-  std::vector<std::pair<int, std::vector<Eigen::Vector3d>>> saved;
+  struct Saved
+  {
+    int curve;
+    std::vector<Eigen::Vector3d> points;
+    std::vector<char> pinned;
+    std::vector<char> drop; // vertices to remove
+  };
+  std::vector<Saved> saved;
+  const auto refuse = [&]() {
+    for (Saved& c : saved)
+    {
+      set.curves[c.curve].points = std::move(c.points);
+      pinned[c.curve] = std::move(c.pinned);
+    }
+    moved = 0;
+    removed = 0;
+    longest = 0.0;
+    return false;
+  };
+  std::vector<Poke> dropped;
   for (const Poke& poke : pokes)
   {
     std::vector<Eigen::Vector3d>& pts = set.curves[poke.curve].points;
-    if (std::none_of(saved.begin(), saved.end(), [&](const auto& c) { return c.first == poke.curve; }))
-    {
-      saved.push_back({ poke.curve, pts });
-    }
     const int n = static_cast<int>(pts.size());
+    auto it = std::find_if(saved.begin(), saved.end(), [&](const Saved& c) { return c.curve == poke.curve; });
+    if (it == saved.end())
+    {
+      saved.push_back({ poke.curve, pts, pinned[poke.curve], std::vector<char>(n, 0) });
+      it = saved.end() - 1;
+    }
     const bool positiveSide = distance(pts[poke.from]) >= -eps; // the neighbour before it
+    std::vector<Eigen::Vector3d> before;
+    int movedHere = 0;
+    double longestHere = 0.0;
+    Eigen::Vector3d whereHere = Eigen::Vector3d::Zero();
     for (int s = 1; s <= poke.count; ++s)
     {
       const int v = (poke.from + s) % n;
+      before.push_back(pts[v]);
       const double target = positiveSide ? 0.0 : -0.5 * snapRadius;
-      move_vertex(pts[v], ((target - distance(pts[v])) / rate) * m, moved, longest, where);
+      move_vertex(pts[v], ((target - distance(pts[v])) / rate) * m, movedHere, longestHere, whereHere);
     }
-    if (!poke_keeps_curves_simple(set, poke, eps))
+    if (poke_keeps_curves_simple(set, poke, eps))
     {
-      for (auto& [curve, points] : saved)
+      if (moved + removed == 0)
       {
-        set.curves[curve].points = std::move(points);
+        where = whereHere;
       }
-      moved = 0;
-      longest = 0.0;
-      return false;
+      moved += movedHere;
+      longest = std::max(longest, longestHere);
+      continue;
+    }
+    for (int s = 1; s <= poke.count; ++s)
+    {
+      const int v = (poke.from + s) % n;
+      pts[v] = before[s - 1];
+      it->drop[v] = 1;
+    }
+    if (moved + removed == 0)
+    {
+      where = before.front();
+    }
+    removed += poke.count;
+    dropped.push_back(poke);
+  }
+  for (const Poke& poke : dropped)
+  {
+    const Saved& c = *std::find_if(saved.begin(), saved.end(), [&](const Saved& x) { return x.curve == poke.curve; });
+    const int kept = static_cast<int>(std::count(c.drop.begin(), c.drop.end(), 0));
+    if (kept < 3)
+    {
+      return refuse();
+    }
+  }
+  for (Saved& c : saved)
+  {
+    if (std::none_of(c.drop.begin(), c.drop.end(), [](char x) { return x != 0; }))
+    {
+      continue;
+    }
+    std::vector<Eigen::Vector3d>& pts = set.curves[c.curve].points;
+    std::vector<char>& pin = pinned[c.curve];
+    std::vector<Eigen::Vector3d> keptPoints;
+    std::vector<char> keptPins;
+    std::vector<int> index(pts.size(), -1); // old vertex -> new
+    for (std::size_t v = 0; v < pts.size(); ++v)
+    {
+      if (!c.drop[v])
+      {
+        index[v] = static_cast<int>(keptPoints.size());
+        keptPoints.push_back(pts[v]);
+        keptPins.push_back(pin[v]);
+      }
+    }
+    pts = std::move(keptPoints);
+    pin = std::move(keptPins);
+    for (Poke& poke : dropped)
+    {
+      if (poke.curve == c.curve)
+      {
+        poke = { poke.curve, index[poke.from], 0 }; // the segment joining its neighbours
+      }
+    }
+  }
+  for (const Poke& shortcut : dropped)
+  {
+    if (!poke_keeps_curves_simple(set, shortcut, eps))
+    {
+      return refuse();
     }
   }
   return true;
@@ -1127,6 +1485,21 @@ int lift_touching_vertices(CrossSectionSet& set, const std::vector<std::vector<c
       }
     }
     return true;
+  };
+  // Nor make its curve meet itself or another (a jagged curve: 0.3 mm of jitter on a torus).
+  const auto lift_keeps_curves_apart = [&](std::size_t curve, int v, const Eigen::Vector3d& to) {
+    const int A = set.curves[curve].plane;
+    std::vector<std::vector<Eigen::Vector2d>> polygons;
+    int k = -1;
+    for (std::size_t c = 0; c < set.curves.size(); ++c)
+    {
+      if (set.curves[c].plane == A)
+      {
+        k = c == curve ? static_cast<int>(polygons.size()) : k;
+        polygons.push_back(project_to_plane(set.planes[A], set.curves[c].points));
+      }
+    }
+    return move_keeps_curves_apart(polygons, k, v, project_to_plane(set.planes[A], { to })[0], eps);
   };
   int moved = 0;
   const int planes = static_cast<int>(set.planes.size());
@@ -1176,7 +1549,7 @@ int lift_touching_vertices(CrossSectionSet& set, const std::vector<std::vector<c
           continue; // nowhere to go: the arrangement reports what remains
         }
         const Eigen::Vector3d step = ((target - height(pts[v])) / rate) * m;
-        if (sides_kept(A, B, pts[v], pts[v] + step))
+        if (sides_kept(A, B, pts[v], pts[v] + step) && lift_keeps_curves_apart(c, v, pts[v] + step))
         {
           move_vertex(pts[v], step, moved, longest, where);
         }
@@ -1203,6 +1576,7 @@ struct CrossingCheck
   bool reportMismatch = true;  // false in the passes whose disagreements a later pass reports
   bool moveSlivers = true;     // false in the reporting pass: it moves nothing that an earlier
                                // line could depend on
+  bool snap = true;            // false in the first passes: pokes only
 
   // The line where planes i and j cross (through p0, along d) and the curves of one label.
   struct Line
@@ -1290,11 +1664,26 @@ bool check_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& 
     }
     return ok;
   };
+  // Pokes first, on every line, before any crossing is snapped: a poke next to the point
+  // where three planes meet holds vertices that snapping the third plane's line would pin
+  // (and so keep from moving), which refused a torus on 8 oblique planes jittered by 0.3 mm.
+  check.reportMismatch = false;
+  bool ok = true, settled = false;
+  if (opt.repair)
+  {
+    check.snap = false;
+    for (int pass = 0; pass < 3 && !settled; ++pass)
+    {
+      const int before = check.pokesMoved;
+      check_every_line();
+      settled = check.pokesMoved == before;
+    }
+    check.snap = true;
+    settled = false;
+  }
   // A poke moved back for one line may cross or leave another line of its plane checked
   // before it: the lines are checked again until no poke moves (a few passes; each later pass
   // finds the crossings already shared). Disagreements are reported by the last pass only.
-  check.reportMismatch = false;
-  bool ok = true, settled = false;
   for (int pass = 0; pass < 3 && !settled; ++pass)
   {
     const int before = check.pokesMoved;
@@ -1348,7 +1737,7 @@ bool CrossingCheck::check_line(const Line& line)
     }
     return false;
   }
-  if (xa.empty() || !opt.repair)
+  if (xa.empty() || !opt.repair || !snap)
   {
     return true;
   }
@@ -1356,98 +1745,121 @@ bool CrossingCheck::check_line(const Line& line)
   return true;
 }
 
-// Pokes of the planes' curves across the line (find_pokes: at most opt.sliverTolerance deep and
-// 5 times that long), moved back when that makes the two planes' crossings agree. Tried in
-// turn until one can be made: the pokes of the plane with more crossings, of the other, then
-// of both (noise on both planes). The crossings are then recomputed.
+// Pokes of the planes' curves across the line (poke_candidates: at most opt.sliverTolerance
+// deep and 5 times that long), moved back (or removed) when that makes the two planes'
+// crossings agree (align_crossings). Tried in turn until one can be made: the pokes of both
+// planes (noise on both), of the plane with more crossings alone, of the other alone; first
+// with every poke narrower than the snap radius left out, then without that rule. The
+// crossings are then recomputed.
 void CrossingCheck::remove_line_slivers(
   const Line& line, std::vector<Crossing>& xa, std::vector<Crossing>& xb)
 {
   // Shallow is what makes a poke noise: a curve grazing the line at a small angle crosses it
   // over a stretch many times its depth (a double torus cut by 3 planes an axis, its curves
   // wobbled by 0.5 mm: 5 mm along the line, under 0.5 mm deep).
-  const double depth = std::max(snapRadius, opt.sliverTolerance * diag);
+  const double depth = sliver_depth(opt, diag);
   const double width = std::max(snapRadius, 5.0 * opt.sliverTolerance * diag);
-  std::vector<Poke> pa, pb;
-  std::vector<Crossing> ka, kb;
-  find_pokes(set, pinned, xa, line.B, width, depth, pa, ka);
-  find_pokes(set, pinned, xb, line.A, width, depth, pb, kb);
-  const bool aAlone = !pa.empty() && crossings_agree(ka, xb, tol);
-  const bool bAlone = !pb.empty() && crossings_agree(xa, kb, tol);
-  const bool both = !pa.empty() && !pb.empty() && crossings_agree(ka, kb, tol);
-  std::vector<std::pair<bool, bool>> options; // (move A's pokes, move B's)
-  if (xa.size() >= xb.size())
+  const std::vector<Poke> pa = poke_candidates(set, pinned, xa, line.B, width, depth);
+  const std::vector<Poke> pb = poke_candidates(set, pinned, xb, line.A, width, depth);
+  const auto any = [](const std::vector<Poke>& p) {
+    return std::any_of(p.begin(), p.end(), [](const Poke& k) { return k.count > 0; });
+  };
+  if (!any(pa) && !any(pb))
   {
-    if (aAlone) options.push_back({ true, false });
-    if (bAlone) options.push_back({ false, true });
+    return;
   }
-  else
+  const bool moreOnA = xa.size() >= xb.size();
+  const std::pair<bool, bool> options[] = { { true, true }, { moreOnA, !moreOnA },
+    { !moreOnA, moreOnA } }; // (A's pokes may go, B's may)
+  std::vector<std::pair<std::vector<Poke>, std::vector<Poke>>> tried;
+  for (const double mustDrop : { snapRadius, 0.0 })
   {
-    if (bAlone) options.push_back({ false, true });
-    if (aAlone) options.push_back({ true, false });
-  }
-  if (both)
-  {
-    options.push_back({ true, true });
-  }
-  for (const auto& [moveA, moveB] : options)
-  {
-    struct Moved
+    for (const auto& [allowA, allowB] : options)
     {
-      int own, other, vertices;
-      double longest;
-      Eigen::Vector3d where;
-    };
-    std::vector<Moved> done;
-    std::vector<std::pair<int, std::vector<Eigen::Vector3d>>> before; // for B's refusal after A's move
-    if (moveA && moveB)
-    {
-      for (const Poke& p : pa)
-      {
-        before.push_back({ p.curve, set.curves[p.curve].points });
-      }
-    }
-    bool ok = true;
-    for (const bool onA : { true, false })
-    {
-      if (!ok || !(onA ? moveA : moveB))
+      std::vector<Poke> chosenA, chosenB;
+      if (!align_crossings(xa, xb, pa, pb, allowA, allowB, tol, mustDrop, chosenA, chosenB))
       {
         continue;
       }
-      Moved m{ onA ? line.i : line.j, onA ? line.j : line.i, 0, 0.0, Eigen::Vector3d::Zero() };
-      ok = onA ? move_pokes_back(set, pa, line.A, line.B, line.d, samePoint, snapRadius,
-                   m.vertices, m.longest, m.where)
-               : move_pokes_back(set, pb, line.B, line.A, line.d, samePoint, snapRadius,
-                   m.vertices, m.longest, m.where);
-      if (ok)
+      const auto same = [](const std::vector<Poke>& x, const std::vector<Poke>& y) {
+        return x.size() == y.size() && std::equal(x.begin(), x.end(), y.begin(), [](const Poke& p, const Poke& q) {
+          return p.curve == q.curve && p.from == q.from && p.count == q.count;
+        });
+      };
+      if (std::any_of(tried.begin(), tried.end(), [&](const auto& t) {
+            return same(t.first, chosenA) && same(t.second, chosenB);
+          }))
       {
-        done.push_back(m);
+        continue; // refused already
       }
-    }
-    if (!ok)
-    {
-      for (auto& [curve, points] : before)
+      tried.push_back({ chosenA, chosenB });
+      struct Moved
       {
-        set.curves[curve].points = std::move(points); // A's pokes back too: B's could not move
+        int own, other, vertices, removed;
+        double longest;
+        Eigen::Vector3d where;
+      };
+      std::vector<Moved> done;
+      // A's curves as they were, for B's refusal after A's move.
+      std::vector<std::tuple<int, std::vector<Eigen::Vector3d>, std::vector<char>>> before;
+      if (!chosenA.empty() && !chosenB.empty())
+      {
+        for (const Poke& p : chosenA)
+        {
+          before.emplace_back(p.curve, set.curves[p.curve].points, pinned[p.curve]);
+        }
       }
-      continue;
+      bool ok = true;
+      for (const bool onA : { true, false })
+      {
+        const std::vector<Poke>& chosen = onA ? chosenA : chosenB;
+        if (!ok || chosen.empty())
+        {
+          continue;
+        }
+        Moved m{ onA ? line.i : line.j, onA ? line.j : line.i, 0, 0, 0.0, Eigen::Vector3d::Zero() };
+        ok = move_pokes_back(set, pinned, chosen, onA ? line.A : line.B, onA ? line.B : line.A,
+          line.d, samePoint, snapRadius, m.vertices, m.removed, m.longest, m.where);
+        if (ok)
+        {
+          done.push_back(m);
+        }
+      }
+      if (!ok)
+      {
+        for (auto& [curve, points, pins] : before)
+        {
+          set.curves[curve].points = std::move(points); // A's pokes back too: B's could not move
+          pinned[curve] = std::move(pins);
+        }
+        continue;
+      }
+      for (const Moved& m : done)
+      {
+        ++pokesMoved;
+        r.report.verticesMoved += m.vertices;
+        r.report.verticesRemoved += m.removed;
+        r.report.largestMove = std::max(r.report.largestMove, m.longest);
+        const std::string movedText =
+          fmt("%d vertices of the poke were moved back across the line (by up to %.3g)",
+            m.vertices, m.longest);
+        const std::string removedText = fmt("%d vertices of the poke were removed (moved back, "
+                                            "they would have crossed their curve)",
+          m.removed);
+        const std::string what = m.removed == 0 ? movedText
+          : m.vertices == 0                     ? removedText
+                                                : movedText + "; " + removedText;
+        Finding& f = r.add(Severity::Warning, "crossing-sliver",
+          fmt("a curve on plane %d crosses the line where it meets plane %d twice close together "
+              "near %s, where plane %d's curves do not cross it: %s",
+            m.own + 1, m.other + 1, point_text(m.where).c_str(), m.other + 1, what.c_str()));
+        f.plane = m.own;
+        f.otherPlane = m.other;
+      }
+      xa = line_crossings(set, line.labelled[line.i], line.B, samePoint, line.p0, line.d);
+      xb = line_crossings(set, line.labelled[line.j], line.A, samePoint, line.p0, line.d);
+      return;
     }
-    for (const Moved& m : done)
-    {
-      ++pokesMoved;
-      r.report.verticesMoved += m.vertices;
-      r.report.largestMove = std::max(r.report.largestMove, m.longest);
-      Finding& f = r.add(Severity::Warning, "crossing-sliver",
-        fmt("a curve on plane %d crosses the line where it meets plane %d twice close together "
-            "near %s, where plane %d's curves do not cross it: %d vertices of the poke were "
-            "moved back across the line (by up to %.3g)",
-          m.own + 1, m.other + 1, point_text(m.where).c_str(), m.other + 1, m.vertices, m.longest));
-      f.plane = m.own;
-      f.otherPlane = m.other;
-    }
-    xa = line_crossings(set, line.labelled[line.i], line.B, samePoint, line.p0, line.d);
-    xb = line_crossings(set, line.labelled[line.j], line.A, samePoint, line.p0, line.d);
-    return;
   }
 }
 
@@ -1484,15 +1896,14 @@ void CrossingCheck::report_mismatch(const Line& line, const std::vector<Crossing
   f.otherPlane = j;
 }
 
-// Whether the snap apply_snaps would make of q at crossing x keeps the curves of its plane
-// apart (a jagged curve grazing the line can meet the detour to a point shifted along it):
-// the nearer end of the segment moved onto q when it is free and within the snap radius, else
-// q put into the segment.
+// Whether the snap apply_snap would make of edit e keeps the curves of its plane apart (a
+// jagged curve grazing the line can meet the detour to a point shifted along it): a vertex
+// moved onto q (snap_moved_vertex), the curve rerouted through q, else q put into the segment.
 bool snap_keeps_curves_apart(const CrossSectionSet& set,
-  const std::vector<std::vector<char>>& pinned, const Crossing& x, const Eigen::Vector3d& q,
-  double snapRadius, double eps)
+  const std::vector<std::vector<char>>& pinned, const Edit& e, double snapRadius, double depth,
+  int otherPlane, double eps)
 {
-  const int planeIndex = set.curves[x.curve].plane;
+  const int planeIndex = set.curves[e.curve].plane;
   const Plane& plane = set.planes[planeIndex];
   std::vector<std::vector<Eigen::Vector2d>> polygons;
   int k = -1;
@@ -1500,7 +1911,7 @@ bool snap_keeps_curves_apart(const CrossSectionSet& set,
   {
     if (set.curves[c].plane == planeIndex)
     {
-      if (c == x.curve)
+      if (c == e.curve)
       {
         k = static_cast<int>(polygons.size());
       }
@@ -1509,60 +1920,161 @@ bool snap_keeps_curves_apart(const CrossSectionSet& set,
   }
   std::vector<Eigen::Vector2d>& own = polygons[k];
   const int n = static_cast<int>(own.size());
-  const Eigen::Vector2d q2 = project_to_plane(plane, { q })[0];
-  const std::vector<Eigen::Vector3d>& pts = set.curves[x.curve].points;
-  const int near = x.along < 0.5 ? x.segment : (x.segment + 1) % n;
-  if (!pinned[x.curve][near] && (pts[near] - q).norm() <= snapRadius)
+  const Eigen::Vector2d q2 = project_to_plane(plane, { e.q })[0];
+  if (e.way.mode == SnapMode::Reroute)
   {
-    return move_keeps_curves_apart(polygons, k, near, q2, eps);
+    int a = -1, b = -1;
+    std::vector<char> removed;
+    if (!reroute_ends(set, pinned[e.curve], e, otherPlane, depth, eps, a, b, removed))
+    {
+      return false;
+    }
+    std::vector<Eigen::Vector2d> rerouted;
+    int at = -1;
+    for (int v = 0; v < n; ++v)
+    {
+      if (!removed[v])
+      {
+        rerouted.push_back(own[v]);
+      }
+      if (v == a)
+      {
+        at = static_cast<int>(rerouted.size());
+        rerouted.push_back(q2);
+      }
+    }
+    own = std::move(rerouted);
+    return move_keeps_curves_apart(polygons, k, at, q2, eps);
+  }
+  const int v = snap_moved_vertex(set, pinned[e.curve], e.curve, e.segment, e.along, e.q,
+    snapRadius, e.way.mode, otherPlane, eps);
+  if (v >= 0)
+  {
+    return move_keeps_curves_apart(polygons, k, v, q2, eps);
   }
   // The crossing point put into the segment first (no change of shape), then moved to q.
   const Eigen::Vector2d onSegment =
-    own[x.segment] + x.along * (own[(x.segment + 1) % n] - own[x.segment]);
-  own.insert(own.begin() + x.segment + 1, onSegment);
-  return move_keeps_curves_apart(polygons, k, x.segment + 1, q2, eps);
+    own[e.segment] + e.along * (own[(e.segment + 1) % n] - own[e.segment]);
+  own.insert(own.begin() + e.segment + 1, onSegment);
+  return move_keeps_curves_apart(polygons, k, e.segment + 1, q2, eps);
 }
 
 // Agreeing crossings become one shared vertex of both curves, midway unless that folds a curve
-// (`worst` is their largest disagreement).
+// (`worst` is their largest disagreement): then elsewhere between the two crossings (either
+// plane's own first), with the segments' nearer ends moved; then with the point put in or the
+// other end moved; then with the curve rerouted through it (a jagged curve grazing the line
+// folds one way and not another). When nothing keeps both curves apart, the midpoint: the
+// final simplicity check reports it.
 void CrossingCheck::snap_crossings(const Line& line, const std::vector<Crossing>& xa,
   const std::vector<Crossing>& xb, double worst)
 {
-  std::vector<Edit> ea, eb;
+  std::vector<SnapWay> ways = { { SnapMode::Nearest }, { SnapMode::Insert },
+    { SnapMode::MoveStart }, { SnapMode::MoveEnd } };
+  const std::size_t moves = ways.size();
+  for (int removed = 1; removed <= 3; ++removed)
+  {
+    for (int before = 0; before <= removed; ++before)
+    {
+      ways.push_back({ SnapMode::Reroute, before, removed - before });
+    }
+  }
+  // Places between the two crossings (0 at A's, 1 at B's): the midpoint and either plane's own
+  // first, then the sixteenths nearest the middle first (a jagged curve keeps apart only
+  // near its own crossing, the two ranges can meet anywhere between).
+  std::vector<double> places = { 0.5, 0.0, 1.0, 0.25, 0.75 };
+  for (int d = 1; d < 8; ++d)
+  {
+    for (const int sign : { -1, 1 })
+    {
+      if (d % 4 != 0)
+      {
+        places.push_back(0.5 + sign * d / 16.0);
+      }
+    }
+  }
+  const double depth = sliver_depth(opt, diag);
+  // Each crossing is snapped, and the next one tested, on the curves as the snaps before it
+  // left them (two crossings a segment apart each kept a jagged curve apart alone and folded
+  // it together). `origin` maps an edited curve's vertices to their indices before this line.
+  std::vector<std::vector<int>> origin(set.curves.size());
+  const auto now = [&](const Crossing& x, Crossing& c) {
+    c = x;
+    std::vector<int>& o = origin[x.curve];
+    if (o.empty())
+    {
+      o.resize(set.curves[x.curve].points.size());
+      std::iota(o.begin(), o.end(), 0);
+    }
+    const auto it = std::find(o.begin(), o.end(), x.segment);
+    c.segment = static_cast<int>(it - o.begin());
+    return it != o.end();
+  };
   for (std::size_t k = 0; k < xa.size(); ++k)
   {
-    Eigen::Vector3d q = line.p0 + line.d * (0.5 * (xa[k].t + xb[k].t));
+    Crossing ca, cb;
+    if (!now(xa[k], ca) || !now(xb[k], cb))
+    {
+      continue; // an earlier reroute took the segment (not expected: its arc crosses once)
+    }
+    Edit ea{ ca.curve, ca.segment, ca.along, line.p0 + line.d * (0.5 * (xa[k].t + xb[k].t)), {} };
+    Edit eb{ cb.curve, cb.segment, cb.along, ea.q, {} };
     // Where three or more planes meet on a curve, an earlier pair already placed a vertex
     // here: reuse its coordinates so that every plane's curve holds the same single point.
-    const Eigen::Vector3d* placed = pinned_vertex_near(set, pinned, xa[k], q, samePoint);
+    const Eigen::Vector3d* placed = pinned_vertex_near(set, pinned, ca, ea.q, samePoint);
     if (!placed)
     {
-      placed = pinned_vertex_near(set, pinned, xb[k], q, samePoint);
+      placed = pinned_vertex_near(set, pinned, cb, ea.q, samePoint);
     }
     if (placed)
     {
-      q = *placed;
+      ea.q = eb.q = *placed;
     }
-    else if (!snap_keeps_curves_apart(set, pinned, xa[k], q, snapRadius, samePoint) ||
-      !snap_keeps_curves_apart(set, pinned, xb[k], q, snapRadius, samePoint))
+    else
     {
-      // The midpoint would fold a curve: one plane's own crossing instead, if that folds neither.
-      for (const double t : { xa[k].t, xb[k].t })
-      {
-        const Eigen::Vector3d own = line.p0 + line.d * t;
-        if (snap_keeps_curves_apart(set, pinned, xa[k], own, snapRadius, samePoint) &&
-          snap_keeps_curves_apart(set, pinned, xb[k], own, snapRadius, samePoint))
+      // The first way of `ways[0, count)` that keeps e's curves apart with q at p.
+      const auto first_way = [&](Edit e, const Eigen::Vector3d& p, int other, std::size_t count) {
+        e.q = p;
+        for (std::size_t w = 0; w < count; ++w)
         {
-          q = own;
+          e.way = ways[w];
+          if (snap_keeps_curves_apart(set, pinned, e, snapRadius, depth, other, samePoint))
+          {
+            return static_cast<int>(w);
+          }
+        }
+        return -1;
+      };
+      bool found = false;
+      for (const std::size_t count : { std::size_t(1), moves, ways.size() })
+      {
+        for (std::size_t f = 0; f < places.size() && !found; ++f)
+        {
+          const Eigen::Vector3d p = line.p0 + line.d * (xa[k].t + places[f] * (xb[k].t - xa[k].t));
+          const int wa = first_way(ea, p, line.j, count);
+          const int wb = wa < 0 ? -1 : first_way(eb, p, line.i, count);
+          if (wb >= 0)
+          {
+            found = true;
+            ea.q = eb.q = p;
+            ea.way = ways[wa];
+            eb.way = ways[wb];
+          }
+        }
+        if (found)
+        {
           break;
         }
       }
     }
-    ea.push_back({ xa[k].curve, xa[k].segment, xa[k].along, q });
-    eb.push_back({ xb[k].curve, xb[k].segment, xb[k].along, q });
+    if (apply_snap(set, pinned, origin[ea.curve], ea, snapRadius, depth, line.j, samePoint, r.report))
+    {
+      ++r.report.crossingPointsInserted;
+    }
+    if (apply_snap(set, pinned, origin[eb.curve], eb, snapRadius, depth, line.i, samePoint, r.report))
+    {
+      ++r.report.crossingPointsInserted;
+    }
   }
-  r.report.crossingPointsInserted += apply_snaps(set, pinned, ea, snapRadius, r.report);
-  r.report.crossingPointsInserted += apply_snaps(set, pinned, eb, snapRadius, r.report);
   if (worst > opt.planeTolerance * diag)
   {
     Finding& f = r.add(Severity::Warning, "crossing-snapped",
@@ -1649,14 +2161,18 @@ ValidationReport validate_cross_sections(CrossSectionSet& set, const ValidationO
     return report;
   }
   // Every repair is reported: the user's curves changed.
-  if (report.crossingPointsInserted > 0 || report.verticesMoved > 0)
+  if (report.crossingPointsInserted > 0 || report.verticesMoved > 0 || report.verticesRemoved > 0)
   {
+    const std::string removedText = report.verticesRemoved == 0 ? std::string()
+      : fmt(", and %d vertices within %.3g of a line were removed (the curve rerouted through "
+            "its crossing, or a poke that could not be moved back)",
+          report.verticesRemoved, sliver_depth(options, diag));
     r.add(Severity::Warning, "crossing-repair",
       fmt("where planes cross, %d crossing points were inserted into the curves and %d curve "
           "vertices were moved onto the planes' common lines (by at most %.3g, %.2g of the "
-          "bounding-box diagonal), so that both planes' curves share them",
+          "bounding-box diagonal), so that both planes' curves share them%s",
         report.crossingPointsInserted, report.verticesMoved, report.largestMove,
-        report.largestMove / diag));
+        report.largestMove / diag, removedText.c_str()));
   }
   // Snapping moves points by up to the snap radius and inserts others off their segments by up
   // to half the crossing tolerance: the curves must still be simple afterwards.

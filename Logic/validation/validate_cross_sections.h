@@ -74,6 +74,7 @@ struct VTKTOPORECONLOGIC_EXPORT ValidationReport
   int crossingPointsInserted = 0;
   int verticesMoved = 0;    // curve vertices snapped onto a crossing line by the repair
   double largestMove = 0.0; // the longest of those moves (absolute)
+  int verticesRemoved = 0;  // curve vertices next to a crossing line removed by the repair
 
   bool ok() const { return errors() == 0; }
   int errors() const;

@@ -717,6 +717,83 @@ TEST(ValidateCrossSections, PokesOnBothPlanesAreMovedBackTogether)
   EXPECT_TRUE(tcr::build_arrangement(s, tcr::ArrangementOptions(), arrangement, error)) << error;
 }
 
+TEST(ValidateCrossSections, OfThreeCrossingsCloseTogetherThePokeIsThePairTheOtherPlaneLeaves)
+{
+  // Plane z = 0's curve grazes the y axis from y = -1.3 to -0.9 and crosses it three times
+  // there (y = -1.22, -1.10, -0.95), both pairs shallow and short enough to be a poke; plane
+  // x = 0's curve crosses it once there, at y = -1.2. Only dropping the second pair makes the
+  // planes agree; pairing the crossings in order from the start (the first two) left them
+  // apart, and the set was refused.
+  CrossSectionSet s;
+  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
+  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX());
+  add_curve(s, 0, { { -2, -1.6, 0 }, { -0.05, -1.6, 0 }, { 0.003, -1.2, 0 }, { -0.003, -0.995, 0 },
+                    { 0.003, -0.9, 0 }, { 1, -0.5, 0 }, { 1, 1.2, 0 }, { -2, 0.8, 0 } });
+  const double top = 1.2 - 0.4 / 3.0; // where plane z = 0's curve crosses the axis above
+  add_curve(s, 1, { { 0, -1.2, -0.5 }, { 0, top, -0.5 }, { 0, top, 0.5 }, { 0, -1.2, 0.5 } });
+  s.labelsExplicit = true;
+  const tcr::ValidationReport r = tcr::validate_cross_sections(s);
+  ASSERT_TRUE(r.ok()) << r.first_error();
+  EXPECT_EQ(count_findings(r, "crossing-sliver"), 1);
+  // The shared crossing below is the two planes' midpoint, about -1.211, not near -0.95.
+  const auto shared_below = [](const tcr::Curve& c) {
+    for (const Eigen::Vector3d& p : c.points)
+    {
+      if (p.x() == 0.0 && p.z() == 0.0 && p.y() < 0.0)
+      {
+        return p.y();
+      }
+    }
+    return 0.0;
+  };
+  EXPECT_NEAR(shared_below(s.curves[0]), -1.211, 0.01);
+  EXPECT_EQ(shared_below(s.curves[0]), shared_below(s.curves[1]));
+  EXPECT_GE(s.curves[0].points[3].x(), 0.0) << "the middle vertex moved back across the line";
+  tcr::Arrangement arrangement;
+  std::string error;
+  EXPECT_TRUE(tcr::build_arrangement(s, tcr::ArrangementOptions(), arrangement, error)) << error;
+}
+
+TEST(ValidateCrossSections, ACurveRunningAlongTheLineIsReroutedThroughTheSharedCrossing)
+{
+  // From a torus on 8 oblique planes jittered by 0.2 mm: plane z = 0's curve crosses the y axis
+  // at y = -2.64 and then runs along it just off it (x = 0.001-0.06) to y = -3.97; plane
+  // x = 0's curve comes down onto the axis near y = -2.92 and crosses it at y = -3.09. A detour
+  // from either curve's crossing to a point more than a little way towards the other's meets
+  // the curve's own next segments, and no move of the crossing segment's ends avoids that:
+  // the set was refused ("intersects itself ... after the crossing points were snapped").
+  // Rerouting a curve through the shared point, without the vertices next to the line it
+  // passes under, keeps both simple.
+  CrossSectionSet s;
+  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
+  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX());
+  add_curve(s, 0, { { -0.45, -1.84, 0 }, { 0.0128, -2.66, 0 }, { 0.0011, -2.75, 0 },
+                    { 0.0375, -3.59, 0 }, { 0.058, -3.97, 0 }, { 0.229, -3.82, 0 },
+                    { 0.69, -4.30, 0 }, { 30, -5, 0 }, { 30, 3, 0 }, { -0.5, 2, 0 }, { -1, 0, 0 } });
+  add_curve(s, 1, { { 0, -1.82, 0.907 }, { 0, -2.9166, 0.0451 }, { 0, -3.0829, 0.1041 },
+                    { 0, -3.1135, -0.331 }, { 0, -3, -1 }, { 0, 2.2, -1 }, { 0, 2.2, 1 },
+                    { 0, -1.5, 1 } });
+  s.labelsExplicit = true;
+  const tcr::ValidationReport r = tcr::validate_cross_sections(s);
+  ASSERT_TRUE(r.ok()) << r.first_error();
+  EXPECT_GT(r.verticesRemoved, 0);
+  EXPECT_LE(r.verticesRemoved, 3);
+  EXPECT_EQ(count_findings(r, "crossing-repair"), 1);
+  // Both curves hold the same point of the axis near y = -2.6 to -3.1.
+  int shared = 0;
+  for (const Eigen::Vector3d& p : s.curves[0].points)
+  {
+    if (p.x() == 0.0 && p.z() == 0.0 && p.y() < -2.5 && p.y() > -3.2)
+    {
+      shared += static_cast<int>(std::count(s.curves[1].points.begin(), s.curves[1].points.end(), p));
+    }
+  }
+  EXPECT_EQ(shared, 1);
+  tcr::Arrangement arrangement;
+  std::string error;
+  EXPECT_TRUE(tcr::build_arrangement(s, tcr::ArrangementOptions(), arrangement, error)) << error;
+}
+
 TEST(ValidateCrossSections, NoisyCurvesOfCrossingPlanesAreRepairedNotRefused)
 {
   // Drawn and segmented curves are noisy. A torus cut by 8 oblique planes with every vertex
@@ -725,8 +802,13 @@ TEST(ValidateCrossSections, NoisyCurvesOfCrossingPlanesAreRepairedNotRefused)
   // cross the planes' common lines in pokes the other plane does not have, shallow but longer
   // than the snap radius (the double torus: 5 mm along the line), and snapping a crossing to
   // the midpoint of the two planes' crossings folded a jagged curve. Both used to be refused;
-  // both validate and arrange. (At 0.25-0.35 mm the torus is still refused: a poke next to
-  // the point where three of its planes meet holds vertices already shared with the third.)
+  // both validate and arrange. At 0.25-0.4 mm the torus was still refused: a poke next to
+  // the point where three of its planes meet held vertices already shared with the third
+  // (pokes are now moved on every line before any crossing is snapped), three crossings close
+  // together were paired the wrong way (OfThreeCrossingsCloseTogether...), a one-vertex poke
+  // moved back crossed its curve's next segment (it is removed instead), and snapping a
+  // crossing onto a jagged curve folded it (other places on the line and other ways of
+  // putting the point in are tried).
   struct Case
   {
     const char* shape;
@@ -735,9 +817,10 @@ TEST(ValidateCrossSections, NoisyCurvesOfCrossingPlanesAreRepairedNotRefused)
     double jitter, wobble;
   };
   for (const Case& c : { Case{ "torus", "oblique:8:1", 1, 0.2, 0.0 },
+         Case{ "torus", "oblique:8:1", 1, 0.3, 0.0 }, Case{ "torus", "oblique:8:1", 1, 0.4, 0.0 },
          Case{ "double-torus", "orthogonal:3", 2, 0.0, 0.5 } })
   {
-    SCOPED_TRACE(std::string(c.shape) + " " + c.planes);
+    SCOPED_TRACE(std::string(c.shape) + " " + c.planes + " jitter " + std::to_string(c.jitter));
     std::string error;
     tcr::SliceOptions options;
     CrossSectionSet set =
