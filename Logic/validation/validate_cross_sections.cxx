@@ -873,9 +873,11 @@ struct Edit
 };
 
 // Whether moving vertex v of `curve` onto q (a point of the line where its plane meets
-// `otherPlane`) keeps the crossings of every line as they are. A vertex on `otherPlane`'s
-// negative side with both neighbours on the positive one is a poke of one vertex: on the line
-// it counts as positive and both its crossings go. A move other than the nearest end's (a
+// `otherPlane`) keeps the crossings of every line as they are. A vertex with both neighbours
+// on the other side of `otherPlane` is a poke of one vertex: on the line it counts as positive,
+// so from the negative side both its crossings go, and from the positive side both are then at
+// q, and the second one's snap lays a segment along the line (the cells beside it saw an inside
+// point bounded by no loop: "no tiling set"). A move other than the nearest end's (a
 // fallback, made where that one folds the curve) must also keep the vertex on its side of
 // every other plane.
 bool snap_move_keeps_sides(const CrossSectionSet& set, int curve, int v, const Eigen::Vector3d& q,
@@ -886,8 +888,9 @@ bool snap_move_keeps_sides(const CrossSectionSet& set, int curve, int v, const E
   const auto height = [&](int plane, const Eigen::Vector3d& x) {
     return (x - set.planes[plane].origin).dot(set.planes[plane].normal);
   };
-  if (height(otherPlane, pts[v]) < -eps && height(otherPlane, pts[(v + 1) % n]) >= -eps &&
-    height(otherPlane, pts[(v + n - 1) % n]) >= -eps)
+  const bool side = height(otherPlane, pts[v]) >= -eps;
+  if (side != (height(otherPlane, pts[(v + 1) % n]) >= -eps) &&
+    side != (height(otherPlane, pts[(v + n - 1) % n]) >= -eps))
   {
     return false;
   }
@@ -1463,12 +1466,15 @@ bool move_pokes_back(CrossSectionSet& set, std::vector<std::vector<char>>& pinne
 // run: "no tiling set of contour topologies"). Lifting it a little into B's positive side, where
 // the side rule already counts it, keeps every crossing as it was and makes the sides agree.
 // The lift is at most half the snap radius, half its neighbours' height above the line and a
-// tenth of its edges, so the curve stays simple and near where it was. Returns the number of
-// vertices moved (the longest move and the first place in `longest` and `where`).
-int lift_touching_vertices(CrossSectionSet& set, const std::vector<std::vector<char>>& pinned,
-  double onLine, double eps, double snapRadius, double parallelTolerance, double& longest,
-  Eigen::Vector3d& where)
+// tenth of its edges, less where that would make a jagged curve meet itself or another; where
+// no lift keeps the curves apart, the vertex is removed when that moves its curve at most
+// `depth` (its neighbours are joined off the line). Returns the number of vertices moved (the
+// longest move and the first place in `longest` and `where`); `removed` gets the number removed.
+int lift_touching_vertices(CrossSectionSet& set, std::vector<std::vector<char>>& pinned,
+  double onLine, double eps, double snapRadius, double depth, double parallelTolerance,
+  double& longest, Eigen::Vector3d& where, int& removed)
 {
+  removed = 0;
   // The move must not carry the vertex across, or onto, any other plane's line.
   const auto sides_kept = [&](int A, int B, const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
     for (int C = 0; C < static_cast<int>(set.planes.size()); ++C)
@@ -1526,10 +1532,11 @@ int lift_touching_vertices(CrossSectionSet& set, const std::vector<std::vector<c
       const auto height = [&](const Eigen::Vector3d& x) {
         return (x - other.origin).dot(other.normal);
       };
-      for (int v = 0; v < n; ++v)
+      for (int v = 0; v < static_cast<int>(pts.size()); ++v)
       {
-        const Eigen::Vector3d& prev = pts[(v + n - 1) % n];
-        const Eigen::Vector3d& next = pts[(v + 1) % n];
+        const int count = static_cast<int>(pts.size());
+        const Eigen::Vector3d& prev = pts[(v + count - 1) % count];
+        const Eigen::Vector3d& next = pts[(v + 1) % count];
         if (pinned[c][v] || std::abs(height(pts[v])) > onLine || height(pts[v]) < -eps ||
           height(prev) < -eps || height(next) < -eps)
         {
@@ -1544,14 +1551,51 @@ int lift_touching_vertices(CrossSectionSet& set, const std::vector<std::vector<c
             target = std::min(target, 0.5 * height(*w));
           }
         }
-        if (!(target > 2.0 * onLine) || std::abs(rate) < 1e-6)
+        if (std::abs(rate) < 1e-6)
         {
-          continue; // nowhere to go: the arrangement reports what remains
+          continue;
         }
-        const Eigen::Vector3d step = ((target - height(pts[v])) / rate) * m;
-        if (sides_kept(A, B, pts[v], pts[v] + step) && lift_keeps_curves_apart(c, v, pts[v] + step))
+        // Less where the whole lift would fold a jagged curve.
+        bool lifted = false;
+        for (const double part : { 1.0, 0.25, 0.0625 })
         {
-          move_vertex(pts[v], step, moved, longest, where);
+          const Eigen::Vector3d step = ((part * target - height(pts[v])) / rate) * m;
+          if (part * target > 2.0 * onLine && sides_kept(A, B, pts[v], pts[v] + step) &&
+            lift_keeps_curves_apart(c, v, pts[v] + step))
+          {
+            move_vertex(pts[v], step, moved, longest, where);
+            lifted = true;
+            break;
+          }
+        }
+        if (lifted || count <= 3)
+        {
+          continue;
+        }
+        // Else the vertex goes, when that moves its curve at most `depth` and keeps it apart
+        // from the others and on its side of every other plane: its neighbours, on the
+        // positive side, are then joined off the line.
+        const double t = std::clamp((pts[v] - prev).dot(next - prev) / std::max((next - prev).squaredNorm(), 1e-300), 0.0, 1.0);
+        const Eigen::Vector3d onChord = prev + t * (next - prev);
+        bool sidesAgree = true;
+        for (int C = 0; C < planes && sidesAgree; ++C)
+        {
+          const auto side = [&](const Eigen::Vector3d& x) {
+            return (x - set.planes[C].origin).dot(set.planes[C].normal) >= -eps;
+          };
+          sidesAgree = C == A || C == B || (side(prev) == side(pts[v]) && side(next) == side(pts[v]));
+        }
+        if (sidesAgree && (onChord - pts[v]).norm() <= depth &&
+          lift_keeps_curves_apart(c, v, onChord))
+        {
+          if (moved + removed == 0)
+          {
+            where = pts[v];
+          }
+          pts.erase(pts.begin() + v);
+          pinned[c].erase(pinned[c].begin() + v);
+          ++removed;
+          --v;
         }
       }
     }
@@ -1921,11 +1965,25 @@ bool snap_keeps_curves_apart(const CrossSectionSet& set,
   std::vector<Eigen::Vector2d>& own = polygons[k];
   const int n = static_cast<int>(own.size());
   const Eigen::Vector2d q2 = project_to_plane(plane, { e.q })[0];
+  // The edit must not lay a new segment along the line (two crossings snapped one after the
+  // other onto a vertex and its neighbour, or a reroute from a vertex already on the line): it
+  // lies on the edge between faces, and the cells beside it saw an inside point bounded by no
+  // loop ("no tiling set"). A curve that already runs along the line may keep doing so.
+  const std::vector<Eigen::Vector3d>& pts = set.curves[e.curve].points;
+  if (pts[e.segment] == e.q || pts[(e.segment + 1) % n] == e.q)
+  {
+    return true; // q is the curve's already: apply_snap leaves it
+  }
+  const auto on_line = [&](int v) {
+    return std::abs((pts[v] - set.planes[otherPlane].origin).dot(set.planes[otherPlane].normal)) <=
+      100.0 * eps;
+  };
   if (e.way.mode == SnapMode::Reroute)
   {
     int a = -1, b = -1;
     std::vector<char> removed;
-    if (!reroute_ends(set, pinned[e.curve], e, otherPlane, depth, eps, a, b, removed))
+    if (!reroute_ends(set, pinned[e.curve], e, otherPlane, depth, eps, a, b, removed) ||
+      on_line(a) || on_line(b))
     {
       return false;
     }
@@ -1950,7 +2008,24 @@ bool snap_keeps_curves_apart(const CrossSectionSet& set,
     snapRadius, e.way.mode, otherPlane, eps);
   if (v >= 0)
   {
-    return move_keeps_curves_apart(polygons, k, v, q2, eps);
+    return (on_line(v) || (!on_line((v + n - 1) % n) && !on_line((v + 1) % n))) &&
+      move_keeps_curves_apart(polygons, k, v, q2, eps);
+  }
+  if (on_line(e.segment) != on_line((e.segment + 1) % n))
+  {
+    return false;
+  }
+  // Nor, put in, cross another plane's line the segment does not (near where three planes meet).
+  for (int c = 0; c < static_cast<int>(set.planes.size()); ++c)
+  {
+    const auto side = [&](const Eigen::Vector3d& x) {
+      return (x - set.planes[c].origin).dot(set.planes[c].normal) >= -eps;
+    };
+    const bool s0 = side(pts[e.segment]);
+    if (c != planeIndex && c != otherPlane && s0 == side(pts[(e.segment + 1) % n]) && side(e.q) != s0)
+    {
+      return false;
+    }
   }
   // The crossing point put into the segment first (no change of shape), then moved to q.
   const Eigen::Vector2d onSegment =
@@ -2031,6 +2106,26 @@ void CrossingCheck::snap_crossings(const Line& line, const std::vector<Crossing>
     }
     else
     {
+      // A crossing at a vertex on the line (the side rule puts the crossing there: a curve
+      // running along the line, or a vertex an earlier snap put on it) is tried at that vertex
+      // next after the midpoint: a segment along the line there is already the curve's.
+      std::vector<Eigen::Vector3d> points = { line.p0 + line.d * (0.5 * (xa[k].t + xb[k].t)) };
+      for (const Crossing* x : { &ca, &cb })
+      {
+        const std::vector<Eigen::Vector3d>& pts = set.curves[x->curve].points;
+        const Plane& other = x == &ca ? line.B : line.A;
+        for (const int v : { x->segment, (x->segment + 1) % static_cast<int>(pts.size()) })
+        {
+          if (points.size() == 1 && std::abs((pts[v] - other.origin).dot(other.normal)) <= 100.0 * samePoint)
+          {
+            points.push_back(pts[v]);
+          }
+        }
+      }
+      for (std::size_t f = 1; f < places.size(); ++f)
+      {
+        points.push_back(line.p0 + line.d * (xa[k].t + places[f] * (xb[k].t - xa[k].t)));
+      }
       // The first way of `ways[0, count)` that keeps e's curves apart with q at p.
       const auto first_way = [&](Edit e, const Eigen::Vector3d& p, int other, std::size_t count) {
         e.q = p;
@@ -2047,9 +2142,9 @@ void CrossingCheck::snap_crossings(const Line& line, const std::vector<Crossing>
       bool found = false;
       for (const std::size_t count : { std::size_t(1), moves, ways.size() })
       {
-        for (std::size_t f = 0; f < places.size() && !found; ++f)
+        for (std::size_t f = 0; f < points.size() && !found; ++f)
         {
-          const Eigen::Vector3d p = line.p0 + line.d * (xa[k].t + places[f] * (xb[k].t - xa[k].t));
+          const Eigen::Vector3d& p = points[f];
           const int wa = first_way(ea, p, line.j, count);
           const int wb = wa < 0 ? -1 : first_way(eb, p, line.i, count);
           if (wb >= 0)
@@ -2093,16 +2188,20 @@ void CrossingCheck::lift_touching()
   Eigen::Vector3d where = Eigen::Vector3d::Zero();
   // Well above the arrangement's ON test (1e-9 of its diagonal) and far below the snap radius.
   const double onLine = 1e-7 * diag;
-  const int lifted = lift_touching_vertices(
-    set, pinned, onLine, samePoint, snapRadius, opt.parallelTolerance, longest, where);
-  if (lifted > 0)
+  int removed = 0;
+  const int lifted = lift_touching_vertices(set, pinned, onLine, samePoint, snapRadius,
+    sliver_depth(opt, diag), opt.parallelTolerance, longest, where, removed);
+  if (lifted + removed > 0)
   {
     r.report.verticesMoved += lifted;
+    r.report.verticesRemoved += removed;
     r.report.largestMove = std::max(r.report.largestMove, longest);
+    const std::string removedText = removed == 0 ? std::string()
+      : fmt("; %d, which no lift kept clear of their curves, were removed", removed);
     r.add(Severity::Warning, "crossing-touch",
       fmt("%d curve vertices (the first near %s) lay on the line where their plane meets "
-          "another without crossing it; they were lifted off the line by up to %.3g",
-        lifted, point_text(where).c_str(), longest));
+          "another without crossing it; %d were lifted off the line by up to %.3g%s",
+        lifted + removed, point_text(where).c_str(), lifted, longest, removedText.c_str()));
   }
 }
 

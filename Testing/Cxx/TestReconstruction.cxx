@@ -233,6 +233,37 @@ TEST(Reconstruction, ARunOnSimplifiedCurvesThatFailsIsRunAgainOnTheExactCurves)
   EXPECT_NE(report.find("\"fallback\": \"exploration: cell"), std::string::npos);
 }
 
+TEST(Reconstruction, JitteredCurvesOnObliquePlanesReconstructAtTheirGenus)
+{
+  // A torus on 8 oblique planes with every curve vertex moved in its plane by Gaussian noise
+  // of 0.3-0.4 mm each way (the shape is 110 mm across, its curves sampled every 0.4 mm or
+  // so), as a segmentation's curves shake. Validation repairs where the planes' curves
+  // disagree on their lines. The first set was refused (a snapped crossing folded a curve
+  // running along the line just off it: it is now rerouted); in the others the repairs left
+  // a vertex touching a line, or laid a segment along one, and a cell saw an inside point
+  // bounded by none of its loops ("exploration: cell N: no tiling set of contour topologies").
+  struct Noise
+  {
+    double sigma;
+    unsigned seed;
+  };
+  for (const Noise& n : { Noise{ 0.3, 1 }, Noise{ 0.3, 4 }, Noise{ 0.4, 1 } })
+  {
+    SCOPED_TRACE("sigma " + std::to_string(n.sigma) + " seed " + std::to_string(n.seed));
+    std::string error;
+    tcr::CrossSectionSet set = tcr::generate_cross_sections(
+      tcr::make_shape("torus"), "oblique:8:1", tcr::SliceOptions(), &error);
+    ASSERT_TRUE(error.empty()) << error;
+    tcr_test::add_gaussian_curve_noise(set, n.sigma, n.seed);
+    tcr::ReconstructionOptions options;
+    options.genus = 1;
+    tcr::ReconstructionResult r;
+    tcr::reconstruct(set, options, tcr::IntensitySampler(), r);
+    expect_valid(r, 1);
+    EXPECT_GT(r.validation.warnings(), 0);
+  }
+}
+
 TEST(Reconstruction, TheSoakRunsFailuresNowReconstruct)
 {
   // Generated cases of the soak runs (seeds 2026 and 2028, Docs/Robustness.md), through a

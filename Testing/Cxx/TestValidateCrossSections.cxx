@@ -6,6 +6,7 @@
 #include "exploration/face_triangulation.h"
 #include "fixtures/slice_shape.h"
 #include "fixtures/synthetic_shapes.h"
+#include "pipeline_test_inputs.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -794,6 +795,38 @@ TEST(ValidateCrossSections, ACurveRunningAlongTheLineIsReroutedThroughTheSharedC
   EXPECT_TRUE(tcr::build_arrangement(s, tcr::ArrangementOptions(), arrangement, error)) << error;
 }
 
+TEST(ValidateCrossSections, SnappingLaysNoSegmentAlongTheLine)
+{
+  // Plane z = 0's curve pokes across the y axis at one vertex, 0.002 beyond it, and plane
+  // x = 0's thin curve agrees: both are inside on about [0.9996, 1.0004]. Snapping the first
+  // crossing moved the poke's vertex, within the snap radius, onto the axis; the second
+  // crossing was then at that vertex, and its snap put a point beside it on the axis: a
+  // segment along the line, which the face triangulation cannot tell from the edge between
+  // faces (jittered tori: "no tiling set of contour topologies"). The vertex stays where it
+  // is and both points go into the segments beside it.
+  CrossSectionSet s;
+  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
+  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX());
+  add_curve(s, 0, { { -2, 0, 0 }, { -0.5, 0.9, 0 }, { 0.002, 1.0, 0 }, { -0.5, 1.1, 0 }, { -2, 2, 0 } });
+  add_curve(s, 1, { { 0, 0.9995, -1 }, { 0, 1.0005, -1 }, { 0, 1.0005, 1 }, { 0, 0.9995, 1 } });
+  s.labelsExplicit = true;
+  const tcr::ValidationReport r = tcr::validate_cross_sections(s);
+  ASSERT_TRUE(r.ok()) << r.first_error();
+  const std::vector<Eigen::Vector3d>& a = s.curves[0].points;
+  int onLine = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+  {
+    const bool here = std::abs(a[i].x()) < 1e-12;
+    onLine += here ? 1 : 0;
+    EXPECT_FALSE(here && std::abs(a[(i + 1) % a.size()].x()) < 1e-12)
+      << "segment " << i << " lies along the line";
+  }
+  EXPECT_EQ(onLine, 2);
+  tcr::Arrangement arrangement;
+  std::string error;
+  EXPECT_TRUE(tcr::build_arrangement(s, tcr::ArrangementOptions(), arrangement, error)) << error;
+}
+
 TEST(ValidateCrossSections, NoisyCurvesOfCrossingPlanesAreRepairedNotRefused)
 {
   // Drawn and segmented curves are noisy. A torus cut by 8 oblique planes with every vertex
@@ -826,25 +859,7 @@ TEST(ValidateCrossSections, NoisyCurvesOfCrossingPlanesAreRepairedNotRefused)
     CrossSectionSet set =
       tcr::generate_cross_sections(tcr::make_shape(c.shape), c.planes, options, &error);
     ASSERT_TRUE(error.empty()) << error;
-    for (std::size_t k = 0; k < set.curves.size(); ++k)
-    {
-      tcr::Curve& curve = set.curves[k];
-      Eigen::Vector3d u, v;
-      tcr::plane_basis(set.planes[curve.plane].normal, u, v);
-      const double phase = 1.7 * curve.plane;
-      for (std::size_t i = 0; i < curve.points.size(); ++i)
-      {
-        Eigen::Vector3d& p = curve.points[i];
-        // Deterministic on every platform: no random-number distribution.
-        const double a = std::sin(12.9898 * (i + 1) + 78.233 * (k + 1)) * 43758.5453;
-        const double b = std::sin(39.3468 * (i + 1) + 11.135 * (k + 1)) * 24634.6345;
-        const Eigen::Vector3d jitter =
-          c.jitter * (2.0 * (a - std::floor(a)) - 1.0) * u + c.jitter * (2.0 * (b - std::floor(b)) - 1.0) * v;
-        const Eigen::Vector3d wobble = c.wobble *
-          (std::sin(0.25 * p.y() + phase) * u + std::sin(0.25 * p.x() + 2 * phase) * v);
-        p += jitter + wobble;
-      }
-    }
+    tcr_test::add_curve_noise(set, c.jitter, c.wobble);
     CrossSectionSet raw = set;
     tcr::ValidationOptions check;
     check.repair = false;

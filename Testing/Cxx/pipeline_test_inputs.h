@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
 #include <string>
 #include <utility>
 
@@ -25,6 +27,51 @@ inline tcr::CrossSectionSet generated_sections(
   tcr::CrossSectionSet set = tcr::generate_cross_sections(s, spec, options, &error);
   EXPECT_TRUE(error.empty()) << error;
   return set;
+}
+
+/// `set` with noise as drawn and segmented curves have it: every vertex moved in its plane by
+/// up to `jitter` in each direction (a deterministic hash of the vertex and curve numbers, the
+/// same on every platform) and by a smooth wobble of amplitude `wobble` that differs per plane.
+inline void add_curve_noise(tcr::CrossSectionSet& set, double jitter, double wobble)
+{
+  for (std::size_t k = 0; k < set.curves.size(); ++k)
+  {
+    tcr::Curve& curve = set.curves[k];
+    Eigen::Vector3d u, v;
+    tcr::plane_basis(set.planes[curve.plane].normal, u, v);
+    const double phase = 1.7 * curve.plane;
+    for (std::size_t i = 0; i < curve.points.size(); ++i)
+    {
+      Eigen::Vector3d& p = curve.points[i];
+      const double a = std::sin(12.9898 * (i + 1) + 78.233 * (k + 1)) * 43758.5453;
+      const double b = std::sin(39.3468 * (i + 1) + 11.135 * (k + 1)) * 24634.6345;
+      const Eigen::Vector3d shake = jitter * (2.0 * (a - std::floor(a)) - 1.0) * u +
+        jitter * (2.0 * (b - std::floor(b)) - 1.0) * v;
+      const Eigen::Vector3d wave =
+        wobble * (std::sin(0.25 * p.y() + phase) * u + std::sin(0.25 * p.x() + 2 * phase) * v);
+      p += shake + wave;
+    }
+  }
+}
+
+/// `set` with Gaussian noise of deviation `sigma` in each in-plane direction on every curve
+/// vertex, from std::mt19937 (whose outputs the standard fixes) by Box-Muller (the standard's
+/// distributions differ between libraries): the same curves on every platform.
+inline void add_gaussian_curve_noise(tcr::CrossSectionSet& set, double sigma, unsigned seed)
+{
+  std::mt19937 random(seed);
+  const auto uniform = [&]() { return (static_cast<double>(random()) + 0.5) / 4294967296.0; };
+  for (tcr::Curve& curve : set.curves)
+  {
+    Eigen::Vector3d u, v;
+    tcr::plane_basis(set.planes[curve.plane].normal, u, v);
+    for (Eigen::Vector3d& p : curve.points)
+    {
+      const double r = sigma * std::sqrt(-2.0 * std::log(uniform()));
+      const double angle = 2.0 * 3.14159265358979323846 * uniform();
+      p += r * std::cos(angle) * u + r * std::sin(angle) * v;
+    }
+  }
 }
 
 /// The eight examples of ../shared/data/cyclegrouping with their authors' genus (data README).
