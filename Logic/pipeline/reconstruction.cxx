@@ -526,9 +526,11 @@ bool reconstruct_stages(CrossSectionSet set, const ReconstructionOptions& option
   const std::string why = result.message;
   const ValidationReport validation = result.validation;
   const int cells = result.cells;
+  const int priorSamples = result.priorSamples; // the prior is the first run's, reused
   result = ReconstructionResult();
   result.validation = validation;
   result.cells = cells;
+  result.priorSamples = priorSamples;
   result.warnings = warnings;
   result.times = times;
   result.simplificationFallback = why;

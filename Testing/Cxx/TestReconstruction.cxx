@@ -222,6 +222,7 @@ TEST(Reconstruction, ARunOnSimplifiedCurvesThatFailsIsRunAgainOnTheExactCurves)
     << r.simplificationFallback;
   EXPECT_EQ(r.curvePointsSimplified, 0); // the run that counts is the exact one
   EXPECT_EQ(r.reinsertion.pointsInserted, 0);
+  EXPECT_GT(r.priorSamples, 0); // the exact run reuses the first run's shape prior (reported)
   bool told = false;
   for (const std::string& w : r.warnings)
   {
