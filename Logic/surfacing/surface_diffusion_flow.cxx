@@ -277,6 +277,63 @@ bool smoothed_curvature_normals(const TriangleSurface& surface,
   return true;
 }
 
+/// The jitter of the section curves is theirs, not the surface's to cancel. The Laplacian at a
+/// fixed vertex sums its fixed neighbours along the curve too, and the step fits the free
+/// vertices beside the curve to that whole Laplacian: on a jittered curve (a segmentation's, or
+/// any drawn by hand) the curve's own second differences zigzag, and the flow bent the surface
+/// beside it into fins and pillows to balance them (a torus on 8 oblique planes jittered by
+/// 0.3-0.4 mm: 2-3 mm from the true surface on average, against 1-1.8 with this). The target of
+/// each fixed row is relieved of the part of the curve's second difference that two passes of
+/// (1/4, 1/2, 1/4) along the curve take out, which is the zigzag; a smooth curve's curvature
+/// stays in the target, and with it what makes the two sides meet without a crease.
+void exempt_curve_jitter(const DiffusionSystem& system, const TriangleSurface& surface,
+  Eigen::MatrixXd& target)
+{
+  const int nv = static_cast<int>(surface.points.size());
+  const std::vector<int>& unknown = system.unknown;
+  const Eigen::SparseMatrix<double, Eigen::RowMajor>& L = system.stiffness;
+  // D: each fixed vertex's second difference along its fixed neighbours (the curve's own).
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(nv, 3);
+  std::vector<std::vector<int>> along(nv);
+  for (int v = 0; v < nv; ++v)
+  {
+    if (unknown[v] >= 0)
+    {
+      continue;
+    }
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(L, v); it; ++it)
+    {
+      const int k = static_cast<int>(it.col());
+      if (k != v && unknown[k] < 0)
+      {
+        D.row(v) += it.value() * (surface.points[k] - surface.points[v]).transpose();
+        along[v].push_back(k);
+      }
+    }
+  }
+  // Its smooth part, where a vertex has two curve neighbours (not at crossings).
+  Eigen::MatrixXd smooth = D;
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    Eigen::MatrixXd next = smooth;
+    for (int v = 0; v < nv; ++v)
+    {
+      if (unknown[v] < 0 && along[v].size() == 2)
+      {
+        next.row(v) = 0.5 * smooth.row(v) + 0.25 * (smooth.row(along[v][0]) + smooth.row(along[v][1]));
+      }
+    }
+    smooth.swap(next);
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    if (unknown[v] < 0)
+    {
+      target.row(v) -= D.row(v) - smooth.row(v);
+    }
+  }
+}
+
 /// Mf + t Lf M^-1 Lf^T (Lf: L's rows of the free vertices, `unknown` numbering them), row by
 /// row in parallel: entry (i, j) is the sum over the neighbours k of i, in increasing order, of
 /// (L_ik L_kj) / m_k. L is symmetric bit for bit, so each product is the same for (i, j) and
@@ -412,9 +469,10 @@ void build_free_system(const TriangleSurface& surface,
   Eigen::MatrixXd rhs(n, 3);
   Eigen::MatrixXd guess(n, 3);
   // With a curvature target b the step minimises |L x - b|^2_{M^-1} instead of |L x|^2_{M^-1}.
-  const Eigen::MatrixXd target = system.curvatureTarget.rows() == nv
+  Eigen::MatrixXd target = system.curvatureTarget.rows() == nv
     ? Eigen::MatrixXd(system.fixedLaplacian - system.curvatureTarget)
     : system.fixedLaplacian;
+  exempt_curve_jitter(system, surface, target);
   const Eigen::MatrixXd pull = system.stiffness * (inverseMass.asDiagonal() * target); // L M^-1 b
   for (int v = 0; v < nv; ++v)
   {

@@ -17,7 +17,9 @@
 // with frozen curve vertices can do. Towards Delta x = 0 that is not enough: a minimal surface
 // (zero energy) sags between two curves and meets itself at an angle on them; with a smoothed
 // curvature target (curvatureSmoothing) the step fits Delta x to the surface's own mean
-// curvature normal instead, and the curvature carries across the curve.
+// curvature normal instead, and the curvature carries across the curve. A jittered curve's
+// own zigzag is left out of the fixed vertices' targets (only its smooth part is the surface's
+// to balance): the steps bent the surface beside it into fins.
 // Kernel header: no VTK, no CGAL (Eigen's conjugate gradients).
 #ifndef tcr_surface_diffusion_flow_h
 #define tcr_surface_diffusion_flow_h

@@ -243,6 +243,7 @@ TEST(Reconstruction, JitteredCurvesOnObliquePlanesReconstructAtTheirGenus)
   // running along the line just off it: it is now rerouted); in the others the repairs left
   // a vertex touching a line, or laid a segment along one, and a cell saw an inside point
   // bounded by none of its loops ("exploration: cell N: no tiling set of contour topologies").
+  // The surfaces are valid; how near the truth is the fairing's part.
   struct Noise
   {
     double sigma;
@@ -262,6 +263,16 @@ TEST(Reconstruction, JitteredCurvesOnObliquePlanesReconstructAtTheirGenus)
     tcr::reconstruct(set, options, tcr::IntensitySampler(), r);
     expect_valid(r, 1);
     EXPECT_GT(r.validation.warnings(), 0);
+    // Near the shape the curves were cut from: the fairing bent the surface beside jagged
+    // curves into fins and pillows, 1.8-3.2 mm from the truth on average (1.3-2.3 % of the
+    // 141 mm diagonal); 1.0-1.8 mm now, 0.3 mm on the clean curves.
+    const tcr::ImplicitShape truth = tcr::make_shape("torus");
+    double sum = 0.0;
+    for (const Eigen::Vector3d& p : r.surface.surface.points)
+    {
+      sum += std::abs(truth.f(p));
+    }
+    EXPECT_LT(sum / r.surface.surface.points.size(), 0.0135 * truth.bounds.diagonal());
   }
 }
 
