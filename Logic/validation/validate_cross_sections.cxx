@@ -872,6 +872,72 @@ struct Edit
   SnapWay way;
 };
 
+// Whether x is on `plane`'s positive side as the arrangement's side rule counts it (within eps
+// of the plane: positive).
+bool positive_side(const Plane& plane, const Eigen::Vector3d& x, double eps)
+{
+  return (x - plane.origin).dot(plane.normal) >= -eps;
+}
+
+// Whether the vertices `ids` of `pts` and the point q lie on one side of every plane but
+// `own` and `other`: a repair that keeps them so changes no crossing of those planes' lines.
+bool one_side_of_other_planes(const CrossSectionSet& set, const std::vector<Eigen::Vector3d>& pts,
+  const std::vector<int>& ids, const Eigen::Vector3d& q, int own, int other, double eps)
+{
+  for (int c = 0; c < static_cast<int>(set.planes.size()); ++c)
+  {
+    if (c == own || c == other)
+    {
+      continue;
+    }
+    const bool side = positive_side(set.planes[c], q, eps);
+    for (const int v : ids)
+    {
+      if (positive_side(set.planes[c], pts[v], eps) != side)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// `v` without its flagged entries, with `q` put in right after entry `after` when after >= 0.
+template <class T>
+void remove_flagged(std::vector<T>& v, const std::vector<char>& flagged, int after = -1, const T& q = T())
+{
+  std::vector<T> kept;
+  for (std::size_t i = 0; i < v.size(); ++i)
+  {
+    if (!flagged[i])
+    {
+      kept.push_back(v[i]);
+    }
+    if (static_cast<int>(i) == after)
+    {
+      kept.push_back(q);
+    }
+  }
+  v = std::move(kept);
+}
+
+// The curves of `curve`'s plane projected into it; `k` gets `curve`'s index among them.
+std::vector<std::vector<Eigen::Vector2d>> plane_polygons(const CrossSectionSet& set, int curve, int& k)
+{
+  const int planeIndex = set.curves[curve].plane;
+  std::vector<std::vector<Eigen::Vector2d>> polygons;
+  k = -1;
+  for (int c = 0; c < static_cast<int>(set.curves.size()); ++c)
+  {
+    if (set.curves[c].plane == planeIndex)
+    {
+      k = c == curve ? static_cast<int>(polygons.size()) : k;
+      polygons.push_back(project_to_plane(set.planes[planeIndex], set.curves[c].points));
+    }
+  }
+  return polygons;
+}
+
 // Whether moving vertex v of `curve` onto q (a point of the line where its plane meets
 // `otherPlane`) keeps the crossings of every line as they are. A vertex with both neighbours
 // on the other side of `otherPlane` is a poke of one vertex: on the line it counts as positive,
@@ -885,28 +951,15 @@ bool snap_move_keeps_sides(const CrossSectionSet& set, int curve, int v, const E
 {
   const std::vector<Eigen::Vector3d>& pts = set.curves[curve].points;
   const int n = static_cast<int>(pts.size());
-  const auto height = [&](int plane, const Eigen::Vector3d& x) {
-    return (x - set.planes[plane].origin).dot(set.planes[plane].normal);
-  };
-  const bool side = height(otherPlane, pts[v]) >= -eps;
-  if (side != (height(otherPlane, pts[(v + 1) % n]) >= -eps) &&
-    side != (height(otherPlane, pts[(v + n - 1) % n]) >= -eps))
+  const Plane& other = set.planes[otherPlane];
+  const bool side = positive_side(other, pts[v], eps);
+  if (side != positive_side(other, pts[(v + 1) % n], eps) &&
+    side != positive_side(other, pts[(v + n - 1) % n], eps))
   {
     return false;
   }
-  if (!fallback)
-  {
-    return true;
-  }
-  const int own = set.curves[curve].plane;
-  for (int c = 0; c < static_cast<int>(set.planes.size()); ++c)
-  {
-    if (c != own && c != otherPlane && (height(c, pts[v]) >= -eps) != (height(c, q) >= -eps))
-    {
-      return false;
-    }
-  }
-  return true;
+  return !fallback ||
+    one_side_of_other_planes(set, pts, { v }, q, set.curves[curve].plane, otherPlane, eps);
 }
 
 // The vertex of the crossing's curve that snapping q in `mode` moves onto q, or -1 when q is put
@@ -951,16 +1004,15 @@ bool reroute_ends(const CrossSectionSet& set, const std::vector<char>& pin, cons
   {
     return false;
   }
-  const auto height = [&](int plane, const Eigen::Vector3d& x) {
-    return (x - set.planes[plane].origin).dot(set.planes[plane].normal);
-  };
+  const Plane& other = set.planes[otherPlane];
+  const auto height = [&](const Eigen::Vector3d& x) { return (x - other.origin).dot(other.normal); };
   const int i0 = e.segment, i1 = (e.segment + 1) % n;
   a = (i0 - e.way.before + n) % n;
   b = (i1 + e.way.after) % n;
-  const bool sideA = height(otherPlane, pts[i0]) >= -eps;
-  const bool sideB = height(otherPlane, pts[i1]) >= -eps;
-  if (sideA == sideB || (height(otherPlane, pts[a]) >= -eps) != sideA ||
-    (height(otherPlane, pts[b]) >= -eps) != sideB)
+  const bool sideA = positive_side(other, pts[i0], eps);
+  const bool sideB = positive_side(other, pts[i1], eps);
+  if (sideA == sideB || positive_side(other, pts[a], eps) != sideA ||
+    positive_side(other, pts[b], eps) != sideB)
   {
     return false;
   }
@@ -971,7 +1023,7 @@ bool reroute_ends(const CrossSectionSet& set, const std::vector<char>& pin, cons
     const int v = (i0 - s + n) % n;
     removed[v] = 1;
     path.push_back(v);
-    if (pin[v] || std::abs(height(otherPlane, pts[v])) > depth || (height(otherPlane, pts[v]) >= -eps) != sideA)
+    if (pin[v] || std::abs(height(pts[v])) > depth || positive_side(other, pts[v], eps) != sideA)
     {
       return false;
     }
@@ -981,28 +1033,12 @@ bool reroute_ends(const CrossSectionSet& set, const std::vector<char>& pin, cons
     const int v = (i1 + s) % n;
     removed[v] = 1;
     path.push_back(v);
-    if (pin[v] || std::abs(height(otherPlane, pts[v])) > depth || (height(otherPlane, pts[v]) >= -eps) != sideB)
+    if (pin[v] || std::abs(height(pts[v])) > depth || positive_side(other, pts[v], eps) != sideB)
     {
       return false;
     }
   }
-  const int own = set.curves[e.curve].plane;
-  for (int c = 0; c < static_cast<int>(set.planes.size()); ++c)
-  {
-    if (c == own || c == otherPlane)
-    {
-      continue;
-    }
-    const bool side = height(c, e.q) >= -eps;
-    for (const int v : path)
-    {
-      if ((height(c, pts[v]) >= -eps) != side)
-      {
-        return false;
-      }
-    }
-  }
-  return true;
+  return one_side_of_other_planes(set, pts, path, e.q, set.curves[e.curve].plane, otherPlane, eps);
 }
 
 // Applies a crossing snap to a curve (met on this line by `otherPlane`): moves a nearby unpinned
@@ -1027,28 +1063,10 @@ bool apply_snap(CrossSectionSet& set, std::vector<std::vector<char>>& pinned,
   if (e.way.mode == SnapMode::Reroute &&
     reroute_ends(set, pin, e, otherPlane, depth, eps, a, b, removed))
   {
-    std::vector<Eigen::Vector3d> keptPoints;
-    std::vector<char> keptPins;
-    std::vector<int> keptOrigin;
-    for (int v = 0; v < n; ++v)
-    {
-      if (!removed[v])
-      {
-        keptPoints.push_back(pts[v]);
-        keptPins.push_back(pin[v]);
-        keptOrigin.push_back(origin[v]);
-      }
-      if (v == a)
-      {
-        keptPoints.push_back(e.q);
-        keptPins.push_back(1);
-        keptOrigin.push_back(-1);
-      }
-    }
+    remove_flagged(pts, removed, a, e.q);
+    remove_flagged(pin, removed, a, char(1));
+    remove_flagged(origin, removed, a, -1);
     report.verticesRemoved += e.way.before + e.way.after;
-    pts = std::move(keptPoints);
-    pin = std::move(keptPins);
-    origin = std::move(keptOrigin);
     return true;
   }
   const int v = snap_moved_vertex(set, pin, e.curve, e.segment, e.along, e.q, snapRadius,
@@ -1424,27 +1442,15 @@ bool move_pokes_back(CrossSectionSet& set, std::vector<std::vector<char>>& pinne
     {
       continue;
     }
-    std::vector<Eigen::Vector3d>& pts = set.curves[c.curve].points;
-    std::vector<char>& pin = pinned[c.curve];
-    std::vector<Eigen::Vector3d> keptPoints;
-    std::vector<char> keptPins;
-    std::vector<int> index(pts.size(), -1); // old vertex -> new
-    for (std::size_t v = 0; v < pts.size(); ++v)
-    {
-      if (!c.drop[v])
-      {
-        index[v] = static_cast<int>(keptPoints.size());
-        keptPoints.push_back(pts[v]);
-        keptPins.push_back(pin[v]);
-      }
-    }
-    pts = std::move(keptPoints);
-    pin = std::move(keptPins);
+    remove_flagged(set.curves[c.curve].points, c.drop);
+    remove_flagged(pinned[c.curve], c.drop);
     for (Poke& poke : dropped)
     {
       if (poke.curve == c.curve)
       {
-        poke = { poke.curve, index[poke.from], 0 }; // the segment joining its neighbours
+        // The segment joining its neighbours: `from` is kept, after the kept vertices before it.
+        const int from = static_cast<int>(std::count(c.drop.begin(), c.drop.begin() + poke.from, 0));
+        poke = { poke.curve, from, 0 };
       }
     }
   }
@@ -1494,18 +1500,11 @@ int lift_touching_vertices(CrossSectionSet& set, std::vector<std::vector<char>>&
   };
   // Nor make its curve meet itself or another (a jagged curve: 0.3 mm of jitter on a torus).
   const auto lift_keeps_curves_apart = [&](std::size_t curve, int v, const Eigen::Vector3d& to) {
-    const int A = set.curves[curve].plane;
-    std::vector<std::vector<Eigen::Vector2d>> polygons;
     int k = -1;
-    for (std::size_t c = 0; c < set.curves.size(); ++c)
-    {
-      if (set.curves[c].plane == A)
-      {
-        k = c == curve ? static_cast<int>(polygons.size()) : k;
-        polygons.push_back(project_to_plane(set.planes[A], set.curves[c].points));
-      }
-    }
-    return move_keeps_curves_apart(polygons, k, v, project_to_plane(set.planes[A], { to })[0], eps);
+    const std::vector<std::vector<Eigen::Vector2d>> polygons =
+      plane_polygons(set, static_cast<int>(curve), k);
+    const Plane& plane = set.planes[set.curves[curve].plane];
+    return move_keeps_curves_apart(polygons, k, v, project_to_plane(plane, { to })[0], eps);
   };
   int moved = 0;
   const int planes = static_cast<int>(set.planes.size());
@@ -1577,14 +1576,8 @@ int lift_touching_vertices(CrossSectionSet& set, std::vector<std::vector<char>>&
         // positive side, are then joined off the line.
         const double t = std::clamp((pts[v] - prev).dot(next - prev) / std::max((next - prev).squaredNorm(), 1e-300), 0.0, 1.0);
         const Eigen::Vector3d onChord = prev + t * (next - prev);
-        bool sidesAgree = true;
-        for (int C = 0; C < planes && sidesAgree; ++C)
-        {
-          const auto side = [&](const Eigen::Vector3d& x) {
-            return (x - set.planes[C].origin).dot(set.planes[C].normal) >= -eps;
-          };
-          sidesAgree = C == A || C == B || (side(prev) == side(pts[v]) && side(next) == side(pts[v]));
-        }
+        const bool sidesAgree = one_side_of_other_planes(
+          set, pts, { (v + count - 1) % count, (v + 1) % count }, pts[v], A, B, eps);
         if (sidesAgree && (onChord - pts[v]).norm() <= depth &&
           lift_keeps_curves_apart(c, v, onChord))
         {
@@ -1949,19 +1942,8 @@ bool snap_keeps_curves_apart(const CrossSectionSet& set,
 {
   const int planeIndex = set.curves[e.curve].plane;
   const Plane& plane = set.planes[planeIndex];
-  std::vector<std::vector<Eigen::Vector2d>> polygons;
   int k = -1;
-  for (int c = 0; c < static_cast<int>(set.curves.size()); ++c)
-  {
-    if (set.curves[c].plane == planeIndex)
-    {
-      if (c == e.curve)
-      {
-        k = static_cast<int>(polygons.size());
-      }
-      polygons.push_back(project_to_plane(plane, set.curves[c].points));
-    }
-  }
+  std::vector<std::vector<Eigen::Vector2d>> polygons = plane_polygons(set, e.curve, k);
   std::vector<Eigen::Vector2d>& own = polygons[k];
   const int n = static_cast<int>(own.size());
   const Eigen::Vector2d q2 = project_to_plane(plane, { e.q })[0];
@@ -1974,9 +1956,9 @@ bool snap_keeps_curves_apart(const CrossSectionSet& set,
   {
     return true; // q is the curve's already: apply_snap leaves it
   }
+  const Plane& other = set.planes[otherPlane];
   const auto on_line = [&](int v) {
-    return std::abs((pts[v] - set.planes[otherPlane].origin).dot(set.planes[otherPlane].normal)) <=
-      100.0 * eps;
+    return std::abs((pts[v] - other.origin).dot(other.normal)) <= 100.0 * eps;
   };
   if (e.way.mode == SnapMode::Reroute)
   {
@@ -1987,21 +1969,9 @@ bool snap_keeps_curves_apart(const CrossSectionSet& set,
     {
       return false;
     }
-    std::vector<Eigen::Vector2d> rerouted;
-    int at = -1;
-    for (int v = 0; v < n; ++v)
-    {
-      if (!removed[v])
-      {
-        rerouted.push_back(own[v]);
-      }
-      if (v == a)
-      {
-        at = static_cast<int>(rerouted.size());
-        rerouted.push_back(q2);
-      }
-    }
-    own = std::move(rerouted);
+    // q goes in after a, which follows the kept vertices before it.
+    const int at = static_cast<int>(std::count(removed.begin(), removed.begin() + a, 0)) + 1;
+    remove_flagged(own, removed, a, q2);
     return move_keeps_curves_apart(polygons, k, at, q2, eps);
   }
   const int v = snap_moved_vertex(set, pinned[e.curve], e.curve, e.segment, e.along, e.q,
@@ -2018,11 +1988,10 @@ bool snap_keeps_curves_apart(const CrossSectionSet& set,
   // Nor, put in, cross another plane's line the segment does not (near where three planes meet).
   for (int c = 0; c < static_cast<int>(set.planes.size()); ++c)
   {
-    const auto side = [&](const Eigen::Vector3d& x) {
-      return (x - set.planes[c].origin).dot(set.planes[c].normal) >= -eps;
-    };
-    const bool s0 = side(pts[e.segment]);
-    if (c != planeIndex && c != otherPlane && s0 == side(pts[(e.segment + 1) % n]) && side(e.q) != s0)
+    const Plane& p = set.planes[c];
+    const bool s0 = positive_side(p, pts[e.segment], eps);
+    if (c != planeIndex && c != otherPlane && s0 == positive_side(p, pts[(e.segment + 1) % n], eps) &&
+      positive_side(p, e.q, eps) != s0)
     {
       return false;
     }

@@ -47,6 +47,27 @@ void add_curve(CrossSectionSet& s, int plane, std::vector<Eigen::Vector3d> pts)
   s.curves.push_back(std::move(c));
 }
 
+// Planes z = 0 (plane 0) and x = 0 (plane 1), which cross along the y axis.
+CrossSectionSet axis_planes()
+{
+  CrossSectionSet s;
+  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
+  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX());
+  return s;
+}
+
+// Whether the arrangement of `s` builds, with its error when it does not.
+::testing::AssertionResult arranges(const CrossSectionSet& s)
+{
+  tcr::Arrangement arrangement;
+  std::string error;
+  if (tcr::build_arrangement(s, tcr::ArrangementOptions(), arrangement, error))
+  {
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure() << error;
+}
+
 bool has(const tcr::ValidationReport& r, const std::string& code, Severity s)
 {
   for (const tcr::Finding& f : r.findings)
@@ -638,9 +659,7 @@ TEST(ValidateCrossSections, ASliverPokeAcrossACrossingLineIsMovedBack)
   EXPECT_LT(s.curves[0].points[3].x(), 0.0) << "the poke is back on its neighbours' side";
   EXPECT_GT(s.curves[0].points[3].x(), -0.01) << "by a small move";
   EXPECT_EQ(r.verticesMoved, 1);
-  tcr::Arrangement arrangement;
-  std::string error;
-  EXPECT_TRUE(tcr::build_arrangement(s, tcr::ArrangementOptions(), arrangement, error)) << error;
+  EXPECT_TRUE(arranges(s));
 }
 
 namespace
@@ -665,9 +684,7 @@ TEST(ValidateCrossSections, AShallowPokeLongerThanTheSnapRadiusIsMovedBack)
   // A curve grazing another plane's line at a small angle crosses it over a stretch many times
   // its depth: here 0.23 along the line (28 snap radii of this set) and 0.004 deep (half of
   // one), where plane x = 0's curve stays away from the line. Noise, not a disagreement.
-  CrossSectionSet s;
-  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
-  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX());
+  CrossSectionSet s = axis_planes();
   add_grazing_curve(s);
   add_curve(s, 1, circle(Eigen::Vector3d(0, 5, 3), Eigen::Vector3d::UnitY(),
     Eigen::Vector3d::UnitZ(), 1.0, 32));
@@ -694,9 +711,7 @@ TEST(ValidateCrossSections, PokesOnBothPlanesAreMovedBackTogether)
   // Noise on both planes: plane z = 0's curve grazes the y axis near y = 0, plane x = 0's near
   // y = 3, each where the other plane has nothing. Either plane's pokes alone leave the two
   // planes disagreeing; both together make them agree (no crossing at all).
-  CrossSectionSet s;
-  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
-  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX());
+  CrossSectionSet s = axis_planes();
   add_grazing_curve(s);
   add_curve(s, 1, { { 0, 2.7, 0.05 }, { 0, 2.9, -0.004 }, { 0, 3.1, -0.004 }, { 0, 3.3, 0.05 },
                     { 0, 4, 1 }, { 0, 3, 2 }, { 0, 2, 1 } });
@@ -713,9 +728,7 @@ TEST(ValidateCrossSections, PokesOnBothPlanesAreMovedBackTogether)
   EXPECT_LT(s.curves[0].points[3].x(), 0.0);
   EXPECT_GE(s.curves[1].points[1].z(), 0.0) << "back on its neighbours' (positive) side";
   EXPECT_GE(s.curves[1].points[2].z(), 0.0);
-  tcr::Arrangement arrangement;
-  std::string error;
-  EXPECT_TRUE(tcr::build_arrangement(s, tcr::ArrangementOptions(), arrangement, error)) << error;
+  EXPECT_TRUE(arranges(s));
 }
 
 TEST(ValidateCrossSections, OfThreeCrossingsCloseTogetherThePokeIsThePairTheOtherPlaneLeaves)
@@ -725,9 +738,7 @@ TEST(ValidateCrossSections, OfThreeCrossingsCloseTogetherThePokeIsThePairTheOthe
   // x = 0's curve crosses it once there, at y = -1.2. Only dropping the second pair makes the
   // planes agree; pairing the crossings in order from the start (the first two) left them
   // apart, and the set was refused.
-  CrossSectionSet s;
-  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
-  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX());
+  CrossSectionSet s = axis_planes();
   add_curve(s, 0, { { -2, -1.6, 0 }, { -0.05, -1.6, 0 }, { 0.003, -1.2, 0 }, { -0.003, -0.995, 0 },
                     { 0.003, -0.9, 0 }, { 1, -0.5, 0 }, { 1, 1.2, 0 }, { -2, 0.8, 0 } });
   const double top = 1.2 - 0.4 / 3.0; // where plane z = 0's curve crosses the axis above
@@ -750,9 +761,7 @@ TEST(ValidateCrossSections, OfThreeCrossingsCloseTogetherThePokeIsThePairTheOthe
   EXPECT_NEAR(shared_below(s.curves[0]), -1.211, 0.01);
   EXPECT_EQ(shared_below(s.curves[0]), shared_below(s.curves[1]));
   EXPECT_GE(s.curves[0].points[3].x(), 0.0) << "the middle vertex moved back across the line";
-  tcr::Arrangement arrangement;
-  std::string error;
-  EXPECT_TRUE(tcr::build_arrangement(s, tcr::ArrangementOptions(), arrangement, error)) << error;
+  EXPECT_TRUE(arranges(s));
 }
 
 TEST(ValidateCrossSections, ACurveRunningAlongTheLineIsReroutedThroughTheSharedCrossing)
@@ -765,9 +774,7 @@ TEST(ValidateCrossSections, ACurveRunningAlongTheLineIsReroutedThroughTheSharedC
   // the set was refused ("intersects itself ... after the crossing points were snapped").
   // Rerouting a curve through the shared point, without the vertices next to the line it
   // passes under, keeps both simple.
-  CrossSectionSet s;
-  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
-  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX());
+  CrossSectionSet s = axis_planes();
   add_curve(s, 0, { { -0.45, -1.84, 0 }, { 0.0128, -2.66, 0 }, { 0.0011, -2.75, 0 },
                     { 0.0375, -3.59, 0 }, { 0.058, -3.97, 0 }, { 0.229, -3.82, 0 },
                     { 0.69, -4.30, 0 }, { 30, -5, 0 }, { 30, 3, 0 }, { -0.5, 2, 0 }, { -1, 0, 0 } });
@@ -790,9 +797,7 @@ TEST(ValidateCrossSections, ACurveRunningAlongTheLineIsReroutedThroughTheSharedC
     }
   }
   EXPECT_EQ(shared, 1);
-  tcr::Arrangement arrangement;
-  std::string error;
-  EXPECT_TRUE(tcr::build_arrangement(s, tcr::ArrangementOptions(), arrangement, error)) << error;
+  EXPECT_TRUE(arranges(s));
 }
 
 TEST(ValidateCrossSections, SnappingLaysNoSegmentAlongTheLine)
@@ -804,9 +809,7 @@ TEST(ValidateCrossSections, SnappingLaysNoSegmentAlongTheLine)
   // segment along the line, which the face triangulation cannot tell from the edge between
   // faces (jittered tori: "no tiling set of contour topologies"). The vertex stays where it
   // is and both points go into the segments beside it.
-  CrossSectionSet s;
-  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
-  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX());
+  CrossSectionSet s = axis_planes();
   add_curve(s, 0, { { -2, 0, 0 }, { -0.5, 0.9, 0 }, { 0.002, 1.0, 0 }, { -0.5, 1.1, 0 }, { -2, 2, 0 } });
   add_curve(s, 1, { { 0, 0.9995, -1 }, { 0, 1.0005, -1 }, { 0, 1.0005, 1 }, { 0, 0.9995, 1 } });
   s.labelsExplicit = true;
@@ -822,9 +825,7 @@ TEST(ValidateCrossSections, SnappingLaysNoSegmentAlongTheLine)
       << "segment " << i << " lies along the line";
   }
   EXPECT_EQ(onLine, 2);
-  tcr::Arrangement arrangement;
-  std::string error;
-  EXPECT_TRUE(tcr::build_arrangement(s, tcr::ArrangementOptions(), arrangement, error)) << error;
+  EXPECT_TRUE(arranges(s));
 }
 
 TEST(ValidateCrossSections, NoisyCurvesOfCrossingPlanesAreRepairedNotRefused)
