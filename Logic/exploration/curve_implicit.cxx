@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 namespace tcr
@@ -205,87 +206,165 @@ std::vector<double> sample_offsets(
   return offsets;
 }
 
-// Solves for the weights and the linear part c0 + c . x interpolating `values` at `centres`.
-bool solve_interpolation(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& values,
-  std::vector<double>& weights, Eigen::Vector4d& linear)
+// How much of F's slope each sample's offset points should ask for along its in-plane normal
+// n: cos of the angle at which the surface crosses the plane. A curve gives only n, the
+// direction of the surface normal within the plane; an oblique plane cuts the surface at an
+// angle the plane cannot show (on 8 oblique planes through a torus, n is 21 degrees off the
+// true normal on average), and F(p +- d n) = +-d asks for a slope of 1 along n where a signed
+// distance has cos. The previous fit, shaped by the neighbouring sections, gives the tangent
+// of that angle: its slope across the plane (normal N) over its slope along n, both over the
+// offset. Averaged over two samples each way along the curve (on a jittered curve the
+// neighbours' estimates scatter) and capped at maximumTilt.
+//
+// The offset points stay on the plane and only their values change. Tilting the points
+// themselves (p +- d (n cos + N sin)) is the more literal reading, but those points off the
+// plane made the fit overshoot on jittered curves: a sphere's three circles, jittered by a
+// fifth of their vertex spacing, came out 4 % too large between the cuts, against 0.8 % for
+// in-plane normals and 0.2 % for these values.
+std::vector<double> tilt_factors(const CurveImplicit& implicit, const CrossSectionSet& set,
+  const std::vector<CurveSample>& samples, const std::vector<double>& offsets, double maximumTilt)
 {
-  const int m = static_cast<int>(centres.size());
-  // A w + P c = v with P^T w = 0. r^3 is conditionally positive definite of order 2, so on the
-  // null space of P^T (w = Z y, Q = [Q1 Z] from the QR of P) the system is positive definite:
-  // one Cholesky factorisation of Z^T A Z, half the work of an LU of the whole saddle system.
-  // The linear part over the directions the centres span: curves on one plane leave the
-  // normal's coefficient undetermined (F is then even across the plane).
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& c : centres)
+  const double cap = std::tan(maximumTilt * 3.14159265358979323846 / 180.0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> slope(samples.size(), nan);
+  std::vector<std::vector<std::size_t>> byCurve(set.curves.size());
+  for (std::size_t i = 0; i < samples.size(); ++i)
   {
-    mean += c / m;
-  }
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const Eigen::Vector3d& c : centres)
-  {
-    covariance += (c - mean) * (c - mean).transpose() / m;
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> spread(covariance);
-  std::vector<Eigen::Vector3d> directions;
-  for (int a = 2; a >= 0; --a)
-  {
-    if (spread.eigenvalues()[a] > 1e-10 * std::max(1e-300, spread.eigenvalues()[2]))
+    const CurveSample& s = samples[i];
+    const Eigen::Vector3d& N = set.planes[s.plane].normal;
+    const double d = offsets[i];
+    const double along = implicit.value(s.point + d * s.normal) - implicit.value(s.point - d * s.normal);
+    const double across = implicit.value(s.point + d * N) - implicit.value(s.point - d * N);
+    if (d > 0.0 && along > 0.0 && std::isfinite(across))
     {
-      directions.push_back(spread.eigenvectors().col(a));
+      slope[i] = across / along;
+    }
+    byCurve[s.curve].push_back(i); // in arc order
+  }
+  std::vector<double> factors(samples.size(), 1.0);
+  for (const std::vector<std::size_t>& ids : byCurve)
+  {
+    const int m = static_cast<int>(ids.size());
+    for (int k = 0; k < m; ++k)
+    {
+      if (std::isnan(slope[ids[k]]))
+      {
+        continue;
+      }
+      double sum = 0.0;
+      int count = 0;
+      for (int j = -std::min(2, m / 2); j <= std::min(2, (m - 1) / 2); ++j)
+      {
+        const double v = slope[ids[(k + j + m) % m]];
+        if (!std::isnan(v))
+        {
+          sum += v;
+          ++count;
+        }
+      }
+      const double t = std::min(std::abs(sum / count), cap);
+      factors[ids[k]] = 1.0 / std::sqrt(1.0 + t * t);
     }
   }
-  const int q = 1 + static_cast<int>(directions.size());
-  Eigen::MatrixXd A(m, m);
-  Eigen::MatrixXd P(m, q);
-  Eigen::VectorXd v(m);
-  for (int k = 0; k < m; ++k)
-  {
-    A(k, k) = 0.0;
-    for (int l = 0; l < k; ++l)
-    {
-      A(k, l) = A(l, k) = cubed_distance(centres[k], centres[l]);
-    }
-    P(k, 0) = 1.0;
-    for (int j = 1; j < q; ++j)
-    {
-      P(k, j) = directions[j - 1].dot(centres[k] - mean);
-    }
-    v[k] = values[k];
-  }
-  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(P);
-  Eigen::MatrixXd QtAQ = A; // q reflections from each side, not a dense product
-  QtAQ.applyOnTheLeft(qr.householderQ().adjoint());
-  QtAQ.applyOnTheRight(qr.householderQ());
-  Eigen::VectorXd Qtv = v;
-  Qtv.applyOnTheLeft(qr.householderQ().adjoint());
-  const Eigen::LLT<Eigen::MatrixXd> llt(QtAQ.bottomRightCorner(m - q, m - q));
-  if (llt.info() != Eigen::Success)
-  {
-    return false;
-  }
-  Eigen::VectorXd y = Eigen::VectorXd::Zero(m);
-  y.tail(m - q) = llt.solve(Qtv.tail(m - q));
-  Eigen::VectorXd w = y;
-  w.applyOnTheLeft(qr.householderQ());
-  Eigen::VectorXd rest = v - A * w;
-  rest.applyOnTheLeft(qr.householderQ().adjoint());
-  const Eigen::VectorXd polynomial =
-    qr.matrixQR().topLeftCorner(q, q).triangularView<Eigen::Upper>().solve(rest.head(q));
-  const double residual = (A * w + P * polynomial - v).norm();
-  if (!w.allFinite() || !polynomial.allFinite() || !(residual <= 1e-6 * std::max(1.0, v.norm())))
-  {
-    return false;
-  }
-  // Back to c0 + c . x.
-  Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
-  for (int j = 1; j < q; ++j)
-  {
-    gradient += polynomial[j] * directions[j - 1];
-  }
-  linear << polynomial[0] - gradient.dot(mean), gradient;
-  weights.assign(w.data(), w.data() + m);
-  return true;
+  return factors;
 }
+
+// The interpolation system of the centres, factored once: the refits change only the values.
+// A w + P c = v with P^T w = 0. r^3 is conditionally positive definite of order 2, so on the
+// null space of P^T (w = Z y, Q = [Q1 Z] from the QR of P) the system is positive definite:
+// one Cholesky factorisation of Z^T A Z, half the work of an LU of the whole saddle system.
+// The linear part over the directions the centres span: curves on one plane leave the
+// normal's coefficient undetermined (F is then even across the plane).
+class InterpolationSystem
+{
+public:
+  // False when Z^T A Z is not positive definite (centres coincide).
+  bool factor(const std::vector<Eigen::Vector3d>& centres)
+  {
+    const int m = static_cast<int>(centres.size());
+    mean_ = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& c : centres)
+    {
+      mean_ += c / m;
+    }
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for (const Eigen::Vector3d& c : centres)
+    {
+      covariance += (c - mean_) * (c - mean_).transpose() / m;
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> spread(covariance);
+    directions_.clear();
+    for (int a = 2; a >= 0; --a)
+    {
+      if (spread.eigenvalues()[a] > 1e-10 * std::max(1e-300, spread.eigenvalues()[2]))
+      {
+        directions_.push_back(spread.eigenvectors().col(a));
+      }
+    }
+    q_ = 1 + static_cast<int>(directions_.size());
+    A_.resize(m, m);
+    P_.resize(m, q_);
+    for (int k = 0; k < m; ++k)
+    {
+      A_(k, k) = 0.0;
+      for (int l = 0; l < k; ++l)
+      {
+        A_(k, l) = A_(l, k) = cubed_distance(centres[k], centres[l]);
+      }
+      P_(k, 0) = 1.0;
+      for (int j = 1; j < q_; ++j)
+      {
+        P_(k, j) = directions_[j - 1].dot(centres[k] - mean_);
+      }
+    }
+    qr_.compute(P_);
+    Eigen::MatrixXd QtAQ = A_; // q reflections from each side, not a dense product
+    QtAQ.applyOnTheLeft(qr_.householderQ().adjoint());
+    QtAQ.applyOnTheRight(qr_.householderQ());
+    llt_.compute(QtAQ.bottomRightCorner(m - q_, m - q_));
+    return llt_.info() == Eigen::Success;
+  }
+
+  // The weights and the linear part c0 + c . x interpolating `values`; false when the solution
+  // is not finite or does not interpolate.
+  bool solve(const std::vector<double>& values, std::vector<double>& weights, Eigen::Vector4d& linear) const
+  {
+    const int m = static_cast<int>(A_.rows());
+    const Eigen::VectorXd v = Eigen::Map<const Eigen::VectorXd>(values.data(), m);
+    Eigen::VectorXd Qtv = v;
+    Qtv.applyOnTheLeft(qr_.householderQ().adjoint());
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(m);
+    y.tail(m - q_) = llt_.solve(Qtv.tail(m - q_));
+    Eigen::VectorXd w = y;
+    w.applyOnTheLeft(qr_.householderQ());
+    Eigen::VectorXd rest = v - A_ * w;
+    rest.applyOnTheLeft(qr_.householderQ().adjoint());
+    const Eigen::VectorXd polynomial =
+      qr_.matrixQR().topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solve(rest.head(q_));
+    const double residual = (A_ * w + P_ * polynomial - v).norm();
+    if (!w.allFinite() || !polynomial.allFinite() || !(residual <= 1e-6 * std::max(1.0, v.norm())))
+    {
+      return false;
+    }
+    // Back to c0 + c . x.
+    Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
+    for (int j = 1; j < q_; ++j)
+    {
+      gradient += polynomial[j] * directions_[j - 1];
+    }
+    linear << polynomial[0] - gradient.dot(mean_), gradient;
+    weights.assign(w.data(), w.data() + m);
+    return true;
+  }
+
+private:
+  Eigen::Vector3d mean_ = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> directions_;
+  int q_ = 1;
+  Eigen::MatrixXd A_, P_;
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr_;
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+};
 } // namespace
 
 double CurveImplicit::value(const Eigen::Vector3d& world) const
@@ -325,29 +404,57 @@ bool fit_curve_implicit(const CrossSectionSet& set, const CurveImplicitOptions& 
   implicit.scale = diagonal;
   implicit.shift = 0.5 * (bounds.min + bounds.max);
   implicit.curveSamples = n;
-  std::vector<double> values;
+  // Centres: each sample, then its two offset points (none where the offset is 0).
   for (int i = 0; i < n; ++i)
   {
     const Eigen::Vector3d x = (kept[i].point - implicit.shift) / diagonal;
     const double d = offsets[i] / diagonal;
     implicit.centres.push_back(x);
-    values.push_back(0.0);
     if (d > 0.0)
     {
       implicit.centres.push_back(x + d * kept[i].normal);
-      values.push_back(d);
       implicit.centres.push_back(x - d * kept[i].normal);
-      values.push_back(-d);
     }
   }
-  const int m = static_cast<int>(implicit.centres.size());
-  if (m < 4)
+  if (implicit.centres.size() < 4)
   {
     return fail("too few curve samples");
   }
-  if (!solve_interpolation(implicit.centres, values, implicit.weights, implicit.linear))
+  InterpolationSystem system;
+  if (!system.factor(implicit.centres))
   {
     return fail("the interpolation system is singular (curve samples coincide)");
+  }
+  std::vector<double> factors(n, 1.0);
+  for (int pass = 0; pass <= std::max(0, options.tiltPasses); ++pass)
+  {
+    if (pass > 0)
+    {
+      factors = tilt_factors(implicit, set, kept, offsets, options.maximumTilt);
+    }
+    std::vector<double> values;
+    for (int i = 0; i < n; ++i)
+    {
+      values.push_back(0.0);
+      if (offsets[i] > 0.0)
+      {
+        const double d = offsets[i] / diagonal;
+        values.push_back(d * factors[i]);
+        values.push_back(-d * factors[i]);
+      }
+    }
+    std::vector<double> weights;
+    Eigen::Vector4d linear;
+    if (!system.solve(values, weights, linear))
+    {
+      if (pass == 0)
+      {
+        return fail("the interpolation system is singular (curve samples coincide)");
+      }
+      break; // a refit that does not interpolate keeps the fit before it
+    }
+    implicit.weights.swap(weights);
+    implicit.linear = linear;
   }
   return true;
 }

@@ -13,7 +13,9 @@
 // Constraints per curve sample p with in-plane outward normal n (the curves' orientation):
 // F(p) = 0, F(p + d n) = d, F(p - d n) = -d, with d at most 0.4 of the distance to the nearest
 // other part of a curve on that plane (thin walls keep their two sides apart) and of the
-// curve's mean width (small islands keep their inside). Samples are spaced evenly by arc
+// curve's mean width (small islands keep their inside). Refits then scale the offset values by
+// cos of the angle at which the previous fit crosses the plane (the slope along n of a surface
+// that leaves an oblique plane at an angle its curve cannot show). Samples are spaced evenly by arc
 // length, at least a few per curve; a sample closer than a fraction of the spacing to a kept
 // one of a crossing plane (their curves meet on the common line) is dropped.
 #ifndef tcr_curve_implicit_h
@@ -41,6 +43,11 @@ struct CurveImplicitOptions
   int gridCells = 48;            // along the longest side of the sampled box
   double margin = 0.1;           // the box: the curves' bounds grown by this fraction of the diagonal
   double edgeWidth = 0.01;       // the intensity's logistic width, relative to the diagonal
+  // Refits asking each sample's offset points for the slope along its in-plane normal that
+  // the previous fit's crossing angle gives (0: a slope of 1, the in-plane reading), up to
+  // maximumTilt degrees off the plane.
+  int tiltPasses = 2;
+  double maximumTilt = 60.0;
 };
 
 /// F as centres, weights and the linear part, in coordinates scaled to the unit diagonal.

@@ -261,8 +261,8 @@ TEST(CurveImplicit, JaggedCurvesGiveTheShapeOfTheirMeanCurve)
   // The sphere's three circles at 256 vertices (0.2-0.25 apart) with every vertex moved in its
   // plane by up to 0.2 each way, as much as their spacing, as drawn or segmented curves wiggle:
   // a segment then points almost anywhere. The samples' normals come from the chord over half
-  // a sample spacing, so the zero set between the cuts stays on the sphere (within 2.1 % of
-  // its radius; 0.7 % without the jitter). With the segments' own normals F was negative 10
+  // a sample spacing, so the zero set between the cuts stays on the sphere (within 1.6 % of
+  // its radius, 2.1 % without the refits of the crossing angle; 0.2 % without the jitter). With the segments' own normals F was negative 10
   // radii out (an inside turned outwards).
   tcr::CrossSectionSet set;
   for (const double z : { -6.0, 0.0, 6.0 })
@@ -304,4 +304,55 @@ TEST(CurveImplicit, JaggedCurvesGiveTheShapeOfTheirMeanCurve)
   }
   std::printf("[figures] jagged sphere sections: zero set within %.4f of the radius\n", worst);
   EXPECT_LT(worst, 0.03);
+}
+
+namespace
+{
+// The mean |f| of the truth (about the distance to it) at F's zero set along 200 rays from the
+// centre of `shape` (a star-shaped solid), found by bisection between the centre and twice the
+// bounding box.
+double zero_set_distance(const tcr::ImplicitShape& shape, const tcr::CurveImplicit& F)
+{
+  const Eigen::Vector3d centre = 0.5 * (shape.bounds.min + shape.bounds.max);
+  const double reach = shape.bounds.diagonal();
+  double sum = 0.0;
+  const int rays = 200;
+  for (int i = 0; i < rays; ++i)
+  {
+    const double z = 1.0 - 2.0 * (i + 0.5) / rays, a = kPi * (3.0 - std::sqrt(5.0)) * i;
+    const double rho = std::sqrt(1.0 - z * z);
+    const Eigen::Vector3d d(rho * std::cos(a), rho * std::sin(a), z);
+    double lo = 0.0, hi = reach;
+    EXPECT_LT(F.value(centre), 0.0);
+    EXPECT_GT(F.value(centre + hi * d), 0.0);
+    for (int k = 0; k < 50; ++k)
+    {
+      const double mid = 0.5 * (lo + hi);
+      (F.value(centre + mid * d) < 0.0 ? lo : hi) = mid;
+    }
+    sum += std::abs(shape.f(centre + lo * d));
+  }
+  return sum / rays;
+}
+} // namespace
+
+TEST(CurveImplicit, RefitsAskForTheSlopeAtWhichTheSurfaceCrossesObliquePlanes)
+{
+  // A sphere on 8 oblique planes: each plane cuts the sphere at an angle its curve cannot show,
+  // and offset points asking for a slope of 1 along the in-plane normal overstate it by
+  // 1 / cos of that angle. The refits take the angle from the previous fit; their zero set lies
+  // closer to the sphere between the planes.
+  std::string error;
+  const tcr::ImplicitShape sphere = tcr::make_shape("sphere", &error);
+  const tcr::CrossSectionSet set = tcr_test::generated_sections("sphere", "oblique:8:1");
+  tcr::CurveImplicitOptions inPlaneOptions;
+  inPlaneOptions.tiltPasses = 0;
+  tcr::CurveImplicit inPlane, refitted;
+  ASSERT_TRUE(tcr::fit_curve_implicit(set, inPlaneOptions, inPlane, &error)) << error;
+  ASSERT_TRUE(tcr::fit_curve_implicit(set, tcr::CurveImplicitOptions(), refitted, &error)) << error;
+  const double before = zero_set_distance(sphere, inPlane);
+  const double after = zero_set_distance(sphere, refitted);
+  std::printf("[figures] sphere oblique:8:1 zero set from the sphere: %.4f in-plane, %.4f refitted "
+              "(diagonal %.1f)\n", before, after, set.bounds().diagonal());
+  EXPECT_LT(after, 0.7 * before);
 }
