@@ -95,6 +95,7 @@ int vtkTopologyConstrainedReconstruction::RequestData(
   options.priorBeta = this->ShapePriorBeta;
   options.beamWidth = this->BeamWidth;
   options.validation.crossingTolerance = this->CrossingTolerance;
+  options.validation.curveSmoothing = this->CurveSmoothing;
   options.exploration.triangulation.density = this->MeshDensity;
   options.exploration.triangulation.curveSimplification = this->CurveSimplification;
   options.extraction.blendInset = this->LevelInset;
@@ -152,6 +153,7 @@ void vtkTopologyConstrainedReconstruction::PrintSelf(ostream& os, vtkIndent inde
   os << indent << "Label: " << this->Label << "\n";
   os << indent << "Beta: " << this->Beta << "\n";
   os << indent << "ShapePriorBeta: " << this->ShapePriorBeta << "\n";
+  os << indent << "CurveSmoothing: " << this->CurveSmoothing << "\n";
   os << indent << "MeshDensity: " << this->MeshDensity << "\n";
   os << indent << "CurveSimplification: " << this->CurveSimplification << "\n";
   os << indent << "LevelInset: " << this->LevelInset << "\n";

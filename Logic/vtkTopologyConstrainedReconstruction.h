@@ -85,6 +85,15 @@ public:
   ///@}
 
   ///@{
+  /// Opt-in: each curve is smoothed in its plane by a Gaussian of this width along it, in the
+  /// curves' own units (e.g. mm), before the crossing lines are checked; for jittered or
+  /// staircase curves, whose zigzag the surface would otherwise follow. The surface then
+  /// interpolates the smoothed curves. Default 0: the curves as given.
+  vtkSetClampMacro(CurveSmoothing, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(CurveSmoothing, double);
+  ///@}
+
+  ///@{
   /// Face triangulation edge length relative to the curves' bounding-box diagonal; the cell
   /// meshes follow it. Smaller is finer and slower. Default 0.04.
   vtkSetClampMacro(MeshDensity, double, 1e-4, 0.5);
@@ -162,6 +171,7 @@ protected:
   int Label = 0;
   double Beta = 100.0;
   double ShapePriorBeta = 100.0;
+  double CurveSmoothing = 0.0;
   double MeshDensity = 0.04;
   double CurveSimplification = 0.1;
   double LevelInset = 0.25;

@@ -17,6 +17,7 @@ void vtkMRMLTopoReconParametersNode::WriteXML(ostream& of, int indent)
   vtkMRMLWriteXMLIntMacro(genus, Genus);
   vtkMRMLWriteXMLFloatMacro(beta, Beta);
   vtkMRMLWriteXMLFloatMacro(shapePriorBeta, ShapePriorBeta);
+  vtkMRMLWriteXMLFloatMacro(curveSmoothing, CurveSmoothing);
   vtkMRMLWriteXMLFloatMacro(meshDensity, MeshDensity);
   vtkMRMLWriteXMLIntMacro(smoothingIterations, SmoothingIterations);
   vtkMRMLWriteXMLIntMacro(beamWidth, BeamWidth);
@@ -35,6 +36,7 @@ void vtkMRMLTopoReconParametersNode::ReadXMLAttributes(const char** atts)
   vtkMRMLReadXMLIntMacro(genus, Genus);
   vtkMRMLReadXMLFloatMacro(beta, Beta);
   vtkMRMLReadXMLFloatMacro(shapePriorBeta, ShapePriorBeta);
+  vtkMRMLReadXMLFloatMacro(curveSmoothing, CurveSmoothing);
   vtkMRMLReadXMLFloatMacro(meshDensity, MeshDensity);
   vtkMRMLReadXMLIntMacro(smoothingIterations, SmoothingIterations);
   vtkMRMLReadXMLIntMacro(beamWidth, BeamWidth);
@@ -53,6 +55,7 @@ void vtkMRMLTopoReconParametersNode::CopyContent(vtkMRMLNode* source, bool deepC
   vtkMRMLCopyIntMacro(Genus);
   vtkMRMLCopyFloatMacro(Beta);
   vtkMRMLCopyFloatMacro(ShapePriorBeta);
+  vtkMRMLCopyFloatMacro(CurveSmoothing);
   vtkMRMLCopyFloatMacro(MeshDensity);
   vtkMRMLCopyIntMacro(SmoothingIterations);
   vtkMRMLCopyIntMacro(BeamWidth);
@@ -70,6 +73,7 @@ void vtkMRMLTopoReconParametersNode::PrintSelf(ostream& os, vtkIndent indent)
   vtkMRMLPrintIntMacro(Genus);
   vtkMRMLPrintFloatMacro(Beta);
   vtkMRMLPrintFloatMacro(ShapePriorBeta);
+  vtkMRMLPrintFloatMacro(CurveSmoothing);
   vtkMRMLPrintFloatMacro(MeshDensity);
   vtkMRMLPrintIntMacro(SmoothingIterations);
   vtkMRMLPrintIntMacro(BeamWidth);

@@ -41,6 +41,9 @@ public:
   /// Without a volume: the shape prior's Eq. 2 beta (0: uniform weights, as the paper).
   vtkSetClampMacro(ShapePriorBeta, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(ShapePriorBeta, double);
+  /// Width (mm) by which each curve is smoothed in its plane first (0: the curves as drawn).
+  vtkSetClampMacro(CurveSmoothing, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(CurveSmoothing, double);
   /// Face triangulation edge length relative to the curves' bounding-box diagonal.
   vtkSetClampMacro(MeshDensity, double, 1e-4, 0.5);
   vtkGetMacro(MeshDensity, double);
@@ -91,6 +94,7 @@ protected:
   int Genus = 0;
   double Beta = 100.0;
   double ShapePriorBeta = 100.0;
+  double CurveSmoothing = 0.0;
   double MeshDensity = 0.04;
   int SmoothingIterations = 3;
   int BeamWidth = 0;

@@ -214,6 +214,7 @@ void qSlicerTopoReconModuleWidget::onParametersChanged()
   d->ParametersNode->SetGenus(d->ParametersWidget->genus());
   d->ParametersNode->SetBeta(d->ParametersWidget->beta());
   d->ParametersNode->SetShapePriorBeta(d->ParametersWidget->priorBeta());
+  d->ParametersNode->SetCurveSmoothing(d->ParametersWidget->curveSmoothing());
   d->ParametersNode->SetMeshDensity(d->ParametersWidget->meshDensity());
   d->ParametersNode->SetSmoothingIterations(d->ParametersWidget->smoothingIterations());
   d->ParametersNode->SetBeamWidth(d->ParametersWidget->beamWidth());
@@ -251,6 +252,7 @@ void qSlicerTopoReconModuleWidget::updateWidgetFromMRML()
     d->ParametersWidget->setGenus(parameters->GetGenus());
     d->ParametersWidget->setBeta(parameters->GetBeta());
     d->ParametersWidget->setPriorBeta(parameters->GetShapePriorBeta());
+    d->ParametersWidget->setCurveSmoothing(parameters->GetCurveSmoothing());
     d->ParametersWidget->setMeshDensity(parameters->GetMeshDensity());
     d->ParametersWidget->setSmoothingIterations(parameters->GetSmoothingIterations());
     d->ParametersWidget->setBeamWidth(parameters->GetBeamWidth());

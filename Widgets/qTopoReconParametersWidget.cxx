@@ -26,6 +26,7 @@ qTopoReconParametersWidget::qTopoReconParametersWidget(QWidget* parent)
   connect(ui->genusSpinBox, QOverload<int>::of(&QSpinBox::valueChanged), this, changed);
   connect(ui->betaSpinBox, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, changed);
   connect(ui->priorBetaSpinBox, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, changed);
+  connect(ui->curveSmoothingSpinBox, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, changed);
   connect(ui->meshDensitySpinBox, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, changed);
   connect(ui->smoothingSpinBox, QOverload<int>::of(&QSpinBox::valueChanged), this, changed);
   connect(ui->beamSpinBox, QOverload<int>::of(&QSpinBox::valueChanged), this, changed);
@@ -39,6 +40,7 @@ qTopoReconParametersWidget::~qTopoReconParametersWidget() = default;
 int qTopoReconParametersWidget::genus() const { return ui->genusSpinBox->value(); }
 double qTopoReconParametersWidget::beta() const { return ui->betaSpinBox->value(); }
 double qTopoReconParametersWidget::priorBeta() const { return ui->priorBetaSpinBox->value(); }
+double qTopoReconParametersWidget::curveSmoothing() const { return ui->curveSmoothingSpinBox->value(); }
 double qTopoReconParametersWidget::meshDensity() const { return ui->meshDensitySpinBox->value(); }
 int qTopoReconParametersWidget::smoothingIterations() const { return ui->smoothingSpinBox->value(); }
 int qTopoReconParametersWidget::beamWidth() const { return ui->beamSpinBox->value(); }
@@ -76,6 +78,7 @@ bool set_value(Box* box, Value value)
 TOPORECON_SETTER(setGenus, int, genusSpinBox)
 TOPORECON_SETTER(setBeta, double, betaSpinBox)
 TOPORECON_SETTER(setPriorBeta, double, priorBetaSpinBox)
+TOPORECON_SETTER(setCurveSmoothing, double, curveSmoothingSpinBox)
 TOPORECON_SETTER(setMeshDensity, double, meshDensitySpinBox)
 TOPORECON_SETTER(setSmoothingIterations, int, smoothingSpinBox)
 TOPORECON_SETTER(setBeamWidth, int, beamSpinBox)
@@ -95,7 +98,8 @@ void qTopoReconParametersWidget::setRunning(bool running)
   ui->cancelButton->setEnabled(running);
   for (QWidget* w : { static_cast<QWidget*>(ui->genusSpinBox), static_cast<QWidget*>(ui->betaSpinBox),
          static_cast<QWidget*>(ui->meshDensitySpinBox), static_cast<QWidget*>(ui->smoothingSpinBox),
-         static_cast<QWidget*>(ui->beamSpinBox), static_cast<QWidget*>(ui->priorBetaSpinBox) })
+         static_cast<QWidget*>(ui->beamSpinBox), static_cast<QWidget*>(ui->priorBetaSpinBox),
+         static_cast<QWidget*>(ui->curveSmoothingSpinBox) })
   {
     w->setEnabled(!running);
   }

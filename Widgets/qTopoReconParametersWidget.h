@@ -23,6 +23,7 @@ class QTOPORECON_WIDGETS_EXPORT qTopoReconParametersWidget : public QWidget
   Q_PROPERTY(int genus READ genus WRITE setGenus NOTIFY parametersChanged)
   Q_PROPERTY(double beta READ beta WRITE setBeta NOTIFY parametersChanged)
   Q_PROPERTY(double priorBeta READ priorBeta WRITE setPriorBeta NOTIFY parametersChanged)
+  Q_PROPERTY(double curveSmoothing READ curveSmoothing WRITE setCurveSmoothing NOTIFY parametersChanged)
   Q_PROPERTY(double meshDensity READ meshDensity WRITE setMeshDensity NOTIFY parametersChanged)
   Q_PROPERTY(int smoothingIterations READ smoothingIterations WRITE setSmoothingIterations NOTIFY parametersChanged)
   Q_PROPERTY(int beamWidth READ beamWidth WRITE setBeamWidth NOTIFY parametersChanged)
@@ -35,6 +36,7 @@ public:
   int genus() const;
   double beta() const;
   double priorBeta() const;
+  double curveSmoothing() const;
   double meshDensity() const;
   int smoothingIterations() const;
   int beamWidth() const;
@@ -52,6 +54,7 @@ public slots:
   void setGenus(int genus);
   void setBeta(double beta);
   void setPriorBeta(double beta);
+  void setCurveSmoothing(double width);
   void setMeshDensity(double density);
   void setSmoothingIterations(int iterations);
   void setBeamWidth(int width);

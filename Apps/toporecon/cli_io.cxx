@@ -8,6 +8,7 @@
 #include <vtkPLYReader.h>
 #include <vtkSTLReader.h>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -40,9 +41,14 @@ tcr::ValidationOptions validation_options(const Args& args)
   tcr::ValidationOptions o;
   o.planeTolerance = args.get_double("plane-tolerance", o.planeTolerance);
   o.crossingTolerance = args.get_double("crossing-tolerance", o.crossingTolerance);
+  o.curveSmoothing = args.get_double("smooth-curves", o.curveSmoothing);
   if (!(o.planeTolerance > 0) || !(o.crossingTolerance > 0))
   {
     throw UsageError("tolerances must be positive");
+  }
+  if (!(o.curveSmoothing >= 0) || !std::isfinite(o.curveSmoothing))
+  {
+    throw UsageError("--smooth-curves takes a width >= 0 (in the curves' units, e.g. mm)");
   }
   return o;
 }

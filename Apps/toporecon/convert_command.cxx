@@ -11,12 +11,14 @@ namespace toporecon
 
 const char* const kConvertUsage =
   "usage: toporecon convert FILE... -o OUT [--plane-tolerance T] [--crossing-tolerance T]\n"
+  "                        [--smooth-curves S]\n"
   "  Reads and merges cross-sections (.contour, .csl, .mrk.json, .vtp, .vtk), validates and\n"
-  "  repairs them, and writes OUT (.contour or .vtp). Nothing is written when invalid.\n";
+  "  repairs them, and writes OUT (.contour or .vtp). Nothing is written when invalid.\n"
+  "  --smooth-curves S as for inspect.\n";
 
 int convert_command(const std::vector<std::string>& argv)
 {
-  const Args args(argv, { "output", "plane-tolerance", "crossing-tolerance" }, {});
+  const Args args(argv, { "output", "plane-tolerance", "crossing-tolerance", "smooth-curves" }, {});
   if (args.positional().empty())
   {
     throw UsageError("no input file");

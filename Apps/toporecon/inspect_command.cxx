@@ -25,6 +25,10 @@ const char* const kInspectUsage =
   "                          bounding-box diagonal (default 1e-3)\n"
   "  --crossing-tolerance T  max disagreement of crossing planes' curves on their common\n"
   "                          line, relative to the diagonal (default 2e-2)\n"
+  "  --smooth-curves S       smooth each curve in its plane by a Gaussian of width S along\n"
+  "                          it, in the curves' units (e.g. 0.5 for mm), before the crossing\n"
+  "                          lines are checked: for jittered or staircase curves, whose\n"
+  "                          zigzag the surface would otherwise follow (default 0: as given)\n"
   "  --arrangement           also cut the bounding box into cells and print, per cell, its\n"
   "                          volume, face count, loop count and arcs per loop\n"
   "  --cells                 also explore every cell (TetGen mesh, random walk, contour tree)\n"
@@ -63,7 +67,7 @@ nlohmann::ordered_json finding_json(const tcr::Finding& f)
 
 int inspect_command(const std::vector<std::string>& argv)
 {
-  const Args args(argv, { "plane-tolerance", "crossing-tolerance", "density", "tet-volume", "tet-quality" },
+  const Args args(argv, { "plane-tolerance", "crossing-tolerance", "smooth-curves", "density", "tet-volume", "tet-quality" },
     { "arrangement", "cells" });
   if (args.positional().empty())
   {
@@ -120,7 +124,8 @@ int inspect_command(const std::vector<std::string>& argv)
   out["validation"] = { { "valid", report.ok() }, { "errors", report.errors() },
     { "warnings", report.warnings() }, { "crossingPointsInserted", report.crossingPointsInserted },
       { "verticesMoved", report.verticesMoved }, { "largestMove", report.largestMove },
-    { "findings", findings } };
+    { "verticesRemoved", report.verticesRemoved }, { "curvesSmoothed", report.curvesSmoothed },
+    { "largestSmoothingMove", report.largestSmoothingMove }, { "findings", findings } };
   int status = report.ok() ? 0 : 2;
   const bool cells = args.has("cells");
   if ((args.has("arrangement") || cells) && report.ok())

@@ -55,6 +55,9 @@ const char* const kReconstructUsage =
   "  --beam K             keep the K best states per selection step (default 0: exact)\n"
   "  --report FILE.json   write stage timings, achieved genus, checks, candidates per cell\n"
   "  --plane-tolerance T, --crossing-tolerance T   as for inspect\n"
+  "  --smooth-curves S    smooth each curve in its plane by a Gaussian of width S (in the\n"
+  "                       curves' units) first, as for inspect: for jittered or staircase\n"
+  "                       curves; the surface then interpolates the smoothed curves\n"
   "  --quiet              no progress bar\n";
 
 namespace
@@ -252,7 +255,7 @@ int reconstruct_command(const std::vector<std::string>& argv)
     { "genus", "output", "volume", "beta", "prior-beta", "mesh-density", "tet-volume", "curve-simplification",
       "level-inset", "smoothing", "beam",
       "fairing",
-      "report", "plane-tolerance", "crossing-tolerance" },
+      "report", "plane-tolerance", "crossing-tolerance", "smooth-curves" },
     { "quiet" });
   if (args.positional().empty())
   {

@@ -204,6 +204,7 @@ bool vtkSlicerTopoReconReconstructionLogic::Apply(vtkMRMLTopoReconParametersNode
   filter->SetTargetGenus(parameters->GetGenus());
   filter->SetBeta(parameters->GetBeta());
   filter->SetShapePriorBeta(parameters->GetShapePriorBeta());
+  filter->SetCurveSmoothing(parameters->GetCurveSmoothing());
   filter->SetMeshDensity(parameters->GetMeshDensity());
   filter->SetSmoothingIterations(parameters->GetSmoothingIterations());
   filter->SetBeamWidth(parameters->GetBeamWidth());

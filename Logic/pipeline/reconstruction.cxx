@@ -553,6 +553,10 @@ std::string reconstruction_report_json(const ReconstructionResult& r, const Reco
   // Whether the walk was weighted by the shape prior (no volume, priorBeta > 0, the fit worked).
   j["shapePrior"] = { { "used", r.priorSamples > 0 }, { "curveSamples", r.priorSamples } };
   j["beamWidth"] = o.beamWidth;
+  // The opt-in smoothing of the curves in their planes: how many and how far they moved.
+  j["curveSmoothing"] = { { "width", o.validation.curveSmoothing },
+    { "curvesSmoothed", r.validation.curvesSmoothed },
+    { "largestMove", r.validation.largestSmoothingMove } };
   if (r.status == ReconstructionStatus::Success)
   {
     j["genus"] = r.check.genus;

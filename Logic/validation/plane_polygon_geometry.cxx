@@ -45,6 +45,41 @@ std::vector<Segment> plane_segments(const std::vector<std::vector<Eigen::Vector2
   return segs;
 }
 
+bool segments_clash(const Segment& s, const Segment& t,
+  const std::vector<std::vector<Eigen::Vector2d>>& polygons, double eps)
+{
+  if (s.curve == t.curve)
+  {
+    const int n = static_cast<int>(polygons[s.curve].size());
+    const int d = std::abs(s.index - t.index);
+    if (d == 1 || d == n - 1)
+    {
+      // Neighbours share a vertex; they only fail when the curve folds back on itself.
+      const bool sFirst = (s.index + 1) % n == t.index;
+      const Segment& first = sFirst ? s : t;
+      const Segment& second = sFirst ? t : s;
+      return point_segment_distance(second.b, first.a, first.b) <= eps ||
+        point_segment_distance(first.a, second.a, second.b) <= eps;
+    }
+  }
+  return segments_meet(s.a, s.b, t.a, t.b, eps);
+}
+
+std::vector<std::pair<Segment, Segment>> clashing_segments(
+  const std::vector<std::vector<Eigen::Vector2d>>& polygons, double eps)
+{
+  std::vector<std::pair<Segment, Segment>> clashing;
+  std::vector<Segment> segs = plane_segments(polygons);
+  close_segment_pairs(segs, eps, [&](const Segment& s, const Segment& t) {
+    if (segments_clash(s, t, polygons, eps))
+    {
+      clashing.emplace_back(s, t);
+    }
+    return true;
+  });
+  return clashing;
+}
+
 // Whether segments ab and cd cross at a single interior point of both (no touching).
 bool segments_cross_properly(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
   const Eigen::Vector2d& c, const Eigen::Vector2d& d, double& t)

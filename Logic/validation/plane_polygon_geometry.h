@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <utility>
 #include <vector>
 
 namespace tcr
@@ -56,6 +57,17 @@ void close_segment_pairs(std::vector<Segment>& segs, double eps, Visit visit)
 
 // The segments of a plane's curves (k indexes `polygons`).
 std::vector<Segment> plane_segments(const std::vector<std::vector<Eigen::Vector2d>>& polygons);
+
+// Whether two segments of a plane's curves (`polygons`, which their `curve` indexes) meet where
+// they must not: segments of different curves or non-neighbours of one curve that meet or come
+// closer than eps, or neighbours of one curve that fold back onto each other.
+bool segments_clash(const Segment& s, const Segment& t,
+  const std::vector<std::vector<Eigen::Vector2d>>& polygons, double eps);
+
+// Every pair of clashing segments of the plane's curves (segments_clash): none when they are
+// simple and apart.
+std::vector<std::pair<Segment, Segment>> clashing_segments(
+  const std::vector<std::vector<Eigen::Vector2d>>& polygons, double eps);
 
 // Whether segments ab and cd cross at a single interior point of both (no touching).
 bool segments_cross_properly(const Eigen::Vector2d& a, const Eigen::Vector2d& b,

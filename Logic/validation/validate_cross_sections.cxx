@@ -8,6 +8,7 @@
 #include "validation/validate_cross_sections.h"
 
 #include "validation/crossing_check.h"
+#include "validation/curve_smoothing.h"
 #include "validation/finding_reporter.h"
 #include "validation/plane_polygon_geometry.h"
 
@@ -498,28 +499,7 @@ bool check_simplicity(const CrossSectionSet& set, const std::vector<std::vector<
     // Report each offending pair of curves once.
     std::vector<std::pair<int, int>> reported;
     close_segment_pairs(segs, eps, [&](const Segment& s, const Segment& t) {
-      if (s.curve == t.curve)
-      {
-        const int n = static_cast<int>(poly[s.curve].size());
-        const int d = std::abs(s.index - t.index);
-        if (d == 1 || d == n - 1)
-        {
-          // Neighbours share a vertex; they only fail when the curve folds back on itself.
-          const bool sFirst = (s.index + 1) % n == t.index;
-          const Segment& first = sFirst ? s : t;
-          const Segment& second = sFirst ? t : s;
-          if (point_segment_distance(second.b, first.a, first.b) > eps &&
-            point_segment_distance(first.a, second.a, second.b) > eps)
-          {
-            return true;
-          }
-        }
-        else if (!segments_meet(s.a, s.b, t.a, t.b, eps))
-        {
-          return true;
-        }
-      }
-      else if (!segments_meet(s.a, s.b, t.a, t.b, eps))
+      if (!segments_clash(s, t, poly, eps))
       {
         return true;
       }
@@ -672,6 +652,10 @@ ValidationReport validate_cross_sections(CrossSectionSet& set, const ValidationO
   if (!check_orientation(set, byPlane, options.repair, r))
   {
     return report;
+  }
+  if (options.repair)
+  {
+    smooth_curves(set, byPlane, options.curveSmoothing, options.duplicateTolerance * diag, r);
   }
   const std::size_t before = set.vertex_count();
   std::vector<Curve> unsnapped = set.curves;

@@ -15,6 +15,8 @@
 //     side is inside. Where the source
 //     stated labels, a curve whose stated inside disagrees with its nesting is an inconsistent
 //     label (error); where it did not, a reversed curve is turned around (warning);
+//  6b. smoothing (opt-in, curveSmoothing > 0): each curve smoothed in its plane where that
+//     keeps the plane's curves simple and apart (curve_smoothing.h; a warning with the moves);
 //  7. crossings: for every pair of non-parallel planes and every label, the inside intervals of
 //     both planes' curves on their common line must agree within `crossingTolerance`. Matching crossing
 //     points are snapped to their midpoint on the line and inserted into both curves, so that
@@ -64,6 +66,10 @@ struct ValidationOptions
   double parallelTolerance = 1e-9; // |n1 x n2| below this: the planes are parallel
   double smallLoopFraction = 0.05; // a self-crossing loop this short (of the curve) is cut off
   double touchSeparation = 0.1;    // touching vertices move this fraction of the local edge
+  // Opt-in: the Gaussian width (sigma, in the curves' own units, e.g. mm; not relative) by
+  // which each curve is smoothed in its plane before the crossing lines are checked
+  // (curve_smoothing.h); 0 keeps the curves as given.
+  double curveSmoothing = 0.0;
   bool repair = true;              // apply the safe repairs (warnings) to the set
 };
 
@@ -75,6 +81,8 @@ struct VTKTOPORECONLOGIC_EXPORT ValidationReport
   int verticesMoved = 0;    // curve vertices snapped onto a crossing line by the repair
   double largestMove = 0.0; // the longest of those moves (absolute)
   int verticesRemoved = 0;  // curve vertices next to a crossing line removed by the repair
+  int curvesSmoothed = 0;   // curves smoothed by options.curveSmoothing
+  double largestSmoothingMove = 0.0; // the longest vertex move of that smoothing (absolute)
 
   bool ok() const { return errors() == 0; }
   int errors() const;

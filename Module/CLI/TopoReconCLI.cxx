@@ -18,6 +18,7 @@
 #include "io/volume_io.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -87,16 +88,18 @@ int main(int argc, char* argv[])
     return fail(kBadInput, outputModel + ": cannot write this format; use .vtk, .vtp, .stl, .ply or .obj");
   }
   if (genus < 0 || !(beta >= 0.0) || !(priorBeta >= 0.0) || !(meshDensity > 0.0 && meshDensity < 1.0) || smoothing < 0 ||
-    beam < 0)
+    beam < 0 || !(curveSmoothing >= 0.0 && std::isfinite(curveSmoothing)))
   {
     return fail(kBadInput,
-      "genus >= 0, beta >= 0, prior beta >= 0, mesh density in (0, 1), smoothing >= 0 and beam >= 0 are required");
+      "genus >= 0, beta >= 0, prior beta >= 0, mesh density in (0, 1), smoothing >= 0, beam >= 0 "
+      "and curve smoothing >= 0 are required");
   }
 
   tcr::ReconstructionOptions options;
   options.genus = genus;
   options.beta = beta;
   options.priorBeta = priorBeta;
+  options.validation.curveSmoothing = curveSmoothing;
   options.exploration.triangulation.density = meshDensity;
   options.fairing.iterations = smoothing;
   options.beamWidth = beam;

@@ -81,6 +81,14 @@
       <default>100</default>
       <constraints><minimum>0</minimum><maximum>10000</maximum><step>10</step></constraints>
     </double>
+    <double>
+      <name>curveSmoothing</name>
+      <longflag>curveSmoothing</longflag>
+      <label>Curve smoothing (mm)</label>
+      <description><![CDATA[Smooth each curve in its plane by a Gaussian of this width along it (in mm) before reconstructing: for jittered or staircase curves, whose zigzag the surface would otherwise follow. The surface then passes through the smoothed curves. 0 keeps the curves as drawn.]]></description>
+      <default>0</default>
+      <constraints><minimum>0</minimum><maximum>100</maximum><step>0.5</step></constraints>
+    </double>
   </parameters>
   <parameters>
     <label>Outputs</label>

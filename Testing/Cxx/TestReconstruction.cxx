@@ -276,6 +276,47 @@ TEST(Reconstruction, JitteredCurvesOnObliquePlanesReconstructAtTheirGenus)
   }
 }
 
+TEST(Reconstruction, SmoothedJitteredCurvesGiveASmoothSurfaceNearerTheTruth)
+{
+  // The jittered torus of the test above (0.4 mm, seed 1): the surface must pass through every
+  // zigzag of its curves, and creases and bulges along them. Smoothed in their planes first
+  // (ValidationOptions::curveSmoothing, 2 mm), the curves are near the torus's own sections,
+  // and so is the surface, without creases.
+  std::string error;
+  tcr::CrossSectionSet set = tcr::generate_cross_sections(
+    tcr::make_shape("torus"), "oblique:8:1", tcr::SliceOptions(), &error);
+  ASSERT_TRUE(error.empty()) << error;
+  tcr_test::add_gaussian_curve_noise(set, 0.4, 1);
+  const tcr::ImplicitShape truth = tcr::make_shape("torus");
+  auto distance = [&](const tcr::ReconstructionResult& r) {
+    double sum = 0.0;
+    for (const Eigen::Vector3d& p : r.surface.surface.points)
+    {
+      sum += std::abs(truth.f(p));
+    }
+    return sum / r.surface.surface.points.size();
+  };
+  tcr::ReconstructionOptions options;
+  options.genus = 1;
+  tcr::ReconstructionResult raw, smoothed;
+  tcr::reconstruct(set, options, tcr::IntensitySampler(), raw);
+  expect_valid(raw, 1);
+  options.validation.curveSmoothing = 2.0;
+  tcr::reconstruct(set, options, tcr::IntensitySampler(), smoothed);
+  expect_valid(smoothed, 1);
+  EXPECT_GT(smoothed.validation.curvesSmoothed, 0);
+  const tcr::SurfaceQuality& a = raw.fairing.outputQuality;
+  const tcr::SurfaceQuality& b = smoothed.fairing.outputQuality;
+  std::printf("[figures] jittered torus 0.4 mm: mean distance to the truth %.3f -> %.3f mm, "
+              "dihedral %.2f -> %.2f, curve edges %.2f -> %.2f (smoothed by 2 mm, %d curves, "
+              "vertices moved up to %.2f mm)\n",
+    distance(raw), distance(smoothed), a.dihedralMean, b.dihedralMean, a.curveDihedralMean,
+    b.curveDihedralMean, smoothed.validation.curvesSmoothed, smoothed.validation.largestSmoothingMove);
+  EXPECT_LT(distance(smoothed), 0.6 * distance(raw));
+  EXPECT_LT(b.dihedralMean, 0.5 * a.dihedralMean);
+  EXPECT_LT(b.curveDihedralMean, 0.5 * a.curveDihedralMean);
+}
+
 TEST(Reconstruction, TheSoakRunsFailuresNowReconstruct)
 {
   // Generated cases of the soak runs (seeds 2026 and 2028, Docs/Robustness.md), through a

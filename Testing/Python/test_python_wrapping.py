@@ -47,6 +47,10 @@ def main():
     surface.Update()
     check(surface.GetAchievedGenus() == 1, "genus 1 expected, got %d: %s" % (surface.GetAchievedGenus(), surface.GetLastError()))
     check(surface.GetOutput().GetNumberOfPolys() > 1000, "the surface is too small")
+    check(surface.GetCurveSmoothing() == 0.0, "CurveSmoothing default 0 expected")
+    surface.SetCurveSmoothing(1.0)
+    surface.Update()
+    check(surface.GetAchievedGenus() == 1, "genus 1 expected on smoothed curves: %s" % surface.GetLastError())
 
     bad = toporecon.vtkCrossSectionReader()
     bad.SetFileName(os.path.join(EXAMPLES, "no-such-file.contour"))

@@ -61,6 +61,7 @@ TEST(TopoReconCLIDescription, ParsesWithEveryParameterSlicerNeeds)
   for (const Expected& e : { Expected{ "curves", "pointfile", "input" },
          Expected{ "inputVolume", "image", "input" }, Expected{ "genus", "integer", "" },
          Expected{ "beta", "double", "" }, Expected{ "priorBeta", "double", "" },
+         Expected{ "curveSmoothing", "double", "" },
          Expected{ "meshDensity", "double", "" },
          Expected{ "smoothing", "integer", "" }, Expected{ "beam", "integer", "" },
          Expected{ "outputModel", "geometry", "output" },
@@ -72,7 +73,7 @@ TEST(TopoReconCLIDescription, ParsesWithEveryParameterSlicerNeeds)
     EXPECT_EQ(p.GetChannel(), e.channel) << e.name;
     EXPECT_EQ(p.GetLongFlag(), e.name) << e.name << ": every parameter is passed by its flag";
   }
-  EXPECT_EQ(byName.size(), 10u);
+  EXPECT_EQ(byName.size(), 11u);
   EXPECT_EQ(byName["curves"].GetMultiple(), "true") << "one file per closed-curve node";
   EXPECT_EQ(byName["curves"].GetType(), "any");
   EXPECT_EQ(byName["inputVolume"].GetType(), "scalar");
@@ -80,6 +81,7 @@ TEST(TopoReconCLIDescription, ParsesWithEveryParameterSlicerNeeds)
   EXPECT_EQ(byName["genus"].GetDefault(), "0");
   EXPECT_EQ(byName["beta"].GetDefault(), "100");
   EXPECT_EQ(byName["priorBeta"].GetDefault(), "100");
+  EXPECT_EQ(byName["curveSmoothing"].GetDefault(), "0");
   EXPECT_EQ(byName["meshDensity"].GetDefault(), "0.04");
   EXPECT_EQ(byName["smoothing"].GetDefault(), "3");
 }

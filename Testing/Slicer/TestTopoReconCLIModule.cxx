@@ -276,7 +276,7 @@ TEST_F(TopoReconCLIModule, OutOfRangeValuesAreRefused)
 {
   // GenerateCLP does not enforce the XML's constraints; the module does.
   const fs::path model = folder / "model.vtk";
-  for (const std::string bad : { "--genus -1", "--meshDensity 0", "--beta -5", "--priorBeta -1", "--smoothing -2" })
+  for (const std::string bad : { "--genus -1", "--meshDensity 0", "--beta -5", "--priorBeta -1", "--smoothing -2", "--curveSmoothing -1" })
   {
     const Outcome r = run_command(cli(bad + " --outputModel " + quoted(model)), folder);
     EXPECT_EQ(r.code, 2) << bad;

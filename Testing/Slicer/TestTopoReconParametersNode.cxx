@@ -85,6 +85,7 @@ TEST(TopoReconParametersNode, DefaultsAndRanges)
   EXPECT_EQ(p->GetGenus(), 0);
   EXPECT_EQ(p->GetBeta(), 100.0);
   EXPECT_EQ(p->GetShapePriorBeta(), 100.0);
+  EXPECT_EQ(p->GetCurveSmoothing(), 0.0);
   EXPECT_EQ(p->GetMeshDensity(), 0.04);
   EXPECT_EQ(p->GetSmoothingIterations(), 3);
   EXPECT_EQ(p->GetBeamWidth(), 0);
@@ -93,11 +94,13 @@ TEST(TopoReconParametersNode, DefaultsAndRanges)
   p->SetGenus(-2);
   p->SetBeta(-1.0);
   p->SetShapePriorBeta(-1.0);
+  p->SetCurveSmoothing(-1.0);
   p->SetMeshDensity(0.0);
   p->SetSmoothingIterations(-1);
   EXPECT_EQ(p->GetGenus(), 0);
   EXPECT_EQ(p->GetBeta(), 0.0);
   EXPECT_EQ(p->GetShapePriorBeta(), 0.0);
+  EXPECT_EQ(p->GetCurveSmoothing(), 0.0);
   EXPECT_GT(p->GetMeshDensity(), 0.0);
   EXPECT_EQ(p->GetSmoothingIterations(), 0);
   EXPECT_STREQ(p->GetNodeTagName(), "TopoReconParameters");
@@ -109,6 +112,7 @@ TEST(TopoReconParametersNode, SceneXMLRoundTripKeepsValuesResultsAndReferences)
   s.parameters->SetGenus(2);
   s.parameters->SetBeta(250.5);
   s.parameters->SetShapePriorBeta(0.0);
+  s.parameters->SetCurveSmoothing(1.5);
   s.parameters->SetMeshDensity(0.02);
   s.parameters->SetSmoothingIterations(5);
   s.parameters->SetBeamWidth(64);
@@ -132,6 +136,7 @@ TEST(TopoReconParametersNode, SceneXMLRoundTripKeepsValuesResultsAndReferences)
   EXPECT_EQ(p->GetGenus(), 2);
   EXPECT_EQ(p->GetBeta(), 250.5);
   EXPECT_EQ(p->GetShapePriorBeta(), 0.0) << "not the default";
+  EXPECT_EQ(p->GetCurveSmoothing(), 1.5);
   EXPECT_EQ(p->GetMeshDensity(), 0.02);
   EXPECT_EQ(p->GetSmoothingIterations(), 5);
   EXPECT_EQ(p->GetBeamWidth(), 64);
@@ -157,6 +162,7 @@ TEST(TopoReconParametersNode, CopyTakesEveryValue)
   s.parameters->SetGenus(3);
   s.parameters->SetBeta(12.0);
   s.parameters->SetShapePriorBeta(30.0);
+  s.parameters->SetCurveSmoothing(0.75);
   s.parameters->SetBeamWidth(8);
   s.parameters->SetLastStatus("success");
   s.parameters->SetAchievedGenus(3);
@@ -165,6 +171,7 @@ TEST(TopoReconParametersNode, CopyTakesEveryValue)
   EXPECT_EQ(copy->GetGenus(), 3);
   EXPECT_EQ(copy->GetBeta(), 12.0);
   EXPECT_EQ(copy->GetShapePriorBeta(), 30.0);
+  EXPECT_EQ(copy->GetCurveSmoothing(), 0.75);
   EXPECT_EQ(copy->GetBeamWidth(), 8);
   EXPECT_EQ(copy->GetLastStatus(), "success");
   EXPECT_EQ(copy->GetAchievedGenus(), 3);

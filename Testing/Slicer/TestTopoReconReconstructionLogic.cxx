@@ -250,6 +250,16 @@ TEST_F(TopoReconReconstructionLogic, ApplyWritesTheCommandLinesSurfaceIntoTheMod
   fs::remove_all(folder, ignored);
 }
 
+TEST_F(TopoReconReconstructionLogic, TheCurveSmoothingOfTheParametersReachesTheReconstruction)
+{
+  parameters->SetCurveSmoothing(1.0);
+  ASSERT_TRUE(logic->Apply(parameters)) << parameters->GetLastMessage();
+  const std::string report = parameters->GetLastReport();
+  EXPECT_NE(report.find("\"width\": 1.0"), std::string::npos) << report.substr(0, 600);
+  EXPECT_EQ(report.find("\"curvesSmoothed\": 0"), std::string::npos) << "the curves were smoothed";
+  EXPECT_EQ(parameters->GetAchievedGenus(), 1);
+}
+
 TEST_F(TopoReconReconstructionLogic, AFailureLeavesTheModelAsItWasAndSaysWhy)
 {
   parameters->SetGenus(3);

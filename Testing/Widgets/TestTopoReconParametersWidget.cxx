@@ -25,6 +25,7 @@ private slots:
     QCOMPARE(w.genus(), 0);
     QCOMPARE(w.beta(), 100.0);
     QCOMPARE(w.priorBeta(), 100.0);
+    QCOMPARE(w.curveSmoothing(), 0.0);
     QCOMPARE(w.meshDensity(), 0.04);
     QCOMPARE(w.smoothingIterations(), 3);
     QCOMPARE(w.beamWidth(), 0);
@@ -47,17 +48,19 @@ private slots:
     w.setSmoothingIterations(5);
     w.setBeamWidth(64);
     w.setPriorBeta(0.0);
-    QCOMPARE(changed.count(), 6);
+    w.setCurveSmoothing(1.5);
+    QCOMPARE(changed.count(), 7);
     QCOMPARE(w.genus(), 2);
     QCOMPARE(w.beta(), 250.0);
     QCOMPARE(w.meshDensity(), 0.02);
     QCOMPARE(w.smoothingIterations(), 5);
     QCOMPARE(w.beamWidth(), 64);
     QCOMPARE(w.priorBeta(), 0.0);
+    QCOMPARE(w.curveSmoothing(), 1.5);
     // A user's edit in the panel.
     auto* genusBox = w.findChild<QSpinBox*>("genusSpinBox");
     genusBox->setValue(3);
-    QCOMPARE(changed.count(), 7);
+    QCOMPARE(changed.count(), 8);
     QCOMPARE(w.genus(), 3);
     // Out of range values are clamped to the panel's range, as the XML's constraints say.
     w.setMeshDensity(5.0);
@@ -79,6 +82,7 @@ private slots:
     QVERIFY(cancelButton->isEnabled());
     QVERIFY(!w.findChild<QSpinBox*>("genusSpinBox")->isEnabled());
     QVERIFY(!w.findChild<QDoubleSpinBox*>("priorBetaSpinBox")->isEnabled());
+    QVERIFY(!w.findChild<QDoubleSpinBox*>("curveSmoothingSpinBox")->isEnabled());
     QCOMPARE(bar->value(), 0);
     QSignalSpy moved(&w, &qTopoReconParametersWidget::progressChanged);
     w.setProgress(0.42);
