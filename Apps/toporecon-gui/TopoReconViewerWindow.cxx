@@ -157,6 +157,7 @@ void TopoReconViewerWindow::apply()
   Options.genus = Panel->genus();
   Options.beta = Panel->beta();
   Options.priorBeta = Panel->priorBeta();
+  Options.validation.curveSmoothing = Panel->curveSmoothing();
   Options.exploration.triangulation.density = Panel->meshDensity();
   Options.fairing.iterations = Panel->smoothingIterations();
   Options.beamWidth = Panel->beamWidth();

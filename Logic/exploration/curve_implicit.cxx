@@ -224,7 +224,7 @@ std::vector<double> sample_offsets(
 std::vector<double> tilt_factors(const CurveImplicit& implicit, const CrossSectionSet& set,
   const std::vector<CurveSample>& samples, const std::vector<double>& offsets, double maximumTilt)
 {
-  const double cap = std::tan(maximumTilt * 3.14159265358979323846 / 180.0);
+  const double cap = std::tan(std::clamp(maximumTilt, 0.0, 89.0) * 3.14159265358979323846 / 180.0);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<double> slope(samples.size(), nan);
   std::vector<std::vector<std::size_t>> byCurve(set.curves.size());
@@ -330,6 +330,10 @@ public:
   bool solve(const std::vector<double>& values, std::vector<double>& weights, Eigen::Vector4d& linear) const
   {
     const int m = static_cast<int>(A_.rows());
+    if (static_cast<int>(values.size()) != m)
+    {
+      return false;
+    }
     const Eigen::VectorXd v = Eigen::Map<const Eigen::VectorXd>(values.data(), m);
     Eigen::VectorXd Qtv = v;
     Qtv.applyOnTheLeft(qr_.householderQ().adjoint());
@@ -404,13 +408,19 @@ bool fit_curve_implicit(const CrossSectionSet& set, const CurveImplicitOptions& 
   implicit.scale = diagonal;
   implicit.shift = 0.5 * (bounds.min + bounds.max);
   implicit.curveSamples = n;
-  // Centres: each sample, then its two offset points (none where the offset is 0).
+  // Centres: each sample, then its two offset points (none where the offset is 0); the values
+  // below follow the same flags.
+  std::vector<char> hasOffset(n);
+  for (int i = 0; i < n; ++i)
+  {
+    hasOffset[i] = offsets[i] / diagonal > 0.0;
+  }
   for (int i = 0; i < n; ++i)
   {
     const Eigen::Vector3d x = (kept[i].point - implicit.shift) / diagonal;
     const double d = offsets[i] / diagonal;
     implicit.centres.push_back(x);
-    if (d > 0.0)
+    if (hasOffset[i])
     {
       implicit.centres.push_back(x + d * kept[i].normal);
       implicit.centres.push_back(x - d * kept[i].normal);
@@ -436,7 +446,7 @@ bool fit_curve_implicit(const CrossSectionSet& set, const CurveImplicitOptions& 
     for (int i = 0; i < n; ++i)
     {
       values.push_back(0.0);
-      if (offsets[i] > 0.0)
+      if (hasOffset[i])
       {
         const double d = offsets[i] / diagonal;
         values.push_back(d * factors[i]);

@@ -144,8 +144,9 @@ bool reconstruct_labels(const CrossSectionSet& input, const std::map<int, int>& 
         repaired.curves.insert(repaired.curves.end(), one.curves.begin(), one.curves.end());
       }
     }
-    meet = labels_meet(repaired,
-      " after each label's own repairs (curves numbered label by label)");
+    meet = labels_meet(repaired, options.validation.curveSmoothing > 0.0
+        ? " after each label's own repairs and curve smoothing (curves numbered label by label)"
+        : " after each label's own repairs (curves numbered label by label)");
   }
   if (!meet.empty())
   {

@@ -28,14 +28,21 @@ std::vector<Eigen::Vector3d> gaussian_pass(const std::vector<Eigen::Vector3d>& p
   {
     share[i] = 0.5 * (segment[(i + n - 1) % n] + segment[i]);
   }
-  const double reach = 3.0 * sigma;
+  // Half the length at most: farther points are nearer the other way round (the second pass
+  // filters a shorter curve than the first when the first took out a large zigzag).
+  double length = 0.0;
+  for (const double l : segment)
+  {
+    length += l;
+  }
+  const double reach = std::min(3.0 * sigma, 0.5 * length);
   const double scale = -0.5 / (sigma * sigma);
   std::vector<Eigen::Vector3d> out(n);
   for (int i = 0; i < n; ++i)
   {
     Eigen::Vector3d sum = share[i] * p[i];
     double weight = share[i];
-    // Forward, then backward, never visiting a point twice on a short curve.
+    // Forward, then backward (within half the length, each point is met once).
     int visited = 1;
     double arc = 0.0;
     for (int k = 1; visited < n; ++k, ++visited)
@@ -90,14 +97,19 @@ std::vector<Eigen::Vector3d> without_flat_vertices(std::vector<Eigen::Vector3d> 
       }
       kept.push_back(p[i]);
     }
+    // The last vertex against the first, round the wrap.
+    if (kept.size() > 3 && (kept.back() - kept.front()).norm() < cluster)
+    {
+      kept.pop_back();
+      changed = true;
+    }
     p.swap(kept);
   }
   return p;
 }
 } // namespace
 
-std::vector<Eigen::Vector3d> smooth_closed_curve(
-  const std::vector<Eigen::Vector3d>& points, double sigma, bool compensated)
+double smoothing_width(const std::vector<Eigen::Vector3d>& points, double sigma)
 {
   double length = 0.0;
   for (std::size_t i = 0; i < points.size(); ++i)
@@ -106,7 +118,13 @@ std::vector<Eigen::Vector3d> smooth_closed_curve(
   }
   // A twentieth of the length at most: a small island keeps its shape (a circle loses 0.3 % of
   // its radius at sigma = R / 3 with the compensation).
-  sigma = std::min(sigma, length / 20.0);
+  return std::min(sigma, length / 20.0);
+}
+
+std::vector<Eigen::Vector3d> smooth_closed_curve(
+  const std::vector<Eigen::Vector3d>& points, double sigma, bool compensated)
+{
+  sigma = smoothing_width(points, sigma);
   if (!(sigma > 0.0) || points.size() < 4)
   {
     return points;
@@ -130,54 +148,89 @@ namespace validation
 
 namespace
 {
-// The smoothed curves of one plane (ids, at `level` of their `forms`; 2 is as given) without
-// their flat vertices, where that keeps the plane's curves apart: a curve that would clash
-// keeps all its smoothed vertices (the plane was clean with them).
-void remove_flat_vertices(CrossSectionSet& set, const std::vector<int>& ids, const std::vector<int>& level,
-  const std::vector<std::array<std::vector<Eigen::Vector3d>, 3>>& forms, double flat, double cluster,
-  double eps, int& removed)
+// One plane's curves, each in one form, projected into the plane.
+std::vector<std::vector<Eigen::Vector2d>> plane_polygons(
+  const Plane& plane, const std::vector<const std::vector<Eigen::Vector3d>*>& forms)
 {
-  if (ids.empty())
+  std::vector<std::vector<Eigen::Vector2d>> polygons;
+  for (const std::vector<Eigen::Vector3d>* form : forms)
   {
-    return;
+    polygons.push_back(project_to_plane(plane, *form));
   }
-  const Plane& plane = set.planes[set.curves[ids[0]].plane];
-  std::vector<std::vector<Eigen::Vector3d>> pruned(ids.size());
-  std::vector<char> prune(ids.size(), 0);
-  for (std::size_t k = 0; k < ids.size(); ++k)
+  return polygons;
+}
+
+// inside[i][j]: whether curve j lies inside curve i (its first vertex does; the curves are
+// apart, so every vertex does alike).
+std::vector<std::vector<char>> nesting(const std::vector<std::vector<Eigen::Vector2d>>& polygons)
+{
+  const std::size_t n = polygons.size();
+  std::vector<std::vector<char>> inside(n, std::vector<char>(n, 0));
+  for (std::size_t i = 0; i < n; ++i)
   {
-    if (level[k] < 2)
+    for (std::size_t j = 0; j < n; ++j)
     {
-      pruned[k] = without_flat_vertices(forms[k][level[k]], flat, cluster);
-      prune[k] = pruned[k].size() < forms[k][level[k]].size();
+      inside[i][j] = i != j && point_in_polygon(polygons[j][0], polygons[i]);
     }
   }
-  for (bool changed = true; changed;)
-  {
-    std::vector<std::vector<Eigen::Vector2d>> polygons;
-    for (std::size_t k = 0; k < ids.size(); ++k)
+  return inside;
+}
+
+// The curves of one plane that must give way in their current forms, given the plane's
+// nesting as the curves were given: of two curves whose forms clash, or whose nesting changed
+// (a finger of an outer curve pulled in past an island near its tip), the one that moved more
+// there (both, when they moved alike); a curve clashing with itself. `moved(k, i)` is how far
+// curve k's vertex i moved, `moved(k, -1)` its largest move.
+template <class Moved>
+std::vector<char> curves_to_give_way(const std::vector<std::vector<Eigen::Vector2d>>& polygons,
+  const std::vector<std::vector<char>>& givenNesting, double eps, Moved moved)
+{
+  std::vector<char> give(polygons.size(), 0);
+  auto decide = [&](int a, int b, double ma, double mb) {
+    if (a == b || ma >= mb)
     {
-      polygons.push_back(project_to_plane(plane, prune[k] ? pruned[k] : set.curves[ids[k]].points));
+      give[a] = 1;
     }
-    changed = false;
-    for (const auto& [s, t] : clashing_segments(polygons, eps))
+    if (a != b && mb >= ma)
     {
-      for (const int k : { s.curve, t.curve })
+      give[b] = 1;
+    }
+  };
+  for (const auto& [s, t] : clashing_segments(polygons, eps))
+  {
+    auto at = [&](const Segment& g) {
+      const int n = static_cast<int>(polygons[g.curve].size());
+      return std::max(moved(g.curve, g.index), moved(g.curve, (g.index + 1) % n));
+    };
+    decide(s.curve, t.curve, at(s), at(t));
+  }
+  const std::vector<std::vector<char>> now = nesting(polygons);
+  for (std::size_t i = 0; i < polygons.size(); ++i)
+  {
+    for (std::size_t j = 0; j < polygons.size(); ++j)
+    {
+      if (now[i][j] != givenNesting[i][j])
       {
-        changed = changed || prune[k];
-        prune[k] = 0;
+        decide(static_cast<int>(i), static_cast<int>(j), moved(i, -1), moved(j, -1));
       }
     }
   }
-  for (std::size_t k = 0; k < ids.size(); ++k)
+  return give;
+}
+
+// How far the vertices of `form` moved from `given` (index i), or the largest move (i < 0).
+double vertex_move(const std::vector<Eigen::Vector3d>& form, const std::vector<Eigen::Vector3d>& given, int i)
+{
+  if (i >= 0)
   {
-    if (prune[k])
-    {
-      std::vector<Eigen::Vector3d>& points = set.curves[ids[k]].points;
-      removed += static_cast<int>(points.size() - pruned[k].size());
-      points = pruned[k];
-    }
+    return (form[i] - given[i]).norm();
   }
+  double largest = 0.0;
+  for (std::size_t k = 0; k < given.size(); ++k)
+  {
+    largest = std::max(largest, (form[k] - given[k]).norm());
+  }
+  return largest;
 }
 } // namespace
 
@@ -201,59 +254,46 @@ void smooth_curves(CrossSectionSet& set, const std::vector<std::vector<int>>& by
     {
       continue;
     }
+    const std::size_t n = ids.size();
     // Per curve, in the order tried: compensated, plain Gaussian (no overshoot: the
-    // compensation can put a loop into a zigzag tighter than sigma), as given. A form that
-    // turns the curve over (a curve smaller than its zigzag) is skipped at once.
-    std::vector<std::array<std::vector<Eigen::Vector3d>, 3>> forms(ids.size());
-    std::vector<int> level(ids.size(), 0);
+    // compensation can put a loop into a zigzag tighter than sigma), as given (level 2).
+    std::vector<std::array<std::vector<Eigen::Vector3d>, 3>> forms(n);
+    std::vector<int> level(n, 0);
+    std::vector<char> unchanged(n, 0); // too few points to smooth: neither smoothed nor kept
     auto turned = [&](std::size_t k, int l) {
       Curve c = set.curves[ids[k]];
       const double before = signed_area(plane, c);
       c.points = forms[k][l];
       return signed_area(plane, c) * before <= 0.0;
     };
-    for (std::size_t k = 0; k < ids.size(); ++k)
+    std::vector<const std::vector<Eigen::Vector3d>*> current(n);
+    for (std::size_t k = 0; k < n; ++k)
     {
       const std::vector<Eigen::Vector3d>& points = set.curves[ids[k]].points;
       forms[k] = { smooth_closed_curve(points, sigma, true), smooth_closed_curve(points, sigma, false), points };
+      unchanged[k] = forms[k][0] == points;
+      level[k] = unchanged[k] ? 2 : 0;
       while (level[k] < 2 && turned(k, level[k]))
       {
         ++level[k];
       }
+      current[k] = &forms[k][2];
     }
-    // Where two curves' forms clash, the one that moved more there takes its next form (both,
-    // when they moved alike); a curve clashing with itself takes its next form. Until the
-    // plane is clean: the curves as given were simple and apart (checked before this pass).
-    auto moved = [&](const Segment& s) {
-      const std::vector<Eigen::Vector3d>& form = forms[s.curve][level[s.curve]];
-      const std::vector<Eigen::Vector3d>& given = forms[s.curve][2];
-      const std::size_t n = given.size(), i = static_cast<std::size_t>(s.index);
-      return std::max((form[i] - given[i]).norm(), (form[(i + 1) % n] - given[(i + 1) % n]).norm());
-    };
+    const std::vector<std::vector<char>> givenNesting = nesting(plane_polygons(plane, current));
+    // Until the plane is clean: the curves as given were simple, apart and nested as now
+    // (checked before this pass), and a curve at level 2 has moved 0, so its partner gives way.
     for (bool changed = true; changed;)
     {
-      std::vector<std::vector<Eigen::Vector2d>> polygons;
-      for (std::size_t k = 0; k < ids.size(); ++k)
+      for (std::size_t k = 0; k < n; ++k)
       {
-        polygons.push_back(project_to_plane(plane, forms[k][level[k]]));
+        current[k] = &forms[k][level[k]];
       }
-      std::vector<char> degrade(ids.size(), 0);
-      for (const auto& [s, t] : clashing_segments(polygons, eps))
-      {
-        const double ms = moved(s), mt = moved(t);
-        if (s.curve == t.curve || ms >= mt)
-        {
-          degrade[s.curve] = 1;
-        }
-        if (s.curve != t.curve && mt >= ms)
-        {
-          degrade[t.curve] = 1;
-        }
-      }
+      const std::vector<char> give = curves_to_give_way(plane_polygons(plane, current), givenNesting, eps,
+        [&](std::size_t k, int i) { return vertex_move(*current[k], forms[k][2], i); });
       changed = false;
-      for (std::size_t k = 0; k < ids.size(); ++k)
+      for (std::size_t k = 0; k < n; ++k)
       {
-        if (degrade[k] && level[k] < 2)
+        if (give[k] && level[k] < 2)
         {
           do
           {
@@ -263,12 +303,44 @@ void smooth_curves(CrossSectionSet& set, const std::vector<std::vector<int>>& by
         }
       }
     }
-    for (std::size_t k = 0; k < ids.size(); ++k)
+    // The flat vertices of the smoothed forms, removed where the plane stays clean without them
+    // (a curve that would clash keeps them: the plane was clean with them).
+    std::vector<std::vector<Eigen::Vector3d>> pruned(n);
+    std::vector<char> prune(n, 0);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      if (level[k] < 2)
+      {
+        const double cluster = 1e-3 * smoothing_width(forms[k][2], sigma);
+        pruned[k] = without_flat_vertices(forms[k][level[k]], flat, cluster);
+        prune[k] = pruned[k].size() < forms[k][level[k]].size();
+      }
+    }
+    for (bool changed = true; changed;)
+    {
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        current[k] = prune[k] ? &pruned[k] : &forms[k][level[k]];
+      }
+      // Moves do not matter here: every curve that must give way keeps its vertices.
+      const std::vector<char> give = curves_to_give_way(plane_polygons(plane, current), givenNesting, eps,
+        [](std::size_t, int) { return 0.0; });
+      changed = false;
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        if (give[k] && prune[k])
+        {
+          prune[k] = 0;
+          changed = true;
+        }
+      }
+    }
+    for (std::size_t k = 0; k < n; ++k)
     {
       Curve& c = set.curves[ids[k]];
       if (level[k] == 2)
       {
-        ++kept;
+        kept += unchanged[k] ? 0 : 1;
         continue;
       }
       ++(level[k] == 0 ? smoothed : plain);
@@ -280,9 +352,12 @@ void smooth_curves(CrossSectionSet& set, const std::vector<std::vector<int>>& by
         total += move;
         ++vertices;
       }
-      c.points = form;
+      if (prune[k])
+      {
+        removed += static_cast<int>(form.size() - pruned[k].size());
+      }
+      c.points = prune[k] ? pruned[k] : form;
     }
-    remove_flat_vertices(set, ids, level, forms, flat, 1e-3 * sigma, eps, removed);
   }
   r.report.curvesSmoothed = smoothed + plain;
   r.report.largestSmoothingMove = largest;

@@ -11,8 +11,8 @@
 // G(G(p)), which leaves a circle of radius R within (sigma / R)^4 / 4 of its size where G alone
 // shrinks it by sigma^2 / (2 R^2). Each vertex stays a vertex (an affine combination of its
 // curve's points, so on its plane). A curve whose smoothed form would cross itself or another
-// curve of its plane, or turn over, is smoothed by G alone, and if that fails too, kept as it
-// was.
+// curve of its plane, change which curves it lies in or holds, or turn over, is smoothed by G
+// alone, and if that fails too, kept as it was.
 #ifndef tcr_curve_smoothing_h
 #define tcr_curve_smoothing_h
 

@@ -189,6 +189,50 @@ TEST(CurveSmoothing, ACurveThatWouldCrossAnotherTakesTheNextForm)
     << smoothing_warning(report);
 }
 
+TEST(CurveSmoothing, ACurveThatWouldLeaveAnIslandOutsideIsKeptAsItWas)
+{
+  // A circle of radius 10 with a finger 0.4 wide reaching out to 13, and a small hole in the
+  // finger's tip. Smoothed by 2 the finger draws back past the hole without touching it (its
+  // tip to 12.72 with the compensation, 11.68 without): no segments meet, but the hole would
+  // lie outside. The outer curve is kept, the hole smoothed.
+  std::vector<Eigen::Vector3d> outer;
+  for (int i = 0; i < 360; ++i)
+  {
+    const double a = kPi * (i + 1.5) / 180; // from just past the finger round to just before it
+    if (a > 2.0 * kPi - 1.2 / 10.0)
+    {
+      break;
+    }
+    outer.emplace_back(10.0 * std::cos(a), 10.0 * std::sin(a), 0.0);
+  }
+  for (int k = 0; k <= 30; ++k) // out along y = -0.2, round the tip, back along y = 0.2
+  {
+    outer.emplace_back(10.0 + 0.1 * k, -0.2, 0.0);
+  }
+  for (int k = 30; k >= 0; --k)
+  {
+    outer.emplace_back(10.0 + 0.1 * k, 0.2, 0.0);
+  }
+  tcr::CrossSectionSet set;
+  set.planes.emplace_back();
+  const tcr::Curve finger = curve_on_plane_0(outer);
+  const tcr::Curve hole = curve_on_plane_0(ring(even_angles(16), Eigen::Vector3d(12.95, 0, 0), [](std::size_t) { return 0.03; }));
+  set.curves = { finger, hole };
+  tcr::ValidationOptions options;
+  options.curveSmoothing = 2.0;
+  tcr::CrossSectionSet alone = set;
+  alone.curves = { finger };
+  tcr::validate_cross_sections(alone, options);
+  ASSERT_FALSE(tcr::point_in_polygon(Eigen::Vector2d(12.95, 0.0), tcr::project_to_plane(alone.planes[0], alone.curves[0].points)))
+    << "the smoothed finger no longer reaches the hole (the case under test)";
+  const tcr::ValidationReport report = tcr::validate_cross_sections(set, options);
+  ASSERT_TRUE(report.ok()) << report.first_error();
+  EXPECT_EQ(report.curvesSmoothed, 1);
+  EXPECT_EQ(set.curves[0].points, finger.points);
+  EXPECT_NE(smoothing_warning(report).find("1 curves were kept as they were"), std::string::npos)
+    << smoothing_warning(report);
+}
+
 TEST(CurveSmoothing, VerticesThatCarryNoShapeAreRemoved)
 {
   // A circle whose vertex 10 comes with two more 2e-5 after it, as marching squares leaves them

@@ -1,4 +1,5 @@
 """The filters from plain python3 with Debian's VTK: read, arrange, write, read back."""
+import json
 import os
 import sys
 import tempfile
@@ -51,6 +52,9 @@ def main():
     surface.SetCurveSmoothing(1.0)
     surface.Update()
     check(surface.GetAchievedGenus() == 1, "genus 1 expected on smoothed curves: %s" % surface.GetLastError())
+    report = json.loads(surface.GetReport())
+    check(report["curveSmoothing"]["width"] == 1.0 and report["curveSmoothing"]["curvesSmoothed"] > 0,
+          "CurveSmoothing did not reach the validation: %s" % report["curveSmoothing"])
 
     bad = toporecon.vtkCrossSectionReader()
     bad.SetFileName(os.path.join(EXAMPLES, "no-such-file.contour"))
