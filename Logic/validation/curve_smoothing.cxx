@@ -1,5 +1,6 @@
 #include "validation/curve_smoothing.h"
 
+#include "core/plane_line.h"
 #include "core/segment_distance.h"
 #include "validation/plane_polygon_geometry.h"
 
@@ -232,6 +233,310 @@ double vertex_move(const std::vector<Eigen::Vector3d>& form, const std::vector<E
   }
   return largest;
 }
+// Arc length from the first vertex to each vertex of a closed curve, and the whole length last.
+std::vector<double> arc_lengths(const std::vector<Eigen::Vector3d>& p)
+{
+  std::vector<double> arc(1, 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i)
+  {
+    arc.push_back(arc.back() + (p[(i + 1) % p.size()] - p[i]).norm());
+  }
+  return arc;
+}
+
+// Whether x is on `plane`'s positive side, as the arrangement counts it (within eps: positive).
+bool positive(const Plane& plane, const Eigen::Vector3d& x, double eps)
+{
+  return plane.normal.dot(x - plane.origin) > -eps;
+}
+
+// Moves the vertices of curve c near its crossing with the line where its plane meets `other`
+// (at arc length `at`) by delta (along the line) times cos^2 of their arc distance over
+// `width`, narrowed to keep off the curve's crossings with every other plane. Moves along the
+// line keep every vertex's side of `other`; a move that changes a vertex's side of another
+// plane is not made. Returns whether the curve moved.
+bool spread_along_line(const CrossSectionSet& set, Curve& c, int other, double at,
+  const Eigen::Vector3d& delta, double width, double eps)
+{
+  const std::vector<Eigen::Vector3d>& p = c.points;
+  const std::size_t n = p.size();
+  const std::vector<double> arc = arc_lengths(p);
+  const double length = arc.back();
+  auto distance = [&](double a) {
+    const double d = std::abs(a - at);
+    return std::min(d, length - d);
+  };
+  for (int q = 0; q < static_cast<int>(set.planes.size()); ++q)
+  {
+    if (q == c.plane || q == other)
+    {
+      continue;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (positive(set.planes[q], p[i], eps) != positive(set.planes[q], p[(i + 1) % n], eps))
+      {
+        width = std::min(width, 0.45 * distance(0.5 * (arc[i] + arc[i + 1])));
+      }
+    }
+  }
+  if (!(width > 0.0))
+  {
+    return false;
+  }
+  std::vector<Eigen::Vector3d> moved = p;
+  const double halfPi = 0.5 * 3.14159265358979323846;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double s = distance(arc[i]);
+    if (s < width)
+    {
+      const double w = std::cos(halfPi * s / width);
+      moved[i] += w * w * delta;
+      for (int q = 0; q < static_cast<int>(set.planes.size()); ++q)
+      {
+        if (q != c.plane && q != other &&
+          positive(set.planes[q], moved[i], eps) != positive(set.planes[q], p[i], eps))
+        {
+          return false;
+        }
+      }
+    }
+  }
+  c.points.swap(moved);
+  return true;
+}
+
+// Where two crossing planes' smoothed curves (of one label) cross their common line in the
+// same number of places, each pair of crossings is brought to its midpoint by spreading the
+// move over `width` of each curve (4 smoothing widths: over 2, a circle of 64 vertices bent
+// 9 degrees more at the crossing, over 4, 2.6). Smoothed independently, two planes' curves disagree there
+// by up to about the noise (a torus jittered by 0.4 mm: up to 1 mm), and the crossing pass
+// then snapped each curve to the midpoint with a kink: the surface creased at every crossing
+// (curve edges within 2 mm of one bent 33 degrees on average, 5 elsewhere). Disagreements of
+// more than `width` are left to the crossing pass. Returns the crossings aligned.
+int align_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& byPlane,
+  double width, double eps)
+{
+  int aligned = 0;
+  const int planes = static_cast<int>(set.planes.size());
+  for (int a = 0; a < planes; ++a)
+  {
+    for (int b = a + 1; b < planes; ++b)
+    {
+      Eigen::Vector3d p0, d;
+      if (byPlane[a].empty() || byPlane[b].empty() || !plane_line(set.planes[a], set.planes[b], 1e-9, p0, d))
+      {
+        continue;
+      }
+      std::vector<int> labels;
+      for (const int c : byPlane[a])
+      {
+        labels.push_back(set.curves[c].label);
+      }
+      std::sort(labels.begin(), labels.end());
+      labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+      for (const int label : labels)
+      {
+        auto crossings = [&](int own, int other, std::vector<int>& ids) {
+          std::vector<const std::vector<Eigen::Vector3d>*> polygons;
+          for (const int c : byPlane[own])
+          {
+            if (set.curves[c].label == label)
+            {
+              ids.push_back(c);
+              polygons.push_back(&set.curves[c].points);
+            }
+          }
+          return polygon_line_crossings(polygons, set.planes[other], eps, p0, d);
+        };
+        std::vector<int> idsA, idsB;
+        const std::vector<PolygonLineCrossing> xa = crossings(a, b, idsA), xb = crossings(b, a, idsB);
+        if (xa.empty() || xa.size() != xb.size())
+        {
+          continue;
+        }
+        for (std::size_t k = 0; k < xa.size(); ++k)
+        {
+          const double q = 0.5 * (xa[k].t + xb[k].t);
+          if (std::abs(xa[k].t - xb[k].t) > width)
+          {
+            continue;
+          }
+          auto spread = [&](const PolygonLineCrossing& x, const std::vector<int>& ids, int other) {
+            Curve& c = set.curves[ids[x.polygon]];
+            const std::vector<double> arc = arc_lengths(c.points);
+            const double at = arc[x.segment] + x.along * (arc[x.segment + 1] - arc[x.segment]);
+            return spread_along_line(set, c, other, at, (q - x.t) * d, width, eps);
+          };
+          aligned += spread(xa[k], idsA, b) && spread(xb[k], idsB, a) ? 1 : 0;
+        }
+      }
+    }
+  }
+  return aligned;
+}
+
+// What the smoothing did, over all planes.
+struct SmoothingTally
+{
+  int smoothed = 0, plain = 0, kept = 0, removed = 0;
+  double largest = 0.0, total = 0.0;
+  std::size_t vertices = 0;
+};
+
+// Smooths the curves `ids` of plane p: each takes the first form that keeps the plane's
+// curves apart and nested as given, then loses its flat vertices where that keeps it so.
+void smooth_plane(CrossSectionSet& set, int p, const std::vector<int>& ids, double sigma, double eps,
+  SmoothingTally& t)
+{
+  // Flat: a millionth of the diagonal (eps is a thousandth of that).
+  const double flat = 1e3 * eps;
+  const Plane& plane = set.planes[p];
+  if (ids.empty())
+  {
+    return;
+  }
+  const std::size_t n = ids.size();
+  // Per curve, in the order tried: compensated, plain Gaussian (no overshoot: the
+  // compensation can put a loop into a zigzag tighter than sigma), as given (level 2).
+  std::vector<std::array<std::vector<Eigen::Vector3d>, 3>> forms(n);
+  std::vector<int> level(n, 0);
+  std::vector<char> unchanged(n, 0); // too few points to smooth: neither smoothed nor kept
+  auto turned = [&](std::size_t k, int l) {
+    Curve c = set.curves[ids[k]];
+    const double before = signed_area(plane, c);
+    c.points = forms[k][l];
+    return signed_area(plane, c) * before <= 0.0;
+  };
+  std::vector<const std::vector<Eigen::Vector3d>*> current(n);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const std::vector<Eigen::Vector3d>& points = set.curves[ids[k]].points;
+    forms[k] = { smooth_closed_curve(points, sigma, true), smooth_closed_curve(points, sigma, false), points };
+    unchanged[k] = forms[k][0] == points;
+    level[k] = unchanged[k] ? 2 : 0;
+    while (level[k] < 2 && turned(k, level[k]))
+    {
+      ++level[k];
+    }
+    current[k] = &forms[k][2];
+  }
+  const std::vector<std::vector<char>> givenNesting = nesting(plane_polygons(plane, current));
+  // Until the plane is clean: the curves as given were simple, apart and nested as now
+  // (checked before this pass), and a curve at level 2 has moved 0, so its partner gives way.
+  for (bool changed = true; changed;)
+  {
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      current[k] = &forms[k][level[k]];
+    }
+    const std::vector<char> give = curves_to_give_way(plane_polygons(plane, current), givenNesting, eps,
+      [&](std::size_t k, int i) { return vertex_move(*current[k], forms[k][2], i); });
+    changed = false;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      if (give[k] && level[k] < 2)
+      {
+        do
+        {
+          ++level[k];
+        } while (level[k] < 2 && turned(k, level[k]));
+        changed = true;
+      }
+    }
+  }
+  // The flat vertices of the smoothed forms, removed where the plane stays clean without them
+  // (a curve that would clash keeps them: the plane was clean with them).
+  std::vector<std::vector<Eigen::Vector3d>> pruned(n);
+  std::vector<char> prune(n, 0);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    if (level[k] < 2)
+    {
+      const double cluster = 1e-3 * smoothing_width(forms[k][2], sigma);
+      pruned[k] = without_flat_vertices(forms[k][level[k]], flat, cluster);
+      prune[k] = pruned[k].size() < forms[k][level[k]].size();
+    }
+  }
+  for (bool changed = true; changed;)
+  {
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      current[k] = prune[k] ? &pruned[k] : &forms[k][level[k]];
+    }
+    // Moves do not matter here: every curve that must give way keeps its vertices.
+    const std::vector<char> give = curves_to_give_way(plane_polygons(plane, current), givenNesting, eps,
+      [](std::size_t, int) { return 0.0; });
+    changed = false;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      if (give[k] && prune[k])
+      {
+        prune[k] = 0;
+        changed = true;
+      }
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    Curve& c = set.curves[ids[k]];
+    if (level[k] == 2)
+    {
+      t.kept += unchanged[k] ? 0 : 1;
+      continue;
+    }
+    ++(level[k] == 0 ? t.smoothed : t.plain);
+    const std::vector<Eigen::Vector3d>& form = forms[k][level[k]];
+    for (std::size_t i = 0; i < c.points.size(); ++i)
+    {
+      const double move = (form[i] - c.points[i]).norm();
+      t.largest = std::max(t.largest, move);
+      t.total += move;
+      ++t.vertices;
+    }
+    if (prune[k])
+    {
+      t.removed += static_cast<int>(form.size() - pruned[k].size());
+    }
+    c.points = prune[k] ? pruned[k] : form;
+  }
+}
+
+// The smoothed crossings brought together (align_crossings), where that keeps every plane's
+// curves apart and nested as smoothed; a plane that would not be is left as smoothed.
+void align_smoothed_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& byPlane,
+  double sigma, double eps)
+{
+  const std::vector<Curve> smoothedCurves = set.curves;
+  if (align_crossings(set, byPlane, 4.0 * sigma, eps) == 0)
+  {
+    return;
+  }
+  for (int p = 0; p < static_cast<int>(byPlane.size()); ++p)
+  {
+    const std::vector<int>& ids = byPlane[p];
+    std::vector<const std::vector<Eigen::Vector3d>*> before, after;
+    for (const int c : ids)
+    {
+      before.push_back(&smoothedCurves[c].points);
+      after.push_back(&set.curves[c].points);
+    }
+    if (ids.empty())
+    {
+      continue;
+    }
+    const std::vector<char> give = curves_to_give_way(plane_polygons(set.planes[p], after),
+      nesting(plane_polygons(set.planes[p], before)), eps, [](std::size_t, int) { return 0.0; });
+    if (std::any_of(give.begin(), give.end(), [](char g) { return g != 0; }))
+    {
+      for (const int c : ids)
+      {
+        set.curves[c].points = smoothedCurves[c].points;
+      }
+    }
+  }
+}
 } // namespace
 
 void smooth_curves(CrossSectionSet& set, const std::vector<std::vector<int>>& byPlane,
@@ -241,138 +546,26 @@ void smooth_curves(CrossSectionSet& set, const std::vector<std::vector<int>>& by
   {
     return;
   }
-  int smoothed = 0, plain = 0, kept = 0, removed = 0;
-  // Flat: a millionth of the diagonal (eps is a thousandth of that).
-  const double flat = 1e3 * eps;
-  double largest = 0.0, total = 0.0;
-  std::size_t vertices = 0;
+  SmoothingTally t;
   for (int p = 0; p < static_cast<int>(byPlane.size()); ++p)
   {
-    const Plane& plane = set.planes[p];
-    const std::vector<int>& ids = byPlane[p];
-    if (ids.empty())
-    {
-      continue;
-    }
-    const std::size_t n = ids.size();
-    // Per curve, in the order tried: compensated, plain Gaussian (no overshoot: the
-    // compensation can put a loop into a zigzag tighter than sigma), as given (level 2).
-    std::vector<std::array<std::vector<Eigen::Vector3d>, 3>> forms(n);
-    std::vector<int> level(n, 0);
-    std::vector<char> unchanged(n, 0); // too few points to smooth: neither smoothed nor kept
-    auto turned = [&](std::size_t k, int l) {
-      Curve c = set.curves[ids[k]];
-      const double before = signed_area(plane, c);
-      c.points = forms[k][l];
-      return signed_area(plane, c) * before <= 0.0;
-    };
-    std::vector<const std::vector<Eigen::Vector3d>*> current(n);
-    for (std::size_t k = 0; k < n; ++k)
-    {
-      const std::vector<Eigen::Vector3d>& points = set.curves[ids[k]].points;
-      forms[k] = { smooth_closed_curve(points, sigma, true), smooth_closed_curve(points, sigma, false), points };
-      unchanged[k] = forms[k][0] == points;
-      level[k] = unchanged[k] ? 2 : 0;
-      while (level[k] < 2 && turned(k, level[k]))
-      {
-        ++level[k];
-      }
-      current[k] = &forms[k][2];
-    }
-    const std::vector<std::vector<char>> givenNesting = nesting(plane_polygons(plane, current));
-    // Until the plane is clean: the curves as given were simple, apart and nested as now
-    // (checked before this pass), and a curve at level 2 has moved 0, so its partner gives way.
-    for (bool changed = true; changed;)
-    {
-      for (std::size_t k = 0; k < n; ++k)
-      {
-        current[k] = &forms[k][level[k]];
-      }
-      const std::vector<char> give = curves_to_give_way(plane_polygons(plane, current), givenNesting, eps,
-        [&](std::size_t k, int i) { return vertex_move(*current[k], forms[k][2], i); });
-      changed = false;
-      for (std::size_t k = 0; k < n; ++k)
-      {
-        if (give[k] && level[k] < 2)
-        {
-          do
-          {
-            ++level[k];
-          } while (level[k] < 2 && turned(k, level[k]));
-          changed = true;
-        }
-      }
-    }
-    // The flat vertices of the smoothed forms, removed where the plane stays clean without them
-    // (a curve that would clash keeps them: the plane was clean with them).
-    std::vector<std::vector<Eigen::Vector3d>> pruned(n);
-    std::vector<char> prune(n, 0);
-    for (std::size_t k = 0; k < n; ++k)
-    {
-      if (level[k] < 2)
-      {
-        const double cluster = 1e-3 * smoothing_width(forms[k][2], sigma);
-        pruned[k] = without_flat_vertices(forms[k][level[k]], flat, cluster);
-        prune[k] = pruned[k].size() < forms[k][level[k]].size();
-      }
-    }
-    for (bool changed = true; changed;)
-    {
-      for (std::size_t k = 0; k < n; ++k)
-      {
-        current[k] = prune[k] ? &pruned[k] : &forms[k][level[k]];
-      }
-      // Moves do not matter here: every curve that must give way keeps its vertices.
-      const std::vector<char> give = curves_to_give_way(plane_polygons(plane, current), givenNesting, eps,
-        [](std::size_t, int) { return 0.0; });
-      changed = false;
-      for (std::size_t k = 0; k < n; ++k)
-      {
-        if (give[k] && prune[k])
-        {
-          prune[k] = 0;
-          changed = true;
-        }
-      }
-    }
-    for (std::size_t k = 0; k < n; ++k)
-    {
-      Curve& c = set.curves[ids[k]];
-      if (level[k] == 2)
-      {
-        kept += unchanged[k] ? 0 : 1;
-        continue;
-      }
-      ++(level[k] == 0 ? smoothed : plain);
-      const std::vector<Eigen::Vector3d>& form = forms[k][level[k]];
-      for (std::size_t i = 0; i < c.points.size(); ++i)
-      {
-        const double move = (form[i] - c.points[i]).norm();
-        largest = std::max(largest, move);
-        total += move;
-        ++vertices;
-      }
-      if (prune[k])
-      {
-        removed += static_cast<int>(form.size() - pruned[k].size());
-      }
-      c.points = prune[k] ? pruned[k] : form;
-    }
+    smooth_plane(set, p, byPlane[p], sigma, eps, t);
   }
-  r.report.curvesSmoothed = smoothed + plain;
-  r.report.largestSmoothingMove = largest;
-  const std::string plainText = plain == 0 ? std::string()
-    : fmt(" (%d of them without the shrinkage compensation, which made them cross)", plain);
-  const std::string removedText = removed == 0 ? std::string()
+  align_smoothed_crossings(set, byPlane, sigma, eps);
+  r.report.curvesSmoothed = t.smoothed + t.plain;
+  r.report.largestSmoothingMove = t.largest;
+  const std::string plainText = t.plain == 0 ? std::string()
+    : fmt(" (%d of them without the shrinkage compensation, which made them cross)", t.plain);
+  const std::string removedText = t.removed == 0 ? std::string()
     : fmt("; %d vertices the smoothing left in a straight line or on top of each other were "
-          "removed", removed);
-  const std::string keptText = kept == 0 ? std::string()
+          "removed", t.removed);
+  const std::string keptText = t.kept == 0 ? std::string()
     : fmt("; %d curves were kept as they were (smoothed, they would have crossed themselves or "
-          "another curve, or turned over)", kept);
+          "another curve, or turned over)", t.kept);
   r.add(Severity::Warning, "curve-smoothing",
     fmt("%d curves were smoothed in their planes (Gaussian width %.3g)%s: their vertices moved "
         "by %.3g on average, at most %.3g%s%s",
-      smoothed + plain, sigma, plainText.c_str(), vertices > 0 ? total / vertices : 0.0, largest,
+      t.smoothed + t.plain, sigma, plainText.c_str(), t.vertices > 0 ? t.total / t.vertices : 0.0, t.largest,
       removedText.c_str(), keptText.c_str()));
 }
 

@@ -253,6 +253,59 @@ TEST(CurveSmoothing, VerticesThatCarryNoShapeAreRemoved)
   EXPECT_LT(worst_radius_error(set.curves[0].points, Eigen::Vector3d::Zero(), 10.0), 0.01);
 }
 
+namespace
+{
+// The largest turn (degrees) between consecutive segments of a closed curve.
+double largest_turn(const std::vector<Eigen::Vector3d>& p)
+{
+  double worst = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+  {
+    const Eigen::Vector3d a = p[i] - p[(i + p.size() - 1) % p.size()];
+    const Eigen::Vector3d b = p[(i + 1) % p.size()] - p[i];
+    worst = std::max(worst, std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / kPi);
+  }
+  return worst;
+}
+} // namespace
+
+TEST(CurveSmoothing, CrossingPlanesCurvesAreBroughtTogetherSmoothly)
+{
+  // A circle of radius 10 on z = 0 and one on x = 0 shifted 0.3 along y: on their common line
+  // (the y axis) they cross at +-10 and at 10.3 and -9.7. The crossing pass would snap each to
+  // the midpoint with a kink (the largest turn 79 degrees, at a point put in beside a vertex).
+  // Smoothed, the move is spread along both curves first (over 4 widths): they agree on the
+  // line (no "crossing-snapped" warning) and turn by at most 8.2 degrees (a 64-gon's own turn
+  // is 5.6).
+  tcr::CrossSectionSet set;
+  set.planes.resize(2);
+  set.planes[1].normal = Eigen::Vector3d(1, 0, 0);
+  tcr::Curve flat = curve_on_plane_0(ring(even_angles(64), Eigen::Vector3d::Zero(), [](std::size_t) { return 10.0; }));
+  tcr::Curve upright;
+  upright.plane = 1;
+  for (const double a : even_angles(64))
+  {
+    upright.points.emplace_back(0.0, 0.3 + 10.0 * std::cos(a + 0.02), 10.0 * std::sin(a + 0.02));
+  }
+  set.curves = { flat, upright };
+  tcr::ValidationOptions options;
+  options.curveSmoothing = 1.0;
+  tcr::CrossSectionSet asGiven = set;
+  const tcr::ValidationReport unsmoothed = tcr::validate_cross_sections(asGiven);
+  ASSERT_TRUE(unsmoothed.ok()) << unsmoothed.first_error();
+  const tcr::ValidationReport report = tcr::validate_cross_sections(set, options);
+  ASSERT_TRUE(report.ok()) << report.first_error();
+  for (const tcr::Finding& f : report.findings)
+  {
+    EXPECT_NE(f.code, "crossing-snapped") << f.message;
+  }
+  const double before = std::max(largest_turn(asGiven.curves[0].points), largest_turn(asGiven.curves[1].points));
+  const double after = std::max(largest_turn(set.curves[0].points), largest_turn(set.curves[1].points));
+  std::printf("[figures] largest turn at the crossings: %.1f deg snapped as given, %.1f smoothed\n", before, after);
+  EXPECT_LT(after, 9.0);
+  EXPECT_GT(before, 12.0);
+}
+
 TEST(CurveSmoothing, APlaneWithoutCurvesIsPassedOver)
 {
   // Generated stacks list planes beyond the shape, with no curves on them (it crashed).
