@@ -17,7 +17,8 @@
 // wrote other bytes). Cases the generator itself refuses (planes nearly tangent to the shape)
 // are drawn again from the next sub-seed and do not count. The program exits 1 if any case
 // failed. Usage: SoakReconstruction --toporecon PATH --out DIR [--cases N] [--seed S]
-// [--max-resolution R] [--threads-check K] [--timeout SECONDS]
+// [--max-resolution R] [--threads-check K] [--timeout SECONDS] [--smooth-curves S] (passed on to
+// every run: the opt-in curve smoothing, validation/curve_smoothing.h)
 #include "io/cross_section_io.h"
 #include "core/file_utilities.h"
 #include "fixtures/slice_shape.h"
@@ -68,6 +69,7 @@ struct Settings
   double maxResolution = 0.012;
   int threadsCheck = 0; // every K-th case again with one thread (0: never)
   double timeout = 600.0;
+  double smoothCurves = 0.0; // passed on as --smooth-curves when positive
 };
 
 struct Case
@@ -337,6 +339,8 @@ bool parse(int argc, char** argv, Settings& s)
       s.threadsCheck = std::stoi(value());
     else if (a == "--timeout")
       s.timeout = std::stod(value());
+    else if (a == "--smooth-curves")
+      s.smoothCurves = std::stod(value());
     else
       throw std::runtime_error("unknown option " + a);
   }
@@ -362,7 +366,8 @@ int main(int argc, char** argv)
     if (!parse(argc, argv, settings))
     {
       std::cerr << "usage: SoakReconstruction --toporecon PATH --out DIR [--cases N] [--first I] [--list] [--seed S] "
-                   "[--min-resolution R] [--max-resolution R] [--threads-check K] [--timeout S]\n";
+                   "[--min-resolution R] [--max-resolution R] [--threads-check K] [--timeout S] "
+                   "[--smooth-curves S]\n";
       return 2;
     }
   }
@@ -401,8 +406,13 @@ int main(int argc, char** argv)
     const std::string output = settings.out + "/case" + std::to_string(i) + ".vtp";
     fs::remove(output);
     const auto reconstruct_args = [&](const std::string& to) {
-      return std::vector<std::string>{ settings.toporecon, "reconstruct", c.file, "--genus",
+      std::vector<std::string> args{ settings.toporecon, "reconstruct", c.file, "--genus",
         std::to_string(c.genus), "-o", to, "--quiet" };
+      if (settings.smoothCurves > 0.0)
+      {
+        args.insert(args.end(), { "--smooth-curves", std::to_string(settings.smoothCurves) });
+      }
+      return args;
     };
     Outcome o = run(reconstruct_args(output), settings.out + "/case" + std::to_string(i) + ".log",
       settings.timeout, 0);
