@@ -79,6 +79,16 @@ std::vector<Eigen::Vector2d> project_to_plane(
   return out;
 }
 
+std::vector<double> closed_arc_lengths(const std::vector<Eigen::Vector3d>& points)
+{
+  std::vector<double> arc(1, 0.0);
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    arc.push_back(arc.back() + (points[(i + 1) % points.size()] - points[i]).norm());
+  }
+  return arc;
+}
+
 double signed_area(const std::vector<Eigen::Vector2d>& polygon)
 {
   // Shoelace formula about the first vertex, which keeps the sums small and accurate.

@@ -72,6 +72,10 @@ VTKTOPORECONLOGIC_EXPORT void plane_basis(const Eigen::Vector3d& normal, Eigen::
 VTKTOPORECONLOGIC_EXPORT std::vector<Eigen::Vector2d> project_to_plane(
   const Plane& plane, const std::vector<Eigen::Vector3d>& points);
 
+/// Arc length along the closed polyline through `points` from the first point to each point,
+/// then the whole length: points.size() + 1 values, summed segment by segment in order.
+VTKTOPORECONLOGIC_EXPORT std::vector<double> closed_arc_lengths(const std::vector<Eigen::Vector3d>& points);
+
 /// Signed area of a closed 2D polygon (positive when counter-clockwise).
 VTKTOPORECONLOGIC_EXPORT double signed_area(const std::vector<Eigen::Vector2d>& polygon);
 

@@ -19,6 +19,13 @@ namespace tcr
 VTKTOPORECONLOGIC_EXPORT bool plane_line(const Plane& a, const Plane& b, double parallelTolerance,
   Eigen::Vector3d& p0, Eigen::Vector3d& d);
 
+/// Whether x lies on `plane`'s positive side as the crossings below count it: a point within
+/// eps of the plane (its signed distance >= -eps) is on the positive side.
+inline bool positive_side(const Plane& plane, const Eigen::Vector3d& x, double eps)
+{
+  return (x - plane.origin).dot(plane.normal) >= -eps;
+}
+
 /// One crossing of a closed polygon with a line.
 struct PolygonLineCrossing
 {

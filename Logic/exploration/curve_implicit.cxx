@@ -28,16 +28,6 @@ struct CurveSample
   double length = 0.0; // the curve's length
 };
 
-double curve_length(const Curve& c)
-{
-  double length = 0.0;
-  for (std::size_t i = 0; i < c.points.size(); ++i)
-  {
-    length += (c.points[(i + 1) % c.points.size()] - c.points[i]).norm();
-  }
-  return length;
-}
-
 // The point at arc length `arc` (taken round the curve) along closed curve c, whose vertices'
 // cumulative arc lengths are `cum` (cum[0] = 0, cum[n] = the length).
 Eigen::Vector3d point_at_arc(const Curve& c, const std::vector<double>& cum, double arc)
@@ -68,12 +58,7 @@ void sample_curve(const CrossSectionSet& set, int curveIndex, double length, int
 {
   const Curve& c = set.curves[curveIndex];
   const Eigen::Vector3d& normal = set.planes[c.plane].normal;
-  const std::size_t n = c.points.size();
-  std::vector<double> cum(n + 1, 0.0);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    cum[i + 1] = cum[i] + (c.points[(i + 1) % n] - c.points[i]).norm();
-  }
+  const std::vector<double> cum = closed_arc_lengths(c.points);
   if (!(cum.back() > 0.0) || count < 1)
   {
     return;
@@ -107,7 +92,7 @@ std::vector<CurveSample> curve_samples(const CrossSectionSet& set, const CurveIm
   double total = 0.0;
   for (const Curve& c : set.curves)
   {
-    lengths.push_back(curve_length(c));
+    lengths.push_back(closed_arc_lengths(c.points).back());
     total += lengths.back();
   }
   const double spacing = total / std::max(1, options.maximumSamples);
@@ -161,12 +146,7 @@ std::vector<double> sample_offsets(
   std::vector<double> caps(set.curves.size());
   for (std::size_t c = 0; c < set.curves.size(); ++c)
   {
-    const std::vector<Eigen::Vector3d>& p = set.curves[c].points;
-    arcs[c].assign(1, 0.0);
-    for (std::size_t i = 0; i < p.size(); ++i)
-    {
-      arcs[c].push_back(arcs[c].back() + (p[(i + 1) % p.size()] - p[i]).norm());
-    }
+    arcs[c] = closed_arc_lengths(set.curves[c].points);
     const double length = arcs[c].back();
     const double area = std::abs(signed_area(set.planes[set.curves[c].plane], set.curves[c]));
     caps[c] = length > 0.0 ? 0.4 * 2.0 * area / length : 0.0;
@@ -408,19 +388,16 @@ bool fit_curve_implicit(const CrossSectionSet& set, const CurveImplicitOptions& 
   implicit.scale = diagonal;
   implicit.shift = 0.5 * (bounds.min + bounds.max);
   implicit.curveSamples = n;
-  // Centres: each sample, then its two offset points (none where the offset is 0); the values
-  // below follow the same flags.
-  std::vector<char> hasOffset(n);
-  for (int i = 0; i < n; ++i)
-  {
-    hasOffset[i] = offsets[i] / diagonal > 0.0;
-  }
+  // Centres: each sample, then its two offset points (none where the scaled offset is 0); the
+  // values below follow the same scaled offsets.
+  std::vector<double> scaledOffsets;
   for (int i = 0; i < n; ++i)
   {
     const Eigen::Vector3d x = (kept[i].point - implicit.shift) / diagonal;
     const double d = offsets[i] / diagonal;
+    scaledOffsets.push_back(d);
     implicit.centres.push_back(x);
-    if (hasOffset[i])
+    if (d > 0.0)
     {
       implicit.centres.push_back(x + d * kept[i].normal);
       implicit.centres.push_back(x - d * kept[i].normal);
@@ -446,9 +423,8 @@ bool fit_curve_implicit(const CrossSectionSet& set, const CurveImplicitOptions& 
     for (int i = 0; i < n; ++i)
     {
       values.push_back(0.0);
-      if (hasOffset[i])
+      if (const double d = scaledOffsets[i]; d > 0.0)
       {
-        const double d = offsets[i] / diagonal;
         values.push_back(d * factors[i]);
         values.push_back(-d * factors[i]);
       }

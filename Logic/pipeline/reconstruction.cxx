@@ -119,11 +119,7 @@ bool has_dense_curves(const CrossSectionSet& set, const TriangulationOptions& op
   const double h = options.density * diagonal;
   for (const Curve& c : set.curves)
   {
-    double length = 0.0;
-    for (std::size_t i = 0; i < c.points.size(); ++i)
-    {
-      length += (c.points[(i + 1) % c.points.size()] - c.points[i]).norm();
-    }
+    const double length = closed_arc_lengths(c.points).back();
     if (c.points.size() >= 4 && length < 2.0 * options.denseCurveSpacing * h * c.points.size())
     {
       return true;

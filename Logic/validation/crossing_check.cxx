@@ -99,13 +99,6 @@ struct Edit
   SnapWay way;
 };
 
-// Whether x is on `plane`'s positive side as the arrangement's side rule counts it (within eps
-// of the plane: positive).
-bool positive_side(const Plane& plane, const Eigen::Vector3d& x, double eps)
-{
-  return (x - plane.origin).dot(plane.normal) >= -eps;
-}
-
 // Whether the vertices `ids` of `pts` and the point q lie on one side of every plane but
 // `own` and `other`: a repair that keeps them so changes no crossing of those planes' lines.
 bool one_side_of_other_planes(const CrossSectionSet& set, const std::vector<Eigen::Vector3d>& pts,

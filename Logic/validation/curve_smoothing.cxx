@@ -112,14 +112,9 @@ std::vector<Eigen::Vector3d> without_flat_vertices(std::vector<Eigen::Vector3d> 
 
 double smoothing_width(const std::vector<Eigen::Vector3d>& points, double sigma)
 {
-  double length = 0.0;
-  for (std::size_t i = 0; i < points.size(); ++i)
-  {
-    length += (points[(i + 1) % points.size()] - points[i]).norm();
-  }
   // A twentieth of the length at most: a small island keeps its shape (a circle loses 0.3 % of
   // its radius at sigma = R / 3 with the compensation).
-  return std::min(sigma, length / 20.0);
+  return std::min(sigma, closed_arc_lengths(points).back() / 20.0);
 }
 
 std::vector<Eigen::Vector3d> smooth_closed_curve(
@@ -233,23 +228,6 @@ double vertex_move(const std::vector<Eigen::Vector3d>& form, const std::vector<E
   }
   return largest;
 }
-// Arc length from the first vertex to each vertex of a closed curve, and the whole length last.
-std::vector<double> arc_lengths(const std::vector<Eigen::Vector3d>& p)
-{
-  std::vector<double> arc(1, 0.0);
-  for (std::size_t i = 0; i < p.size(); ++i)
-  {
-    arc.push_back(arc.back() + (p[(i + 1) % p.size()] - p[i]).norm());
-  }
-  return arc;
-}
-
-// Whether x is on `plane`'s positive side, as the arrangement counts it (within eps: positive).
-bool positive(const Plane& plane, const Eigen::Vector3d& x, double eps)
-{
-  return plane.normal.dot(x - plane.origin) > -eps;
-}
-
 // Moves the vertices of curve c near its crossing with the line where its plane meets `other`
 // (at arc length `at`) by delta (along the line) times cos^2 of their arc distance over
 // `width`, narrowed to keep off the curve's crossings with every other plane. Moves along the
@@ -260,7 +238,7 @@ bool spread_along_line(const CrossSectionSet& set, Curve& c, int other, double a
 {
   const std::vector<Eigen::Vector3d>& p = c.points;
   const std::size_t n = p.size();
-  const std::vector<double> arc = arc_lengths(p);
+  const std::vector<double> arc = closed_arc_lengths(p);
   const double length = arc.back();
   auto distance = [&](double a) {
     const double d = std::abs(a - at);
@@ -274,7 +252,7 @@ bool spread_along_line(const CrossSectionSet& set, Curve& c, int other, double a
     }
     for (std::size_t i = 0; i < n; ++i)
     {
-      if (positive(set.planes[q], p[i], eps) != positive(set.planes[q], p[(i + 1) % n], eps))
+      if (positive_side(set.planes[q], p[i], eps) != positive_side(set.planes[q], p[(i + 1) % n], eps))
       {
         width = std::min(width, 0.45 * distance(0.5 * (arc[i] + arc[i + 1])));
       }
@@ -296,7 +274,7 @@ bool spread_along_line(const CrossSectionSet& set, Curve& c, int other, double a
       for (int q = 0; q < static_cast<int>(set.planes.size()); ++q)
       {
         if (q != c.plane && q != other &&
-          positive(set.planes[q], moved[i], eps) != positive(set.planes[q], p[i], eps))
+          positive_side(set.planes[q], moved[i], eps) != positive_side(set.planes[q], p[i], eps))
         {
           return false;
         }
@@ -365,7 +343,7 @@ int align_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& b
           }
           auto spread = [&](const PolygonLineCrossing& x, const std::vector<int>& ids, int other) {
             Curve& c = set.curves[ids[x.polygon]];
-            const std::vector<double> arc = arc_lengths(c.points);
+            const std::vector<double> arc = closed_arc_lengths(c.points);
             const double at = arc[x.segment] + x.along * (arc[x.segment + 1] - arc[x.segment]);
             return spread_along_line(set, c, other, at, (q - x.t) * d, width, eps);
           };
@@ -403,11 +381,13 @@ void smooth_plane(CrossSectionSet& set, int p, const std::vector<int>& ids, doub
   std::vector<std::array<std::vector<Eigen::Vector3d>, 3>> forms(n);
   std::vector<int> level(n, 0);
   std::vector<char> unchanged(n, 0); // too few points to smooth: neither smoothed nor kept
+  std::vector<double> givenArea(n);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    givenArea[k] = signed_area(plane, set.curves[ids[k]]);
+  }
   auto turned = [&](std::size_t k, int l) {
-    Curve c = set.curves[ids[k]];
-    const double before = signed_area(plane, c);
-    c.points = forms[k][l];
-    return signed_area(plane, c) * before <= 0.0;
+    return signed_area(project_to_plane(plane, forms[k][l])) * givenArea[k] <= 0.0;
   };
   std::vector<const std::vector<Eigen::Vector3d>*> current(n);
   for (std::size_t k = 0; k < n; ++k)
