@@ -594,6 +594,7 @@ std::string reconstruction_report_json(const ReconstructionResult& r, const Reco
     { "verticesReverted", f.verticesReverted }, { "targetEdgeLength", f.targetEdgeLength },
     { "curveVerticesInserted", f.curveVerticesInserted },
     { "firstPassBandTriangles", f.firstPassBandTriangles },
+    { "remeshFlips", f.remeshFlips }, { "capsFlipped", f.capsFlipped },
     { "foldsBeforeUnfolding", f.foldsBeforeUnfolding }, { "foldsAfterUnfolding", f.foldsAfterUnfolding },
     { "unfoldRounds", f.unfoldRounds }, { "unfoldSeconds", f.unfoldSeconds },
     { "needleCurves", f.needleCurves },

@@ -467,6 +467,7 @@ public:
       tileOf.push_back(W.patch[f]);
     }
     TileRemesher remesher;
+    remesher.set_flips(Options.flips);
     if (!remesher.build(before, fixed_flags(W), tileOf))
     {
       undone(iteration, "undone: the surface could not be split into its tiles");
@@ -554,6 +555,9 @@ public:
         Pairs = static_cast<int>(pairs.size());
         PairList = pairs;
         PairListKnown = Options.checkSelfIntersections;
+        const DelaunayFlipReport flips = remesher.flips();
+        Report.remeshFlips += flips.flips;
+        Report.capsFlipped += flips.capsFlipped;
         if (attempt > 0 || skipped > 0)
         {
           ++Report.remeshLocallyUndone;

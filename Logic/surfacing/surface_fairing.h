@@ -26,6 +26,7 @@
 #ifndef tcr_surface_fairing_h
 #define tcr_surface_fairing_h
 
+#include "surfacing/delaunay_flips.h"
 #include "surfacing/intersection_repair.h"
 #include "surfacing/surface_checks.h"
 #include "surfacing/surface_quality.h"
@@ -79,6 +80,11 @@ struct FairingOptions
   double preferredEdgeLength = 0.0;
   double maxCoarsening = 2.0;
   bool remesh = true;
+  // Edge flips towards Delaunay on every tile after each remeshing pass (delaunay_flips.h):
+  // CGAL's valence flips left caps along the curves, flat triangles on three curve vertices
+  // that no later step can move, and the surface creased at 80-90 degrees there (most of the
+  // crease at the crossings of oblique planes). maxPasses 0 switches them off.
+  DelaunayFlipOptions flips;
   int relaxationSteps = 2; // tangential relaxation passes after each remeshing pass
   FairingSmoothing smoothing = FairingSmoothing::SurfaceDiffusion;
   int presmoothingSteps = 5; // Taubin pairs on the raw surface before the first refinement
@@ -149,6 +155,8 @@ struct FairingReport
   int remeshUndone = 0;         // refinement passes undone (they broke a check)
   int remeshLocallyUndone = 0;  // passes kept with the faces near a fault left as they were
   int firstPassBandTriangles = 0; // left out of a coarse first pass (firstPassCurveBand)
+  int remeshFlips = 0;          // Delaunay flips after the remeshing passes kept
+  int capsFlipped = 0;          // of those, flips that removed a cap
   int defectsRepaired = 0;      // defects made by steps and repaired locally
   int verticesDamped = 0;       // vertex moves shortened or undone by the repair (summed)
   int verticesReverted = 0;     // of those, moves undone fully

@@ -9,6 +9,7 @@
 #include "surfacing/tile_remeshing.h"
 #include "core/edge_key.h"
 #include "core/union_find.h"
+#include "surfacing/delaunay_flips.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
@@ -118,8 +119,8 @@ bool TileRemesher::build(
   return true;
 }
 
-bool TileRemesher::Remesh(
-  Piece& piece, const std::vector<char>& excludedFaces, double target, int iterations)
+bool TileRemesher::Remesh(Piece& piece, const std::vector<char>& excludedFaces, double target,
+  int iterations, const DelaunayFlipOptions& flips)
 {
   try
   {
@@ -139,6 +140,7 @@ bool TileRemesher::Remesh(
     auto fixed = mesh.add_property_map<VertexIndex, char>("v:fixed", 0).first;
     auto locked = mesh.add_property_map<VertexIndex, bool>("v:locked", false).first;
     auto constrained = mesh.add_property_map<Mesh::Edge_index, bool>("e:constrained", false).first;
+    auto kept = mesh.add_property_map<Mesh::Face_index, char>("f:excluded", 0).first;
     for (VertexIndex v : mesh.vertices())
     {
       origin[v] = piece.origin[v.idx()];
@@ -154,6 +156,7 @@ bool TileRemesher::Remesh(
         range.push_back(f);
         continue;
       }
+      kept[f] = 1; // never split (its edges are constrained), so the mark stays its own
       for (VertexIndex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
       {
         locked[v] = true; // an excluded face keeps its shape
@@ -187,6 +190,7 @@ bool TileRemesher::Remesh(
       out.origin.push_back(origin[v]);
       out.fixed.push_back(fixed[v]);
     }
+    std::vector<char> frozen;
     for (Mesh::Face_index f : mesh.faces())
     {
       std::array<int, 3> t;
@@ -196,7 +200,11 @@ bool TileRemesher::Remesh(
         t[k++] = static_cast<int>(v.idx());
       }
       out.triangles.push_back(t);
+      frozen.push_back(kept[f]);
     }
+    // CGAL's valence flips leave caps along the held border (delaunay_flips.h); the border
+    // edges are in one triangle of the tile, so they are never flipped.
+    flip_to_delaunay(out.points, out.triangles, frozen, {}, flips, out.flips);
     piece = std::move(out);
     return true;
   }
@@ -235,12 +243,25 @@ void TileRemesher::remesh(const std::vector<int>& tiles, const std::vector<char>
         excludedFaces[f] = input.faces[f] < static_cast<int>(excluded.size()) && excluded[input.faces[f]];
       }
       Piece piece = input;
-      failed[i] = Remesh(piece, excludedFaces, targetEdgeLength, std::max(1, iterations)) ? 0 : 1;
+      failed[i] =
+        Remesh(piece, excludedFaces, targetEdgeLength, std::max(1, iterations), Flips) ? 0 : 1;
       Pieces[order[i]] = failed[i] ? input : std::move(piece);
     }
   });
   report.tilesRemeshed = static_cast<int>(order.size());
   report.tilesFailed = static_cast<int>(std::count(failed.begin(), failed.end(), 1));
+}
+
+DelaunayFlipReport TileRemesher::flips() const
+{
+  DelaunayFlipReport sum;
+  for (const Piece& piece : Pieces)
+  {
+    sum.flips += piece.flips.flips;
+    sum.capsFlipped += piece.flips.capsFlipped;
+    sum.passes = std::max(sum.passes, piece.flips.passes);
+  }
+  return sum;
 }
 
 void TileRemesher::assemble(

@@ -15,6 +15,7 @@
 #ifndef tcr_tile_remeshing_h
 #define tcr_tile_remeshing_h
 
+#include "surfacing/delaunay_flips.h"
 #include "surfacing/surface_checks.h"
 #include "vtkTopoReconLogicModule.h"
 
@@ -56,6 +57,11 @@ public:
 
   int tile_count() const { return static_cast<int>(Pieces.size()); }
 
+  /// The edge flips every remeshed tile gets afterwards (maxPasses 0: none).
+  void set_flips(const DelaunayFlipOptions& flips) { Flips = flips; }
+  /// The flips in every tile's current result (0 for a tile not remeshed since build()).
+  DelaunayFlipReport flips() const;
+
 private:
   // One tile as a mesh of its own, and where its vertices came from.
   struct Piece
@@ -65,14 +71,16 @@ private:
     std::vector<int> origin;  // local vertex -> built vertex; -1 for one the remesher made
     std::vector<char> fixed;  // local vertex: a curve vertex
     std::vector<int> faces;   // the built triangles of the tile (as built), increasing
+    DelaunayFlipReport flips; // made on this result
   };
   // Remeshes `piece` in place (false, and the piece unchanged, when the remesher refused it).
   static bool Remesh(Piece& piece, const std::vector<char>& excludedFaces, double target,
-    int iterations);
+    int iterations, const DelaunayFlipOptions& flips);
 
   int BuiltVertices = 0;
   std::vector<Piece> Input;  // the tiles as built
   std::vector<Piece> Pieces; // their current results
+  DelaunayFlipOptions Flips;
 };
 
 } // namespace tcr

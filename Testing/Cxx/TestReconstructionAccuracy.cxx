@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 
 namespace
@@ -123,38 +125,53 @@ TEST(ReconstructionAccuracy, DenseCurvesAreFairedWithoutFolds)
 }
 
 // The fairing's coarse first pass (twice the target edge, on the raw tiles of simplified dense
-// curves) keeps off the band along the curves (curve_band.h). Without the band its collapses
-// folded the torus cut by 3 planes an axis at the generator's default grid over the curves of
-// the planes that graze the tube (64 folded edges left, crumpled patches on the inner ring;
-// 0 with it, and the crease along the curves 2.2 -> 1.3 times its neighbours' angle).
-TEST(ReconstructionAccuracy, TheCoarseFirstPassKeepsOffTheCurvesBand)
+// curves) next to dense curves: its collapses folded the torus cut by 3 planes an axis at the
+// generator's default grid over the curves of the planes that graze the tube (64 folded edges
+// left, crumpled patches on the inner ring). Keeping the pass off the band along the curves
+// (curve_band.h) was the first cure; the Delaunay flips after every remeshing pass
+// (delaunay_flips.h) are the second, and either alone leaves no fold there.
+TEST(ReconstructionAccuracy, TheCoarseFirstPassDoesNotFoldOverDenseCurves)
 {
   const tcr::CrossSectionSet set = tcr_test::generated_sections("torus", "orthogonal:3", 0.005);
-  int folds[2] = { 0, 0 };
-  for (const int band : { 0, 1 })
+  struct Setting
   {
-    SCOPED_TRACE(band ? "with the band" : "without the band");
+    const char* name;
+    double band;
+    bool flips;
+  };
+  int folds[3] = { 0, 0, 0 };
+  const Setting settings[3] = { { "neither band nor flips", 0.0, false },
+    { "the band alone", 1.0, false }, { "the flips alone", 0.0, true } };
+  for (int i = 0; i < 3; ++i)
+  {
+    SCOPED_TRACE(settings[i].name);
     tcr::ReconstructionOptions options;
     options.genus = 1;
-    options.fairing.firstPassCurveBand = band;
+    options.fairing.firstPassCurveBand = settings[i].band;
+    if (!settings[i].flips)
+    {
+      options.fairing.flips.maxPasses = 0;
+    }
     tcr::ReconstructionResult result;
     ASSERT_TRUE(tcr::reconstruct(set, options, tcr::IntensitySampler(), result)) << result.message;
     EXPECT_EQ(result.check.genus, 1);
     EXPECT_GT(result.reinsertion.pointsInserted, 0) << "the curves should be meshed simplified";
     EXPECT_EQ(result.fairing.iterationsReached, result.fairing.iterationsRequested);
-    EXPECT_EQ(result.fairing.firstPassBandTriangles > 0, band == 1);
-    folds[band] = result.fairing.foldsAfterUnfolding;
+    EXPECT_EQ(result.fairing.firstPassBandTriangles > 0, settings[i].band > 0.0);
+    folds[i] = result.fairing.foldsAfterUnfolding;
     const tcr::SurfaceQuality& q = result.fairing.outputQuality;
-    std::printf("[figures] torus orthogonal:3, band %d: %d folds left, dihedral %.2f, curve "
-                "edges %.2f, local crease ratio %.2f, %d band triangles\n", band, folds[band],
-      q.dihedralMean, q.curveDihedralMean, q.curveLocalRatio, result.fairing.firstPassBandTriangles);
-    if (band == 1)
+    std::printf("[figures] torus orthogonal:3, %s: %d folds left, dihedral %.2f, curve edges "
+                "%.2f, local crease ratio %.2f, %d band triangles, %d flips\n", settings[i].name,
+      folds[i], q.dihedralMean, q.curveDihedralMean, q.curveLocalRatio,
+      result.fairing.firstPassBandTriangles, result.fairing.remeshFlips);
+    if (i > 0)
     {
-      EXPECT_LE(folds[band], 8);
+      EXPECT_LE(folds[i], 8);
       EXPECT_LT(q.curveLocalRatio, 1.6);
     }
   }
   EXPECT_GT(folds[0], folds[1] + 20);
+  EXPECT_GT(folds[0], folds[2] + 20);
 }
 
 // The shape prior (curve_implicit.h) against the paper's uniform walk where planes leave large
@@ -189,4 +206,111 @@ TEST(ReconstructionAccuracy, TheShapePriorKeepsTubesThroughLargeCellsOpen)
     std::printf("[figures] %s %s: IoU uniform %.3f, shape prior %.3f\n", c.shape, c.planes,
       overlap[0], overlap[1]);
   }
+}
+
+namespace
+{
+// Mean dihedral angle (degrees) across the curve edges within `radius` of a vertex on two
+// planes (where planes cross) and across the other curve edges, and the triangles on three
+// curve vertices with an angle over 150 degrees (caps: flat along a curve).
+struct CrossingCrease
+{
+  double nearCrossings = 0.0;
+  double elsewhere = 0.0;
+  int caps = 0;
+};
+
+CrossingCrease crossing_crease(
+  const tcr::GluedSurface& glued, const tcr::CrossSectionSet& set, double radius)
+{
+  const tcr::TriangleSurface& s = glued.surface;
+  const double eps = 1e-9 * set.bounds().diagonal();
+  std::vector<Eigen::Vector3d> crossings;
+  for (std::size_t v = 0; v < s.points.size(); ++v)
+  {
+    int planes = 0;
+    for (const tcr::Plane& plane : set.planes)
+    {
+      planes += std::abs(plane.normal.dot(s.points[v] - plane.origin)) < eps ? 1 : 0;
+    }
+    if (planes >= 2)
+    {
+      crossings.push_back(s.points[v]);
+    }
+  }
+  std::map<std::pair<int, int>, std::vector<Eigen::Vector3d>> normals;
+  CrossingCrease c;
+  for (const std::array<int, 3>& t : s.triangles)
+  {
+    const Eigen::Vector3d n =
+      (s.points[t[1]] - s.points[t[0]]).cross(s.points[t[2]] - s.points[t[0]]).normalized();
+    double widest = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = t[k], b = t[(k + 1) % 3];
+      normals[{ std::min(a, b), std::max(a, b) }].push_back(n);
+      const Eigen::Vector3d u = s.points[a] - s.points[t[(k + 2) % 3]];
+      const Eigen::Vector3d w = s.points[b] - s.points[t[(k + 2) % 3]];
+      widest = std::max(widest, std::atan2(u.cross(w).norm(), u.dot(w)) * 180.0 / M_PI);
+    }
+    const bool onCurves = glued.curveVertex[t[0]] && glued.curveVertex[t[1]] && glued.curveVertex[t[2]];
+    c.caps += onCurves && widest > 150.0 ? 1 : 0;
+  }
+  double sum[2] = { 0, 0 };
+  int count[2] = { 0, 0 };
+  for (const auto& [edge, n] : normals)
+  {
+    if (n.size() != 2 || !glued.curveVertex[edge.first] || !glued.curveVertex[edge.second])
+    {
+      continue;
+    }
+    const Eigen::Vector3d mid = 0.5 * (s.points[edge.first] + s.points[edge.second]);
+    bool near = false;
+    for (const Eigen::Vector3d& x : crossings)
+    {
+      near = near || (mid - x).norm() < radius;
+    }
+    sum[near] += std::acos(std::clamp(n[0].dot(n[1]), -1.0, 1.0)) * 180.0 / M_PI;
+    ++count[near];
+  }
+  c.nearCrossings = count[1] ? sum[1] / count[1] : 0.0;
+  c.elsewhere = count[0] ? sum[0] / count[0] : 0.0;
+  return c;
+}
+} // namespace
+
+// Where two oblique planes cross, the curves meet at a vertex of four tiles. CGAL's valence
+// flips left caps there (a chord between two curve vertices skipping the one between them, its
+// triangle flat along the curve), which no later step can move: on a torus cut by 8 oblique
+// planes, with dense curves (the generator's default grid), curve edges within 2 mm of a
+// crossing bent 11.4 degrees against 2.4 elsewhere. The Delaunay flips after each remeshing
+// pass (delaunay_flips.h) remove the caps and the crease with them (1.6 against 2.1).
+TEST(ReconstructionAccuracy, NoCreaseWhereObliquePlanesCross)
+{
+  const tcr::CrossSectionSet set = tcr_test::generated_sections("torus", "oblique:8:1", 0.005);
+  CrossingCrease measured[2];
+  for (const int flips : { 0, 1 })
+  {
+    SCOPED_TRACE(flips ? "with the flips" : "without the flips");
+    tcr::ReconstructionOptions options;
+    options.genus = 1;
+    if (!flips)
+    {
+      options.fairing.flips.maxPasses = 0;
+    }
+    tcr::ReconstructionResult result;
+    ASSERT_TRUE(tcr::reconstruct(set, options, tcr::IntensitySampler(), result)) << result.message;
+    EXPECT_EQ(result.check.genus, 1);
+    EXPECT_EQ(result.fairing.iterationsReached, result.fairing.iterationsRequested);
+    EXPECT_EQ(result.fairing.remeshFlips > 0, flips == 1);
+    measured[flips] = crossing_crease(result.surface, set, 2.0 * result.fairing.targetEdgeLength);
+    std::printf("[figures] dense torus oblique:8:1, flips %d: curve edges near crossings %.2f deg, "
+                "elsewhere %.2f, %d caps on three curve vertices; %d flips (%d caps)\n", flips,
+      measured[flips].nearCrossings, measured[flips].elsewhere, measured[flips].caps,
+      result.fairing.remeshFlips, result.fairing.capsFlipped);
+  }
+  EXPECT_GT(measured[0].caps, 10);
+  EXPECT_GT(measured[0].nearCrossings, 2.0 * measured[0].elsewhere);
+  EXPECT_LE(measured[1].caps, 2);
+  EXPECT_LT(measured[1].nearCrossings, 1.5 * measured[1].elsewhere);
 }
