@@ -125,7 +125,9 @@ int inspect_command(const std::vector<std::string>& argv)
     { "warnings", report.warnings() }, { "crossingPointsInserted", report.crossingPointsInserted },
       { "verticesMoved", report.verticesMoved }, { "largestMove", report.largestMove },
     { "verticesRemoved", report.verticesRemoved }, { "curvesSmoothed", report.curvesSmoothed },
-    { "largestSmoothingMove", report.largestSmoothingMove }, { "findings", findings } };
+    { "largestSmoothingMove", report.largestSmoothingMove },
+    { "curveRoughness", report.curveRoughness }, { "suggestedSmoothing", report.suggestedSmoothing },
+    { "findings", findings } };
   int status = report.ok() ? 0 : 2;
   const bool cells = args.has("cells");
   if ((args.has("arrangement") || cells) && report.ok())

@@ -552,7 +552,8 @@ std::string reconstruction_report_json(const ReconstructionResult& r, const Reco
   // The opt-in smoothing of the curves in their planes: how many and how far they moved.
   j["curveSmoothing"] = { { "width", o.validation.curveSmoothing },
     { "curvesSmoothed", r.validation.curvesSmoothed },
-    { "largestMove", r.validation.largestSmoothingMove } };
+    { "largestMove", r.validation.largestSmoothingMove },
+    { "roughness", r.validation.curveRoughness }, { "suggested", r.validation.suggestedSmoothing } };
   if (r.status == ReconstructionStatus::Success)
   {
     j["genus"] = r.check.genus;

@@ -8,6 +8,7 @@
 #include "validation/validate_cross_sections.h"
 
 #include "validation/crossing_check.h"
+#include "validation/curve_roughness.h"
 #include "validation/curve_smoothing.h"
 #include "validation/finding_reporter.h"
 #include "validation/plane_polygon_geometry.h"
@@ -605,6 +606,34 @@ bool check_orientation(CrossSectionSet& set, const std::vector<std::vector<int>>
   return ok;
 }
 
+// Pass 6c: curves that zigzag about their smooth course (curve_roughness.h), when no smoothing
+// was asked for: the surface will follow every zigzag, so say so and by how much to smooth.
+void warn_of_rough_curves(const CrossSectionSet& set, const ValidationOptions& options, Reporter& r)
+{
+  const CurveRoughness rough = measure_curve_roughness(set);
+  r.report.curveRoughness = rough.medianRatio;
+  if (options.curveSmoothing > 0.0 || !(options.roughCurvesRatio > 0.0) ||
+    !(rough.medianRatio > options.roughCurvesRatio))
+  {
+    return;
+  }
+  // Four times the spacing, to two significant digits: on jittered tori (0.2-0.6 mm, 8 oblique
+  // planes) it took the crease along the curves down to 1.0-1.5 times its neighbours' angle,
+  // where twice the spacing left 1.3-1.7 and folds at 0.6 mm (Docs/Validation.md).
+  r.report.suggestedSmoothing = std::stod(fmt("%.2g", 4.0 * rough.medianSpacing));
+  const Curve& worst = set.curves[rough.roughestCurve];
+  Finding& f = r.add(Severity::Warning, "rough-curves",
+    fmt("the curves zigzag about their smooth course by %.2g of their vertex spacing (median "
+        "of %d curves; curve %d on plane %d the most, %.2g): the surface passes through every "
+        "vertex and will crease along the curves; curve smoothing of %.2g (four times the spacing, "
+        "in the curves' units: --smooth-curves, or the Curve smoothing field) smooths them in "
+        "their planes first",
+      rough.medianRatio, rough.curvesMeasured, rough.roughestCurve + 1, worst.plane + 1,
+      rough.largestRatio, r.report.suggestedSmoothing));
+  f.plane = worst.plane;
+  f.curve = rough.roughestCurve;
+}
+
 } // namespace
 
 ValidationReport validate_cross_sections(CrossSectionSet& set, const ValidationOptions& options)
@@ -657,6 +686,7 @@ ValidationReport validate_cross_sections(CrossSectionSet& set, const ValidationO
   {
     smooth_curves(set, byPlane, options.curveSmoothing, options.duplicateTolerance * diag, r);
   }
+  warn_of_rough_curves(set, options, r);
   const std::size_t before = set.vertex_count();
   std::vector<Curve> unsnapped = set.curves;
   if (!check_crossings(set, byPlane, options, diag, r) || !options.repair)

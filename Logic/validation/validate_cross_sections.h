@@ -17,6 +17,7 @@
 //     label (error); where it did not, a reversed curve is turned around (warning);
 //  6b. smoothing (opt-in, curveSmoothing > 0): each curve smoothed in its plane where that
 //     keeps the plane's curves simple and apart (curve_smoothing.h; a warning with the moves);
+//     without it, curves that zigzag (curve_roughness.h) get a warning suggesting a width;
 //  7. crossings: for every pair of non-parallel planes and every label, the inside intervals of
 //     both planes' curves on their common line must agree within `crossingTolerance`. Matching crossing
 //     points are snapped to their midpoint on the line and inserted into both curves, so that
@@ -70,6 +71,10 @@ struct ValidationOptions
   // which each curve is smoothed in its plane before the crossing lines are checked
   // (curve_smoothing.h); 0 keeps the curves as given.
   double curveSmoothing = 0.0;
+  // Without curveSmoothing: curves that zigzag about their smooth course by more than this
+  // (median over the set, of their vertex spacing; curve_roughness.h) get a warning that says
+  // by how much to smooth them. 0: never.
+  double roughCurvesRatio = 0.2;
   bool repair = true;              // apply the safe repairs (warnings) to the set
 };
 
@@ -83,6 +88,8 @@ struct VTKTOPORECONLOGIC_EXPORT ValidationReport
   int verticesRemoved = 0;  // curve vertices next to a crossing line removed by the repair
   int curvesSmoothed = 0;   // curves smoothed by options.curveSmoothing
   double largestSmoothingMove = 0.0; // the longest vertex move of that smoothing (absolute)
+  double curveRoughness = 0.0;       // median zigzag over vertex spacing (curve_roughness.h)
+  double suggestedSmoothing = 0.0;   // the width the rough-curves warning suggests; 0: none
 
   bool ok() const { return errors() == 0; }
   int errors() const;
