@@ -66,8 +66,9 @@ double polyline_length(const std::vector<Eigen::Vector3d>& p, std::size_t from, 
 }
 
 // Pass 5a: a curve that crosses itself in a small loop (a segmentation's contour around a
-// pixel, a slip of the mouse) has the loop cut off at the crossing. "Small" is against the
-// curve's length (options.smallLoopFraction); a larger crossing is left for pass 5's error.
+// pixel, a slip of the mouse, a jittered spike) has the loop cut off at the crossing. "Small"
+// is against the curve's length or its vertex count (options.smallLoopFraction; a loop of few
+// vertices up to a quarter of the length); a larger crossing is left for pass 5's error.
 // The inside differs from the even-odd reading of the curve only within the loop.
 void untangle_small_loops(CrossSectionSet& set, double fraction, double eps, bool repair,
   Reporter& r)
@@ -115,7 +116,10 @@ void untangle_small_loops(CrossSectionSet& set, double fraction, double eps, boo
         (p[sj] - x).norm();
       const bool cutInner = inner <= total - inner;
       const double loop = std::min(inner, total - inner);
-      if (loop > fraction * total)
+      const int loopVertices = cutInner ? sj - si : n - (sj - si);
+      // Small by length, or by vertices: jitter's spikes run out and back, a loop of three
+      // vertices was 5.3 % of a jittered torus curve's length (Docs/Validation.md).
+      if (loop > fraction * total && !(loopVertices <= fraction * n && loop <= 0.25 * total))
       {
         break;
       }
@@ -124,7 +128,6 @@ void untangle_small_loops(CrossSectionSet& set, double fraction, double eps, boo
         first = x;
       }
       ++loops;
-      const int loopVertices = cutInner ? sj - si : n - (sj - si);
       largestLoop = std::max(largestLoop, loopVertices);
       largestShare = std::max(largestShare, loop / total);
       if (!repair)

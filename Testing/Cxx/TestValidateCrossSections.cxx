@@ -471,6 +471,36 @@ TEST(ValidateCrossSections, SmallSelfCrossingLoopIsCutOffWithAWarning)
   EXPECT_GT(tcr::signed_area(s.planes[0], s.curves[0]), 3.0);
 }
 
+TEST(ValidateCrossSections, ASpikeLoopOfFewVerticesIsCutOffEvenWhenLong)
+{
+  // Jitter's spikes run out and back: a 64-gon (edges 0.098) whose vertex 10 becomes a loop of
+  // four vertices reaching 0.4 out, 0.84 of path (13 % of the length, over the 5 % the
+  // length rule allows) but 4 of 68 vertices.
+  CrossSectionSet s;
+  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
+  std::vector<Eigen::Vector3d> pts =
+    circle(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), 1.0, 64);
+  const Eigen::Vector3d a = pts[10];
+  const Eigen::Vector3d t = (pts[11] - a).normalized(), n = a.normalized();
+  const double h = 0.02, reach = 0.4;
+  std::vector<Eigen::Vector3d> loop = { a, a + 2 * h * t, a + 2 * h * t + reach * n,
+    a + h * t + reach * n, a + h * t - h * n };
+  pts.erase(pts.begin() + 10);
+  pts.insert(pts.begin() + 10, loop.begin(), loop.end());
+  add_curve(s, 0, pts);
+  const tcr::ValidationReport r = tcr::validate_cross_sections(s);
+  ASSERT_TRUE(r.ok()) << r.first_error();
+  const tcr::Finding* f = find(r, "small-loop");
+  ASSERT_NE(f, nullptr);
+  EXPECT_NE(f->message.find("of the curve's length"), std::string::npos) << f->message;
+  EXPECT_TRUE(simple_after_repair(s));
+  // The spike is gone: no vertex left farther out than the circle's own.
+  for (const Eigen::Vector3d& p : s.curves[0].points)
+  {
+    EXPECT_LT(p.norm(), 1.0 + 2.5 * h);
+  }
+}
+
 TEST(ValidateCrossSections, LargeSelfCrossingIsStillAnError)
 {
   // A figure eight: both loops are half the curve.
