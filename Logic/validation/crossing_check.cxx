@@ -163,9 +163,8 @@ std::vector<std::vector<Eigen::Vector2d>> plane_polygons(const CrossSectionSet& 
 // on the other side of `otherPlane` is a poke of one vertex: on the line it counts as positive,
 // so from the negative side both its crossings go, and from the positive side both are then at
 // q, and the second one's snap lays a segment along the line (the cells beside it saw an inside
-// point bounded by no loop: "no tiling set"). A move other than the nearest end's (a
-// fallback, made where that one folds the curve) must also keep the vertex on its side of
-// every other plane.
+// point bounded by no loop: "no tiling set"). Every move must also keep the vertex on its side
+// of every other plane (the nearest end's: of those q is not on).
 bool snap_move_keeps_sides(const CrossSectionSet& set, int curve, int v, const Eigen::Vector3d& q,
   int otherPlane, bool fallback, double eps)
 {
@@ -178,8 +177,27 @@ bool snap_move_keeps_sides(const CrossSectionSet& set, int curve, int v, const E
   {
     return false;
   }
-  return !fallback ||
-    one_side_of_other_planes(set, pts, { v }, q, set.curves[curve].plane, otherPlane, eps);
+  if (fallback)
+  {
+    return one_side_of_other_planes(set, pts, { v }, q, set.curves[curve].plane, otherPlane, eps);
+  }
+  // The nearest end too, except across a plane that q itself lies on (three planes meeting at
+  // a curve point, where the vertex belongs on all three lines): where two lines cross a curve
+  // a vertex apart, moving the vertex onto one line carried it across the other plane, whose
+  // crossing then lay on a segment without a vertex on its line (a torus jittered by 0.3 of
+  // its spacing, smoothed: "arrangement: curve 12 on plane 4 crosses plane 6 between its
+  // vertices 54 and 55").
+  for (int c = 0; c < static_cast<int>(set.planes.size()); ++c)
+  {
+    const Plane& p = set.planes[c];
+    if (c != set.curves[curve].plane && c != otherPlane &&
+      std::abs((q - p.origin).dot(p.normal)) > 100.0 * eps &&
+      positive_side(p, q, eps) != positive_side(p, pts[v], eps))
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 // The vertex of the crossing's curve that snapping q in `mode` moves onto q, or -1 when q is put
@@ -1121,13 +1139,25 @@ bool snap_keeps_curves_apart(const CrossSectionSet& set,
   {
     return false;
   }
-  // Nor, put in, cross another plane's line the segment does not (near where three planes meet).
+  // Nor, put in, cross another plane's line the segment does not (near where three planes
+  // meet), nor move a crossing off the vertex that holds it: where the segment crosses plane C
+  // at an end on C's line (placed there by C's own snap), q must lie on the other end's side,
+  // or the crossing moves to the new segment from that end to q, which has no vertex on C's
+  // line (two lines crossing a jittered curve a vertex apart: "arrangement: curve 12 on plane
+  // 4 crosses plane 6 between its vertices 54 and 55").
   for (int c = 0; c < static_cast<int>(set.planes.size()); ++c)
   {
     const Plane& p = set.planes[c];
-    const bool s0 = positive_side(p, pts[e.segment], eps);
-    if (c != planeIndex && c != otherPlane && s0 == positive_side(p, pts[(e.segment + 1) % n], eps) &&
-      positive_side(p, e.q, eps) != s0)
+    if (c == planeIndex || c == otherPlane)
+    {
+      continue;
+    }
+    const int i0 = e.segment, i1 = (e.segment + 1) % n;
+    const bool s0 = positive_side(p, pts[i0], eps), s1 = positive_side(p, pts[i1], eps);
+    const bool sq = positive_side(p, e.q, eps);
+    const auto on_c = [&](int v) { return std::abs((pts[v] - p.origin).dot(p.normal)) <= 100.0 * eps; };
+    if ((s0 == s1 && sq != s0) || (s0 != s1 && on_c(i1) && !on_c(i0) && sq != s0) ||
+      (s0 != s1 && on_c(i0) && !on_c(i1) && sq != s1))
     {
       return false;
     }

@@ -3,6 +3,7 @@
 // genus, free of self-intersections and through every input curve vertex.
 #include "pipeline/reconstruction.h"
 #include "io/cross_section_io.h"
+#include "fixtures/curve_noise.h"
 #include "fixtures/slice_shape.h"
 #include "fixtures/synthetic_shapes.h"
 
@@ -366,6 +367,34 @@ TEST(Reconstruction, TheSoakRunsFailuresNowReconstruct)
     tcr::reconstruct(set, options, tcr::IntensitySampler(), r);
     expect_valid(r, c.genus);
   }
+}
+
+// A noisy case of the soak run (seed 2040, case 2: --jitter 0.3 --smooth-as-suggested): a
+// trefoil on 10 oblique planes, its curves jittered by 0.3 of their spacing and smoothed by
+// the width the rough-curves warning suggests (1.8). Two planes' lines crossed one curve a
+// vertex apart; the second line's crossing point, put into the segment beside the vertex the
+// first had placed, lay across the first plane and moved its crossing to a segment without a
+// vertex on its line: "arrangement: curve 12 on plane 4 crosses plane 6 between its vertices
+// 54 and 55 without a vertex on the planes' common line" (exit 1).
+TEST(Reconstruction, TheNoisySoakRunsFailureNowReconstructs)
+{
+  tcr::CrossSectionSet generated =
+    tcr_test::generated_sections("trefoil", "oblique:10:84846", 0.0033611835289100878);
+  tcr::add_spacing_noise(generated, 0.3, 2040ULL * 7919ULL + 2ULL);
+  const std::string path = tcr_test::temporary_folder() + "/noisy.contour";
+  std::string error;
+  ASSERT_TRUE(tcr::write_cross_sections(generated, path, &error)) << error;
+  tcr::CrossSectionSet set;
+  ASSERT_TRUE(tcr::read_cross_sections({ path }, set, &error)) << error;
+  tcr::CrossSectionSet checked = set;
+  const tcr::ValidationReport suggestion = tcr::validate_cross_sections(checked);
+  EXPECT_NEAR(suggestion.suggestedSmoothing, 1.8, 1e-12);
+  tcr::ReconstructionOptions options;
+  options.genus = 1;
+  options.validation.curveSmoothing = suggestion.suggestedSmoothing;
+  tcr::ReconstructionResult r;
+  tcr::reconstruct(set, options, tcr::IntensitySampler(), r);
+  expect_valid(r, 1);
 }
 
 TEST(Reconstruction, TheReportSaysWhetherTheShapePriorWeightedTheWalk)

@@ -18,12 +18,17 @@
 // are drawn again from the next sub-seed and do not count. The program exits 1 if any case
 // failed. Usage: SoakReconstruction --toporecon PATH --out DIR [--cases N] [--seed S]
 // [--max-resolution R] [--threads-check K] [--timeout SECONDS] [--smooth-curves S] (passed on to
-// every run: the opt-in curve smoothing, validation/curve_smoothing.h)
+// every run: the opt-in curve smoothing, validation/curve_smoothing.h) [--jitter J] (Gaussian
+// noise in each curve's plane, J of its mean edge length in each direction: drawn or segmented
+// curves) [--smooth-as-suggested] (each run smoothed by the width validation's rough-curves
+// warning suggests for its curves, none where it has none: what a user told by the warning does)
 #include "io/cross_section_io.h"
 #include "core/file_utilities.h"
+#include "fixtures/curve_noise.h"
 #include "fixtures/slice_shape.h"
 #include "surfacing/surface_checks.h"
 #include "surfacing/surface_polydata.h"
+#include "validation/validate_cross_sections.h"
 #include "fixtures/synthetic_shapes.h"
 
 #include <vtkNew.h>
@@ -70,6 +75,8 @@ struct Settings
   int threadsCheck = 0; // every K-th case again with one thread (0: never)
   double timeout = 600.0;
   double smoothCurves = 0.0; // passed on as --smooth-curves when positive
+  double jitter = 0.0;       // in-plane Gaussian noise, of each curve's mean edge length
+  bool smoothAsSuggested = false;
 };
 
 struct Case
@@ -82,6 +89,7 @@ struct Case
   double resolution = 0.0;
   std::string file;
   int curves = 0, vertices = 0;
+  double smoothing = 0.0; // --smooth-as-suggested: the suggested width (0: none suggested)
 };
 
 struct Outcome
@@ -167,11 +175,21 @@ bool make_case(const Settings& settings, int index, Case& c, std::string& why)
     tcr::SliceOptions options;
     options.relativeResolution = c.resolution;
     std::string error;
-    const tcr::CrossSectionSet set = tcr::generate_cross_sections(shape, c.planes, options, &error);
+    tcr::CrossSectionSet set = tcr::generate_cross_sections(shape, c.planes, options, &error);
     if (!error.empty())
     {
       why = error;
       continue;
+    }
+    if (settings.jitter > 0.0)
+    {
+      // Its own stream, so that the cases drawn are the same with and without noise.
+      tcr::add_spacing_noise(set, settings.jitter, settings.seed * 7919ULL + static_cast<unsigned long long>(index));
+    }
+    if (settings.smoothAsSuggested)
+    {
+      tcr::CrossSectionSet checked = set;
+      c.smoothing = tcr::validate_cross_sections(checked).suggestedSmoothing;
     }
     c.curves = static_cast<int>(set.curves.size());
     for (const tcr::Curve& curve : set.curves)
@@ -339,6 +357,10 @@ bool parse(int argc, char** argv, Settings& s)
       s.threadsCheck = std::stoi(value());
     else if (a == "--timeout")
       s.timeout = std::stod(value());
+    else if (a == "--jitter")
+      s.jitter = std::max(0.0, std::stod(value()));
+    else if (a == "--smooth-as-suggested")
+      s.smoothAsSuggested = true;
     else if (a == "--smooth-curves")
       s.smoothCurves = std::stod(value());
     else
@@ -367,7 +389,7 @@ int main(int argc, char** argv)
     {
       std::cerr << "usage: SoakReconstruction --toporecon PATH --out DIR [--cases N] [--first I] [--list] [--seed S] "
                    "[--min-resolution R] [--max-resolution R] [--threads-check K] [--timeout S] "
-                   "[--smooth-curves S]\n";
+                   "[--smooth-curves S] [--jitter J] [--smooth-as-suggested]\n";
       return 2;
     }
   }
@@ -408,9 +430,10 @@ int main(int argc, char** argv)
     const auto reconstruct_args = [&](const std::string& to) {
       std::vector<std::string> args{ settings.toporecon, "reconstruct", c.file, "--genus",
         std::to_string(c.genus), "-o", to, "--quiet" };
-      if (settings.smoothCurves > 0.0)
+      const double smoothing = c.smoothing > 0.0 ? c.smoothing : settings.smoothCurves;
+      if (smoothing > 0.0)
       {
-        args.insert(args.end(), { "--smooth-curves", std::to_string(settings.smoothCurves) });
+        args.insert(args.end(), { "--smooth-curves", std::to_string(smoothing) });
       }
       return args;
     };
@@ -457,9 +480,10 @@ int main(int argc, char** argv)
     seconds.push_back(o.seconds);
     maxMegabytes = std::max(maxMegabytes, o.megabytes);
     char line[512];
-    std::snprintf(line, sizeof(line), "case %d: %s genus %d (shape %d) %s res %.6g: %d curves %d vertices: %s %.1f s %.0f MB",
+    const std::string smoothed = c.smoothing > 0.0 ? " smoothed " + std::to_string(c.smoothing) : "";
+    std::snprintf(line, sizeof(line), "case %d: %s genus %d (shape %d) %s res %.6g: %d curves %d vertices%s: %s %.1f s %.0f MB",
       i, c.shape.c_str(), c.genus, c.shapeGenus, c.planes.c_str(), c.resolution, c.curves,
-      c.vertices, o.kind.c_str(), o.seconds, o.megabytes);
+      c.vertices, smoothed.c_str(), o.kind.c_str(), o.seconds, o.megabytes);
     std::cout << line << (o.kind == "ok" ? "" : ": " + o.message) << std::endl;
     if (o.kind != "ok" && o.kind != "refused")
     {
