@@ -292,9 +292,11 @@ bool spread_along_line(const CrossSectionSet& set, Curve& c, int other, double a
 // by up to about the noise (a torus jittered by 0.4 mm: up to 1 mm), and the crossing pass
 // then snapped each curve to the midpoint with a kink: the surface creased at every crossing
 // (curve edges within 2 mm of one bent 33 degrees on average, 5 elsewhere). Disagreements of
-// more than `width` are left to the crossing pass. Returns the crossings aligned.
+// more than `width` are left to the crossing pass. Where one curve cannot move (its move would
+// change a side of another plane), the other goes the whole way. Returns the crossings
+// aligned; `largestShift` gets the longest shift along a line.
 int align_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& byPlane,
-  double width, double eps)
+  double width, double eps, double& largestShift)
 {
   int aligned = 0;
   const int planes = static_cast<int>(set.planes.size());
@@ -329,25 +331,53 @@ int align_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& b
           return polygon_line_crossings(polygons, set.planes[other], eps, p0, d);
         };
         std::vector<int> idsA, idsB;
-        const std::vector<PolygonLineCrossing> xa = crossings(a, b, idsA), xb = crossings(b, a, idsB);
+        std::vector<PolygonLineCrossing> xa = crossings(a, b, idsA), xb = crossings(b, a, idsB);
         if (xa.empty() || xa.size() != xb.size())
         {
           continue;
         }
-        for (std::size_t k = 0; k < xa.size(); ++k)
+        const std::size_t count = xa.size();
+        // Moves `x`'s curve along the line so that its crossing goes to t = target.
+        auto spread = [&](const PolygonLineCrossing& x, const std::vector<int>& ids, int other, double target) {
+          Curve& c = set.curves[ids[x.polygon]];
+          const std::vector<double> arc = closed_arc_lengths(c.points);
+          const double at = arc[x.segment] + x.along * (arc[x.segment + 1] - arc[x.segment]);
+          const bool moved = spread_along_line(set, c, other, at, (target - x.t) * d, width, eps);
+          largestShift = std::max(largestShift, moved ? std::abs(target - x.t) * d.norm() : 0.0);
+          return moved;
+        };
+        // The crossings again after a move: a curve crossing the line twice within `width`
+        // moved its other crossing too.
+        auto refresh = [&]() {
+          std::vector<int> ia, ib;
+          xa = crossings(a, b, ia);
+          xb = crossings(b, a, ib);
+          return xa.size() == count && xb.size() == count;
+        };
+        for (std::size_t k = 0; k < count; ++k)
         {
-          const double q = 0.5 * (xa[k].t + xb[k].t);
           if (std::abs(xa[k].t - xb[k].t) > width)
           {
             continue;
           }
-          auto spread = [&](const PolygonLineCrossing& x, const std::vector<int>& ids, int other) {
-            Curve& c = set.curves[ids[x.polygon]];
-            const std::vector<double> arc = closed_arc_lengths(c.points);
-            const double at = arc[x.segment] + x.along * (arc[x.segment + 1] - arc[x.segment]);
-            return spread_along_line(set, c, other, at, (q - x.t) * d, width, eps);
-          };
-          aligned += spread(xa[k], idsA, b) && spread(xb[k], idsB, a) ? 1 : 0;
+          const double q = 0.5 * (xa[k].t + xb[k].t);
+          const bool movedA = spread(xa[k], idsA, b, q);
+          const bool movedB = spread(xb[k], idsB, a, q);
+          if ((movedA || movedB) && !refresh())
+          {
+            break; // a move changed how often a curve crosses the line: leave the rest
+          }
+          bool both = movedA && movedB;
+          if (movedA != movedB)
+          {
+            // The other curve could not move there: this one goes the whole way to it.
+            both = movedA ? spread(xa[k], idsA, b, xb[k].t) : spread(xb[k], idsB, a, xa[k].t);
+            if (both && !refresh())
+            {
+              break;
+            }
+          }
+          aligned += both ? 1 : 0;
         }
       }
     }
@@ -486,10 +516,11 @@ void smooth_plane(CrossSectionSet& set, int p, const std::vector<int>& ids, doub
 // The smoothed crossings brought together (align_crossings), where that keeps every plane's
 // curves apart and nested as smoothed; a plane that would not be is left as smoothed.
 void align_smoothed_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& byPlane,
-  double sigma, double eps)
+  double sigma, double eps, double& largestShift)
 {
   const std::vector<Curve> smoothedCurves = set.curves;
-  if (align_crossings(set, byPlane, 4.0 * sigma, eps) == 0)
+  largestShift = 0.0;
+  if (align_crossings(set, byPlane, 4.0 * sigma, eps, largestShift) == 0)
   {
     return;
   }
@@ -516,6 +547,15 @@ void align_smoothed_crossings(CrossSectionSet& set, const std::vector<std::vecto
       }
     }
   }
+  if (set.curves.size() == smoothedCurves.size())
+  {
+    bool any = false;
+    for (std::size_t c = 0; c < set.curves.size() && !any; ++c)
+    {
+      any = set.curves[c].points != smoothedCurves[c].points;
+    }
+    largestShift = any ? largestShift : 0.0;
+  }
 }
 } // namespace
 
@@ -531,9 +571,11 @@ void smooth_curves(CrossSectionSet& set, const std::vector<std::vector<int>>& by
   {
     smooth_plane(set, p, byPlane[p], sigma, eps, t);
   }
-  align_smoothed_crossings(set, byPlane, sigma, eps);
+  double shift = 0.0;
+  align_smoothed_crossings(set, byPlane, sigma, eps, shift);
   r.report.curvesSmoothed = t.smoothed + t.plain;
-  r.report.largestSmoothingMove = t.largest;
+  // The smoothing's move plus the longest shift along a crossing line: a bound.
+  r.report.largestSmoothingMove = t.largest + shift;
   const std::string plainText = t.plain == 0 ? std::string()
     : fmt(" (%d of them without the shrinkage compensation, which made them cross)", t.plain);
   const std::string removedText = t.removed == 0 ? std::string()
@@ -545,7 +587,8 @@ void smooth_curves(CrossSectionSet& set, const std::vector<std::vector<int>>& by
   r.add(Severity::Warning, "curve-smoothing",
     fmt("%d curves were smoothed in their planes (Gaussian width %.3g)%s: their vertices moved "
         "by %.3g on average, at most %.3g%s%s",
-      t.smoothed + t.plain, sigma, plainText.c_str(), t.vertices > 0 ? t.total / t.vertices : 0.0, t.largest,
+      t.smoothed + t.plain, sigma, plainText.c_str(), t.vertices > 0 ? t.total / t.vertices : 0.0,
+      r.report.largestSmoothingMove,
       removedText.c_str(), keptText.c_str()));
 }
 

@@ -87,7 +87,8 @@ struct VTKTOPORECONLOGIC_EXPORT ValidationReport
   double largestMove = 0.0; // the longest of those moves (absolute)
   int verticesRemoved = 0;  // curve vertices next to a crossing line removed by the repair
   int curvesSmoothed = 0;   // curves smoothed by options.curveSmoothing
-  double largestSmoothingMove = 0.0; // the longest vertex move of that smoothing (absolute)
+  double largestSmoothingMove = 0.0; // the longest vertex move of that smoothing (absolute; with
+                                     // the shifts along crossing lines added: a bound)
   double curveRoughness = 0.0;       // median zigzag over vertex spacing (curve_roughness.h)
   double suggestedSmoothing = 0.0;   // the width the rough-curves warning suggests; 0: none
 
