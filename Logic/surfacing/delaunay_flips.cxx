@@ -22,11 +22,6 @@ double angle_at(const Eigen::Vector3d& apex, const Eigen::Vector3d& p, const Eig
   return std::atan2(u.cross(v).norm(), u.dot(v));
 }
 
-double largest_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
-{
-  return std::max({ angle_at(a, b, c), angle_at(b, c, a), angle_at(c, a, b) });
-}
-
 double angle_between(const Eigen::Vector3d& m, const Eigen::Vector3d& n)
 {
   return std::atan2(m.cross(n).norm(), m.dot(n));

@@ -13,8 +13,9 @@
 // A flip changes the shape where the two triangles are not coplanar, so quads bent by more
 // than maxBend keep their diagonal, unless one of their triangles is a cap (its normal is
 // noise). Borders (edges of one triangle), edges of frozen triangles, held edges and edges of
-// more than two triangles are never flipped, nor is an edge whose flip would give a vertex
-// fewer than three neighbours or an edge twice. Passes go over the edges in the order of their
+// more than two triangles are never flipped, nor is an edge whose flip would leave an interior
+// vertex fewer than three neighbours (a border vertex may be left in a single triangle) or make
+// an edge twice. Passes go over the edges in the order of their
 // vertex indices, so the result does not depend on anything but the input.
 // Kernel header: no VTK, no CGAL.
 #ifndef tcr_delaunay_flips_h

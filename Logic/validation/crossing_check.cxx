@@ -1152,12 +1152,16 @@ bool snap_keeps_curves_apart(const CrossSectionSet& set,
     {
       continue;
     }
+    const auto on_c = [&](const Eigen::Vector3d& x) { return std::abs((x - p.origin).dot(p.normal)) <= 100.0 * eps; };
+    if (on_c(e.q))
+    {
+      continue; // where three planes meet: q is on C's line too, and holds the crossing
+    }
     const int i0 = e.segment, i1 = (e.segment + 1) % n;
     const bool s0 = positive_side(p, pts[i0], eps), s1 = positive_side(p, pts[i1], eps);
     const bool sq = positive_side(p, e.q, eps);
-    const auto on_c = [&](int v) { return std::abs((pts[v] - p.origin).dot(p.normal)) <= 100.0 * eps; };
-    if ((s0 == s1 && sq != s0) || (s0 != s1 && on_c(i1) && !on_c(i0) && sq != s0) ||
-      (s0 != s1 && on_c(i0) && !on_c(i1) && sq != s1))
+    if ((s0 == s1 && sq != s0) || (s0 != s1 && on_c(pts[i1]) && !on_c(pts[i0]) && sq != s0) ||
+      (s0 != s1 && on_c(pts[i0]) && !on_c(pts[i1]) && sq != s1))
     {
       return false;
     }

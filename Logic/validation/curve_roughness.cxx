@@ -32,6 +32,10 @@ CurveRoughness measure_curve_roughness(const CrossSectionSet& set, int minimumVe
       sum += (p[i] - smooth[i]).squaredNorm();
     }
     const double ratio = std::sqrt(sum / n) / spacing;
+    if (!std::isfinite(ratio))
+    {
+      continue;
+    }
     ratios.push_back(ratio);
     spacings.push_back(spacing);
     if (ratio > result.largestRatio)

@@ -12,7 +12,10 @@
 // the mean edge length. A smooth curve's sampling error is far below its spacing (0.002-0.02
 // on the generator's curves, 0.04 on the paper's chicks); jitter of a fifth of the spacing or
 // more reads 0.3 and above. Only curves of at least `minimumVertices` count: shorter ones are
-// sketches whose corners are their shape.
+// sketches whose corners are their shape. (The Gaussian is cut to a twentieth of a curve's
+// length, so curves of fewer than 40 vertices are measured with a narrower window and read
+// somewhat smoother than they are.) With smoothing asked for, validation measures the curves
+// after it.
 // Kernel header: no VTK.
 #ifndef tcr_curve_roughness_h
 #define tcr_curve_roughness_h

@@ -294,7 +294,7 @@ bool spread_along_line(const CrossSectionSet& set, Curve& c, int other, double a
 // (curve edges within 2 mm of one bent 33 degrees on average, 5 elsewhere). Disagreements of
 // more than `width` are left to the crossing pass. Where one curve cannot move (its move would
 // change a side of another plane), the other goes the whole way. Returns the crossings
-// aligned; `largestShift` gets the longest shift along a line.
+// aligned; `largestShift` gets the longest single shift along a line.
 int align_crossings(CrossSectionSet& set, const std::vector<std::vector<int>>& byPlane,
   double width, double eps, double& largestShift)
 {
@@ -520,9 +520,19 @@ void align_smoothed_crossings(CrossSectionSet& set, const std::vector<std::vecto
 {
   const std::vector<Curve> smoothedCurves = set.curves;
   largestShift = 0.0;
-  if (align_crossings(set, byPlane, 4.0 * sigma, eps, largestShift) == 0)
+  align_crossings(set, byPlane, 4.0 * sigma, eps, largestShift);
+  if (set.curves.size() != smoothedCurves.size())
   {
-    return;
+    return; // not expected: alignment moves vertices, it neither adds nor removes curves
+  }
+  bool movedAny = false;
+  for (std::size_t c = 0; c < set.curves.size() && !movedAny; ++c)
+  {
+    movedAny = set.curves[c].points != smoothedCurves[c].points;
+  }
+  if (!movedAny)
+  {
+    return; // (a curve may move with no crossing counted as aligned: checked below all the same)
   }
   for (int p = 0; p < static_cast<int>(byPlane.size()); ++p)
   {
@@ -547,14 +557,16 @@ void align_smoothed_crossings(CrossSectionSet& set, const std::vector<std::vecto
       }
     }
   }
-  if (set.curves.size() == smoothedCurves.size())
+  // The vertices' actual moves (a vertex can be shifted twice: half way, then the rest).
+  largestShift = 0.0;
+  for (std::size_t c = 0; c < set.curves.size(); ++c)
   {
-    bool any = false;
-    for (std::size_t c = 0; c < set.curves.size() && !any; ++c)
+    const std::vector<Eigen::Vector3d>& now = set.curves[c].points;
+    const std::vector<Eigen::Vector3d>& was = smoothedCurves[c].points;
+    for (std::size_t i = 0; i < now.size() && now.size() == was.size(); ++i)
     {
-      any = set.curves[c].points != smoothedCurves[c].points;
+      largestShift = std::max(largestShift, (now[i] - was[i]).norm());
     }
-    largestShift = any ? largestShift : 0.0;
   }
 }
 } // namespace

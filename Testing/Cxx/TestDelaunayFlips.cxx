@@ -1,8 +1,9 @@
 // Edge flips towards Delaunay (delaunay_flips.h) on meshes whose answer is known by hand: a
 // quad whose diagonal faces two wide angles gets the other diagonal, with the orientation
 // kept; a cap lying along a border (the chord that skips a border vertex) is flipped away; a
-// held edge, a frozen triangle and a bent quad keep their diagonal; a jittered planar grid with
-// every diagonal the wrong way becomes Delaunay on every edge, a disc with the same border.
+// held edge, a frozen triangle and a bent quad keep their diagonal; a jittered planar grid of
+// stretched cells, all cut along one diagonal, becomes Delaunay on every edge, a disc with the
+// same border.
 #include "surfacing/delaunay_flips.h"
 #include "core/edge_key.h"
 #include "surfacing/surface_checks.h"
@@ -102,10 +103,13 @@ TEST(DelaunayFlips, HeldEdgesFrozenTrianglesAndBentQuadsKeepTheirDiagonal)
     EXPECT_EQ(triangles, kQuad);
   }
   {
-    Triangles triangles = kQuad;
-    tcr::flip_to_delaunay(flat_quad(), triangles, { 0, 1 }, {}, tcr::DelaunayFlipOptions(), report);
-    EXPECT_EQ(report.flips, 0) << "frozen";
-    EXPECT_EQ(triangles, kQuad);
+    for (const std::vector<char> frozen : { std::vector<char>{ 1, 0 }, std::vector<char>{ 0, 1 } })
+    {
+      Triangles triangles = kQuad;
+      tcr::flip_to_delaunay(flat_quad(), triangles, frozen, {}, tcr::DelaunayFlipOptions(), report);
+      EXPECT_EQ(report.flips, 0) << "frozen";
+      EXPECT_EQ(triangles, kQuad);
+    }
   }
   {
     // c lifted: the two triangles meet at about 56 degrees and neither is a cap (140 and 127
@@ -134,7 +138,8 @@ TEST(DelaunayFlips, AJitteredGridBecomesDelaunayOnEveryEdge)
   {
     for (int i = 0; i < n; ++i)
     {
-      // Stretched in x, so that one diagonal of every cell is much longer than the other.
+      // Stretched in x: the jitter then makes one diagonal of most cells the wrong one, and
+      // the Delaunay edges reach across cells.
       const bool border = i == 0 || j == 0 || i == n - 1 || j == n - 1;
       points.emplace_back(3.0 * i + (border ? 0.0 : jitter(random)), j + (border ? 0.0 : jitter(random)), 0.0);
     }

@@ -284,7 +284,8 @@ CrossingCrease crossing_crease(
 // triangle flat along the curve), which no later step can move: on a torus cut by 8 oblique
 // planes, with dense curves (the generator's default grid), curve edges within 2 mm of a
 // crossing bent 11.4 degrees against 2.4 elsewhere. The Delaunay flips after each remeshing
-// pass (delaunay_flips.h) remove the caps and the crease with them (1.6 against 2.1).
+// pass (delaunay_flips.h) remove the caps and the crease with them (1.6 against 2.1). The test
+// measures within two target edge lengths of a crossing (about 2 mm here).
 TEST(ReconstructionAccuracy, NoCreaseWhereObliquePlanesCross)
 {
   const tcr::CrossSectionSet set = tcr_test::generated_sections("torus", "oblique:8:1", 0.005);

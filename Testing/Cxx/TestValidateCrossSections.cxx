@@ -473,9 +473,9 @@ TEST(ValidateCrossSections, SmallSelfCrossingLoopIsCutOffWithAWarning)
 
 TEST(ValidateCrossSections, ASpikeLoopOfFewVerticesIsCutOffEvenWhenLong)
 {
-  // Jitter's spikes run out and back: a 64-gon (edges 0.098) whose vertex 10 becomes a loop of
-  // four vertices reaching 0.4 out, 0.84 of path (13 % of the length, over the 5 % the
-  // length rule allows) but 4 of 68 vertices.
+  // Jitter's spikes run out and back: a 64-gon (edges 0.098) whose vertex 10 becomes a spike
+  // reaching 0.4 out; the loop it closes holds 3 of the 68 vertices (under 5 % of them) and
+  // about 12 % of the length (over the 5 % the length rule allows).
   CrossSectionSet s;
   add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
   std::vector<Eigen::Vector3d> pts =
@@ -492,7 +492,7 @@ TEST(ValidateCrossSections, ASpikeLoopOfFewVerticesIsCutOffEvenWhenLong)
   ASSERT_TRUE(r.ok()) << r.first_error();
   const tcr::Finding* f = find(r, "small-loop");
   ASSERT_NE(f, nullptr);
-  EXPECT_NE(f->message.find("of the curve's length"), std::string::npos) << f->message;
+  EXPECT_NE(f->message.find("the largest 3 vertices"), std::string::npos) << f->message;
   EXPECT_TRUE(simple_after_repair(s));
   // The spike is gone: no vertex left farther out than the circle's own.
   for (const Eigen::Vector3d& p : s.curves[0].points)

@@ -186,11 +186,7 @@ bool make_case(const Settings& settings, int index, Case& c, std::string& why)
       // Its own stream, so that the cases drawn are the same with and without noise.
       tcr::add_spacing_noise(set, settings.jitter, settings.seed * 7919ULL + static_cast<unsigned long long>(index));
     }
-    if (settings.smoothAsSuggested)
-    {
-      tcr::CrossSectionSet checked = set;
-      c.smoothing = tcr::validate_cross_sections(checked).suggestedSmoothing;
-    }
+
     c.curves = static_cast<int>(set.curves.size());
     for (const tcr::Curve& curve : set.curves)
     {
@@ -206,6 +202,15 @@ bool make_case(const Settings& settings, int index, Case& c, std::string& why)
     {
       why = error;
       return false;
+    }
+    if (settings.smoothAsSuggested)
+    {
+      // From the file, as the user's own inspect would read it.
+      tcr::CrossSectionSet checked;
+      if (tcr::read_cross_sections({ c.file }, checked, &error))
+      {
+        c.smoothing = tcr::validate_cross_sections(checked).suggestedSmoothing;
+      }
     }
     return true;
   }
@@ -430,10 +435,14 @@ int main(int argc, char** argv)
     const auto reconstruct_args = [&](const std::string& to) {
       std::vector<std::string> args{ settings.toporecon, "reconstruct", c.file, "--genus",
         std::to_string(c.genus), "-o", to, "--quiet" };
-      const double smoothing = c.smoothing > 0.0 ? c.smoothing : settings.smoothCurves;
+      // --smooth-as-suggested: the suggestion, or none where there is none.
+      const double smoothing = settings.smoothAsSuggested ? c.smoothing : settings.smoothCurves;
       if (smoothing > 0.0)
       {
-        args.insert(args.end(), { "--smooth-curves", std::to_string(smoothing) });
+        std::ostringstream width;
+        width.precision(17);
+        width << smoothing;
+        args.insert(args.end(), { "--smooth-curves", width.str() });
       }
       return args;
     };
@@ -480,7 +489,12 @@ int main(int argc, char** argv)
     seconds.push_back(o.seconds);
     maxMegabytes = std::max(maxMegabytes, o.megabytes);
     char line[512];
-    const std::string smoothed = c.smoothing > 0.0 ? " smoothed " + std::to_string(c.smoothing) : "";
+    char smoothedText[64] = "";
+    if (c.smoothing > 0.0)
+    {
+      std::snprintf(smoothedText, sizeof(smoothedText), " smoothed %.3g", c.smoothing);
+    }
+    const std::string smoothed = smoothedText;
     std::snprintf(line, sizeof(line), "case %d: %s genus %d (shape %d) %s res %.6g: %d curves %d vertices%s: %s %.1f s %.0f MB",
       i, c.shape.c_str(), c.genus, c.shapeGenus, c.planes.c_str(), c.resolution, c.curves,
       c.vertices, smoothed.c_str(), o.kind.c_str(), o.seconds, o.megabytes);
