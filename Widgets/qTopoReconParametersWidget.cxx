@@ -141,9 +141,17 @@ void qTopoReconParametersWidget::showResult(
   const QJsonObject report = QJsonDocument::fromJson(reportJson.toUtf8()).object();
   if (status == "success")
   {
-    ui->resultLabel->setText(tr("Genus %1 reached (score %2).")
-                               .arg(report.value("genus").toInt(-1))
-                               .arg(report.value("score").toDouble(), 0, 'f', 2));
+    QString text = tr("Genus %1 reached (score %2).")
+                     .arg(report.value("genus").toInt(-1))
+                     .arg(report.value("score").toDouble(), 0, 'f', 2);
+    // Rough curves (validation's rough-curves warning): the surface followed every zigzag;
+    // say by how much to smooth them, where the user will look.
+    const double suggested = report.value("curveSmoothing").toObject().value("suggested").toDouble(0.0);
+    if (suggested > 0.0)
+    {
+      text += tr(" The curves zigzag: a Curve smoothing of %1 gives a smoother surface.").arg(suggested);
+    }
+    ui->resultLabel->setText(text);
   }
   else
   {

@@ -140,6 +140,15 @@ private slots:
     QVERIFY(!w.scoresText().contains("chosen"));
     QVERIFY(w.warningsText().isEmpty());
 
+    QVERIFY(!w.resultText().contains("zigzag"));
+    // Rough curves: the report's suggested width is offered with the result.
+    w.showResult("success", "", R"({"status": "success", "genus": 1, "score": -5.5,
+      "curveSmoothing": {"width": 0.0, "curvesSmoothed": 0, "roughness": 0.47, "suggested": 3.5}})");
+    QVERIFY2(w.resultText().contains("Curve smoothing of 3.5"), qPrintable(w.resultText()));
+    w.showResult("success", "", R"({"status": "success", "genus": 1, "score": -5.5,
+      "curveSmoothing": {"width": 0.0, "curvesSmoothed": 0, "roughness": 0.01, "suggested": 0.0}})");
+    QVERIFY(!w.resultText().contains("zigzag"));
+
     w.setRunning(true); // a new run clears the last result
     QVERIFY(w.resultText().isEmpty());
   }
