@@ -15,16 +15,16 @@ namespace
 {
 constexpr double kPi = 3.14159265358979323846;
 
-// The angle at `apex` of the triangle (apex, p, q), robust near 0 and 180 degrees.
-double angle_at(const Eigen::Vector3d& apex, const Eigen::Vector3d& p, const Eigen::Vector3d& q)
-{
-  const Eigen::Vector3d u = p - apex, v = q - apex;
-  return std::atan2(u.cross(v).norm(), u.dot(v));
-}
-
+// The angle between two vectors, robust near 0 and 180 degrees.
 double angle_between(const Eigen::Vector3d& m, const Eigen::Vector3d& n)
 {
   return std::atan2(m.cross(n).norm(), m.dot(n));
+}
+
+// The angle at `apex` of the triangle (apex, p, q).
+double angle_at(const Eigen::Vector3d& apex, const Eigen::Vector3d& p, const Eigen::Vector3d& q)
+{
+  return angle_between(p - apex, q - apex);
 }
 
 struct EdgeUse

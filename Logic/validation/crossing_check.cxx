@@ -99,6 +99,13 @@ struct Edit
   SnapWay way;
 };
 
+// Whether x lies on `plane` as a point placed on one of its lines does: within 100 eps, the
+// rounding of a snapped point's coordinates.
+bool on_plane(const Plane& plane, const Eigen::Vector3d& x, double eps)
+{
+  return std::abs((x - plane.origin).dot(plane.normal)) <= 100.0 * eps;
+}
+
 // Whether the vertices `ids` of `pts` and the point q lie on one side of every plane but
 // `own` and `other`: a repair that keeps them so changes no crossing of those planes' lines.
 bool one_side_of_other_planes(const CrossSectionSet& set, const std::vector<Eigen::Vector3d>& pts,
@@ -190,8 +197,7 @@ bool snap_move_keeps_sides(const CrossSectionSet& set, int curve, int v, const E
   for (int c = 0; c < static_cast<int>(set.planes.size()); ++c)
   {
     const Plane& p = set.planes[c];
-    if (c != set.curves[curve].plane && c != otherPlane &&
-      std::abs((q - p.origin).dot(p.normal)) > 100.0 * eps &&
+    if (c != set.curves[curve].plane && c != otherPlane && !on_plane(p, q, eps) &&
       positive_side(p, q, eps) != positive_side(p, pts[v], eps))
     {
       return false;
@@ -1112,7 +1118,7 @@ bool snap_keeps_curves_apart(const CrossSectionSet& set,
   }
   const Plane& other = set.planes[otherPlane];
   const auto on_line = [&](int v) {
-    return std::abs((pts[v] - other.origin).dot(other.normal)) <= 100.0 * eps;
+    return on_plane(other, pts[v], eps);
   };
   if (e.way.mode == SnapMode::Reroute)
   {
@@ -1152,7 +1158,7 @@ bool snap_keeps_curves_apart(const CrossSectionSet& set,
     {
       continue;
     }
-    const auto on_c = [&](const Eigen::Vector3d& x) { return std::abs((x - p.origin).dot(p.normal)) <= 100.0 * eps; };
+    const auto on_c = [&](const Eigen::Vector3d& x) { return on_plane(p, x, eps); };
     if (on_c(e.q))
     {
       continue; // where three planes meet: q is on C's line too, and holds the crossing
@@ -1255,7 +1261,7 @@ void CrossingCheck::snap_crossings(const Line& line, const std::vector<Crossing>
         const Plane& other = x == &ca ? line.B : line.A;
         for (const int v : { x->segment, (x->segment + 1) % static_cast<int>(pts.size()) })
         {
-          if (points.size() == 1 && std::abs((pts[v] - other.origin).dot(other.normal)) <= 100.0 * samePoint)
+          if (points.size() == 1 && on_plane(other, pts[v], samePoint))
           {
             points.push_back(pts[v]);
           }

@@ -431,25 +431,32 @@ bool simple_after_repair(CrossSectionSet& s)
   const tcr::ValidationReport r = tcr::validate_cross_sections(copy, check);
   return !has(r, "self-intersection", Severity::Error) && !has(r, "curves-cross", Severity::Error);
 }
+
+// A unit 64-gon on z = 0 whose vertex 10 becomes a curl that crosses itself: in (t, n)
+// coordinates about that vertex (t along the next edge, n outward) the curve runs (0,0) (2h,0)
+// (2h,reach) (h,reach) (h,-h) and on, so that segment (h,reach)-(h,-h) crosses (0,0)-(2h,0).
+CrossSectionSet circle_with_curl(double h, double reach)
+{
+  CrossSectionSet s;
+  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
+  std::vector<Eigen::Vector3d> pts =
+    circle(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), 1.0, 64);
+  const Eigen::Vector3d a = pts[10];
+  const Eigen::Vector3d t = (pts[11] - a).normalized(), n = a.normalized();
+  const std::vector<Eigen::Vector3d> loop = { a, a + 2 * h * t, a + 2 * h * t + reach * n,
+    a + h * t + reach * n, a + h * t - h * n };
+  pts.erase(pts.begin() + 10);
+  pts.insert(pts.begin() + 10, loop.begin(), loop.end());
+  add_curve(s, 0, pts);
+  return s;
+}
 }
 
 TEST(ValidateCrossSections, SmallSelfCrossingLoopIsCutOffWithAWarning)
 {
   // A 64-gon with a little curl at vertex 10 (a mouse slip), ~1 % of the length.
-  CrossSectionSet s;
-  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
-  std::vector<Eigen::Vector3d> pts =
-    circle(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), 1.0, 64);
-  // In (t, n) coordinates about vertex 10 (t along the next edge, n outward), the curve runs
-  // (0,0) (2h,0) (2h,h) (h,h) (h,-h) and on: segment (h,h)-(h,-h) crosses (0,0)-(2h,0).
-  const Eigen::Vector3d a = pts[10];
-  const Eigen::Vector3d t = (pts[11] - a).normalized(), n = a.normalized();
   const double h = 0.02;
-  std::vector<Eigen::Vector3d> loop = { a, a + 2 * h * t, a + 2 * h * t + h * n,
-    a + h * t + h * n, a + h * t - h * n };
-  pts.erase(pts.begin() + 10);
-  pts.insert(pts.begin() + 10, loop.begin(), loop.end());
-  add_curve(s, 0, pts);
+  CrossSectionSet s = circle_with_curl(h, h);
   {
     CrossSectionSet raw = s;
     tcr::ValidationOptions check;
@@ -476,18 +483,8 @@ TEST(ValidateCrossSections, ASpikeLoopOfFewVerticesIsCutOffEvenWhenLong)
   // Jitter's spikes run out and back: a 64-gon (edges 0.098) whose vertex 10 becomes a spike
   // reaching 0.4 out; the loop it closes holds 3 of the 68 vertices (under 5 % of them) and
   // about 12 % of the length (over the 5 % the length rule allows).
-  CrossSectionSet s;
-  add_plane(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
-  std::vector<Eigen::Vector3d> pts =
-    circle(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), 1.0, 64);
-  const Eigen::Vector3d a = pts[10];
-  const Eigen::Vector3d t = (pts[11] - a).normalized(), n = a.normalized();
-  const double h = 0.02, reach = 0.4;
-  std::vector<Eigen::Vector3d> loop = { a, a + 2 * h * t, a + 2 * h * t + reach * n,
-    a + h * t + reach * n, a + h * t - h * n };
-  pts.erase(pts.begin() + 10);
-  pts.insert(pts.begin() + 10, loop.begin(), loop.end());
-  add_curve(s, 0, pts);
+  const double h = 0.02;
+  CrossSectionSet s = circle_with_curl(h, 0.4);
   const tcr::ValidationReport r = tcr::validate_cross_sections(s);
   ASSERT_TRUE(r.ok()) << r.first_error();
   const tcr::Finding* f = find(r, "small-loop");
